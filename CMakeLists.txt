@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.25)
+project(herdbench VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- Options ---------------------------------------------------------------
+option(HERDBENCH_WITH_CERES "Build the Ceres backends (ceres-tiny, ceres) and autodiff Jacobians" ON)
+option(HERDBENCH_WITH_NLOPT "Build the NLopt backends (nlopt-slsqp, nlopt-lsq)" ON)
+option(HERDBENCH_WITH_IPOPT "Build the Ipopt backend" ON)
+option(HERDBENCH_WITH_KINSOL "Build the SUNDIALS KINSOL backend" ON)
+option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HERDBENCH_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
+option(HERDBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Flags shared by every herdbench target (third-party headers come in as
+# SYSTEM includes through imported targets, so they do not trip -Werror).
+add_library(herdbench_flags INTERFACE)
+target_compile_options(herdbench_flags INTERFACE -Wall -Wextra)
+if(HERDBENCH_WERROR)
+  target_compile_options(herdbench_flags INTERFACE -Werror)
+endif()
+if(HERDBENCH_SANITIZE)
+  target_compile_options(herdbench_flags INTERFACE -fsanitize=address,undefined
+                                                   -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(herdbench_flags INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(herdbench_flags INTERFACE HERDBENCH_SANITIZED=1)
+endif()
+target_include_directories(herdbench_flags INTERFACE ${PROJECT_SOURCE_DIR})
+
+# ---- Dependencies (Debian 12 packages) -------------------------------------
+include(FeatureSummary)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+find_package(PkgConfig REQUIRED)
+
+if(HERDBENCH_WITH_CERES)
+  find_package(Ceres 2.1 REQUIRED)
+endif()
+if(HERDBENCH_WITH_NLOPT)
+  find_package(NLopt REQUIRED)
+endif()
+if(HERDBENCH_WITH_IPOPT)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+endif()
+if(HERDBENCH_WITH_KINSOL)
+  find_package(SUNDIALS REQUIRED)
+endif()
+add_feature_info(ceres HERDBENCH_WITH_CERES "ceres-tiny and ceres backends, autodiff Jacobians")
+add_feature_info(nlopt HERDBENCH_WITH_NLOPT "nlopt-slsqp and nlopt-lsq backends")
+add_feature_info(ipopt HERDBENCH_WITH_IPOPT "ipopt backend")
+add_feature_info(kinsol HERDBENCH_WITH_KINSOL "kinsol backend")
+
+# Git commit recorded in outputs.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE HERDBENCH_GIT_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HERDBENCH_GIT_COMMIT)
+  set(HERDBENCH_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(models)
+add_subdirectory(solvers)
+add_subdirectory(control)
+add_subdirectory(sim)
+add_subdirectory(bench)
+
+if(HERDBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+feature_summary(WHAT ENABLED_FEATURES DISABLED_FEATURES)

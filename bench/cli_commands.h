@@ -1,0 +1,24 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+// The `herdbench` command line: each subcommand registers its flags on the
+// shared CLI::App and returns the function to run when it is selected.
+// Exit codes: 0 success, 1 a run that did not reach its goal (where a command
+// says so), 2 bad input (scenario, flags, options, output folder).
+
+namespace herdbench::cli {
+
+using Command = std::function<int()>;
+
+Command AddSimulateCommand(CLI::App& app);
+Command AddListCommand(CLI::App& app);
+Command AddRunCommand(CLI::App& app);
+
+/// Lowercase, '/'-free form of a scenario name for folder names.
+std::string Slug(const std::string& name);
+
+}  // namespace herdbench::cli

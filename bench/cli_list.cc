@@ -1,0 +1,77 @@
+// `herdbench list`: scenarios, solvers (with capabilities and library
+// versions), integrators and Jacobian methods.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "bench/cli_commands.h"
+#include "models/jacobian_method.h"
+#include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
+
+namespace herdbench::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+void ListScenarios() {
+  const std::string dir = ScenariosDirectory();
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->path().extension() != ".yaml") continue;
+    std::string rel = fs::relative(it->path(), dir).replace_extension().string();
+    names.push_back(rel);
+  }
+  std::sort(names.begin(), names.end());
+  std::printf("Scenarios (in %s):\n", dir.c_str());
+  for (const std::string& name : names) {
+    std::string description;
+    try {
+      description = LoadScenario(ResolveScenarioPath(name)).description;
+    } catch (const ScenarioError& e) {
+      description = std::string("INVALID: ") + e.what();
+    }
+    std::printf("  %-36s %s\n", name.c_str(), description.c_str());
+  }
+}
+
+void ListSolvers() {
+  std::printf("\nRoot solvers (implicit design):\n");
+  std::printf("  %-13s %-9s %-6s %-6s %-11s %-10s %s\n", "name", "available",
+              "wide", "thread", "alloc-free", "jacobian", "library");
+  for (const std::string& name : RegisteredSolverNames()) {
+    auto solver = MakeRootSolver(name);
+    const SolverCapabilities c = solver->capabilities();
+    std::printf("  %-13s %-9s %-6s %-6s %-11s %-10s %s\n", name.c_str(),
+                solver->available() ? "yes" : "no",
+                c.wide_systems ? "yes" : "square",
+                c.thread_safe ? "safe" : "no",
+                c.allocation_free ? "yes" : "no",
+                c.needs_jacobian ? "needed" : "no",
+                solver->library_version().c_str());
+  }
+}
+
+}  // namespace
+
+Command AddListCommand(CLI::App& app) {
+  app.add_subcommand("list",
+                     "List scenarios, root solvers (capabilities, library "
+                     "versions), integrators and Jacobian methods");
+  return []() {
+    ListScenarios();
+    ListSolvers();
+    std::printf("\nExplicit-design integrators: euler (reference protocol), "
+                "rk4, adaptive (Dormand-Prince 5(4), Boost.Odeint)\n");
+    std::printf("Jacobian methods: analytic (default), numeric (central "
+                "differences), autodiff (Ceres Jets)%s\n",
+                IsJacobianMethodAvailable(JacobianMethod::kAutoDiff)
+                    ? ""
+                    : " [autodiff not built: HERDBENCH_WITH_CERES=OFF]");
+    return 0;
+  };
+}
+
+}  // namespace herdbench::cli

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string_view>
+
+#include "solvers/solve_report.h"
+
+namespace herdbench {
+
+/// A herding controller: at sample k it turns (x_k, u_k, t_k) into a herder
+/// velocity command v_k (kDim*n); the simulator then applies
+/// u_{k+1} = u_k + T * sat(v_k) per herder (DESIGN §2, step 4).
+///   implicit design: v_k = (u_root - u_k) / T
+///   explicit design: v_k = du/dt from the action dynamics (or, with rk4 /
+///                    adaptive integration, the mean rate over the sample)
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// "implicit" or "explicit".
+  virtual std::string_view design() const = 0;
+  /// Fills `velocity` and returns the sample's report: iterations, eta
+  /// (residual_norm), tau (solve_time_s), status. Never throws.
+  virtual SolveReport Compute(const Eigen::VectorXd& x,
+                              const Eigen::VectorXd& u, double t,
+                              Eigen::Ref<Eigen::VectorXd> velocity) = 0;
+};
+
+}  // namespace herdbench

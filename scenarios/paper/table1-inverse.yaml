@@ -1,0 +1,56 @@
+# Paper Table I, Inverse model: 5 herders drive 5 evaders to fixed targets.
+# Values from Table I and Sec. IV of the paper (Sebastian & Montijano, ICRA
+# 2022): T = 10 ms, v_max = 0.4 m/s, K_f = 0.25 I, K_h = 50 I, 20 s, LM with
+# lambda = 0.1, epsilon = 1 mm, k_max = 20.
+name: paper/table1-inverse
+description: "Table I, 5 herders vs 5 Inverse evaders, static targets, 20 s"
+T: 0.01
+duration: 20
+v_max: 0.4
+success_radius: 0.05
+
+defaults:
+  model: inverse
+  gamma: 1.0          # Inverse gain
+  alpha: 0.6          # Exponential gain when scared
+  beta: 0.5           # Exponential calm factor
+  sigma: 2.0          # Exponential length scale (m)
+  scare_radius: 1.0   # r (m)
+
+evaders:
+  - position: [2.1, 0.7]
+  - position: [-0.8, -1.4]
+  - position: [-1.3, 1.8]
+  - position: [2.1, -1.3]
+  - position: [1.3, 1.5]
+
+herders:
+  - [-3.0, 0.0]
+  - [-1.5, 3.0]
+  - [3.0, 0.0]
+  - [0.0, -3.0]
+  - [1.5, 3.0]
+
+reference:
+  type: static
+  targets: [[1.3, 0.5], [-1.5, -0.9], [-0.8, 1.1], [1.8, -0.7], [0.4, 0.9]]
+
+controller:
+  design: implicit
+  K_f: 0.25
+  K_h: 50
+  mu: 1.0e-3
+  integrator: euler
+  jacobian: analytic
+  warm_start: herders
+
+solver:
+  name: lm
+  k_max: 20
+  step_tolerance: 1.0e-3     # epsilon = 1 mm
+  # A sample counts as converged when the evaders' velocity error
+  # ||h|| = ||f - f*|| is at most 1 cm/s (2.5 % of v_max); the paper's LM
+  # itself stops on the step size epsilon alone.
+  residual_tolerance: 1.0e-2
+  options:
+    lambda: 0.1

@@ -1,0 +1,63 @@
+#include "sim/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+namespace herdbench {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string TempName(const fs::path& path) {
+  return (path.parent_path() /
+          ("." + path.filename().string() + ".tmp." +
+           std::to_string(static_cast<long>(::getpid()))))
+      .string();
+}
+
+}  // namespace
+
+void PrepareOutputDirectory(const std::string& directory) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) {
+    throw OutputError("output folder '" + directory +
+                      "': cannot create it: " + ec.message());
+  }
+  if (!fs::is_directory(directory, ec)) {
+    throw OutputError("output folder '" + directory + "': not a directory");
+  }
+  const std::string probe = TempName(fs::path(directory) / "probe");
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (f == nullptr) {
+    throw OutputError("output folder '" + directory +
+                      "': not writable: " + std::strerror(errno));
+  }
+  std::fclose(f);
+  std::remove(probe.c_str());
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& contents) {
+  const std::string temp = TempName(fs::path(path));
+  std::FILE* f = std::fopen(temp.c_str(), "wb");
+  if (f == nullptr) {
+    throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  const bool written =
+      std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !flushed || !closed ||
+      std::rename(temp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw OutputError("cannot write '" + path + "': " + reason);
+  }
+}
+
+}  // namespace herdbench

@@ -1,0 +1,148 @@
+#include "sim/experiment.h"
+
+#include <stdexcept>
+
+#include "control/explicit_controller.h"
+#include "control/implicit_controller.h"
+#include "models/sinusoid_reference.h"
+#include "models/static_reference.h"
+#include "models/waypoint_reference.h"
+#include "sim/closed_loop_simulator.h"
+#include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
+
+namespace herdbench {
+namespace {
+
+std::unique_ptr<HerdingProblem> MakeProblem(const Scenario& s) {
+  return std::make_unique<HerdingProblem>(
+      MakeModelHerd(s), s.num_herders(), MakeReference(s), s.controller.k_f,
+      s.controller.jacobian);
+}
+
+/// Maps a solver's setup error onto the scenario field that caused it.
+std::string SolverField(const std::string& message) {
+  const std::string prefix = "option '";
+  if (message.rfind(prefix, 0) != 0) return "solver.name";
+  const auto end = message.find('\'', prefix.size());
+  const std::string option = message.substr(prefix.size(), end - prefix.size());
+  if (option == "residual_tolerance" || option == "step_tolerance") {
+    return "solver." + option;
+  }
+  if (option == "max_iterations") return "solver.k_max";
+  if (option == "time_limit_s") return "solver.time_limit";
+  return "solver.options." + option;
+}
+
+std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
+  auto solver = MakeRootSolverOrThrow(s.solver.name);
+  CommonOptions common;
+  common.residual_tolerance = s.solver.residual_tolerance;
+  common.step_tolerance = s.solver.step_tolerance;
+  common.max_iterations = s.solver.k_max;
+  common.time_limit_s = s.solver.time_limit;
+  auto problem = MakeProblem(s);
+  try {
+    solver->Setup({problem->action_size(), problem->state_size()}, common,
+                  BackendOptions(s.solver.options));
+  } catch (const std::invalid_argument& error) {
+    throw ScenarioError(s.source_file, SolverField(error.what()), error.what());
+  }
+  e.solver_name = s.solver.name;
+  e.solver_library = solver->library_version();
+  e.integrator = "none";
+  const WarmStart warm = s.controller.warm_start == "previous"
+                             ? WarmStart::kPreviousSolution
+                             : WarmStart::kHerderPositions;
+  return std::make_unique<ImplicitController>(std::move(problem),
+                                              std::move(solver), s.T, warm);
+}
+
+std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {
+  ExplicitControllerOptions o;
+  o.k_h = s.controller.k_h;
+  o.mu = s.controller.mu;
+  o.sample_time = s.T;
+  o.v_max = s.v_max;
+  o.abs_tol = s.controller.integrator_abs_tol;
+  o.rel_tol = s.controller.integrator_rel_tol;
+  const std::string& name = s.controller.integrator;
+  if (name == "euler") {
+    o.integrator = ExplicitIntegrator::kEuler;
+  } else if (name == "rk4") {
+    o.integrator = ExplicitIntegrator::kRk4;
+  } else if (name == "adaptive") {
+    o.integrator = ExplicitIntegrator::kAdaptive;
+  } else {
+    throw ScenarioError(s.source_file, "controller.integrator",
+                        "expected euler, rk4 or adaptive, got '" + name + "'");
+  }
+  e.solver_name = "none";
+  e.solver_library = "none";
+  e.integrator = name;
+  return std::make_unique<ExplicitController>(MakeProblem(s), o);
+}
+
+}  // namespace
+
+Herd MakePlantHerd(const Scenario& s) {
+  std::vector<EvaderParameters> params;
+  for (const auto& ev : s.evaders) params.push_back(ev.plant);
+  return Herd(std::move(params));
+}
+
+Herd MakeModelHerd(const Scenario& s) {
+  std::vector<EvaderParameters> params;
+  for (const auto& ev : s.evaders) params.push_back(ev.model);
+  return Herd(std::move(params));
+}
+
+std::shared_ptr<const Reference> MakeReference(const Scenario& s) {
+  const ScenarioReference& r = s.reference;
+  if (r.type == "sinusoid") return std::make_shared<SinusoidReference>(r.tracks);
+  if (r.type == "waypoints") {
+    return std::make_shared<WaypointReference>(r.waypoints);
+  }
+  return std::make_shared<StaticReference>(r.targets);
+}
+
+Experiment Experiment::Build(const Scenario& s) {
+  Experiment e;
+  e.plant = MakePlantHerd(s);
+  e.reference = MakeReference(s);
+  e.x0.resize(kDim * s.num_evaders());
+  e.u0.resize(kDim * s.num_herders());
+  for (int j = 0; j < s.num_evaders(); ++j) {
+    for (int c = 0; c < kDim; ++c) e.x0[kDim * j + c] = s.evaders[j].position[c];
+  }
+  for (int i = 0; i < s.num_herders(); ++i) {
+    for (int c = 0; c < kDim; ++c) e.u0[kDim * i + c] = s.herders[i][c];
+  }
+  try {
+    e.controller = s.controller.design == "explicit" ? MakeExplicit(s, e)
+                                                     : MakeImplicit(s, e);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::invalid_argument& error) {
+    throw ScenarioError(s.source_file, "controller", error.what());
+  }
+  return e;
+}
+
+ExperimentResult RunExperiment(const Scenario& s) {
+  Experiment e = Experiment::Build(s);
+  SimulationSettings settings;
+  settings.sample_time = s.T;
+  settings.steps = s.steps();
+  settings.v_max = s.v_max;
+  ExperimentResult result;
+  result.trajectory = SimulateClosedLoop(*e.controller, e.plant, *e.reference,
+                                         e.x0, e.u0, settings);
+  result.metrics = ComputeRunMetrics(result.trajectory, s.success_radius);
+  result.solver_name = e.solver_name;
+  result.solver_library = e.solver_library;
+  result.integrator = e.integrator;
+  return result;
+}
+
+}  // namespace herdbench

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "control/controller.h"
+#include "models/herd.h"
+#include "models/reference.h"
+#include "sim/run_metrics.h"
+#include "sim/scenario.h"
+#include "sim/trajectory.h"
+
+namespace herdbench {
+
+/// A scenario turned into runnable parts. Build() throws ScenarioError
+/// naming the scenario field when a part cannot be built (e.g. an option the
+/// solver rejects -> "solver.options.lambda").
+struct Experiment {
+  Herd plant;                              ///< true evader dynamics
+  std::shared_ptr<const Reference> reference;
+  std::unique_ptr<Controller> controller;
+  Eigen::VectorXd x0, u0;
+  std::string solver_name;        ///< "none" for the explicit design
+  std::string solver_library;     ///< library and version, "none" likewise
+  std::string integrator;         ///< "none" for the implicit design
+
+  static Experiment Build(const Scenario& scenario);
+};
+
+/// Herds and reference exactly as the scenario describes them.
+Herd MakePlantHerd(const Scenario& scenario);
+Herd MakeModelHerd(const Scenario& scenario);
+std::shared_ptr<const Reference> MakeReference(const Scenario& scenario);
+
+struct ExperimentResult {
+  Trajectory trajectory;
+  RunMetrics metrics;
+  std::string solver_name, solver_library, integrator;
+};
+
+/// Builds and runs the closed loop, then computes the metrics.
+ExperimentResult RunExperiment(const Scenario& scenario);
+
+}  // namespace herdbench

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/dimension.h"
+#include "models/evader_parameters.h"
+#include "models/jacobian_method.h"
+#include "models/sinusoid_reference.h"
+#include "models/waypoint_reference.h"
+
+namespace herdbench {
+
+/// One evader of a scenario: where it starts, how it really moves (the
+/// plant) and what the controller believes (the model; equal to the plant
+/// unless the file gives `estimate:` overrides, which lets users study model
+/// mismatch).
+struct ScenarioEvader {
+  std::array<double, kDim> position{};
+  EvaderParameters plant;
+  EvaderParameters model;
+};
+
+/// The desired positions: exactly one of the three kinds is used.
+struct ScenarioReference {
+  std::string type = "static";             ///< static | sinusoid | waypoints
+  std::vector<double> targets;             ///< static: kDim*m
+  std::vector<SinusoidReference::Track> tracks;        ///< sinusoid
+  std::vector<WaypointReference::Waypoint> waypoints;  ///< waypoints
+};
+
+/// Controller settings (DESIGN §1, §3).
+struct ScenarioController {
+  std::string design = "implicit";  ///< implicit | explicit
+  double k_f = 0.25;                ///< K_f (times I)
+  double k_h = 50.0;                ///< K_h (times I), explicit design
+  double mu = 1e-3;                 ///< damping of the right pseudo-inverse
+  std::string integrator = "euler";  ///< euler | rk4 | adaptive (explicit)
+  double integrator_abs_tol = 1e-8;  ///< adaptive integrator tolerances
+  double integrator_rel_tol = 1e-6;
+  JacobianMethod jacobian = JacobianMethod::kAnalytic;
+  /// implicit: where each solve starts. "herders" = the current herder
+  /// positions u_k (the reference protocol); "previous" = the last root found.
+  std::string warm_start = "herders";
+};
+
+/// Root-solver settings of the implicit design.
+struct ScenarioSolver {
+  std::string name = "lm";
+  int k_max = 20;                     ///< max iterations per solve
+  double step_tolerance = 1e-3;       ///< epsilon (m)
+  double residual_tolerance = 1e-3;   ///< converged when ||h||_2 <= this
+  double time_limit = 0.0;            ///< seconds per solve, 0 = none
+  std::map<std::string, std::string> options;  ///< backend-specific, as text
+};
+
+/// A complete closed-loop experiment, as read from a scenario file.
+struct Scenario {
+  std::string name;          ///< e.g. "paper/table1-inverse"
+  std::string description;
+  std::string source_file;   ///< the file it was read from (for messages)
+  double T = 0.01;           ///< sample time (s)
+  double duration = 20.0;    ///< seconds; steps = round(duration / T)
+  double v_max = 0.4;        ///< speed saturation of every agent (m/s)
+  double success_radius = 0.05;  ///< m
+  std::uint64_t seed = 0;    ///< recorded in outputs (nothing random yet)
+  std::vector<ScenarioEvader> evaders;
+  std::vector<std::array<double, kDim>> herders;  ///< initial herder positions
+  ScenarioReference reference;
+  ScenarioController controller;
+  ScenarioSolver solver;
+
+  int num_evaders() const { return static_cast<int>(evaders.size()); }
+  int num_herders() const { return static_cast<int>(herders.size()); }
+  int steps() const;
+};
+
+}  // namespace herdbench

@@ -1,0 +1,45 @@
+# Root solvers: generic h(u) = 0, nothing of herding. Each optional backend is
+# its own file family; when its library is off, its no_<library>.cc stub
+# defines the same factory so every build has the same API and registry.
+add_library(herdbench_solvers
+  root_solver.cc
+  solve_report.cc
+  solver_options.cc
+  solver_registry.cc
+  unavailable_root_solver.cc
+  lm_root_solver.cc
+  lm_adaptive_root_solver.cc
+  eigen_hybrid_root_solver.cc
+)
+target_link_libraries(herdbench_solvers PUBLIC herdbench_flags Eigen3::Eigen)
+
+if(HERDBENCH_WITH_CERES)
+  target_sources(herdbench_solvers PRIVATE ceres_tiny_root_solver.cc ceres_root_solver.cc)
+  target_link_libraries(herdbench_solvers PRIVATE Ceres::ceres)
+else()
+  target_sources(herdbench_solvers PRIVATE no_ceres.cc)
+endif()
+
+if(HERDBENCH_WITH_NLOPT)
+  target_sources(herdbench_solvers PRIVATE nlopt_slsqp_root_solver.cc nlopt_lsq_root_solver.cc)
+  target_link_libraries(herdbench_solvers PRIVATE NLopt::nlopt)
+else()
+  target_sources(herdbench_solvers PRIVATE no_nlopt.cc)
+endif()
+
+if(HERDBENCH_WITH_IPOPT)
+  target_sources(herdbench_solvers PRIVATE ipopt_root_solver.cc)
+  target_link_libraries(herdbench_solvers PRIVATE PkgConfig::IPOPT)
+  target_compile_definitions(herdbench_solvers PRIVATE HAVE_CSTDDEF)
+else()
+  target_sources(herdbench_solvers PRIVATE no_ipopt.cc)
+endif()
+
+if(HERDBENCH_WITH_KINSOL)
+  target_sources(herdbench_solvers PRIVATE kinsol_root_solver.cc)
+  target_link_libraries(herdbench_solvers PRIVATE
+    SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+else()
+  target_sources(herdbench_solvers PRIVATE no_kinsol.cc)
+endif()

@@ -1,0 +1,181 @@
+#include "solvers/ceres_root_solver.h"
+
+#include <ceres/ceres.h>
+#include <ceres/version.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "solvers/backend_factories.h"
+
+namespace herdbench {
+namespace ceres_detail {
+namespace {
+
+using RowMajorMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// One residual block h(u) (m residuals) on one parameter block u (size n),
+/// forwarding to the ResidualFunction set before each solve. Returns false
+/// (and records it) when the function fails or returns non-finite values.
+class ForwardingCost final : public ceres::CostFunction {
+ public:
+  ForwardingCost(int m, int n) : m_(m), n_(n), jacobian_(m, n) {
+    set_num_residuals(m);
+    mutable_parameter_block_sizes()->push_back(n);
+  }
+
+  void Begin(ResidualFunction& problem) {
+    problem_ = &problem;
+    failed_ = false;
+  }
+  bool failed() const { return failed_; }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* u = parameters[0];
+    const bool want_j = jacobians != nullptr && jacobians[0] != nullptr;
+    double* J = want_j ? jacobian_.data() : nullptr;
+    const bool ok =
+        Eigen::Map<const Eigen::VectorXd>(u, n_).allFinite() &&
+        problem_->Evaluate(u, residuals, J) &&
+        Eigen::Map<const Eigen::VectorXd>(residuals, m_).allFinite() &&
+        (!want_j || jacobian_.allFinite());
+    if (!ok) {
+      failed_ = true;
+      return false;
+    }
+    if (want_j) Eigen::Map<RowMajorMatrix>(jacobians[0], m_, n_) = jacobian_;
+    return true;
+  }
+
+ private:
+  int m_;
+  int n_;
+  ResidualFunction* problem_ = nullptr;
+  mutable Eigen::MatrixXd jacobian_;  // column-major, as ResidualFunction
+  mutable bool failed_ = false;
+};
+
+/// Ends the solve successfully once 1/2 ||h||^2 <= cost_target.
+class ResidualStop final : public ceres::IterationCallback {
+ public:
+  explicit ResidualStop(double cost_target) : cost_target_(cost_target) {}
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& summary) override {
+    return summary.cost <= cost_target_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                                        : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  double cost_target_;
+};
+
+}  // namespace
+
+/// Everything ceres::Solve needs, built once in Setup.
+struct Workspace {
+  Workspace(int m, int n, double cost_target)
+      : x(Eigen::VectorXd::Zero(n)), stop(cost_target) {
+    cost = new ForwardingCost(m, n);  // owned by `problem`
+    problem.AddResidualBlock(cost, nullptr, x.data());
+  }
+  Eigen::VectorXd x;  // the parameter block; never resized
+  ForwardingCost* cost = nullptr;
+  ResidualStop stop;
+  ceres::Problem problem;
+  ceres::Solver::Options options;
+  ceres::Solver::Summary summary;
+};
+
+}  // namespace ceres_detail
+
+namespace {
+
+SolveStatus MapTermination(const ceres::Solver::Summary& summary,
+                           bool evaluation_failed) {
+  switch (summary.termination_type) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS:
+      return SolveStatus::kConverged;
+    case ceres::NO_CONVERGENCE:
+      return summary.message.rfind("Maximum solver time", 0) == 0
+                 ? SolveStatus::kTimeLimit
+                 : SolveStatus::kMaxIterations;
+    case ceres::FAILURE:
+      return evaluation_failed ? SolveStatus::kEvaluationFailed
+                               : SolveStatus::kNumericalFailure;
+    default:  // USER_FAILURE: no callback of ours asks for it
+      return SolveStatus::kNumericalFailure;
+  }
+}
+
+}  // namespace
+
+CeresRootSolver::CeresRootSolver() = default;
+CeresRootSolver::~CeresRootSolver() = default;
+
+std::string CeresRootSolver::library_version() const {
+  return std::string("Ceres Solver ") + CERES_VERSION_STRING;
+}
+
+void CeresRootSolver::DoSetup(const ProblemSize& size,
+                              const CommonOptions& common,
+                              BackendOptions& options) {
+  const std::string linear = options.GetChoice(
+      "linear_solver", "dense_qr", {"dense_qr", "dense_normal_cholesky"});
+  const std::string region =
+      options.GetChoice("trust_region", "levenberg_marquardt",
+                        {"levenberg_marquardt", "dogleg"});
+  const double cost_target =
+      0.5 * common.residual_tolerance * common.residual_tolerance;
+  auto ws = std::make_unique<ceres_detail::Workspace>(
+      size.num_equations, size.num_unknowns, cost_target);
+  ceres::Solver::Options& o = ws->options;
+  o.linear_solver_type = linear == "dense_qr" ? ceres::DENSE_QR
+                                              : ceres::DENSE_NORMAL_CHOLESKY;
+  o.trust_region_strategy_type = region == "dogleg"
+                                     ? ceres::DOGLEG
+                                     : ceres::LEVENBERG_MARQUARDT;
+  o.logging_type = ceres::SILENT;
+  o.minimizer_progress_to_stdout = false;
+  o.num_threads = 1;
+  o.max_num_iterations = common.max_iterations;
+  o.max_solver_time_in_seconds =
+      common.time_limit_s > 0 ? common.time_limit_s : 1e9;
+  o.function_tolerance = 1e-15;
+  o.gradient_tolerance = 1e-16;
+  o.parameter_tolerance = common.step_tolerance;
+  o.callbacks.push_back(&ws->stop);
+  std::string error;
+  if (!o.IsValid(&error)) {
+    throw std::invalid_argument("solver 'ceres': invalid Ceres options: " +
+                                error);
+  }
+  ws_ = std::move(ws);
+}
+
+void CeresRootSolver::DoSolve(ResidualFunction& problem,
+                              Eigen::Ref<Eigen::VectorXd> u,
+                              SolveReport& report) {
+  ceres_detail::Workspace& ws = *ws_;
+  ws.options.parameter_tolerance =
+      common_options().step_tolerance / (u.norm() + 1.0);
+  ws.x = u;
+  ws.cost->Begin(problem);
+  ceres::Solve(ws.options, &ws.problem, &ws.summary);
+  if (ws.summary.IsSolutionUsable()) u = ws.x;
+  const ceres::Solver::Summary& s = ws.summary;
+  report.status = MapTermination(s, ws.cost->failed());
+  report.native_code = static_cast<int>(s.termination_type);
+  report.native_message = s.message;
+  // Summary::iterations holds iteration 0 (the initial evaluation) too.
+  report.iterations =
+      std::max(0, static_cast<int>(s.iterations.size()) - 1);
+}
+
+std::unique_ptr<RootSolver> MakeCeresRootSolver() {
+  return std::make_unique<CeresRootSolver>();
+}
+
+}  // namespace herdbench

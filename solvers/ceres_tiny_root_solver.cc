@@ -1,0 +1,253 @@
+#include "solvers/ceres_tiny_root_solver.h"
+
+#include <ceres/tiny_solver.h>
+#include <ceres/version.h>
+
+#include <limits>
+
+#include "solvers/backend_factories.h"
+
+namespace herdbench {
+namespace ceres_tiny_detail {
+namespace {
+
+bool AllFinite(const double* v, int size) {
+  return Eigen::Map<const Eigen::VectorXd>(v, size).allFinite();
+}
+
+}  // namespace
+
+/// Bookkeeping shared by the functor and its engine for one solve.
+struct AdapterState {
+  ResidualFunction* problem = nullptr;
+  int m = 0;
+  int n = 0;
+  Eigen::VectorXd last_good;  // last x whose residual + Jacobian succeeded
+  bool has_last_good = false;
+  bool fatal_failure = false;  // failed at an accepted iterate (h + J)
+  int trial_failures = 0;      // failed at a trial point (h only)
+
+  void Reset(ResidualFunction& p) {
+    problem = &p;
+    has_last_good = false;
+    fatal_failure = false;
+    trial_failures = 0;
+  }
+
+  /// TinySolver's callback. TinySolver ignores the return value, so a
+  /// failure is turned into outputs that make it do the right thing (see
+  /// ceres_tiny_root_solver.h): +inf residual at a trial point (rejected),
+  /// h = 0 and J = 0 at an accepted iterate (immediate stop).
+  bool Evaluate(const double* x, double* r, double* J) {
+    const bool full = J != nullptr;
+    const bool ok = AllFinite(x, n) && problem->Evaluate(x, r, J) &&
+                    AllFinite(r, m) && (!full || AllFinite(J, m * n));
+    if (ok) {
+      if (full) {
+        last_good = Eigen::Map<const Eigen::VectorXd>(x, n);
+        has_last_good = true;
+      }
+      return true;
+    }
+    if (full) {
+      fatal_failure = true;
+      Eigen::Map<Eigen::VectorXd>(r, m).setZero();
+      Eigen::Map<Eigen::VectorXd>(J, m * n).setZero();
+    } else {
+      ++trial_failures;
+      Eigen::Map<Eigen::VectorXd>(r, m).setZero();
+      r[0] = std::numeric_limits<double>::infinity();
+    }
+    return false;
+  }
+};
+
+/// The TinySolver "Function" concept, with compile-time sizes M x N (or
+/// Eigen::Dynamic), forwarding to AdapterState.
+template <int M, int N>
+struct Functor {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = M, NUM_PARAMETERS = N };
+  AdapterState* state = nullptr;
+  int NumResiduals() const { return state->m; }
+  int NumParameters() const { return state->n; }
+  bool operator()(const double* x, double* r, double* J) const {
+    return state->Evaluate(x, r, J);
+  }
+};
+
+/// TinySolver options for one solve.
+struct Settings {
+  double cost_threshold = 0;
+  double gradient_tolerance = 0;
+  double parameter_tolerance = 0;
+  int max_num_iterations = 0;
+  double initial_trust_region_radius = 0;
+};
+
+/// What a solve returns besides u.
+struct Outcome {
+  int status = 0;          // TinySolver::Status
+  int linear_solves = 0;   // trial steps
+};
+
+/// A TinySolver instantiation that lives as long as the backend, so its
+/// workspaces are allocated once.
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual bool fixed_size() const = 0;
+  /// Runs TinySolver from u (in/out). Allocation-free when fixed_size().
+  virtual Outcome Run(const Settings& settings,
+                      Eigen::Ref<Eigen::VectorXd> u) = 0;
+  AdapterState state;
+};
+
+namespace {
+
+template <int M, int N>
+class EngineImpl final : public Engine {
+ public:
+  EngineImpl(int m, int n) {
+    state.m = m;
+    state.n = n;
+    state.last_good.resize(n);
+    functor_.state = &state;
+    x_.resize(n);
+  }
+  bool fixed_size() const override { return N != Eigen::Dynamic; }
+
+  Outcome Run(const Settings& s, Eigen::Ref<Eigen::VectorXd> u) override {
+    auto& o = solver_.options;
+    o.max_num_iterations = s.max_num_iterations;
+    o.gradient_tolerance = s.gradient_tolerance;
+    o.parameter_tolerance = s.parameter_tolerance;
+    o.function_tolerance = 0.0;
+    o.cost_threshold = s.cost_threshold;
+    o.initial_trust_region_radius = s.initial_trust_region_radius;
+    x_ = u;
+    const auto& summary = solver_.Solve(functor_, &x_);
+    u = x_;
+    Outcome out;
+    out.status = static_cast<int>(summary.status);
+    // Loop index at a break = linear solves; a completed loop ends one past.
+    out.linear_solves = summary.status == Solver::HIT_MAX_ITERATIONS
+                            ? summary.iterations - 1
+                            : summary.iterations;
+    return out;
+  }
+
+ private:
+  using Solver = ceres::TinySolver<Functor<M, N>>;
+  Solver solver_;
+  Functor<M, N> functor_;
+  typename Solver::Parameters x_;
+};
+
+template <int M, int N>
+void TryMake(int m, int n, std::unique_ptr<Engine>& engine) {
+  if (!engine && m == M && n == N) {
+    engine = std::make_unique<EngineImpl<M, N>>(m, n);
+  }
+}
+
+/// Each code is 100 * m + n.
+template <int... Codes>
+void TryAll(int m, int n, std::unique_ptr<Engine>& engine) {
+  (TryMake<Codes / 100, Codes % 100>(m, n, engine), ...);
+}
+
+/// Compile-time sizes where available (allocation-free), else dynamic.
+std::unique_ptr<Engine> MakeEngine(int m, int n) {
+  std::unique_ptr<Engine> e;
+  TryAll<404, 606, 808, 1010>(m, n, e);
+  if (!e) e = std::make_unique<EngineImpl<Eigen::Dynamic, Eigen::Dynamic>>(m, n);
+  return e;
+}
+
+SolveStatus MapStatus(int status) {
+  using S = ceres::TinySolver<Functor<Eigen::Dynamic, Eigen::Dynamic>>;
+  switch (status) {
+    case S::COST_TOO_SMALL:
+      return SolveStatus::kConverged;
+    case S::HIT_MAX_ITERATIONS:
+      return SolveStatus::kMaxIterations;
+    default:  // GRADIENT_TOO_SMALL, RELATIVE_STEP_SIZE_TOO_SMALL, COST_CHANGE
+      return SolveStatus::kStalled;
+  }
+}
+
+const char* StatusMessage(int status) {
+  static constexpr const char* kNames[] = {
+      "GRADIENT_TOO_SMALL", "RELATIVE_STEP_SIZE_TOO_SMALL", "COST_TOO_SMALL",
+      "HIT_MAX_ITERATIONS", "COST_CHANGE_TOO_SMALL"};
+  return status >= 0 && status < 5 ? kNames[status] : "unknown status";
+}
+
+// Native code used when the adapter saw a failure at an accepted iterate.
+constexpr int kEvaluationFailedCode = 5;
+
+}  // namespace
+}  // namespace ceres_tiny_detail
+
+CeresTinyRootSolver::CeresTinyRootSolver() = default;
+CeresTinyRootSolver::~CeresTinyRootSolver() = default;
+
+SolverCapabilities CeresTinyRootSolver::capabilities() const {
+  return {/*wide_systems=*/true, /*needs_jacobian=*/true,
+          /*thread_safe=*/true, /*allocation_free=*/!engine_ || fixed_size()};
+}
+
+bool CeresTinyRootSolver::fixed_size() const {
+  return engine_ && engine_->fixed_size();
+}
+
+std::string CeresTinyRootSolver::library_version() const {
+  return std::string("Ceres Solver ") + CERES_VERSION_STRING +
+         " TinySolver";
+}
+
+void CeresTinyRootSolver::DoSetup(const ProblemSize& size,
+                                  const CommonOptions&,
+                                  BackendOptions& options) {
+  gradient_tolerance_ =
+      options.GetDouble("gradient_tolerance", 1e-14, 1e-300, 1.0);
+  initial_radius_ =
+      options.GetDouble("initial_trust_region_radius", 1e4, 1e-12, 1e32);
+  engine_ = ceres_tiny_detail::MakeEngine(size.num_equations,
+                                          size.num_unknowns);
+}
+
+void CeresTinyRootSolver::DoSolve(ResidualFunction& problem,
+                                  Eigen::Ref<Eigen::VectorXd> u,
+                                  SolveReport& report) {
+  using namespace ceres_tiny_detail;
+  const CommonOptions& opt = common_options();
+  Settings s;
+  s.cost_threshold = 0.5 * opt.residual_tolerance * opt.residual_tolerance;
+  s.gradient_tolerance = gradient_tolerance_;
+  s.parameter_tolerance = opt.step_tolerance / (u.norm() + 1.0);
+  s.max_num_iterations = opt.max_iterations + 1;
+  s.initial_trust_region_radius = initial_radius_;
+
+  AdapterState& state = engine_->state;
+  state.Reset(problem);
+  const Outcome out = engine_->Run(s, u);
+  report.iterations = out.linear_solves;
+  if (state.fatal_failure) {
+    if (state.has_last_good) u = state.last_good;
+    report.status = SolveStatus::kEvaluationFailed;
+    report.native_code = kEvaluationFailedCode;
+    report.native_message = "evaluation failed at an accepted iterate";
+    return;
+  }
+  report.status = MapStatus(out.status);
+  report.native_code = out.status;
+  report.native_message = StatusMessage(out.status);
+}
+
+std::unique_ptr<RootSolver> MakeCeresTinyRootSolver() {
+  return std::make_unique<CeresTinyRootSolver>();
+}
+
+}  // namespace herdbench

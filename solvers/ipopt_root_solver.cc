@@ -1,0 +1,365 @@
+#include "solvers/ipopt_root_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <IpoptConfig.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "solvers/backend_factories.h"
+
+namespace herdbench {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+/// Thrown by the adapter's callbacks to abort Ipopt at once after a failed
+/// evaluation; Ipopt catches it (NonIpopt_Exception_Thrown).
+struct EvaluationAbort {};
+
+constexpr Number kInfiniteBound = 2e19;  // |bound| >= 1e19 means none
+
+/// h(u) = 0 as an Ipopt TNLP; see ipopt_root_solver.h for the formulation.
+/// Owned through Ipopt::SmartPtr; the same object serves every solve.
+class RootTnlp final : public Ipopt::TNLP {
+ public:
+  RootTnlp(int m, int n, bool exact_hessian, double fd_step)
+      : m_(m), n_(n), wide_(m < n), exact_hessian_(exact_hessian),
+        fd_step_(fd_step), start_point_(n), anchor_(n), x_out_(n),
+        last_good_(n), J0_(m, n), Jp_(m, n), xp_(n), g0_(n), H_(n, n) {}
+
+  /// Prepares one solve from the warm start u.
+  void Begin(ResidualFunction& problem, const Eigen::VectorXd& u,
+             double time_limit_s) {
+    problem_ = &problem;
+    start_point_ = anchor_ = x_out_ = last_good_ = u;
+    failed_ = timed_out_ = false;
+    time_limit_s_ = time_limit_s;
+    start_ = std::chrono::steady_clock::now();
+  }
+  void End() { problem_ = nullptr; }
+
+  bool failed() const { return failed_; }
+  bool timed_out() const { return timed_out_; }
+  const Eigen::VectorXd& solution() const {
+    return failed_ ? last_good_ : x_out_;
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = n_;
+    m = m_;
+    nnz_jac_g = m_ * n_;
+    nnz_h_lag = exact_hessian_ ? n_ * (n_ + 1) / 2 : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
+                       Number* g_u) override {
+    for (int j = 0; j < n_; ++j) {
+      x_l[j] = -kInfiniteBound;
+      x_u[j] = kInfiniteBound;
+    }
+    for (int i = 0; i < m_; ++i) g_l[i] = g_u[i] = 0.0;
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*,
+                          Number*, Index, bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;  // never requested: no warm
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n_) = start_point_;
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = wide_ ? 0.5 * (Map(x) - anchor_).squaredNorm() : 0.0;
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    Eigen::Map<Eigen::VectorXd> g(grad, n_);
+    if (wide_) {
+      g = Map(x) - anchor_;
+    } else {
+      g.setZero();
+    }
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    Evaluate(x, g, nullptr);
+    last_good_ = Map(x);
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow,
+                  Index* jCol, Number* values) override {
+    if (values == nullptr) {  // structure: dense, column-major like J
+      for (int k = 0; k < m_ * n_; ++k) {
+        iRow[k] = k % m_;
+        jCol[k] = k / m_;
+      }
+      return true;
+    }
+    Evaluate(x, nullptr, values);
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index,
+              const Number* lambda, bool, Index, Index* iRow, Index* jCol,
+              Number* values) override {
+    if (values == nullptr) {  // structure: lower triangle, row by row
+      int k = 0;
+      for (int i = 0; i < n_; ++i) {
+        for (int j = 0; j <= i; ++j, ++k) {
+          iRow[k] = i;
+          jCol[k] = j;
+        }
+      }
+      return true;
+    }
+    ConstraintHessian(x, lambda);
+    if (wide_) H_.diagonal().array() += obj_factor;
+    int k = 0;
+    for (int i = 0; i < n_; ++i) {
+      for (int j = 0; j <= i; ++j) values[k++] = 0.5 * (H_(i, j) + H_(j, i));
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x,
+                         const Number*, const Number*, Index, const Number*,
+                         const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    if (x != nullptr) x_out_ = Map(x);
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number,
+                             Number, Number, Number, Number, Number, Number,
+                             Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (time_limit_s_ <= 0) return true;
+    const double elapsed = std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - start_)
+                               .count();
+    timed_out_ = elapsed > time_limit_s_;
+    return !timed_out_;
+  }
+
+ private:
+  Eigen::Map<const Eigen::VectorXd> Map(const Number* x) const {
+    return Eigen::Map<const Eigen::VectorXd>(x, n_);
+  }
+
+  /// Calls the problem; on false, a non-finite value or an exception marks
+  /// the solve failed and aborts Ipopt by throwing EvaluationAbort.
+  void Evaluate(const Number* x, Number* h, Number* J) {
+    bool ok = false;
+    if (!failed_ && problem_ != nullptr) {
+      try {
+        ok = problem_->Evaluate(x, h, J) &&
+             (h == nullptr ||
+              Eigen::Map<const Eigen::VectorXd>(h, m_).allFinite()) &&
+             (J == nullptr ||
+              Eigen::Map<const Eigen::MatrixXd>(J, m_, n_).allFinite());
+      } catch (...) {
+        ok = false;
+      }
+    }
+    if (!ok) {
+      failed_ = true;
+      throw EvaluationAbort{};
+    }
+  }
+
+  /// H_ = sum_i lambda_i nabla^2 h_i(x) by forward differences of J^T lambda.
+  void ConstraintHessian(const Number* x, const Number* lambda) {
+    H_.setZero();
+    const Eigen::Map<const Eigen::VectorXd> lam(lambda, m_);
+    if (lam.cwiseAbs().maxCoeff() == 0.0) return;
+    Evaluate(x, nullptr, J0_.data());
+    g0_.noalias() = J0_.transpose() * lam;
+    xp_ = Map(x);
+    for (int j = 0; j < n_; ++j) {
+      const double delta = fd_step_ * std::max(1.0, std::abs(xp_[j]));
+      const double saved = xp_[j];
+      xp_[j] = saved + delta;
+      const double actual = xp_[j] - saved;  // exactly representable step
+      Evaluate(xp_.data(), nullptr, Jp_.data());
+      H_.col(j).noalias() = Jp_.transpose() * lam;
+      H_.col(j) = (H_.col(j) - g0_) / actual;
+      xp_[j] = saved;
+    }
+  }
+
+  const int m_, n_;
+  const bool wide_, exact_hessian_;
+  const double fd_step_;
+  ResidualFunction* problem_ = nullptr;
+  bool failed_ = false, timed_out_ = false;
+  double time_limit_s_ = 0.0;
+  std::chrono::steady_clock::time_point start_;
+  Eigen::VectorXd start_point_, anchor_, x_out_, last_good_;
+  Eigen::MatrixXd J0_, Jp_;
+  Eigen::VectorXd xp_, g0_;
+  Eigen::MatrixXd H_;
+};
+
+struct Verdict {
+  SolveStatus status;
+  const char* message;
+};
+
+Verdict MapStatus(Ipopt::ApplicationReturnStatus status) {
+  using S = SolveStatus;
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return {S::kConverged, "Solve_Succeeded"};
+    case Ipopt::Solved_To_Acceptable_Level:
+      return {S::kConverged, "Solved_To_Acceptable_Level"};
+    case Ipopt::Feasible_Point_Found:
+      return {S::kConverged, "Feasible_Point_Found"};
+    case Ipopt::Infeasible_Problem_Detected:
+      return {S::kStalled, "Infeasible_Problem_Detected"};
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return {S::kStalled, "Search_Direction_Becomes_Too_Small"};
+    case Ipopt::Diverging_Iterates:
+      return {S::kNumericalFailure, "Diverging_Iterates"};
+    case Ipopt::User_Requested_Stop:
+      return {S::kTimeLimit, "User_Requested_Stop"};
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return {S::kMaxIterations, "Maximum_Iterations_Exceeded"};
+    case Ipopt::Restoration_Failed: return {S::kStalled, "Restoration_Failed"};
+    case Ipopt::Error_In_Step_Computation:
+      return {S::kNumericalFailure, "Error_In_Step_Computation"};
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return {S::kTimeLimit, "Maximum_CpuTime_Exceeded"};
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return {S::kNumericalFailure, "Not_Enough_Degrees_Of_Freedom"};
+    case Ipopt::Invalid_Problem_Definition:
+      return {S::kNumericalFailure, "Invalid_Problem_Definition"};
+    case Ipopt::Invalid_Option: return {S::kNumericalFailure, "Invalid_Option"};
+    case Ipopt::Invalid_Number_Detected:
+      return {S::kNumericalFailure, "Invalid_Number_Detected"};
+    case Ipopt::Unrecoverable_Exception:
+      return {S::kNumericalFailure, "Unrecoverable_Exception"};
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return {S::kNumericalFailure, "NonIpopt_Exception_Thrown"};
+    case Ipopt::Insufficient_Memory:
+      return {S::kNumericalFailure, "Insufficient_Memory"};
+    case Ipopt::Internal_Error: return {S::kNumericalFailure, "Internal_Error"};
+  }
+  return {S::kNumericalFailure, "unknown ApplicationReturnStatus"};
+}
+
+}  // namespace
+
+struct IpoptRootSolver::Native {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<RootTnlp> tnlp;
+  bool can_reoptimize = false;  // a previous solve left Ipopt consistent
+  Eigen::VectorXd u_in;
+};
+
+IpoptRootSolver::IpoptRootSolver() = default;
+IpoptRootSolver::~IpoptRootSolver() = default;
+
+std::string IpoptRootSolver::library_version() const {
+  return std::string("Ipopt ") + IPOPT_VERSION + " (MUMPS)";
+}
+
+namespace {
+
+void SetOption(Ipopt::IpoptApplication& app, const std::string& name,
+               const std::string& value) {
+  if (!app.Options()->SetStringValue(name, value)) {
+    throw std::invalid_argument("ipopt: cannot set " + name + " = " + value);
+  }
+}
+void SetOption(Ipopt::IpoptApplication& app, const std::string& name,
+               double value) {
+  if (!app.Options()->SetNumericValue(name, value)) {
+    throw std::invalid_argument("ipopt: cannot set " + name);
+  }
+}
+void SetOption(Ipopt::IpoptApplication& app, const std::string& name,
+               int value) {
+  if (!app.Options()->SetIntegerValue(name, value)) {
+    throw std::invalid_argument("ipopt: cannot set " + name);
+  }
+}
+
+}  // namespace
+
+void IpoptRootSolver::DoSetup(const ProblemSize& size,
+                              const CommonOptions& common,
+                              BackendOptions& options) {
+  const std::string hessian = options.GetChoice(
+      "hessian", "exact", {"exact", "limited-memory"});
+  const double fd_step = options.GetDouble("fd_step", 1e-7, 1e-12, 1e-2);
+  const int m = size.num_equations;
+  auto native = std::make_unique<Native>();
+  native->app = IpoptApplicationFactory();
+  Ipopt::IpoptApplication& app = *native->app;
+  SetOption(app, "print_level", 0);  // before Initialize: console journal
+  SetOption(app, "sb", "yes");
+  if (app.Initialize("") != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("ipopt: IpoptApplication::Initialize failed");
+  }
+  const double viol = common.residual_tolerance / std::sqrt(double(m));
+  SetOption(app, "nlp_scaling_method", "none");
+  SetOption(app, "tol", common.residual_tolerance);
+  SetOption(app, "constr_viol_tol", viol);
+  SetOption(app, "acceptable_constr_viol_tol", viol);
+  SetOption(app, "max_iter", common.max_iterations);
+  if (common.time_limit_s > 0) {
+    SetOption(app, "max_cpu_time", common.time_limit_s);
+  }
+  SetOption(app, "hessian_approximation", hessian);
+  native->tnlp = new RootTnlp(m, size.num_unknowns, hessian == "exact",
+                              fd_step);
+  native->u_in.resize(size.num_unknowns);
+  native_ = std::move(native);
+}
+
+void IpoptRootSolver::DoSolve(ResidualFunction& problem,
+                              Eigen::Ref<Eigen::VectorXd> u,
+                              SolveReport& report) {
+  Native& nat = *native_;
+  RootTnlp& tnlp = *nat.tnlp;
+  nat.u_in = u;
+  tnlp.Begin(problem, nat.u_in, common_options().time_limit_s);
+  const Ipopt::SmartPtr<Ipopt::TNLP> as_tnlp = GetRawPtr(nat.tnlp);
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  try {
+    status = nat.can_reoptimize ? nat.app->ReOptimizeTNLP(as_tnlp)
+                                : nat.app->OptimizeTNLP(as_tnlp);
+  } catch (...) {
+    status = Ipopt::Unrecoverable_Exception;
+  }
+  tnlp.End();
+  nat.can_reoptimize = status >= Ipopt::Maximum_CpuTime_Exceeded;
+  Verdict verdict = MapStatus(status);
+  if (tnlp.failed()) {
+    verdict.status = SolveStatus::kEvaluationFailed;
+  } else if (status == Ipopt::User_Requested_Stop && !tnlp.timed_out()) {
+    verdict.status = SolveStatus::kNumericalFailure;
+  }
+  report.status = verdict.status;
+  report.native_code = static_cast<int>(status);
+  report.native_message = verdict.message;
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = nat.app->Statistics();
+  report.iterations = IsValid(stats) ? stats->IterationCount() : 0;
+  u = tnlp.solution();
+}
+
+std::unique_ptr<RootSolver> MakeIpoptRootSolver() {
+  return std::make_unique<IpoptRootSolver>();
+}
+
+}  // namespace herdbench

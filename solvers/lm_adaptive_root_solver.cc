@@ -1,0 +1,189 @@
+#include "solvers/lm_adaptive_root_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "solvers/backend_factories.h"
+
+namespace herdbench {
+namespace {
+
+constexpr double kLambdaMin = 1e-20;
+constexpr double kLambdaMax = 1e20;
+
+/// Sets the backend's verdict in one place so code, status and message agree.
+void Finish(SolveReport& report, int code) {
+  struct Entry {
+    SolveStatus status;
+    const char* message;
+  };
+  static constexpr Entry kEntries[] = {
+      {SolveStatus::kConverged, "residual below tolerance"},
+      {SolveStatus::kConverged, "accepted step below step_tolerance"},
+      {SolveStatus::kStalled, "rejected step below step_tolerance"},
+      {SolveStatus::kMaxIterations, "max_iterations trial steps"},
+      {SolveStatus::kTimeLimit, "time limit reached"},
+      {SolveStatus::kEvaluationFailed,
+       "residual or Jacobian evaluation failed at an accepted iterate"},
+      {SolveStatus::kStalled, "damping reached its maximum"},
+      {SolveStatus::kNumericalFailure,
+       "Cholesky of the damped matrix failed at maximal damping"},
+  };
+  report.native_code = code;
+  report.status = kEntries[code].status;
+  report.native_message = kEntries[code].message;
+}
+
+/// Evaluates h (and J when non-null); false if the call fails or any output
+/// is non-finite.
+bool EvaluateFinite(ResidualFunction& problem, const double* u,
+                    Eigen::VectorXd& h, Eigen::MatrixXd* J) {
+  if (!problem.Evaluate(u, h.data(), J != nullptr ? J->data() : nullptr)) {
+    return false;
+  }
+  return h.allFinite() && (J == nullptr || J->allFinite());
+}
+
+}  // namespace
+
+std::string LmAdaptiveRootSolver::library_version() const {
+  return "built-in (Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+         std::to_string(EIGEN_MAJOR_VERSION) + "." +
+         std::to_string(EIGEN_MINOR_VERSION) + ")";
+}
+
+void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
+                                   const CommonOptions&,
+                                   BackendOptions& options) {
+  lambda0_ = options.GetDouble("lambda", 0.1, kLambdaMin, kLambdaMax);
+  rule_ = options.GetChoice("rule", "marquardt", {"marquardt", "nielsen"}) ==
+                  "nielsen"
+              ? Rule::kNielsen
+              : Rule::kMarquardt;
+  const int m = size.num_equations;
+  const int n = size.num_unknowns;
+  use_dual_form_ = m < n;
+  const int k = use_dual_form_ ? m : n;
+  h_.resize(m);
+  h_trial_.resize(m);
+  J_.resize(m, n);
+  normal_.resize(k, k);
+  damped_.resize(k, k);
+  g_.resize(n);
+  rhs_.resize(m);
+  delta_.resize(n);
+  u_trial_.resize(n);
+  llt_ = Eigen::LLT<Eigen::MatrixXd>(k);
+}
+
+void LmAdaptiveRootSolver::FormNormalEquations() {
+  if (use_dual_form_) {
+    normal_.noalias() = J_ * J_.transpose();
+  } else {
+    normal_.noalias() = J_.transpose() * J_;
+  }
+  g_.noalias() = J_.transpose() * h_;
+}
+
+bool LmAdaptiveRootSolver::ComputeStep() {
+  damped_ = normal_;
+  damped_.diagonal().array() += lambda_;
+  llt_.compute(damped_);
+  if (llt_.info() != Eigen::Success) return false;
+  if (use_dual_form_) {
+    rhs_ = h_;
+    llt_.solveInPlace(rhs_);
+    delta_.noalias() = J_.transpose() * rhs_;
+  } else {
+    delta_ = g_;
+    llt_.solveInPlace(delta_);
+  }
+  return delta_.allFinite();
+}
+
+bool LmAdaptiveRootSolver::UpdateDamping(bool accepted, double rho) {
+  if (rule_ == Rule::kMarquardt) {
+    lambda_ = accepted ? lambda_ / 10.0 : lambda_ * 10.0;
+  } else if (accepted) {
+    const double t = 2.0 * rho - 1.0;
+    lambda_ *= std::max(1.0 / 3.0, 1.0 - t * t * t);
+    nu_ = 2.0;
+  } else {
+    lambda_ *= nu_;
+    nu_ *= 2.0;
+  }
+  lambda_ = std::max(lambda_, kLambdaMin);
+  if (lambda_ > kLambdaMax) {
+    lambda_ = kLambdaMax;
+    return false;
+  }
+  return true;
+}
+
+void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
+                                   Eigen::Ref<Eigen::VectorXd> u,
+                                   SolveReport& report) {
+  const CommonOptions& opt = common_options();
+  const auto start = std::chrono::steady_clock::now();
+  const auto out_of_time = [&] {
+    return opt.time_limit_s > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                         start)
+                   .count() > opt.time_limit_s;
+  };
+  lambda_ = lambda0_;
+  nu_ = 2.0;
+  accepted_ = 0;
+  report.iterations = 0;
+  if (!EvaluateFinite(problem, u.data(), h_, &J_)) return Finish(report, 5);
+  double cost = 0.5 * h_.squaredNorm();
+  const double cost_target =
+      0.5 * opt.residual_tolerance * opt.residual_tolerance;
+  if (cost <= cost_target) return Finish(report, 0);
+  FormNormalEquations();
+
+  while (report.iterations < opt.max_iterations) {
+    ++report.iterations;
+    const bool step_ok = ComputeStep();
+    bool accepted = false;
+    double rho = 0.0;
+    double cost_trial = 0.0;
+    if (step_ok) {
+      u_trial_ = u - delta_;
+      if (EvaluateFinite(problem, u_trial_.data(), h_trial_, nullptr)) {
+        cost_trial = 0.5 * h_trial_.squaredNorm();
+        // Predicted decrease of the linear model: 1/2 D^T (lambda D + J^T h).
+        const double predicted =
+            0.5 * delta_.dot(lambda_ * delta_ + g_);
+        rho = predicted > 0 ? (cost - cost_trial) / predicted : 0.0;
+        accepted = rule_ == Rule::kMarquardt ? cost_trial < cost : rho > 0;
+      }
+    }
+    const double step2 = step_ok ? delta_.squaredNorm() : 0.0;
+    const double eps2 = opt.step_tolerance * opt.step_tolerance;
+    if (accepted) {
+      u = u_trial_;
+      h_.swap(h_trial_);
+      cost = cost_trial;
+      ++accepted_;
+      if (cost <= cost_target) return Finish(report, 0);
+      if (step2 <= eps2) return Finish(report, 1);
+      if (!problem.Evaluate(u.data(), nullptr, J_.data()) || !J_.allFinite()) {
+        return Finish(report, 5);
+      }
+      FormNormalEquations();
+    } else if (step_ok && step2 <= eps2) {
+      return Finish(report, 2);
+    }
+    if (!UpdateDamping(accepted, rho)) return Finish(report, step_ok ? 6 : 7);
+    if (out_of_time()) return Finish(report, 4);
+  }
+  Finish(report, 3);
+}
+
+std::unique_ptr<RootSolver> MakeLmAdaptiveRootSolver() {
+  return std::make_unique<LmAdaptiveRootSolver>();
+}
+
+}  // namespace herdbench

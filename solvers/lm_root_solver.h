@@ -1,0 +1,55 @@
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "solvers/root_solver.h"
+
+namespace herdbench {
+
+/// `lm`: the paper's Levenberg-Marquardt iteration (eq. 12), exactly as the
+/// reference protocol states it:
+///
+///   repeat up to max_iterations (k_max) times:
+///     Delta = (J^T J + lambda I)^{-1} J^T h(u);  u <- u - Delta
+///     stop after this update if ||Delta||_2 <= step_tolerance (epsilon)
+///
+/// with a fixed lambda, no step rejection and the analytic Jacobian the
+/// problem provides. `iterations` = updates applied. Native codes: 0 = step
+/// below epsilon, 1 = k_max updates applied, 2 = time limit, 3 = evaluation
+/// failed, 4 = linear solve failed.
+///
+/// For wide systems (m < n) the same step is computed from the smaller
+/// m x m system through the identity (J^T J + lambda I)^{-1} J^T
+/// = J^T (J J^T + lambda I)^{-1}.
+///
+/// Options: `lambda` (damping, default 0.1 as in the paper's Table I, > 0).
+/// Allocation-free after Setup.
+class LmRootSolver final : public RootSolver {
+ public:
+  std::string_view name() const override { return "lm"; }
+  SolverCapabilities capabilities() const override {
+    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
+            /*thread_safe=*/true, /*allocation_free=*/true};
+  }
+  std::string library_version() const override;
+
+  double lambda() const { return lambda_; }
+
+ private:
+  void DoSetup(const ProblemSize& size, const CommonOptions& common,
+               BackendOptions& options) override;
+  void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
+               SolveReport& report) override;
+
+  double lambda_ = 0.1;
+  bool use_dual_form_ = false;
+  Eigen::VectorXd h_;
+  Eigen::MatrixXd J_;
+  Eigen::MatrixXd normal_;          // J^T J + lambda I  (or J J^T + lambda I)
+  Eigen::VectorXd rhs_;             // J^T h             (or h)
+  Eigen::VectorXd delta_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+}  // namespace herdbench

@@ -1,0 +1,13 @@
+// Built when HERDBENCH_WITH_IPOPT=OFF.
+#include "solvers/backend_factories.h"
+#include "solvers/unavailable_root_solver.h"
+
+namespace herdbench {
+
+std::unique_ptr<RootSolver> MakeIpoptRootSolver() {
+  return std::make_unique<UnavailableRootSolver>(
+      "ipopt", "HERDBENCH_WITH_IPOPT",
+      SolverCapabilities{true, true, false, false});
+}
+
+}  // namespace herdbench

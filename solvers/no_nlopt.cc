@@ -1,0 +1,19 @@
+// Built when HERDBENCH_WITH_NLOPT=OFF.
+#include "solvers/backend_factories.h"
+#include "solvers/unavailable_root_solver.h"
+
+namespace herdbench {
+
+std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {
+  return std::make_unique<UnavailableRootSolver>(
+      "nlopt-slsqp", "HERDBENCH_WITH_NLOPT",
+      SolverCapabilities{true, true, true, false});
+}
+
+std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {
+  return std::make_unique<UnavailableRootSolver>(
+      "nlopt-lsq", "HERDBENCH_WITH_NLOPT",
+      SolverCapabilities{true, true, true, false});
+}
+
+}  // namespace herdbench

@@ -1,0 +1,120 @@
+#include "solvers/root_solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+
+namespace herdbench {
+namespace {
+
+/// Forwards to the user's problem and counts the evaluations the backend
+/// asks for. Lives on the stack of RootSolver::Solve.
+class CountingResidual final : public ResidualFunction {
+ public:
+  explicit CountingResidual(ResidualFunction& inner) : inner_(inner) {}
+  int num_unknowns() const override { return inner_.num_unknowns(); }
+  int num_equations() const override { return inner_.num_equations(); }
+  bool Evaluate(const double* u, double* h, double* J) override {
+    if (h != nullptr) ++residual_evaluations;
+    if (J != nullptr) ++jacobian_evaluations;
+    return inner_.Evaluate(u, h, J);
+  }
+  int residual_evaluations = 0;
+  int jacobian_evaluations = 0;
+
+ private:
+  ResidualFunction& inner_;
+};
+
+}  // namespace
+
+void RootSolver::Setup(const ProblemSize& size, const CommonOptions& common,
+                       BackendOptions backend_options) {
+  set_up_ = false;
+  if (size.num_equations < 1 || size.num_unknowns < 1) {
+    throw std::invalid_argument("solver '" + std::string(name()) +
+                                "': problem sizes must be positive");
+  }
+  if (size.num_equations > size.num_unknowns) {
+    throw std::invalid_argument(
+        "solver '" + std::string(name()) + "': " +
+        std::to_string(size.num_equations) + " equations in " +
+        std::to_string(size.num_unknowns) +
+        " unknowns is overdetermined; root solvers need m <= n");
+  }
+  if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
+    throw std::invalid_argument(
+        "solver '" + std::string(name()) +
+        "' solves square systems only, but the problem has " +
+        std::to_string(size.num_equations) + " equations in " +
+        std::to_string(size.num_unknowns) +
+        " unknowns (more herders than evaders); choose a solver that accepts "
+        "wide systems");
+  }
+  ValidateCommonOptions(common);
+  DoSetup(size, common, backend_options);
+  backend_options.RejectUnknown(std::string(name()));
+  size_ = size;
+  common_ = common;
+  u_in_.resize(size.num_unknowns);
+  residual_.resize(size.num_equations);
+  set_up_ = true;
+}
+
+SolveReport RootSolver::Solve(ResidualFunction& problem,
+                              Eigen::Ref<Eigen::VectorXd> u) noexcept {
+  SolveReport report;
+  if (!set_up_ || problem.num_unknowns() != size_.num_unknowns ||
+      problem.num_equations() != size_.num_equations ||
+      u.size() != size_.num_unknowns) {
+    report.native_message = "solver not set up for this problem size";
+    return report;
+  }
+  u_in_ = u;
+  CountingResidual counting(problem);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    DoSolve(counting, u, report);
+  } catch (...) {
+    report.status = SolveStatus::kNumericalFailure;
+    report.native_message = "exception escaped the backend";
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  report.solve_time_s = std::chrono::duration<double>(stop - start).count();
+  report.residual_evaluations = counting.residual_evaluations;
+  report.jacobian_evaluations = counting.jacobian_evaluations;
+
+  if (!u.allFinite()) {
+    u = u_in_;
+    report.status = SolveStatus::kNumericalFailure;
+  }
+  report.step_norm = (u - u_in_).norm();
+  // The harness's own verdict: native stopping rules differ, and several
+  // report success when h is not small.
+  bool evaluated = false;
+  try {
+    evaluated = problem.Evaluate(u.data(), residual_.data(), nullptr) &&
+                residual_.allFinite();
+  } catch (...) {
+    evaluated = false;  // a throwing residual is treated as a failed one
+  }
+  report.residual_norm = evaluated ? residual_.norm()
+                                   : std::numeric_limits<double>::quiet_NaN();
+  const bool small = evaluated && std::isfinite(report.residual_norm) &&
+                     report.residual_norm <= common_.residual_tolerance;
+  const bool hard_failure = report.status == SolveStatus::kNumericalFailure ||
+                            report.status == SolveStatus::kEvaluationFailed ||
+                            report.status == SolveStatus::kNotRun;
+  if (small && !hard_failure) {
+    report.status = SolveStatus::kConverged;
+  } else if (!evaluated) {
+    report.status = SolveStatus::kEvaluationFailed;
+  } else if (report.status == SolveStatus::kConverged) {
+    report.status = SolveStatus::kStalled;
+  }
+  return report;
+}
+
+}  // namespace herdbench

@@ -1,0 +1,100 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+
+#include "solvers/residual_function.h"
+#include "solvers/solve_report.h"
+#include "solvers/solver_options.h"
+
+namespace herdbench {
+
+/// What a backend can do; reported by `herdbench list` and checked at setup.
+struct SolverCapabilities {
+  bool wide_systems = false;      ///< Accepts m < n (more unknowns).
+  bool needs_jacobian = true;     ///< Calls Evaluate with J requested.
+  bool thread_safe = true;        ///< Distinct instances may run concurrently.
+  bool allocation_free = false;   ///< Solve() does not touch the heap.
+};
+
+/// Sizes of the systems a solver instance will be given.
+struct ProblemSize {
+  int num_unknowns = 0;   ///< n
+  int num_equations = 0;  ///< m, 1 <= m <= n
+};
+
+/// A root finder for h(u) = 0 (see ResidualFunction), one instance per
+/// problem size, reused across many warm-started solves.
+///
+/// Life cycle: Setup() once (allocates everything, validates options), then
+/// Solve() any number of times with problems of that size.
+///
+/// The public methods are non-virtual (the NVI pattern): they do what must be
+/// identical for every backend — size and option checks, timing, evaluation
+/// counting, recomputing ||h|| and deciding the uniform status — and call the
+/// private Do* hooks a backend implements.
+class RootSolver {
+ public:
+  virtual ~RootSolver() = default;
+  RootSolver(const RootSolver&) = delete;
+  RootSolver& operator=(const RootSolver&) = delete;
+
+  /// Registry name, e.g. "lm".
+  virtual std::string_view name() const = 0;
+  virtual SolverCapabilities capabilities() const = 0;
+  /// False for a stub whose library was not built in.
+  virtual bool available() const { return true; }
+  /// The library and its version, e.g. "Ceres Solver 2.1.0"; "built-in" for
+  /// backends written here.
+  virtual std::string library_version() const = 0;
+
+  /// Validates and stores the options and allocates everything Solve needs.
+  /// Throws std::invalid_argument naming the offending option or size (an
+  /// unknown backend option, an out-of-range value, a wide problem for a
+  /// square-only backend, an unavailable backend).
+  void Setup(const ProblemSize& size, const CommonOptions& common,
+             BackendOptions backend_options = {});
+
+  /// Solves h(u) = 0 starting from u (warm start in, solution out).
+  /// Never throws. On kNumericalFailure / kEvaluationFailed / non-finite
+  /// output, u is the best finite iterate the backend returned, or the input
+  /// if it returned none. Requires Setup() with the problem's sizes; a size
+  /// mismatch returns kNotRun without touching u.
+  SolveReport Solve(ResidualFunction& problem,
+                    Eigen::Ref<Eigen::VectorXd> u) noexcept;
+
+  /// Forgets state carried between solves (multipliers, damping, ...).
+  void ResetWarmState() { DoResetWarmState(); }
+
+  bool is_set_up() const { return set_up_; }
+  const ProblemSize& size() const { return size_; }
+  const CommonOptions& common_options() const { return common_; }
+
+ protected:
+  RootSolver() = default;
+
+ private:
+  /// Backend setup: read options from `options` (the base calls
+  /// RejectUnknown() afterwards), allocate workspaces. May throw
+  /// std::invalid_argument.
+  virtual void DoSetup(const ProblemSize& size, const CommonOptions& common,
+                       BackendOptions& options) = 0;
+
+  /// Backend solve. `problem` counts evaluations; the backend fills status
+  /// (its own verdict), native code/message and iterations. It must not throw
+  /// (the base catches anything that escapes and reports kNumericalFailure).
+  virtual void DoSolve(ResidualFunction& problem,
+                       Eigen::Ref<Eigen::VectorXd> u,
+                       SolveReport& report) = 0;
+
+  virtual void DoResetWarmState() {}
+
+  bool set_up_ = false;
+  ProblemSize size_;
+  CommonOptions common_;
+  Eigen::VectorXd u_in_;       // copy of the warm start
+  Eigen::VectorXd residual_;   // scratch for the harness's residual check
+};
+
+}  // namespace herdbench

@@ -1,0 +1,129 @@
+#include "solvers/solver_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace herdbench {
+namespace {
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+[[noreturn]] void Fail(const std::string& name, const std::string& value,
+                       const std::string& expected) {
+  throw std::invalid_argument("option " + Quote(name) + ": expected " +
+                              expected + ", got " + Quote(value));
+}
+
+std::string Range(double lo, double hi) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "in [" << lo << ", " << hi << "]";
+  return s.str();
+}
+
+}  // namespace
+
+void ValidateCommonOptions(const CommonOptions& o) {
+  auto check = [](bool ok, const char* field, const char* expected) {
+    if (!ok) {
+      throw std::invalid_argument(std::string("option '") + field +
+                                  "': expected " + expected);
+    }
+  };
+  check(std::isfinite(o.residual_tolerance) && o.residual_tolerance > 0,
+        "residual_tolerance", "a finite number > 0");
+  check(std::isfinite(o.step_tolerance) && o.step_tolerance >= 0,
+        "step_tolerance", "a finite number >= 0");
+  check(o.max_iterations >= 1, "max_iterations", "an integer >= 1");
+  check(std::isfinite(o.time_limit_s) && o.time_limit_s >= 0, "time_limit_s",
+        "a finite number of seconds >= 0 (0 = no limit)");
+}
+
+BackendOptions::BackendOptions(std::map<std::string, std::string> values)
+    : values_(std::move(values)) {}
+
+void BackendOptions::Set(const std::string& name, const std::string& value) {
+  values_[name] = value;
+}
+
+bool BackendOptions::Has(const std::string& name) const {
+  return values_.count(name) != 0;
+}
+
+double BackendOptions::GetDouble(const std::string& name, double default_value,
+                                 double min_value, double max_value) {
+  known_.insert(name);
+  auto it = values_.find(name);
+  if (it == values_.end()) return default_value;
+  const std::string& text = it->second;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+      !std::isfinite(v)) {
+    Fail(name, text, "a finite number " + Range(min_value, max_value));
+  }
+  if (v < min_value || v > max_value) {
+    Fail(name, text, "a number " + Range(min_value, max_value));
+  }
+  return v;
+}
+
+int BackendOptions::GetInt(const std::string& name, int default_value,
+                           int min_value, int max_value) {
+  known_.insert(name);
+  auto it = values_.find(name);
+  if (it == values_.end()) return default_value;
+  const std::string& text = it->second;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+      v < min_value || v > max_value) {
+    Fail(name, text,
+         "an integer in [" + std::to_string(min_value) + ", " +
+             std::to_string(max_value) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+bool BackendOptions::GetBool(const std::string& name, bool default_value) {
+  known_.insert(name);
+  auto it = values_.find(name);
+  if (it == values_.end()) return default_value;
+  const std::string& t = it->second;
+  if (t == "true" || t == "1" || t == "yes" || t == "on") return true;
+  if (t == "false" || t == "0" || t == "no" || t == "off") return false;
+  Fail(name, t, "true or false");
+}
+
+std::string BackendOptions::GetChoice(const std::string& name,
+                                      const std::string& default_value,
+                                      const std::vector<std::string>& choices) {
+  known_.insert(name);
+  auto it = values_.find(name);
+  if (it == values_.end()) return default_value;
+  for (const auto& c : choices) {
+    if (c == it->second) return c;
+  }
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  Fail(name, it->second, "one of " + list);
+}
+
+void BackendOptions::RejectUnknown(const std::string& backend_name) const {
+  for (const auto& [name, value] : values_) {
+    if (known_.count(name) != 0) continue;
+    std::string list;
+    for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
+    throw std::invalid_argument("option '" + name +
+                                "': unknown option for solver '" +
+                                backend_name + "' (known: " +
+                                (list.empty() ? "none" : list) + ")");
+  }
+}
+
+}  // namespace herdbench

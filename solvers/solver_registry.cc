@@ -1,0 +1,57 @@
+#include "solvers/solver_registry.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "solvers/backend_factories.h"
+
+namespace herdbench {
+namespace {
+
+using Factory = std::unique_ptr<RootSolver> (*)();
+
+const std::vector<std::pair<std::string, Factory>>& Entries() {
+  static const std::vector<std::pair<std::string, Factory>> entries = {
+      {"lm", &MakeLmRootSolver},
+      {"lm-adaptive", &MakeLmAdaptiveRootSolver},
+      {"ceres-tiny", &MakeCeresTinyRootSolver},
+      {"ceres", &MakeCeresRootSolver},
+      {"nlopt-slsqp", &MakeNloptSlsqpRootSolver},
+      {"nlopt-lsq", &MakeNloptLsqRootSolver},
+      {"ipopt", &MakeIpoptRootSolver},
+      {"kinsol", &MakeKinsolRootSolver},
+      {"eigen-hybrid", &MakeEigenHybridRootSolver},
+  };
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<std::string>& RegisteredSolverNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& entry : Entries()) out.push_back(entry.first);
+    return out;
+  }();
+  return names;
+}
+
+std::unique_ptr<RootSolver> MakeRootSolver(std::string_view name) {
+  for (const auto& [entry_name, factory] : Entries()) {
+    if (entry_name == name) return factory();
+  }
+  return nullptr;
+}
+
+std::unique_ptr<RootSolver> MakeRootSolverOrThrow(std::string_view name) {
+  auto solver = MakeRootSolver(name);
+  if (solver) return solver;
+  std::string list;
+  for (const auto& n : RegisteredSolverNames()) {
+    list += (list.empty() ? "" : ", ") + n;
+  }
+  throw std::invalid_argument("unknown solver '" + std::string(name) +
+                              "' (known: " + list + ")");
+}
+
+}  // namespace herdbench

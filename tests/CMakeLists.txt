@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers (planted problems, allocation counting, ...).
+file(GLOB HERDBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+add_library(herdbench_test_support STATIC ${HERDBENCH_TEST_SUPPORT})
+target_link_libraries(herdbench_test_support PUBLIC herdbench_sim GTest::gtest)
+target_compile_definitions(herdbench_test_support PRIVATE
+  HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>")
+
+# One test binary per source folder: tests/<folder>/*_test.cc.
+function(herdbench_add_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  set(target herdbench_${folder}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE herdbench_test_support GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       PROPERTIES LABELS ${folder})
+endfunction()
+
+herdbench_add_test_folder(models)
+herdbench_add_test_folder(solvers)
+herdbench_add_test_folder(control)
+herdbench_add_test_folder(sim)
+herdbench_add_test_folder(cli nlohmann_json::nlohmann_json)
+if(TARGET herdbench_cli_tests)
+  # The CLI tests run the real command.
+  add_dependencies(herdbench_cli_tests herdbench)
+endif()

@@ -1,0 +1,461 @@
+// Conformance of every registered root-solver backend to the RootSolver
+// contract (DESIGN §3, docs/solvers-*.md): one parameterised suite, one
+// instance per registry name. Each case checks the harness's recomputed
+// residual_norm against the tolerance, the uniform status, that u stays
+// finite and that the evaluation counts are sensible.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "control/herding_residual.h"
+#include "models/herding_problem.h"
+#include "sim/experiment.h"
+#include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
+#include "tests/support/planted_problems.h"
+#include "tests/support/test_paths.h"
+
+namespace herdbench {
+namespace {
+
+using testing::FailingProblem;
+using testing::NearSingularProblem;
+using testing::PlantedProblem;
+using testing::SingularAtRootProblem;
+using testing::UnreachableRootProblem;
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+bool IsOneOf(SolveStatus s, std::initializer_list<SolveStatus> allowed) {
+  return std::find(allowed.begin(), allowed.end(), s) != allowed.end();
+}
+
+/// The recorded closed loop of one scenario, run once per process with `lm`.
+struct RecordedRun {
+  Scenario scenario;
+  Trajectory trajectory;
+};
+
+const RecordedRun& Recorded(const std::string& relative_path) {
+  static std::map<std::string, std::unique_ptr<RecordedRun>> cache;
+  auto& slot = cache[relative_path];
+  if (!slot) {
+    slot = std::make_unique<RecordedRun>();
+    slot->scenario = LoadScenario(testing::SourcePath(relative_path));
+    slot->trajectory = RunExperiment(slot->scenario).trajectory;
+  }
+  return *slot;
+}
+
+class Conformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    solver_ = MakeRootSolver(GetParam());
+    ASSERT_NE(solver_, nullptr) << GetParam();
+    if (!solver_->available()) {
+      GTEST_SKIP() << GetParam() << " not available: "
+                   << solver_->library_version();
+    }
+  }
+
+  const std::string& name() const { return GetParam(); }
+  bool IsNlopt() const { return name().rfind("nlopt-", 0) == 0; }
+  bool Wide() const { return solver_->capabilities().wide_systems; }
+
+  /// The backend options a generous budget needs: the NLopt backends count
+  /// evaluations (line-search trials included) against max_iterations, so
+  /// they get 20x as many through their documented `max_evaluations`.
+  BackendOptions Generous(int max_iterations) const {
+    BackendOptions options;
+    if (IsNlopt()) {
+      options.Set("max_evaluations", std::to_string(20 * max_iterations));
+    }
+    return options;
+  }
+
+  /// The tolerance the planted tests ask for. nlopt-lsq minimises ||h||^2,
+  /// which squares J's conditioning; its documentation measured failures
+  /// at 1e-10 on warm 40x40 sequences and none at 1e-8, so it gets 1e-8.
+  double PlantedTolerance() const {
+    return name() == "nlopt-lsq" ? 1e-8 : 1e-10;
+  }
+
+  /// Checks every solve must pass, whatever its status.
+  void CheckReport(const SolveReport& r, ResidualFunction& problem,
+                   const Eigen::VectorXd& u, double tolerance) {
+    EXPECT_TRUE(u.allFinite()) << u.transpose();
+    EXPECT_NE(r.status, SolveStatus::kNotRun);
+    EXPECT_GT(r.residual_evaluations, 0) << "the backend never evaluated h";
+    EXPECT_GE(r.jacobian_evaluations, 0);
+    EXPECT_GE(r.iterations, 0);
+    EXPECT_GE(r.solve_time_s, 0.0);
+    EXPECT_TRUE(std::isfinite(r.step_norm));
+    // The harness's residual, recomputed here independently.
+    Eigen::VectorXd h(problem.num_equations());
+    const bool ok = problem.Evaluate(u.data(), h.data(), nullptr) &&
+                    h.allFinite();
+    if (ok) {
+      EXPECT_NEAR(r.residual_norm, h.norm(), 1e-15 + 1e-12 * h.norm());
+    } else {
+      EXPECT_EQ(r.status, SolveStatus::kEvaluationFailed);
+    }
+    if (r.status == SolveStatus::kConverged) {
+      EXPECT_LE(r.residual_norm, tolerance);
+    } else if (ok) {
+      // Never a non-converged verdict while ||h|| meets the target (unless
+      // the backend reported a hard failure, which the harness keeps).
+      if (!IsOneOf(r.status, {SolveStatus::kNumericalFailure,
+                              SolveStatus::kEvaluationFailed})) {
+        EXPECT_GT(r.residual_norm, tolerance) << ToString(r.status);
+      }
+    }
+  }
+
+  void ExpectSetupRejectsWide(const ProblemSize& size) {
+    try {
+      solver_->Setup(size, CommonOptions{});
+      ADD_FAILURE() << name() << " accepted a wide " << size.num_equations
+                    << "x" << size.num_unknowns << " problem";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_TRUE(Contains(e.what(), "square")) << e.what();
+    }
+  }
+
+  /// Planted root, m x n: a cold solve from distance 1, then warm-started
+  /// solves while the root drifts, then a solve that starts at the solution.
+  void RunPlanted(int m, int n) {
+    if (m < n && !Wide()) {
+      ExpectSetupRejectsWide({n, m});
+      return;
+    }
+    PlantedProblem problem(m, n, /*seed=*/1000u + 17u * m + n);
+    CommonOptions common;
+    common.residual_tolerance = PlantedTolerance();
+    common.step_tolerance = 1e-14;
+    common.max_iterations = 200;
+    ASSERT_NO_THROW(solver_->Setup({n, m}, common, Generous(200)));
+
+    Eigen::VectorXd u = problem.StartAtDistance(1.0, 7);
+    std::mt19937 rng(99);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (int solve = 0; solve < 5; ++solve) {
+      SCOPED_TRACE("solve " + std::to_string(solve));
+      if (solve >= 1 && solve <= 3) {
+        Eigen::VectorXd drift(n);
+        for (int i = 0; i < n; ++i) drift[i] = normal(rng);
+        problem.MoveRoot(0.02 * drift / drift.norm());
+      }
+      const SolveReport r = solver_->Solve(problem, u);
+      CheckReport(r, problem, u, common.residual_tolerance);
+      EXPECT_EQ(r.status, SolveStatus::kConverged)
+          << ToString(r.status) << " native " << r.native_code << " '"
+          << r.native_message << "' ||h|| = " << r.residual_norm
+          << " after " << r.iterations << " iterations";
+      if (m == n) {
+        // sigma_min(J) >= ~0.4 near the root, so ||u - u*|| <= ~3 ||h||.
+        EXPECT_LT((u - problem.root()).norm(),
+                  10.0 * common.residual_tolerance + 1e-12);
+      }
+      if (solve == 4 && r.status == SolveStatus::kConverged) {
+        EXPECT_LT(r.step_norm, 1e-6);  // started at the solution
+      }
+      if (r.status == SolveStatus::kConverged && solve == 0 &&
+          solver_->capabilities().needs_jacobian) {
+        EXPECT_GT(r.jacobian_evaluations, 0);
+      }
+    }
+  }
+
+  std::unique_ptr<RootSolver> solver_;
+};
+
+// ---- Planted roots ----------------------------------------------------------
+
+TEST_P(Conformance, PlantedSquare2x2) { RunPlanted(2, 2); }
+TEST_P(Conformance, PlantedSquare10x10) { RunPlanted(10, 10); }
+TEST_P(Conformance, PlantedSquare40x40) { RunPlanted(40, 40); }
+TEST_P(Conformance, PlantedSquare100x100) { RunPlanted(100, 100); }
+TEST_P(Conformance, PlantedWide4x8) { RunPlanted(4, 8); }
+TEST_P(Conformance, PlantedWide10x20) { RunPlanted(10, 20); }
+TEST_P(Conformance, PlantedWide50x100) { RunPlanted(50, 100); }
+
+// ---- Herding snapshots ------------------------------------------------------
+
+// The paper's scenarios, recorded once with `lm`; then, for 36 samples spread
+// over the run, h(x_k, u, t_k) = 0 is solved to 1e-8, each warm-started from
+// the previous sample's solution (the first from the recorded herders).
+void RunHerdingSnapshots(RootSolver& solver, const std::string& scenario_path,
+                         BackendOptions options, int* converged, int* total,
+                         std::string* failures,
+                         const std::function<void(const SolveReport&,
+                                                  ResidualFunction&,
+                                                  const Eigen::VectorXd&)>&
+                             check) {
+  const RecordedRun& run = Recorded(scenario_path);
+  const Scenario& s = run.scenario;
+  const Trajectory& tr = run.trajectory;
+  HerdingProblem problem(MakeModelHerd(s), s.num_herders(), MakeReference(s),
+                         s.controller.k_f, s.controller.jacobian);
+  HerdingResidual residual(problem);
+  CommonOptions common;
+  common.residual_tolerance = 1e-8;
+  common.step_tolerance = 1e-14;
+  common.max_iterations = 200;
+  solver.Setup({problem.action_size(), problem.state_size()}, common,
+               std::move(options));
+  const int samples = 36;
+  Eigen::VectorXd u = tr.herders.col(0);
+  for (int j = 0; j < samples; ++j) {
+    const int k = j * (tr.steps - 1) / (samples - 1);
+    problem.SetSample(tr.evaders.col(k), tr.t[k]);
+    const SolveReport r = solver.Solve(residual, u);
+    check(r, residual, u);
+    ++*total;
+    if (r.status == SolveStatus::kConverged) {
+      ++*converged;
+    } else {
+      *failures += " k=" + std::to_string(k) + ":" +
+                   std::string(ToString(r.status)) + "(" +
+                   std::to_string(r.residual_norm) + ")";
+      u = tr.herders.col(k);  // restart the warm chain from the recording
+    }
+  }
+}
+
+TEST_P(Conformance, HerdingSnapshots) {
+  const std::vector<std::string> scenarios = {
+      "scenarios/paper/table1-inverse.yaml",
+      "scenarios/paper/table1-exponential.yaml",
+      "scenarios/heterogeneous/wide-6v4.yaml"};
+  for (const std::string& path : scenarios) {
+    SCOPED_TRACE(path);
+    const Scenario& s = Recorded(path).scenario;
+    if (s.num_herders() > s.num_evaders() && !Wide()) {
+      ExpectSetupRejectsWide({2 * s.num_herders(), 2 * s.num_evaders()});
+      continue;
+    }
+    int converged = 0, total = 0;
+    std::string failures;
+    auto solver = MakeRootSolver(name());
+    RunHerdingSnapshots(
+        *solver, path, Generous(200), &converged, &total, &failures,
+        [&](const SolveReport& r, ResidualFunction& p,
+            const Eigen::VectorXd& u) { CheckReport(r, p, u, 1e-8); });
+    // (Nearly) every sample: at most one miss in 36.
+    EXPECT_GE(converged, total - 1)
+        << name() << ": " << converged << "/" << total
+        << " converged; misses:" << failures;
+  }
+}
+
+// ---- Singular and near-singular Jacobians -----------------------------------
+
+TEST_P(Conformance, SingularJacobianAtTheRoot) {
+  SingularAtRootProblem problem(6, 21);
+  CommonOptions common;
+  common.max_iterations = 200;
+  solver_->Setup({6, 6}, common, Generous(200));
+  Eigen::VectorXd u = problem.StartAtDistance(0.5, 3);
+  const SolveReport r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  EXPECT_TRUE(IsOneOf(r.status,
+                      {SolveStatus::kConverged, SolveStatus::kStalled,
+                       SolveStatus::kMaxIterations,
+                       SolveStatus::kNumericalFailure}))
+      << ToString(r.status);
+}
+
+TEST_P(Conformance, NearSingularJacobian) {
+  NearSingularProblem problem(8, 22, 1e10);
+  CommonOptions common;
+  common.max_iterations = 200;
+  solver_->Setup({8, 8}, common, Generous(200));
+  Eigen::VectorXd u = problem.StartAtDistance(0.1, 4);
+  const SolveReport r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  EXPECT_TRUE(IsOneOf(r.status,
+                      {SolveStatus::kConverged, SolveStatus::kStalled,
+                       SolveStatus::kMaxIterations,
+                       SolveStatus::kNumericalFailure}))
+      << ToString(r.status);
+}
+
+// ---- Failing evaluations ----------------------------------------------------
+
+void RunFailing(RootSolver& solver, FailingProblem::Mode mode,
+                int fail_from_call, BackendOptions options) {
+  FailingProblem problem(4, 4, 31, mode, fail_from_call);
+  CommonOptions common;
+  common.max_iterations = 50;
+  solver.Setup({4, 4}, common, std::move(options));
+  const Eigen::VectorXd start = problem.planted().StartAtDistance(1.0, 5);
+  Eigen::VectorXd u = start;
+  const SolveReport r = solver.Solve(problem, u);
+  EXPECT_EQ(r.status, SolveStatus::kEvaluationFailed)
+      << ToString(r.status) << " native " << r.native_code << " '"
+      << r.native_message << "'";
+  EXPECT_TRUE(u.allFinite()) << u.transpose();
+  EXPECT_TRUE(std::isnan(r.residual_norm));  // the harness's check failed too
+  EXPECT_GT(r.residual_evaluations + r.jacobian_evaluations, 0);
+  if (fail_from_call == 1) {
+    // No evaluation ever succeeded: the only finite iterate is the input.
+    EXPECT_EQ(u, start) << "moved to " << u.transpose();
+  }
+}
+
+TEST_P(Conformance, EvaluationReturnsNaN) {
+  RunFailing(*solver_, FailingProblem::Mode::kNaN, 1, Generous(50));
+}
+TEST_P(Conformance, EvaluationReturnsFalse) {
+  RunFailing(*solver_, FailingProblem::Mode::kReturnFalse, 1, Generous(50));
+}
+TEST_P(Conformance, EvaluationReturnsNaNMidSolve) {
+  RunFailing(*solver_, FailingProblem::Mode::kNaN, 3, Generous(50));
+}
+TEST_P(Conformance, EvaluationReturnsFalseMidSolve) {
+  RunFailing(*solver_, FailingProblem::Mode::kReturnFalse, 3, Generous(50));
+}
+
+// ---- No root ----------------------------------------------------------------
+
+TEST_P(Conformance, UnreachableRoot) {
+  UnreachableRootProblem problem(3);
+  CommonOptions common;
+  common.max_iterations = 200;
+  solver_->Setup({3, 3}, common, Generous(200));
+  Eigen::VectorXd u = problem.Start(8);
+  const SolveReport r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  EXPECT_NE(r.status, SolveStatus::kConverged);
+  EXPECT_GE(r.residual_norm, std::sqrt(3.0) - 1e-12);  // ||h|| >= sqrt(n)
+}
+
+// ---- Iteration budget -------------------------------------------------------
+
+TEST_P(Conformance, OneIterationIsNotEnough) {
+  PlantedProblem problem(10, 10, 41);
+  CommonOptions common;
+  common.residual_tolerance = 1e-10;
+  common.max_iterations = 1;
+  // No backend option: for NLopt max_iterations = 1 means one evaluation.
+  solver_->Setup({10, 10}, common);
+  Eigen::VectorXd u = problem.StartAtDistance(1.0, 6);
+  const SolveReport r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  EXPECT_EQ(r.status, SolveStatus::kMaxIterations)
+      << ToString(r.status) << " native " << r.native_code << " '"
+      << r.native_message << "' ||h|| = " << r.residual_norm;
+  EXPECT_LE(r.iterations, 1);
+}
+
+// ---- Options ----------------------------------------------------------------
+
+TEST_P(Conformance, UnknownBackendOptionIsNamed) {
+  BackendOptions options;
+  options.Set("no_such_option_xyz", "1");
+  try {
+    solver_->Setup({4, 4}, CommonOptions{}, options);
+    ADD_FAILURE() << "unknown option accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(Contains(e.what(), "no_such_option_xyz")) << e.what();
+  }
+  EXPECT_FALSE(solver_->is_set_up());
+}
+
+TEST_P(Conformance, CommonOptionsOutOfRangeThrow) {
+  CommonOptions zero_tolerance;
+  zero_tolerance.residual_tolerance = 0.0;
+  try {
+    solver_->Setup({4, 4}, zero_tolerance);
+    ADD_FAILURE() << "residual_tolerance = 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(Contains(e.what(), "residual_tolerance")) << e.what();
+  }
+  CommonOptions zero_iterations;
+  zero_iterations.max_iterations = 0;
+  try {
+    solver_->Setup({4, 4}, zero_iterations);
+    ADD_FAILURE() << "max_iterations = 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(Contains(e.what(), "max_iterations")) << e.what();
+  }
+}
+
+// ---- Capabilities -----------------------------------------------------------
+
+TEST_P(Conformance, CapabilitiesAreHonest) {
+  EXPECT_EQ(solver_->name(), name());
+  EXPECT_FALSE(solver_->library_version().empty());
+  const SolverCapabilities caps = solver_->capabilities();
+  // Only Ipopt (+ MUMPS) is documented as not thread safe.
+  EXPECT_EQ(caps.thread_safe, name() != "ipopt");
+  // KINSOL and Eigen's hybrj port are square only.
+  EXPECT_EQ(caps.wide_systems, name() != "kinsol" && name() != "eigen-hybrid");
+  if (name() == "lm" || name() == "lm-adaptive") {
+    EXPECT_TRUE(caps.allocation_free);
+  }
+  if (caps.wide_systems) {
+    EXPECT_NO_THROW(solver_->Setup({8, 4}, CommonOptions{}, Generous(100)));
+  } else {
+    ExpectSetupRejectsWide({8, 4});
+  }
+}
+
+std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string out = info.param;
+  std::replace(out.begin(), out.end(), '-', '_');
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, Conformance,
+                         ::testing::ValuesIn(RegisteredSolverNames()),
+                         TestName);
+
+// ---- Registry ---------------------------------------------------------------
+
+TEST(SolverRegistry, EveryNameCreatesASolverOfThatName) {
+  ASSERT_FALSE(RegisteredSolverNames().empty());
+  for (const std::string& n : RegisteredSolverNames()) {
+    auto solver = MakeRootSolver(n);
+    ASSERT_NE(solver, nullptr) << n;
+    EXPECT_EQ(solver->name(), n);
+    EXPECT_FALSE(solver->is_set_up());
+    auto again = MakeRootSolverOrThrow(n);
+    ASSERT_NE(again, nullptr);
+    EXPECT_NE(again.get(), solver.get());  // a fresh instance each time
+  }
+  for (const char* expected :
+       {"lm", "lm-adaptive", "ceres-tiny", "ceres", "nlopt-slsqp",
+        "nlopt-lsq", "ipopt", "kinsol", "eigen-hybrid"}) {
+    const auto& names = RegisteredSolverNames();
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end())
+        << expected;
+  }
+}
+
+TEST(SolverRegistry, UnknownNameIsRefused) {
+  EXPECT_EQ(MakeRootSolver("no-such-solver"), nullptr);
+  EXPECT_EQ(MakeRootSolver(""), nullptr);
+  try {
+    MakeRootSolverOrThrow("no-such-solver");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(Contains(what, "no-such-solver")) << what;
+    for (const std::string& n : RegisteredSolverNames()) {
+      EXPECT_TRUE(Contains(what, n)) << n << " missing from: " << what;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace herdbench

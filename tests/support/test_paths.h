@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+namespace herdbench::testing {
+
+/// Absolute path of a file in the source tree (e.g. "scenarios/paper/x.yaml").
+std::string SourcePath(const std::string& relative);
+
+/// Absolute path of the built `herdbench` command.
+std::string CliPath();
+
+/// A fresh, empty temporary folder for one test (removed by the caller if it
+/// wants; kept on failure for inspection).
+std::string MakeTempDir(const std::string& tag);
+
+}  // namespace herdbench::testing

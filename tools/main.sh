@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job: set up, build Release, run `herdbench run` (every paper
+# scenario with both designs; outputs in out/run/, a summary table on stdout).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -- -j"$(nproc)" >/dev/null
+exec build/release/bench/herdbench run "$@"
