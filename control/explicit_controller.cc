@@ -47,7 +47,9 @@ ExplicitController::ExplicitController(std::unique_ptr<HerdingProblem> problem,
   J_u_.resize(s, a);
   J_x_.resize(s, s);
   gram_.resize(s, s);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(s);
+  // Size the factorisation once (an identity factorises trivially); moving
+  // a fresh Eigen::LLT in trips -Wmaybe-uninitialized in GCC 12.
+  llt_.compute(Eigen::MatrixXd::Identity(s, s));
   xs_.resize(s);
   us_.resize(a);
   last_velocity_ = Eigen::VectorXd::Zero(a);

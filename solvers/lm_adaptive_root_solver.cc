@@ -74,7 +74,9 @@ void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
   rhs_.resize(m);
   delta_.resize(n);
   u_trial_.resize(n);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(k);
+  // Size the factorisation once (an identity factorises trivially); moving
+  // a fresh Eigen::LLT in trips -Wmaybe-uninitialized in GCC 12.
+  llt_.compute(Eigen::MatrixXd::Identity(k, k));
 }
 
 void LmAdaptiveRootSolver::FormNormalEquations() {

@@ -26,7 +26,9 @@ void LmRootSolver::DoSetup(const ProblemSize& size, const CommonOptions&,
   normal_.resize(k, k);
   rhs_.resize(k);
   delta_.resize(n);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(k);
+  // Size the factorisation once (an identity factorises trivially); moving
+  // a fresh Eigen::LLT in trips -Wmaybe-uninitialized in GCC 12.
+  llt_.compute(Eigen::MatrixXd::Identity(k, k));
 }
 
 void LmRootSolver::DoSolve(ResidualFunction& problem,
