@@ -21,7 +21,7 @@ std::unique_ptr<HerdingProblem> MakeProblem(const Scenario& s) {
 }
 
 /// Maps a solver's setup error onto the scenario field that caused it.
-std::string SolverField(const std::string& message) {
+std::string SolverField(const std::string& solver, const std::string& message) {
   const std::string prefix = "option '";
   if (message.rfind(prefix, 0) != 0) return "solver.name";
   const auto end = message.find('\'', prefix.size());
@@ -31,7 +31,7 @@ std::string SolverField(const std::string& message) {
   }
   if (option == "max_iterations") return "solver.k_max";
   if (option == "time_limit_s") return "solver.time_limit";
-  return "solver.options." + option;
+  return "solver.options." + solver + "." + option;
 }
 
 std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
@@ -44,9 +44,9 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   auto problem = MakeProblem(s);
   try {
     solver->Setup({problem->action_size(), problem->state_size()}, common,
-                  BackendOptions(s.solver.options));
+                  BackendOptions(s.solver.SelectedOptions()));
   } catch (const std::invalid_argument& error) {
-    throw ScenarioError(s.source_file, SolverField(error.what()), error.what());
+    throw ScenarioError(s.source_file, SolverField(s.solver.name, error.what()), error.what());
   }
   e.solver_name = s.solver.name;
   e.solver_library = solver->library_version();

@@ -55,7 +55,15 @@ struct ScenarioSolver {
   double step_tolerance = 1e-3;       ///< epsilon (m)
   double residual_tolerance = 1e-3;   ///< converged when ||h||_2 <= this
   double time_limit = 0.0;            ///< seconds per solve, 0 = none
-  std::map<std::string, std::string> options;  ///< backend-specific, as text
+  /// Backend-specific options as text, per backend name
+  /// (`solver.options.<backend>.<option>`); only those of `name` are used,
+  /// so one file can carry tuned options for several backends.
+  std::map<std::string, std::map<std::string, std::string>> options;
+  /// The options of the selected backend (empty when none are given).
+  std::map<std::string, std::string> SelectedOptions() const {
+    const auto it = options.find(name);
+    return it == options.end() ? std::map<std::string, std::string>{} : it->second;
+  }
 };
 
 /// A complete closed-loop experiment, as read from a scenario file.

@@ -634,11 +634,26 @@ void CheckSolverFitsHerd(const Field& top, const Scenario& s) {
   }
 }
 
-void ReadSolverOptions(const Field& field, std::map<std::string, std::string>& options) {
+void ReadBackendOptions(const Field& field, std::map<std::string, std::string>& options) {
   if (field.empty_section()) return;
-  field.ExpectMap("a map of backend option names to values, e.g. {lambda: 0.1}");
+  field.ExpectMap("a map of option names to values, e.g. {lambda: 0.1}");
   field.ForEachEntry([&](const std::string& key, const Field& value) {
     options[key] = value.Text("a single value (a number, a word or true/false)");
+  });
+}
+
+/// solver.options: backend name -> that backend's options.
+void ReadSolverOptions(const Field& field,
+                       std::map<std::string, std::map<std::string, std::string>>& options) {
+  if (field.empty_section()) return;
+  field.ExpectMap("a map from backend names to their options, e.g. {lm: {lambda: 0.1}}");
+  const Names& registered = RegisteredSolverNames();
+  field.ForEachEntry([&](const std::string& backend, const Field& value) {
+    if (std::find(registered.begin(), registered.end(), backend) == registered.end()) {
+      value.Fail("unknown solver '" + backend + "' (options are grouped by backend name; known: " +
+                 JoinNames(registered) + ")");
+    }
+    ReadBackendOptions(value, options[backend]);
   });
 }
 

@@ -6,6 +6,11 @@
 #include "solvers/backend_factories.h"
 
 namespace herdbench {
+namespace {
+
+constexpr int kLazyProductMaxSize = 24;
+
+}  // namespace
 
 std::string LmRootSolver::library_version() const {
   return "built-in (Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
@@ -49,8 +54,15 @@ void LmRootSolver::DoSolve(ResidualFunction& problem,
       report.native_message = "residual evaluation failed";
       return;
     }
+    // Small systems: a coefficient-wise product beats Eigen's blocked GEMM
+    // (whose packing overhead dominates at the paper's 10 x 10).
+    const bool small = normal_.rows() <= kLazyProductMaxSize;
     if (use_dual_form_) {
-      normal_.noalias() = J_ * J_.transpose();
+      if (small) {
+        normal_.noalias() = J_.lazyProduct(J_.transpose());
+      } else {
+        normal_.noalias() = J_ * J_.transpose();
+      }
       normal_.diagonal().array() += lambda_;
       llt_.compute(normal_);
       if (llt_.info() != Eigen::Success) break;
@@ -58,7 +70,11 @@ void LmRootSolver::DoSolve(ResidualFunction& problem,
       llt_.solveInPlace(rhs_);
       delta_.noalias() = J_.transpose() * rhs_;
     } else {
-      normal_.noalias() = J_.transpose() * J_;
+      if (small) {
+        normal_.noalias() = J_.transpose().lazyProduct(J_);
+      } else {
+        normal_.noalias() = J_.transpose() * J_;
+      }
       normal_.diagonal().array() += lambda_;
       llt_.compute(normal_);
       if (llt_.info() != Eigen::Success) break;

@@ -19,4 +19,5 @@ reference:
     - time: 40
       targets: [[0.0, 0.8], [0.0, -0.8]]
 solver:
-  options: {lambda: 0.1}
+  options:
+    lm: {lambda: 0.1}

@@ -33,5 +33,6 @@ solver:
   k_max: 20
   step_tolerance: 1.0e-3
   residual_tolerance: 1.0e-2  # ||f - f*|| <= 1 cm/s counts as converged
-  options:
-    lambda: 0.1
+  options:                    # per backend; only the selected one's are used
+    lm: {lambda: 0.1}          # the paper's fixed damping
+    lm-adaptive: {lambda: 0.1} # initial damping (Marquardt rule)

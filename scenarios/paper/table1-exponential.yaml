@@ -52,5 +52,6 @@ solver:
   # ||h|| = ||f - f*|| is at most 1 cm/s (2.5 % of v_max); the paper's LM
   # itself stops on the step size epsilon alone.
   residual_tolerance: 1.0e-2
-  options:
-    lambda: 0.1
+  options:                    # per backend; only the selected one's are used
+    lm: {lambda: 0.1}          # the paper's fixed damping
+    lm-adaptive: {lambda: 0.1} # initial damping (Marquardt rule)

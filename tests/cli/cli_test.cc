@@ -198,13 +198,24 @@ TEST_F(Cli, UnknownSolver) {
 }
 
 TEST_F(Cli, UnknownSolverOption) {
-  ExpectBadInput(Scenario("paper/table1-inverse") + " --set solver.options.lamda=0.1",
-                 {"table1-inverse.yaml", "solver.options.lamda"});
+  ExpectBadInput(Scenario("paper/table1-inverse") + " --set solver.options.lm.lamda=0.1",
+                 {"table1-inverse.yaml", "solver.options.lm.lamda"});
 }
 
 TEST_F(Cli, OutOfRangeSolverOption) {
-  ExpectBadInput(Scenario("paper/table1-inverse") + " --set solver.options.lambda=-1",
-                 {"table1-inverse.yaml", "solver.options.lambda"});
+  ExpectBadInput(Scenario("paper/table1-inverse") + " --set solver.options.lm.lambda=-1",
+                 {"table1-inverse.yaml", "solver.options.lm.lambda"});
+}
+
+TEST_F(Cli, EveryBackendRunsTableOne) {
+  // --solver picks the backend; the file's per-backend options follow it.
+  for (const char* solver : {"lm", "lm-adaptive", "ceres-tiny", "ceres", "nlopt-slsqp",
+                             "nlopt-lsq", "ipopt", "kinsol", "eigen-hybrid"}) {
+    const Result r = RunCli(std::string("simulate paper/table1-inverse --set duration=0.5 "
+                                        "--solver ") + solver + " --out " + dir_ + "/" + solver);
+    const bool unavailable = r.output.find("not built") != std::string::npos;
+    EXPECT_TRUE(r.exit_code == 0 || (unavailable && r.exit_code == 2)) << solver << r.output;
+  }
 }
 
 TEST_F(Cli, UnknownIntegrator) {

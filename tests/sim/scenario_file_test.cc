@@ -1,4 +1,5 @@
 #include "sim/scenario_file.h"
+#include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -123,7 +124,7 @@ solver:
   step_tolerance: 0
   residual_tolerance: 1e-6
   time_limit: 0.5
-  options: {lambda: 0.2, rule: nielsen}
+  options: {lm-adaptive: {lambda: 0.2, rule: nielsen}, lm: {lambda: 0.3}}
 )";
   const Scenario s = Parse(text);
   EXPECT_EQ(s.name, "custom/full");
@@ -177,8 +178,9 @@ solver:
   EXPECT_DOUBLE_EQ(s.solver.step_tolerance, 0.0);
   EXPECT_DOUBLE_EQ(s.solver.residual_tolerance, 1e-6);
   EXPECT_DOUBLE_EQ(s.solver.time_limit, 0.5);
-  EXPECT_EQ(s.solver.options,
+  EXPECT_EQ(s.solver.SelectedOptions(),
             (std::map<std::string, std::string>{{"lambda", "0.2"}, {"rule", "nielsen"}}));
+  EXPECT_EQ(s.solver.options.at("lm").at("lambda"), "0.3");
 }
 
 TEST(ScenarioFileTest, MinimalFileKeepsDefaults) {
@@ -280,10 +282,18 @@ TEST(ScenarioFileTest, WaypointsReference) {
 }
 
 TEST(ScenarioFileTest, SolverOptionsAreKeptAsText) {
-  const Scenario s = Parse(Minimal() + "solver:\n  options: {lambda: 1e-1, flag: true, rule: \"a b\"}\n");
-  EXPECT_EQ(s.solver.options.at("lambda"), "1e-1");
-  EXPECT_EQ(s.solver.options.at("flag"), "true");
-  EXPECT_EQ(s.solver.options.at("rule"), "a b");
+  const Scenario s =
+      Parse(Minimal() + "solver:\n  options: {lm: {lambda: 1e-1, flag: true, rule: \"a b\"}}\n");
+  EXPECT_EQ(s.solver.SelectedOptions().at("lambda"), "1e-1");
+  EXPECT_EQ(s.solver.SelectedOptions().at("flag"), "true");
+  EXPECT_EQ(s.solver.SelectedOptions().at("rule"), "a b");
+}
+
+TEST(ScenarioFileTest, SolverOptionsAreGroupedByKnownBackends) {
+  ExpectError(Minimal() + "solver: {options: {lamb: {lambda: 1}}}\n", "solver.options.lamb",
+              {"unknown solver 'lamb'"});
+  ExpectError(Minimal() + "solver: {options: {lambda: 0.1}}\n", "solver.options.lambda",
+              {"unknown solver 'lambda'"});
 }
 
 TEST(ScenarioFileTest, AutodiffJacobianFollowsTheBuild) {
@@ -357,7 +367,7 @@ TEST(ScenarioFileTest, WrongTypes) {
   ExpectError(Replace(Minimal(), "  - [-3.0, 0.0]\n", "  - [1, x]\n"), "herders.0.1", {"'x'"});
   ExpectError(Minimal() + "controller: {K_f: {a: 1}}\n", "controller.K_f", {"got a map"});
   ExpectError(Minimal() + "solver: [lm]\n", "solver", {"expected a map", "got a list"});
-  ExpectError(Minimal() + "solver: {options: {lambda: [1, 2]}}\n", "solver.options.lambda",
+  ExpectError(Minimal() + "solver: {options: {lm: {lambda: [1, 2]}}}\n", "solver.options.lm.lambda",
               {"a single value", "got a list"});
   const std::string evaders_as_map =
       Replace(Minimal(), "evaders:\n  - position: [2.1, 0.7]\n  - position: [-0.8, -1.4]\n",
@@ -529,7 +539,7 @@ TEST(ScenarioFileTest, OverridesChangeTheTree) {
   const Scenario s = Parse(Minimal(), {ParseOverride("T=0.1"), ParseOverride("solver.k_max=10000"),
                                        ParseOverride("evaders.1.gamma=2"),
                                        ParseOverride("herders.0=[-4, 0.5]"),
-                                       ParseOverride("solver.options={lambda: 0.5}"),
+                                       ParseOverride("solver.options={lm: {lambda: 0.5}}"),
                                        ParseOverride("controller.K_f=0.3"),
                                        ParseOverride("controller.K_f=0.4"),
                                        ParseOverride("evaders.0.estimate.gamma=0.9")});
@@ -539,7 +549,7 @@ TEST(ScenarioFileTest, OverridesChangeTheTree) {
   EXPECT_DOUBLE_EQ(s.evaders[1].plant.gamma, 2.0);
   EXPECT_DOUBLE_EQ(s.herders[0][0], -4.0);
   EXPECT_DOUBLE_EQ(s.herders[0][1], 0.5);
-  EXPECT_EQ(s.solver.options.at("lambda"), "0.5");
+  EXPECT_EQ(s.solver.SelectedOptions().at("lambda"), "0.5");
   EXPECT_DOUBLE_EQ(s.controller.k_f, 0.4);  // the later --set wins
   EXPECT_DOUBLE_EQ(s.evaders[0].plant.gamma, 1.0);
   EXPECT_DOUBLE_EQ(s.evaders[0].model.gamma, 0.9);
@@ -592,7 +602,10 @@ class ScenarioFolderTest : public ::testing::Test {
   void SetUp() override {
     const char* old = std::getenv("HERDBENCH_SCENARIOS");
     if (old) saved_ = old;
-    dir_ = fs::path(::testing::TempDir()) / "herdbench_scenario_file_test";
+    // One folder per test: ctest runs the tests of this fixture in parallel.
+    dir_ = fs::path(testing::MakeTempDir(
+        std::string("scenario-folder-") +
+        ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "group");
     std::ofstream(dir_ / "group" / "example.yaml") << Minimal();
