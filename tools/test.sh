@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -- -j"$(nproc)"
 ctest --preset asan -j"$(nproc)" "$@"
