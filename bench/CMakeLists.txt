@@ -1,8 +1,64 @@
-# The `herdbench` command line (and, later, the Google Benchmark suite).
+# The Google Benchmark suite (bench/suite/, also built as `herdbench-bench`)
+# and the `herdbench` command line, which runs the suite in-process.
+find_package(benchmark REQUIRED)
+
+file(GLOB HERDBENCH_SUITE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cc)
+add_library(herdbench_suite STATIC ${HERDBENCH_SUITE_SOURCES})
+target_link_libraries(herdbench_suite PUBLIC herdbench_sim benchmark::benchmark)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _herdbench_build_type)
+target_compile_definitions(herdbench_suite PRIVATE
+  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
+  HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  HERDBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_herdbench_build_type}}"
+  HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  HERDBENCH_BENCHMARK_VERSION="${benchmark_VERSION}")
+# The direct-call family talks to each library itself.
+foreach(_lib CERES NLOPT IPOPT KINSOL)
+  if(HERDBENCH_WITH_${_lib})
+    target_compile_definitions(herdbench_suite PRIVATE HERDBENCH_HAVE_${_lib}=1)
+  else()
+    target_compile_definitions(herdbench_suite PRIVATE HERDBENCH_HAVE_${_lib}=0)
+  endif()
+endforeach()
+if(HERDBENCH_WITH_CERES)
+  target_link_libraries(herdbench_suite PRIVATE Ceres::ceres)
+endif()
+if(HERDBENCH_WITH_NLOPT)
+  target_link_libraries(herdbench_suite PRIVATE NLopt::nlopt)
+endif()
+if(HERDBENCH_WITH_IPOPT)
+  target_link_libraries(herdbench_suite PRIVATE PkgConfig::IPOPT)
+  target_compile_definitions(herdbench_suite PRIVATE HAVE_CSTDDEF)
+endif()
+if(HERDBENCH_WITH_KINSOL)
+  target_link_libraries(herdbench_suite PRIVATE
+    SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+endif()
+
+# Results files, the report, the regression gate (one folder per concept).
+file(GLOB HERDBENCH_TOOLS_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc)
+add_library(herdbench_tools STATIC ${HERDBENCH_TOOLS_SOURCES})
+target_link_libraries(herdbench_tools PUBLIC herdbench_suite
+                      PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(herdbench_tools PRIVATE
+  HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(herdbench-bench benchmark_main.cc)
+target_link_libraries(herdbench-bench PRIVATE herdbench_suite)
+
 add_executable(herdbench
   cli_main.cc
   cli_simulate.cc
   cli_list.cc
   cli_run.cc
+  cli_report.cc
+  cli_compare.cc
+  cli_baseline.cc
 )
-target_link_libraries(herdbench PRIVATE herdbench_sim CLI11::CLI11)
+target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)

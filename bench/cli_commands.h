@@ -17,6 +17,9 @@ using Command = std::function<int()>;
 Command AddSimulateCommand(CLI::App& app);
 Command AddListCommand(CLI::App& app);
 Command AddRunCommand(CLI::App& app);
+Command AddReportCommand(CLI::App& app);
+Command AddCompareCommand(CLI::App& app);
+Command AddBaselineCommand(CLI::App& app);
 
 /// Lowercase, '/'-free form of a scenario name for folder names.
 std::string Slug(const std::string& name);

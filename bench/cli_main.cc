@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "bench/cli_commands.h"
+#include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
 #include "sim/scenario_file.h"
 
@@ -14,6 +15,9 @@ int main(int argc, char** argv) {
   auto simulate = herdbench::cli::AddSimulateCommand(app);
   auto list = herdbench::cli::AddListCommand(app);
   auto run = herdbench::cli::AddRunCommand(app);
+  auto report = herdbench::cli::AddReportCommand(app);
+  auto compare = herdbench::cli::AddCompareCommand(app);
+  auto baseline = herdbench::cli::AddBaselineCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,7 +28,13 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("list")) return list();
     if (app.got_subcommand("run")) return run();
+    if (app.got_subcommand("report")) return report();
+    if (app.got_subcommand("compare")) return compare();
+    if (app.got_subcommand("baseline")) return baseline();
   } catch (const herdbench::ScenarioError& e) {
+    std::fprintf(stderr, "herdbench: error: %s\n", e.what());
+    return 2;
+  } catch (const herdbench::results::ResultsError& e) {
     std::fprintf(stderr, "herdbench: error: %s\n", e.what());
     return 2;
   } catch (const herdbench::OutputError& e) {

@@ -1,0 +1,93 @@
+#pragma once
+
+// Reading Google Benchmark 1.7.1 JSON files (the suite's results, the CI
+// baseline, instruction-count files) into one typed form, shared by
+// `herdbench report` and `herdbench compare`.
+//
+// 1.7.1 writes user counters as flat keys of each benchmark entry and writes
+// non-finite doubles as bare NaN / Infinity / -Infinity (not JSON). The
+// parser accepts those tokens outside strings and reads them as the
+// corresponding doubles; JSON null in a numeric field reads as NaN.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace herdbench::results {
+
+/// A results file that cannot be used: names the file, the field (JSON
+/// path, e.g. "benchmarks[3].real_time") and what was expected.
+/// what() is "FILE: field 'FIELD': MESSAGE" (field part omitted when empty).
+class ResultsError : public std::runtime_error {
+ public:
+  ResultsError(std::string file, std::string field, std::string message);
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string file_, field_;
+};
+
+/// One entry of "benchmarks".
+struct BenchmarkEntry {
+  std::string name;      ///< as written, with Google Benchmark's suffixes
+  std::string run_name;  ///< "run_name" (name without the aggregate suffix)
+  /// run_name with Google Benchmark's option suffixes removed
+  /// (/iterations:N, /repeats:N, /min_time:X, /manual_time, /real_time,
+  /// /threads:N), e.g. "closed_loop/table1-inverse/implicit/lm/T:10".
+  std::string base_name;
+  std::string run_type;        ///< "iteration" or "aggregate"
+  std::string aggregate_name;  ///< "mean", "median", "stddev", "cv", ... or ""
+  int repetition_index = -1;   ///< -1 when absent
+  int repetitions = 1;
+  bool error_occurred = false;
+  std::string error_message;
+  double iterations = 0;
+  double real_time = 0, cpu_time = 0;  ///< in time_unit
+  std::string time_unit = "ns";
+  double real_time_s = 0, cpu_time_s = 0;  ///< the same, in seconds
+  std::string label;
+  /// Every key that is not a known Google Benchmark field, as a number
+  /// (NaN for NaN / null).
+  std::map<std::string, double> counters;
+
+  bool is_aggregate() const { return run_type == "aggregate"; }
+  /// counters[key], or `fallback` when absent.
+  double Counter(const std::string& key, double fallback) const;
+};
+
+/// A whole results file.
+struct BenchmarkResults {
+  std::string source;  ///< file name used in messages
+  /// Every context entry, numbers and booleans as their JSON text.
+  std::map<std::string, std::string> context;
+  std::vector<BenchmarkEntry> entries;
+
+  /// Context value or `fallback`.
+  std::string Context(const std::string& key,
+                      const std::string& fallback = "") const;
+  /// Distinct base names in order of first appearance.
+  std::vector<std::string> BaseNames() const;
+  /// The per-repetition ("iteration") entries of a benchmark, in order;
+  /// errored repetitions included.
+  std::vector<const BenchmarkEntry*> Repetitions(
+      const std::string& base_name) const;
+  /// The aggregate entry of that name ("mean", "median", ...) or nullptr.
+  const BenchmarkEntry* Aggregate(const std::string& base_name,
+                                  const std::string& aggregate_name) const;
+};
+
+/// Reads and validates a file. Throws ResultsError when the file cannot be
+/// read, is not JSON (NaN/Infinity tokens allowed), has no "benchmarks"
+/// array, or an entry lacks a string "name" or has a wrongly typed known
+/// field.
+BenchmarkResults LoadBenchmarkResults(const std::string& path);
+/// Same, from text; `source` names it in messages.
+BenchmarkResults ParseBenchmarkResults(const std::string& text,
+                                       const std::string& source);
+
+/// The base name of a Google Benchmark run name (see BenchmarkEntry).
+std::string StripBenchmarkSuffixes(const std::string& run_name);
+
+}  // namespace herdbench::results

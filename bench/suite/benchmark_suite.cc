@@ -1,0 +1,129 @@
+#include "bench/suite/benchmark_suite.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "solvers/solver_registry.h"
+
+#ifndef HERDBENCH_GIT_COMMIT
+#define HERDBENCH_GIT_COMMIT "unknown"
+#endif
+#ifndef HERDBENCH_COMPILER
+#define HERDBENCH_COMPILER "unknown"
+#endif
+#ifndef HERDBENCH_CXX_FLAGS
+#define HERDBENCH_CXX_FLAGS "unknown"
+#endif
+#ifndef HERDBENCH_BUILD_TYPE
+#define HERDBENCH_BUILD_TYPE "unknown"
+#endif
+#ifndef HERDBENCH_BENCHMARK_VERSION
+#define HERDBENCH_BENCHMARK_VERSION "unknown"
+#endif
+
+namespace herdbench::bench {
+
+SuiteConfig DefaultSuiteConfig(bool quick) {
+  SuiteConfig c;
+  c.quick = quick;
+  c.repetitions = quick ? 1 : 3;
+  c.closed_loop_repetitions = quick ? 1 : 3;
+  c.min_time = quick ? 0.05 : 0.2;
+  c.iteration_cap = 1000;
+  c.solvers = RegisteredSolverNames();
+  return c;
+}
+
+int RegisterSuite(const SuiteConfig& config) {
+  int count = 0;
+  count += RegisterClosedLoopBenchmarks(config);
+  count += RegisterReplayBenchmarks(config);
+  count += RegisterJacobianBenchmarks(config);
+  count += RegisterScalingBenchmarks(config);
+  count += RegisterDirectCallBenchmarks(config);
+  return count;
+}
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon == std::string::npos) break;
+      std::string value = line.substr(colon + 1);
+      const auto first = value.find_first_not_of(" \t");
+      return first == std::string::npos ? "unknown" : value.substr(first);
+    }
+  }
+  return "unknown";
+}
+
+std::string MachineSlug() {
+  std::string slug;
+  bool dash = false;
+  for (char ch : CpuModel()) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c)) {
+      slug += static_cast<char>(std::tolower(c));
+      dash = false;
+    } else if (!dash && !slug.empty()) {
+      slug += '-';
+      dash = true;
+    }
+  }
+  // Drop the frequency and noise words that add nothing to identity.
+  for (const std::string word : {"-cpu", "-processor"}) {
+    for (auto pos = slug.find(word); pos != std::string::npos;
+         pos = slug.find(word)) {
+      slug.erase(pos, word.size());
+    }
+  }
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  if (slug.empty()) slug = "unknown-cpu";
+  const unsigned cores = std::thread::hardware_concurrency();
+  return slug + "-" + std::to_string(cores == 0 ? 1 : cores) + "c";
+}
+
+std::string FormatMilliseconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", seconds * 1e3);
+  return text;
+}
+
+void AddSuiteContext(const SuiteConfig& config) {
+  benchmark::AddCustomContext("herdbench_commit", HERDBENCH_GIT_COMMIT);
+  benchmark::AddCustomContext("compiler", HERDBENCH_COMPILER);
+  benchmark::AddCustomContext("cxx_flags", HERDBENCH_CXX_FLAGS);
+  benchmark::AddCustomContext("build_type", HERDBENCH_BUILD_TYPE);
+  benchmark::AddCustomContext("benchmark_library",
+                              "Google Benchmark " HERDBENCH_BENCHMARK_VERSION);
+  benchmark::AddCustomContext("cpu_model", CpuModel());
+  benchmark::AddCustomContext("machine", MachineSlug());
+  benchmark::AddCustomContext("suite_mode", config.quick ? "quick" : "full");
+  benchmark::AddCustomContext("suite_repetitions",
+                              std::to_string(config.repetitions));
+  benchmark::AddCustomContext("suite_closed_loop_repetitions",
+                              std::to_string(config.closed_loop_repetitions));
+  benchmark::AddCustomContext("suite_min_time_s",
+                              std::to_string(config.min_time));
+  benchmark::AddCustomContext("iteration_cap",
+                              std::to_string(config.iteration_cap));
+  std::string solvers;
+  for (const std::string& name : config.solvers) {
+    solvers += (solvers.empty() ? "" : ",") + name;
+    const auto solver = MakeRootSolver(name);
+    if (solver) {
+      benchmark::AddCustomContext(
+          "library:" + name,
+          solver->available() ? solver->library_version() : "not built in");
+    }
+  }
+  benchmark::AddCustomContext("solvers", solvers);
+}
+
+}  // namespace herdbench::bench

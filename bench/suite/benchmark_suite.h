@@ -1,0 +1,77 @@
+#pragma once
+
+// The Google Benchmark suite of herdbench (DESIGN §5), registered
+// programmatically. Families and names (the names are a contract: the report
+// and the regression gate parse them):
+//
+//   closed_loop/<scenario>/<design>/<method>/T:<ms>
+//       one whole closed-loop run per iteration (Build + simulate + metrics);
+//       implicit runs use the Table II protocol (k_max removed, capped at
+//       SuiteConfig::iteration_cap).
+//   replay/<scenario>/<solver>
+//       every backend solves the same recorded (x_k, u_k) sequence of a
+//       reference run; manual time = the solve calls only.
+//   jacobian/<model>/<method>/m:<m>,n:<n>
+//       one f, df/du, df/dx evaluation per iteration.
+//   scaling/<solver>/m:<m>,n:<n>
+//       seeded random herds with a root near the start; manual time.
+//   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
+//       the same library called directly vs through RootSolver, same
+//       problems, same budgets (wrapper overhead).
+//
+// <scenario> is the scenario's file stem (e.g. table1-inverse). Counters are
+// in SI units (seconds, metres); every benchmark of a family reports the same
+// counter names, and a backend that fails reports its failure in counters
+// (success = 0), never by disappearing. SkipWithError is kept for
+// infrastructure problems (a backend not built in, a size it cannot take).
+
+#include <string>
+#include <vector>
+
+namespace herdbench::bench {
+
+struct SuiteConfig {
+  /// Fewer repetitions and sizes (`herdbench run --quick`).
+  bool quick = false;
+  /// Repetitions of each per-solve benchmark (replay, jacobian, scaling,
+  /// direct/wrapped), >= 1.
+  int repetitions = 3;
+  /// Repetitions of each closed-loop benchmark (one run each), >= 1.
+  int closed_loop_repetitions = 3;
+  /// Google Benchmark min time (seconds) of the fast, per-solve families.
+  double min_time = 0.2;
+  /// Safety cap on iterations per solve where the protocol removes k_max
+  /// (Table II closed loops, replay, scaling).
+  int iteration_cap = 1000;
+  /// Backends to benchmark (default: every registered one).
+  std::vector<std::string> solvers;
+};
+
+/// The default configuration of a full or a quick run.
+SuiteConfig DefaultSuiteConfig(bool quick);
+
+/// Registers every family; returns the number of benchmarks registered.
+int RegisterSuite(const SuiteConfig& config);
+
+// One per family (each returns how many it registered).
+int RegisterClosedLoopBenchmarks(const SuiteConfig& config);
+int RegisterReplayBenchmarks(const SuiteConfig& config);
+int RegisterJacobianBenchmarks(const SuiteConfig& config);
+int RegisterScalingBenchmarks(const SuiteConfig& config);
+int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+
+/// Adds the environment to the JSON context (commit, compiler and flags,
+/// build type, CPU model, machine slug, every backend's library version,
+/// suite configuration).
+void AddSuiteContext(const SuiteConfig& config);
+
+/// A stable slug of the CPU model and core count, e.g.
+/// "intel-xeon-platinum-8272cl-2c" (results/<machine>/).
+std::string MachineSlug();
+/// The CPU model name from /proc/cpuinfo ("unknown" if unreadable).
+std::string CpuModel();
+
+/// Formats a sample time in ms for names ("10", "100", "2.5").
+std::string FormatMilliseconds(double seconds);
+
+}  // namespace herdbench::bench

@@ -1,0 +1,149 @@
+// closed_loop/<scenario>/<design>/<method>/T:<ms>: one whole closed-loop run
+// per iteration (scenario build, simulation, metrics).
+//
+// Implicit runs follow the Table II protocol: the scenario file with T
+// replaced and k_max removed (capped at SuiteConfig::iteration_cap). Explicit
+// runs use the scenario file as written with the named integrator.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench/suite/benchmark_suite.h"
+#include "sim/experiment.h"
+#include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
+
+namespace herdbench::bench {
+namespace {
+
+struct ClosedLoopCase {
+  std::string scenario_path;  // e.g. paper/table1-inverse
+  std::vector<ScenarioOverride> overrides;
+};
+
+void SetCounters(benchmark::State& state, const Scenario& s,
+                 const ExperimentResult& r) {
+  const RunMetrics& m = r.metrics;
+  long residual_evals = 0, jacobian_evals = 0;
+  for (const SolveReport& rep : r.trajectory.reports) {
+    residual_evals += rep.residual_evaluations;
+    jacobian_evals += rep.jacobian_evaluations;
+  }
+  auto& c = state.counters;
+  c["k_mean"] = m.k_mean;
+  c["k_std"] = m.k_std;
+  c["k_max_seen"] = m.k_max_seen;
+  c["eta_mean"] = m.eta_mean;
+  c["eta_std"] = m.eta_std;
+  c["tau_mean"] = m.tau_mean_s;
+  c["tau_std"] = m.tau_std_s;
+  c["success"] = m.success ? 1.0 : 0.0;
+  c["failures"] = m.failures;
+  c["deadline_misses"] = m.deadline_misses;
+  c["final_error_max"] = m.final_error_max;
+  c["final_error_norm"] = m.final_error_norm;
+  // -1 when the error never settles below 5 cm (a NaN would not be JSON).
+  c["settling_time"] = m.settling_time_s ? *m.settling_time_s : -1.0;
+  c["samples"] = r.trajectory.steps;
+  c["residual_evals"] = static_cast<double>(residual_evals);
+  c["jacobian_evals"] = static_cast<double>(jacobian_evals);
+  c["T"] = s.T;
+}
+
+void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
+  Scenario scenario;
+  try {
+    scenario = LoadScenario(ResolveScenarioPath(c.scenario_path), c.overrides);
+    if (scenario.controller.design == "implicit") {
+      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
+      if (!solver->available()) {
+        state.SkipWithError((scenario.solver.name + ": not built in").c_str());
+        return;
+      }
+      if (!solver->capabilities().wide_systems &&
+          scenario.num_herders() != scenario.num_evaders()) {
+        state.SkipWithError(
+            (scenario.solver.name + ": square systems only").c_str());
+        return;
+      }
+    }
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  ExperimentResult result;
+  for (auto _ : state) {
+    result = RunExperiment(scenario);
+    benchmark::DoNotOptimize(result.metrics.final_error_norm);
+  }
+  SetCounters(state, scenario, result);
+  state.SetLabel(result.solver_library);
+}
+
+/// Shortest text that parses back to the same double ("0.01").
+std::string FormatSeconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", seconds);
+  return text;
+}
+
+int Register(const std::string& name, ClosedLoopCase c, int repetitions) {
+  benchmark::RegisterBenchmark(name.c_str(), RunClosedLoop, std::move(c))
+      ->Iterations(1)
+      ->Repetitions(repetitions)
+      ->Unit(benchmark::kMillisecond);
+  return 1;
+}
+
+}  // namespace
+
+int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
+  int count = 0;
+  const std::string cap = std::to_string(config.iteration_cap);
+  // Table II: both Table I scenarios, implicit, T in {10, 100, 500} ms.
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    for (const std::string& solver : config.solvers) {
+      for (double T : {0.01, 0.1, 0.5}) {
+        const std::string name = std::string("closed_loop/") + stem +
+                                 "/implicit/" + solver +
+                                 "/T:" + FormatMilliseconds(T);
+        count += Register(name,
+                          {std::string("paper/") + stem,
+                           {{"controller.design", "implicit"},
+                            {"solver.name", solver},
+                            {"solver.k_max", cap},
+                            {"T", FormatSeconds(T)}}},
+                          config.closed_loop_repetitions);
+      }
+    }
+    // The explicit design with each integrator at the paper's T.
+    for (const char* integrator : {"euler", "rk4", "adaptive"}) {
+      const std::string name = std::string("closed_loop/") + stem +
+                               "/explicit/" + integrator + "/T:10";
+      count += Register(name,
+                        {std::string("paper/") + stem,
+                         {{"controller.design", "explicit"},
+                          {"controller.integrator", integrator}}},
+                        config.closed_loop_repetitions);
+    }
+  }
+  // Fig. 4: the time-varying reference, 500 s, both designs.
+  count += Register("closed_loop/fig4-time-varying/implicit/lm/T:10",
+                    {"paper/fig4-time-varying",
+                     {{"controller.design", "implicit"},
+                      {"solver.name", "lm"},
+                      {"solver.k_max", cap}}},
+                    config.closed_loop_repetitions);
+  count += Register("closed_loop/fig4-time-varying/explicit/euler/T:10",
+                    {"paper/fig4-time-varying",
+                     {{"controller.design", "explicit"},
+                      {"controller.integrator", "euler"}}},
+                    config.closed_loop_repetitions);
+  return count;
+}
+
+}  // namespace herdbench::bench

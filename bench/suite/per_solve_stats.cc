@@ -1,0 +1,41 @@
+#include "bench/suite/per_solve_stats.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace herdbench::bench {
+
+void PerSolveStats::Add(const SolveReport& report, double tau) {
+  tau_.push_back(tau);
+  iterations_ += report.iterations;
+  residual_evals_ += report.residual_evaluations;
+  jacobian_evals_ += report.jacobian_evaluations;
+  converged_ += report.status == SolveStatus::kConverged ? 1.0 : 0.0;
+}
+
+void PerSolveStats::SetCounters(benchmark::State& state) const {
+  const double n = static_cast<double>(tau_.size());
+  if (tau_.empty()) return;
+  std::vector<double> sorted = tau_;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t mid = sorted.size() / 2;
+  const double median = sorted.size() % 2 == 1
+                            ? sorted[mid]
+                            : 0.5 * (sorted[mid - 1] + sorted[mid]);
+  double sum = 0, log_sum = 0;
+  for (double t : tau_) {
+    sum += t;
+    log_sum += std::log(t + kTauShift);
+  }
+  auto& c = state.counters;
+  c["iterations"] = iterations_ / n;
+  c["residual_evals"] = residual_evals_ / n;
+  c["jacobian_evals"] = jacobian_evals_ / n;
+  c["success_rate"] = converged_ / n;
+  c["tau_mean"] = sum / n;
+  c["tau_median"] = median;
+  c["tau_sgm"] = std::exp(log_sum / n) - kTauShift;
+  c["solves"] = n;
+}
+
+}  // namespace herdbench::bench

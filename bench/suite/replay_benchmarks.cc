@@ -1,0 +1,87 @@
+// replay/<scenario>/<solver>: every backend solves the same recorded
+// (x_k, u_k) sequence of the scenario's reference run (implicit `lm`, the
+// paper's protocol), each solve warm-started from the recorded u_k, in order.
+// One benchmark iteration is one pass over the sequence; the manual time is
+// the sum of the solve calls only (SetSample and bookkeeping excluded).
+// Budget: the scenario's tolerances with k_max removed (iteration cap).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "bench/suite/benchmark_suite.h"
+#include "bench/suite/per_solve_stats.h"
+#include "bench/suite/problem_sets.h"
+#include "control/herding_residual.h"
+#include "solvers/solver_registry.h"
+
+namespace herdbench::bench {
+namespace {
+
+void RunReplay(benchmark::State& state, const std::string& stem,
+               const std::string& solver_name, int iteration_cap) {
+  const ReferenceSequence* seq = nullptr;
+  std::unique_ptr<HerdingProblem> problem;
+  std::unique_ptr<RootSolver> solver;
+  try {
+    seq = &GetReferenceSequence(stem);
+    problem = MakeScenarioProblem(seq->scenario);
+    solver = MakeRootSolverOrThrow(solver_name);
+    if (!solver->available()) {
+      state.SkipWithError((solver_name + ": not built in").c_str());
+      return;
+    }
+    const auto& options = seq->scenario.solver.options;
+    const auto it = options.find(solver_name);
+    solver->Setup({problem->action_size(), problem->state_size()},
+                  PerSolveOptions(seq->scenario, iteration_cap),
+                  BackendOptions(it == options.end()
+                                     ? std::map<std::string, std::string>{}
+                                     : it->second));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  HerdingResidual residual(*problem);
+  Eigen::VectorXd u(problem->action_size());
+  PerSolveStats stats;
+  for (auto _ : state) {
+    solver->ResetWarmState();
+    double pass_time = 0;
+    for (const RecordedSample& s : seq->samples) {
+      problem->SetSample(s.x, s.t);
+      u = s.u;
+      const auto t0 = std::chrono::steady_clock::now();
+      const SolveReport report = solver->Solve(residual, u);
+      const double tau = std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - t0)
+                             .count();
+      pass_time += tau;
+      stats.Add(report, tau);
+    }
+    state.SetIterationTime(pass_time);
+  }
+  stats.SetCounters(state);
+  state.SetLabel(solver->library_version());
+}
+
+}  // namespace
+
+int RegisterReplayBenchmarks(const SuiteConfig& config) {
+  int count = 0;
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    for (const std::string& solver : config.solvers) {
+      const std::string name = std::string("replay/") + stem + "/" + solver;
+      benchmark::RegisterBenchmark(name.c_str(), RunReplay, std::string(stem),
+                                   solver, config.iteration_cap)
+          ->UseManualTime()
+          ->MinTime(config.min_time)
+          ->Repetitions(config.repetitions)
+          ->Unit(benchmark::kMillisecond);
+      ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace herdbench::bench
