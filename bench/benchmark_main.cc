@@ -1,26 +1,104 @@
 // `herdbench-bench`: the Google Benchmark suite as a plain benchmark binary.
-// Takes every --benchmark_* flag, plus --quick (the reduced suite of
-// `herdbench run --quick`). `herdbench run` runs the same suite in-process
-// and also writes the report.
+// Takes every --benchmark_* flag plus the suite's own flags (which pick what
+// is registered; see bench/suite/benchmark_suite.h):
+//   --quick                      the reduced suite of `herdbench run --quick`
+//   --repetitions=N              per-solve families' repetitions
+//   --closed-loop-repetitions=N  closed-loop repetitions
+//   --min-time=SECONDS           per-solve families' min time
+//   --solvers=a,b,...            backends to include (default: all)
+// `herdbench run` runs the same suite in-process and also writes the report.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "bench/suite/benchmark_suite.h"
+#include "solvers/solver_registry.h"
+
+namespace {
+
+bool StartsWith(const char* arg, const char* prefix) {
+  return std::strncmp(arg, prefix, std::strlen(prefix)) == 0;
+}
+
+int ParsePositiveInt(const std::string& flag, const char* text) {
+  try {
+    std::size_t used = 0;
+    const int value = std::stoi(text, &used);
+    if (used == std::strlen(text) && value >= 1) return value;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(flag + ": expected an integer >= 1, got '" +
+                              text + "'");
+}
+
+double ParsePositiveDouble(const std::string& flag, const char* text) {
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == std::strlen(text) && value > 0) return value;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(flag + ": expected a number > 0, got '" + text +
+                              "'");
+}
+
+std::vector<std::string> ParseSolvers(const char* text) {
+  std::vector<std::string> names;
+  std::string item;
+  for (const char* p = text;; ++p) {
+    if (*p == ',' || *p == '\0') {
+      if (!herdbench::MakeRootSolver(item)) {
+        std::string known;
+        for (const auto& n : herdbench::RegisteredSolverNames()) {
+          known += (known.empty() ? "" : ", ") + n;
+        }
+        throw std::invalid_argument("--solvers: unknown solver '" + item +
+                                    "' (known: " + known + ")");
+      }
+      names.push_back(item);
+      item.clear();
+      if (*p == '\0') break;
+    } else {
+      item += *p;
+    }
+  }
+  return names;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (i > 0 && std::strcmp(argv[i], "--quick") == 0) {
-      quick = true;
-    } else {
-      args.push_back(argv[i]);
+  for (int i = 1; i < argc; ++i) quick |= std::strcmp(argv[i], "--quick") == 0;
+  herdbench::bench::SuiteConfig config =
+      herdbench::bench::DefaultSuiteConfig(quick);
+  std::vector<char*> args{argv[0]};
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const char* a = argv[i];
+      if (std::strcmp(a, "--quick") == 0) continue;
+      if (StartsWith(a, "--repetitions=")) {
+        config.repetitions = ParsePositiveInt("--repetitions", a + 14);
+      } else if (StartsWith(a, "--closed-loop-repetitions=")) {
+        config.closed_loop_repetitions =
+            ParsePositiveInt("--closed-loop-repetitions", a + 26);
+      } else if (StartsWith(a, "--min-time=")) {
+        config.min_time = ParsePositiveDouble("--min-time", a + 11);
+      } else if (StartsWith(a, "--solvers=")) {
+        config.solvers = ParseSolvers(a + 10);
+      } else {
+        args.push_back(argv[i]);
+      }
     }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "herdbench-bench: error: %s\n", e.what());
+    return 2;
   }
   int count = static_cast<int>(args.size());
-  const auto config = herdbench::bench::DefaultSuiteConfig(quick);
   herdbench::bench::RegisterSuite(config);
   herdbench::bench::AddSuiteContext(config);
   benchmark::Initialize(&count, args.data());
