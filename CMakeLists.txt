@@ -10,6 +10,9 @@ option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HERDBENCH_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
 option(HERDBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# Test only: the regression gate's self-test (tools/gate_selftest.sh) builds
+# with this ON to get a deliberately slowed `lm` backend. Never for real use.
+option(HERDBENCH_TEST_SLOWDOWN "Test only: add deterministic extra work to the lm backend's hot path" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -73,6 +76,16 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT HERDBENCH_GIT_COMMIT)
   set(HERDBENCH_GIT_COMMIT "unknown")
+else()
+  # Results name the commit they were measured at; say so when tracked files
+  # differ from it (re-evaluated at every configure; tools/*.sh configure).
+  execute_process(COMMAND git status --porcelain --untracked-files=no
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _herdbench_git_changes
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_herdbench_git_changes)
+    string(APPEND HERDBENCH_GIT_COMMIT "-dirty")
+  endif()
 endif()
 
 add_subdirectory(models)

@@ -1,18 +1,23 @@
-// `herdbench run`: the main job. For now: every paper scenario, implicit
-// design with `lm` and explicit design with `euler` (the reference
-// protocol), outputs under out/run/, and a summary table. Exit 1 when a run
-// misses its success criterion.
-#include <algorithm>
-#include <chrono>
+// `herdbench run`: the main job. Runs the Google Benchmark suite in-process
+// with a progress display, writes the raw JSON to
+// results/<machine>/<date>-<commit>.json, the figure trajectories beside it
+// and regenerates results/REPORT.md with its figures.
+#include <benchmark/benchmark.h>
+
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "bench/cli_commands.h"
+#include "bench/report/figure_runs.h"
+#include "bench/report/progress_reporter.h"
+#include "bench/report/report_writer.h"
+#include "bench/results/benchmark_results.h"
+#include "bench/suite/benchmark_suite.h"
 #include "sim/atomic_file.h"
-#include "sim/experiment.h"
-#include "sim/run_outputs.h"
-#include "sim/scenario_file.h"
 
 namespace herdbench::cli {
 namespace {
@@ -20,20 +25,20 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunArgs {
-  std::string out = "out/run";
+  bool quick = false;
+  std::string results_dir = "results";
+  std::string filter;
+  bool no_report = false;
+  bool no_figures = false;
 };
 
-std::vector<std::string> PaperScenarios() {
-  std::vector<std::string> names;
-  const fs::path dir = fs::path(ScenariosDirectory()) / "paper";
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".yaml") {
-      names.push_back("paper/" + entry.path().stem().string());
-    }
-  }
-  std::sort(names.begin(), names.end());
-  return names;
+std::string TodayUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[16];
+  std::strftime(text, sizeof text, "%Y-%m-%d", &tm);
+  return text;
 }
 
 }  // namespace
@@ -41,43 +46,82 @@ std::vector<std::string> PaperScenarios() {
 Command AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Main job: simulate every paper scenario with both designs and "
-             "print a summary table");
-  cmd->add_option("--out", args->out, "output folder (default out/run)");
+      "run",
+      "Main job: run the benchmark suite (every backend, paper scenarios, "
+      "Table II, replay, Jacobians, scaling), write results/<machine>/"
+      "<date>-<commit>.json and results/REPORT.md with figures");
+  cmd->add_flag("--quick", args->quick,
+                "same tables with fewer repetitions and sizes (a few minutes)");
+  cmd->add_option("--results-dir", args->results_dir,
+                  "where results/<machine>/ and REPORT.md go (default results)");
+  cmd->add_option("--filter", args->filter,
+                  "only benchmarks whose name matches this regex (the report "
+                  "then shows the rest as missing)");
+  cmd->add_flag("--no-report", args->no_report, "write the JSON only");
+  cmd->add_flag("--no-figures", args->no_figures,
+                "report without figures (no matplotlib needed)");
   return [args]() {
-    PrepareOutputDirectory(args->out);
-    std::printf("%-34s %-9s %-7s %-8s %12s %9s %10s %12s %9s\n", "scenario",
-                "design", "method", "success", "final_err_m", "k_mean",
-                "eta_mean", "tau_mean_us", "wall_s");
-    int misses = 0;
-    for (const std::string& name : PaperScenarios()) {
-      for (const char* design : {"implicit", "explicit"}) {
-        const Scenario s = LoadScenario(ResolveScenarioPath(name),
-                                        {{"controller.design", design}});
-        const auto start = std::chrono::steady_clock::now();
-        const ExperimentResult r = RunExperiment(s);
-        const double wall = std::chrono::duration<double>(
-                                std::chrono::steady_clock::now() - start)
-                                .count();
-        const std::string method =
-            s.controller.design == "explicit" ? r.integrator : r.solver_name;
-        const std::string dir =
-            args->out + "/" + Slug(s.name) + "/" + design + "-" + method;
-        PrepareOutputDirectory(dir);
-        WriteRunOutputs(dir, s, r);
-        const RunMetrics& m = r.metrics;
-        misses += m.success ? 0 : 1;
-        std::printf("%-34s %-9s %-7s %-8s %12.3e %9.3f %10.3e %12.3f %9.2f\n",
-                    s.name.c_str(), design, method.c_str(),
-                    m.success ? "yes" : "NO", m.final_error_max, m.k_mean,
-                    m.eta_mean, m.tau_mean_s * 1e6, wall);
-        std::fflush(stdout);
-      }
+    const bool figures = !args->no_report && !args->no_figures;
+    if (figures) report::FindPlotInterpreter();  // fail before the long run
+    const bench::SuiteConfig config = bench::DefaultSuiteConfig(args->quick);
+    const std::string machine_dir =
+        args->results_dir + "/" + bench::MachineSlug();
+    PrepareOutputDirectory(machine_dir);
+    const std::string stem = TodayUtc() + "-" + bench::GitCommit() +
+                             (args->quick ? "-quick" : "");
+    const std::string results_path = machine_dir + "/" + stem + ".json";
+    const std::string partial = results_path + ".partial";
+
+    const int total = bench::RegisterSuite(config);
+    bench::AddSuiteContext(config);
+    std::vector<std::string> flags = {
+        "herdbench run", "--benchmark_out=" + partial,
+        "--benchmark_out_format=json"};
+    if (!args->filter.empty()) {
+      flags.push_back("--benchmark_filter=" + args->filter);
     }
-    std::printf("\nOutputs: %s/<scenario>/<design>-<method>/{trajectory.csv,"
-                "summary.json}\n",
-                args->out.c_str());
-    return misses == 0 ? 0 : 1;
+    std::vector<char*> argv;
+    for (std::string& f : flags) argv.push_back(f.data());
+    int argc = static_cast<int>(argv.size());
+    benchmark::Initialize(&argc, argv.data());
+    report::ProgressReporter progress(args->filter.empty() ? total : -1,
+                                      stdout);
+    const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&progress);
+    benchmark::Shutdown();
+    std::error_code ec;
+    if (ran == 0) {
+      fs::remove(partial, ec);
+      std::fprintf(stderr, "herdbench run: error: no benchmark matched\n");
+      return 2;
+    }
+    try {
+      results::LoadBenchmarkResults(partial);  // complete and readable
+    } catch (const results::ResultsError& e) {
+      fs::remove(partial, ec);
+      std::fprintf(stderr, "herdbench run: internal error: %s\n", e.what());
+      return 3;
+    }
+    fs::rename(partial, results_path, ec);
+    if (ec) {
+      throw OutputError(results_path + ": cannot write (" + ec.message() + ")");
+    }
+    std::printf("results: %s\n", results_path.c_str());
+    const std::string trajectories = report::TrajectoriesDirFor(results_path);
+    report::WriteFigureTrajectories(trajectories);
+    std::printf("figure trajectories: %s/\n", trajectories.c_str());
+    if (args->no_report) return 0;
+    report::ReportFiles files;
+    files.results_path = results_path;
+    files.report_path = args->results_dir + "/REPORT.md";
+    files.figures = figures;
+    try {
+      report::WriteReport(files);
+    } catch (const report::FigureError& e) {
+      std::fprintf(stderr, "herdbench run: error: %s\n", e.what());
+      return 3;
+    }
+    std::printf("report: %s\n", files.report_path.c_str());
+    return 0;
   };
 }
 

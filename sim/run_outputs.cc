@@ -16,9 +16,9 @@
 namespace herdbench {
 namespace {
 
-void AppendNumber(std::string& out, double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+void AppendNumber(std::string& out, double v, int digits = 17) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
   out += buffer;
 }
 
@@ -41,26 +41,33 @@ std::vector<double> Flat(const Eigen::VectorXd& v) {
 }  // namespace
 
 std::string FormatTrajectoryCsv(const Trajectory& tr) {
+  return FormatTrajectoryCsv(tr, CsvFormat{});
+}
+
+std::string FormatTrajectoryCsv(const Trajectory& tr, const CsvFormat& format) {
+  const int every = format.every < 1 ? 1 : format.every;
+  const int digits = format.significant_digits;
   std::string out = "t";
   AppendAgentHeaders(out, 'p', tr.num_evaders);
   AppendAgentHeaders(out, 'h', tr.num_herders);
   AppendAgentHeaders(out, 'r', tr.num_evaders);
   out += ",iterations,residual,solve_time_s,status\n";
-  out.reserve(out.size() * 4 * (tr.steps + 2));
+  out.reserve(out.size() * 4 * (tr.steps / every + 2));
   for (int k = 0; k <= tr.steps; ++k) {
-    AppendNumber(out, tr.t[k]);
+    if (k % every != 0 && k != tr.steps) continue;
+    AppendNumber(out, tr.t[k], digits);
     for (const Eigen::MatrixXd* block : {&tr.evaders, &tr.herders, &tr.reference}) {
       for (int r = 0; r < block->rows(); ++r) {
         out += ',';
-        AppendNumber(out, (*block)(r, k));
+        AppendNumber(out, (*block)(r, k), digits);
       }
     }
     if (k < tr.steps) {
       const SolveReport& rep = tr.reports[k];
       out += ',' + std::to_string(rep.iterations) + ',';
-      AppendNumber(out, rep.residual_norm);
+      AppendNumber(out, rep.residual_norm, digits);
       out += ',';
-      AppendNumber(out, rep.solve_time_s);
+      AppendNumber(out, rep.solve_time_s, digits);
       out += ',';
       out += ToString(rep.status);
     } else {

@@ -14,6 +14,15 @@ namespace herdbench {
 /// iterations 0, residual nan and solve_time_s 0.
 std::string FormatTrajectoryCsv(const Trajectory& trajectory);
 
+/// A reduced trajectory.csv (same columns) for figures: every `every`-th
+/// sample plus the final "end" row, numbers with `significant_digits`.
+struct CsvFormat {
+  int every = 1;
+  int significant_digits = 17;
+};
+std::string FormatTrajectoryCsv(const Trajectory& trajectory,
+                                const CsvFormat& format);
+
 /// summary.json (DESIGN §4) with every listed key, plus seed, jacobian,
 /// solver_library, status_counts and herdbench_commit.
 std::string FormatSummaryJson(const Scenario& scenario,

@@ -13,6 +13,16 @@ add_library(herdbench_solvers
 )
 target_link_libraries(herdbench_solvers PUBLIC herdbench_flags Eigen3::Eigen)
 
+# Test only (HERDBENCH_TEST_SLOWDOWN, the regression gate's self-test): extra
+# work in lm's iteration loop. Defined on this one file, so every other object
+# is identical to a normal build's and the compiler cache reuses it.
+if(HERDBENCH_TEST_SLOWDOWN)
+  message(WARNING "HERDBENCH_TEST_SLOWDOWN is ON: the lm backend is deliberately "
+                  "slowed (test only; never publish results of this build)")
+  set_property(SOURCE lm_root_solver.cc APPEND PROPERTY
+               COMPILE_DEFINITIONS HERDBENCH_TEST_SLOWDOWN_SPINS=400)
+endif()
+
 if(HERDBENCH_WITH_CERES)
   target_sources(herdbench_solvers PRIVATE ceres_tiny_root_solver.cc ceres_root_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE Ceres::ceres)

@@ -23,6 +23,11 @@ namespace herdbench {
 /// m x m system through the identity (J^T J + lambda I)^{-1} J^T
 /// = J^T (J J^T + lambda I)^{-1}.
 ///
+/// Square systems of 4, 6, 8, 10 or 12 unknowns (2-6 herders and evaders,
+/// the paper's sizes) use a compile-time-sized step on the stack (symmetric
+/// product, Cholesky and triangular solves unrolled); other sizes the
+/// dynamic Eigen one. Both compute the same step up to rounding.
+///
 /// Options: `lambda` (damping, default 0.1 as in the paper's Table I, > 0).
 /// Allocation-free after Setup.
 class LmRootSolver final : public RootSolver {
@@ -41,6 +46,13 @@ class LmRootSolver final : public RootSolver {
                BackendOptions& options) override;
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
+  /// The LM loop; `step(J, h, delta)` computes delta and returns false when
+  /// the damped normal matrix cannot be factorised.
+  template <typename StepFunction>
+  void Iterate(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
+               SolveReport& report, const StepFunction& step);
+  /// The dynamic-size step (any size, square or wide).
+  bool DynamicStep();
 
   double lambda_ = 0.1;
   bool use_dual_form_ = false;

@@ -8,6 +8,11 @@
 // non-finite doubles as bare NaN / Infinity / -Infinity (not JSON). The
 // parser accepts those tokens outside strings and reads them as the
 // corresponding doubles; JSON null in a numeric field reads as NaN.
+//
+// A user counter may carry the name of a fixed field (the suite's per-solve
+// "iterations" counter does), so 1.7.1 writes that key twice in one entry:
+// the first occurrence is the fixed field, the second (counters are written
+// after the fixed fields) is the counter. Any other repeated key is an error.
 
 #include <map>
 #include <stdexcept>
@@ -35,7 +40,8 @@ struct BenchmarkEntry {
   std::string run_name;  ///< "run_name" (name without the aggregate suffix)
   /// run_name with Google Benchmark's option suffixes removed
   /// (/iterations:N, /repeats:N, /min_time:X, /manual_time, /real_time,
-  /// /threads:N), e.g. "closed_loop/table1-inverse/implicit/lm/T:10".
+  /// /threads:N, and also /min_warmup_time:X, /process_time), e.g.
+  /// "closed_loop/table1-inverse/implicit/lm/T:10".
   std::string base_name;
   std::string run_type;        ///< "iteration" or "aggregate"
   std::string aggregate_name;  ///< "mean", "median", "stddev", "cv", ... or ""
@@ -43,9 +49,10 @@ struct BenchmarkEntry {
   int repetitions = 1;
   bool error_occurred = false;
   std::string error_message;
-  double iterations = 0;
-  double real_time = 0, cpu_time = 0;  ///< in time_unit
-  std::string time_unit = "ns";
+  double iterations = 0;  ///< the fixed field (benchmark loop iterations)
+  /// In time_unit; NaN when absent from the entry.
+  double real_time = 0, cpu_time = 0;
+  std::string time_unit = "ns";  ///< "ns", "us", "ms" or "s"
   double real_time_s = 0, cpu_time_s = 0;  ///< the same, in seconds
   std::string label;
   /// Every key that is not a known Google Benchmark field, as a number
@@ -80,14 +87,16 @@ struct BenchmarkResults {
 
 /// Reads and validates a file. Throws ResultsError when the file cannot be
 /// read, is not JSON (NaN/Infinity tokens allowed), has no "benchmarks"
-/// array, or an entry lacks a string "name" or has a wrongly typed known
-/// field.
+/// array, or an entry lacks a string "name", has a wrongly typed known
+/// field, an unknown time_unit or run_type, a counter that is not a number
+/// (or null), or a repeated key (see above). "context" is optional.
 BenchmarkResults LoadBenchmarkResults(const std::string& path);
 /// Same, from text; `source` names it in messages.
 BenchmarkResults ParseBenchmarkResults(const std::string& text,
                                        const std::string& source);
 
-/// The base name of a Google Benchmark run name (see BenchmarkEntry).
+/// The base name of a Google Benchmark run name (see BenchmarkEntry): the
+/// option components are removed from the end, in any order and number.
 std::string StripBenchmarkSuffixes(const std::string& run_name);
 
 }  // namespace herdbench::results

@@ -89,6 +89,8 @@ std::string MachineSlug() {
   return slug + "-" + std::to_string(cores == 0 ? 1 : cores) + "c";
 }
 
+std::string GitCommit() { return HERDBENCH_GIT_COMMIT; }
+
 std::string FormatMilliseconds(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", seconds * 1e3);

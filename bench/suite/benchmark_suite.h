@@ -71,6 +71,10 @@ std::string MachineSlug();
 /// The CPU model name from /proc/cpuinfo ("unknown" if unreadable).
 std::string CpuModel();
 
+/// The commit the suite was built from ("-dirty" when tracked files
+/// differed), "unknown" outside a git checkout.
+std::string GitCommit();
+
 /// Formats a sample time in ms for names ("10", "100", "2.5").
 std::string FormatMilliseconds(double seconds);
 

@@ -1,0 +1,221 @@
+#include "bench/report/report_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+namespace herdbench::report {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double Median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(),
+                         [](double x) { return std::isnan(x); }),
+          v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t mid = v.size() / 2;
+  return v.size() % 2 == 1 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+}
+
+std::vector<std::string> SplitComma(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+BenchmarkSummary Summarize(const results::BenchmarkResults& results,
+                           const std::string& name) {
+  BenchmarkSummary s;
+  s.name = name;
+  s.present = true;
+  std::vector<double> times;
+  std::map<std::string, std::vector<double>> counters;
+  for (const results::BenchmarkEntry* e : results.Repetitions(name)) {
+    if (e->error_occurred) {
+      if (s.error.empty()) s.error = e->error_message;
+      continue;
+    }
+    times.push_back(e->real_time_s);
+    for (const auto& [key, value] : e->counters) counters[key].push_back(value);
+    if (s.label.empty()) s.label = e->label;
+  }
+  s.repetitions = static_cast<int>(times.size());
+  s.ok = !times.empty();
+  if (s.ok) {
+    s.error.clear();
+    s.real_time_s = Median(times);
+    s.real_time_min_s = *std::min_element(times.begin(), times.end());
+    s.real_time_max_s = *std::max_element(times.begin(), times.end());
+    for (const auto& [key, values] : counters) s.counters[key] = Median(values);
+  }
+  return s;
+}
+
+}  // namespace
+
+double BenchmarkSummary::Get(const std::string& key) const {
+  const auto it = counters.find(key);
+  return it == counters.end() ? kNaN : it->second;
+}
+
+ResultsIndex::ResultsIndex(const results::BenchmarkResults& results)
+    : results_(&results) {
+  for (const std::string& name : results.BaseNames()) {
+    by_name_[name] = Summarize(results, name);
+    order_.push_back(name);
+  }
+  solvers_ = SplitComma(results.Context("solvers"));
+  if (solvers_.empty()) {
+    // Older or foreign files: the backends that appear in replay names.
+    std::set<std::string> seen;
+    for (const std::string& name : order_) {
+      if (name.rfind("replay/", 0) != 0) continue;
+      const std::string solver = name.substr(name.rfind('/') + 1);
+      if (seen.insert(solver).second) solvers_.push_back(solver);
+    }
+  }
+  missing_.present = false;
+  missing_.error = "missing from the results file";
+}
+
+const BenchmarkSummary& ResultsIndex::Get(const std::string& name) const {
+  const auto it = by_name_.find(name);
+  return it == by_name_.end() ? missing_ : it->second;
+}
+
+std::vector<std::string> ResultsIndex::WithPrefix(
+    const std::string& prefix) const {
+  std::vector<std::string> out;
+  for (const std::string& name : order_) {
+    if (name.rfind(prefix, 0) == 0) out.push_back(name);
+  }
+  return out;
+}
+
+const std::vector<PaperTableIIRow>& PaperTableII() {
+  static const std::vector<PaperTableIIRow> rows = {
+      {"table1-inverse", 10, 1.8, 2.4, 5.4, 0.7, 0.6, false},
+      {"table1-inverse", 100, 3.9, 8.2, 28.9, 0.9, 1.2, false},
+      {"table1-inverse", 500, 28.1, 57.7, 144.9, 8.2, 25.7, false},
+      {"table1-exponential", 10, 6.6, 15.9, 77.1, 23.5, 10.2, false},
+      {"table1-exponential", 100, 89.3, 264.5, 413.2, 32.9, 23.9, false},
+      {"table1-exponential", 500, 279.4, 930.3, 276.2, 1140.8, 633.5, true},
+  };
+  return rows;
+}
+
+std::string TableIIName(const std::string& scenario, const std::string& solver,
+                        int T_ms) {
+  return "closed_loop/" + scenario + "/implicit/" + solver +
+         "/T:" + std::to_string(T_ms);
+}
+
+double PerformanceProfile::Fraction(const std::string& solver,
+                                    double factor) const {
+  const auto it = ratio.find(solver);
+  if (it == ratio.end() || it->second.empty()) return 0.0;
+  int within = 0;
+  for (double r : it->second) within += r <= factor ? 1 : 0;
+  return static_cast<double>(within) / static_cast<double>(it->second.size());
+}
+
+PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index) {
+  PerformanceProfile p;
+  std::vector<std::vector<double>> cost;  // [problem][solver]
+  for (const PaperTableIIRow& row : PaperTableII()) {
+    p.problems.push_back(std::string(row.scenario) + " T=" +
+                         std::to_string(row.T_ms) + " ms");
+    std::vector<double> c;
+    for (const std::string& solver : index.solvers()) {
+      const BenchmarkSummary& s =
+          index.Get(TableIIName(row.scenario, solver, row.T_ms));
+      const double tau = s.Get("tau_mean");
+      const bool solved = s.ok && s.Get("success") == 1.0 && tau > 0;
+      c.push_back(solved ? tau : kInf);
+    }
+    cost.push_back(c);
+  }
+  for (std::size_t k = 0; k < index.solvers().size(); ++k) {
+    std::vector<double>& r = p.ratio[index.solvers()[k]];
+    for (const std::vector<double>& c : cost) {
+      const double best = *std::min_element(c.begin(), c.end());
+      r.push_back(std::isfinite(best) && std::isfinite(c[k]) ? c[k] / best
+                                                             : kInf);
+    }
+  }
+  return p;
+}
+
+std::string FormatProfileCsv(const PerformanceProfile& profile,
+                             const std::vector<std::string>& solvers) {
+  std::string out = "solver,factor,fraction\n";
+  char line[128];
+  for (const std::string& solver : solvers) {
+    const auto it = profile.ratio.find(solver);
+    if (it == profile.ratio.end()) continue;
+    std::vector<double> r = it->second;
+    std::sort(r.begin(), r.end());
+    // The step function starts at factor 1; one point per distinct ratio.
+    std::snprintf(line, sizeof line, "%s,1,%.6g\n", solver.c_str(),
+                  profile.Fraction(solver, 1.0));
+    out += line;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i + 1 < r.size() && r[i + 1] == r[i]) continue;
+      if (std::isinf(r[i])) {
+        std::snprintf(line, sizeof line, "%s,inf,%.6g\n", solver.c_str(),
+                      profile.Fraction(solver, kInf));
+      } else if (r[i] > 1.0) {
+        std::snprintf(line, sizeof line, "%s,%.9g,%.6g\n", solver.c_str(),
+                      r[i], profile.Fraction(solver, r[i]));
+      } else {
+        continue;
+      }
+      out += line;
+    }
+  }
+  return out;
+}
+
+std::vector<std::pair<int, int>> ScalingSizes(const ResultsIndex& index) {
+  std::set<std::pair<int, int>> square, wide;
+  for (const std::string& name : index.WithPrefix("scaling/")) {
+    int m = 0, n = 0;
+    const auto pos = name.rfind("/m:");
+    if (pos == std::string::npos ||
+        std::sscanf(name.c_str() + pos, "/m:%d,n:%d", &m, &n) != 2) {
+      continue;
+    }
+    (m == n ? square : wide).insert({m, n});
+  }
+  std::vector<std::pair<int, int>> out(square.begin(), square.end());
+  out.insert(out.end(), wide.begin(), wide.end());
+  return out;
+}
+
+std::string FormatScalingCsv(const ResultsIndex& index) {
+  std::string out = "solver,m,n,tau_median_s,success_rate\n";
+  char line[160];
+  for (const std::string& solver : index.solvers()) {
+    for (const auto& [m, n] : ScalingSizes(index)) {
+      const BenchmarkSummary& s =
+          index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
+                    ",n:" + std::to_string(n));
+      if (!s.ok) continue;
+      std::snprintf(line, sizeof line, "%s,%d,%d,%.9g,%.6g\n", solver.c_str(),
+                    m, n, s.Get("tau_median"), s.Get("success_rate"));
+      out += line;
+    }
+  }
+  return out;
+}
+
+}  // namespace herdbench::report

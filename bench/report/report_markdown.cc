@@ -1,0 +1,528 @@
+#include "bench/report/report_markdown.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace herdbench::report {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Three significant digits without exponents for everyday magnitudes.
+std::string Num(double v) {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return v > 0 ? "∞" : "-∞";
+  char b[48];
+  const double a = std::fabs(v);
+  if (a == 0) return "0";
+  if (a >= 1e6 || a < 1e-3) {
+    std::snprintf(b, sizeof b, "%.2e", v);
+  } else if (a >= 100) {
+    std::snprintf(b, sizeof b, "%.0f", v);
+  } else if (a >= 10) {
+    std::snprintf(b, sizeof b, "%.1f", v);
+  } else if (a >= 1) {
+    std::snprintf(b, sizeof b, "%.2f", v);
+  } else {
+    std::snprintf(b, sizeof b, "%.3g", v);
+  }
+  return b;
+}
+
+std::string Int(double v) {
+  if (std::isnan(v)) return "n/a";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f", v);
+  return b;
+}
+
+std::string Us(double seconds) { return Num(seconds * 1e6); }
+std::string Ms(double seconds) { return Num(seconds * 1e3); }
+
+std::string Ratio(double r) {
+  if (std::isnan(r)) return "n/a";
+  if (std::isinf(r)) return "∞";
+  return Num(r) + "×";
+}
+
+std::string Row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const std::string& c : cells) out += " " + c + " |";
+  return out + "\n";
+}
+
+std::string Header(const std::vector<std::string>& cells) {
+  std::string out = Row(cells) + "|";
+  for (std::size_t i = 0; i < cells.size(); ++i) out += "---|";
+  return out + "\n";
+}
+
+/// "failed: <why>" for a run that did not produce numbers.
+std::string NotRun(const BenchmarkSummary& s) {
+  if (!s.present) return "missing";
+  return "not run: " + s.error;
+}
+
+std::string ScenarioTitle(const std::string& stem) {
+  if (stem == "table1-inverse") return "Inverse";
+  if (stem == "table1-exponential") return "Exponential";
+  return stem;
+}
+
+std::string Environment(const ResultsIndex& index, const ReportLinks& links) {
+  const auto& r = index.results();
+  std::string out = "## Environment\n\n";
+  out += Header({"item", "value"});
+  auto add = [&](const std::string& item, const std::string& key) {
+    const std::string v = r.Context(key);
+    if (!v.empty()) out += Row({item, "`" + v + "`"});
+  };
+  out += Row({"results file", "`" + links.results_file + "`"});
+  add("date", "date");
+  add("herdbench commit", "herdbench_commit");
+  add("CPU", "cpu_model");
+  add("CPUs", "num_cpus");
+  add("MHz per CPU", "mhz_per_cpu");
+  add("machine slug", "machine");
+  add("load average at start", "load_avg");
+  add("compiler", "compiler");
+  add("flags", "cxx_flags");
+  add("build type", "build_type");
+  add("benchmark library", "benchmark_library");
+  add("benchmark library build", "library_build_type");
+  for (const std::string& solver : index.solvers()) {
+    add("backend `" + solver + "`", "library:" + solver);
+  }
+  add("suite mode", "suite_mode");
+  add("repetitions (per-solve / closed loop)", "suite_repetitions");
+  add("closed-loop repetitions", "suite_closed_loop_repetitions");
+  add("iteration cap (k_max removed)", "iteration_cap");
+  out +=
+      "\nGoogle Benchmark as packaged by Debian reports its own build as "
+      "\"debug\"; that concerns the library's bookkeeping only, not the "
+      "measured code, which is a Release build. The machine is a shared "
+      "virtual machine: wall times vary by 5–12 % from run to run, while "
+      "iterations, evaluations and success repeat exactly.\n\n";
+  return out;
+}
+
+std::string TableII(const ResultsIndex& index) {
+  const std::string cap = index.results().Context("iteration_cap", "?");
+  std::string out = "## Table II for every backend\n\n";
+  out +=
+      "Implicit design on both Table I scenarios with T ∈ {10, 100, 500} ms "
+      "and k_max removed (safety cap: " +
+      cap +
+      " iterations per solve); the scenario files' tolerances otherwise "
+      "(converged when ‖h‖ ≤ 1e-2 m/s, ε = 1 mm) and each backend's options "
+      "from the file (`lm`: fixed λ = 0.1 as in the paper; `lm-adaptive`: "
+      "Marquardt rule from λ₀ = 0.1). τ̄ is the mean wall time of one solve "
+      "(µs, the median over repetitions of the per-run mean); k̄, σ(k), η̄, "
+      "σ(η) are per-sample means and population standard deviations; success "
+      "= every evader within 5 cm of its target at the end. The paper's row "
+      "is its MATLAB implementation (Table II of the paper).\n\n";
+  for (const PaperTableIIRow& row : PaperTableII()) {
+    out += "### " + ScenarioTitle(row.scenario) + ", T = " +
+           std::to_string(row.T_ms) + " ms\n\n";
+    out += Header({"backend", "success", "τ̄ (µs)", "speed-up vs paper", "k̄",
+                   "σ(k)", "η̄ ·10⁻³", "σ(η) ·10⁻³", "failures",
+                   "τ̄ / k̄ (µs)"});
+    out += Row({"paper (MATLAB)", row.failed ? "no (marked failing)" : "yes",
+                Num(row.tau_ms * 1e3), "1×", Num(row.k_mean), Num(row.k_std),
+                Num(row.eta_mean_e3), Num(row.eta_std_e3), "", ""});
+    for (const std::string& solver : index.solvers()) {
+      const BenchmarkSummary& s =
+          index.Get(TableIIName(row.scenario, solver, row.T_ms));
+      if (!s.ok) {
+        out += Row({"`" + solver + "`", NotRun(s), "", "", "", "", "", "", "",
+                    ""});
+        continue;
+      }
+      const double tau = s.Get("tau_mean"), k = s.Get("k_mean");
+      out += Row({"`" + solver + "`", s.Get("success") == 1 ? "yes" : "**no**",
+                  Us(tau), Ratio(row.tau_ms * 1e-3 / tau), Num(k),
+                  Num(s.Get("k_std")), Num(s.Get("eta_mean") * 1e3),
+                  Num(s.Get("eta_std") * 1e3), Int(s.Get("failures")),
+                  k > 0 ? Us(tau / k) : "n/a"});
+    }
+    out += "\n";
+  }
+  // Which LM variant the paper's iteration counts resemble.
+  int closer_fixed = 0, closer_adaptive = 0, compared = 0;
+  std::string detail;
+  for (const PaperTableIIRow& row : PaperTableII()) {
+    const double kf =
+        index.Get(TableIIName(row.scenario, "lm", row.T_ms)).Get("k_mean");
+    const double ka = index.Get(TableIIName(row.scenario, "lm-adaptive",
+                                            row.T_ms))
+                          .Get("k_mean");
+    if (std::isnan(kf) || std::isnan(ka) || kf <= 0 || ka <= 0) continue;
+    ++compared;
+    const double df = std::fabs(std::log(kf / row.k_mean));
+    const double da = std::fabs(std::log(ka / row.k_mean));
+    (df <= da ? closer_fixed : closer_adaptive) += 1;
+    detail += "- " + ScenarioTitle(row.scenario) + ", T = " +
+              std::to_string(row.T_ms) + " ms: paper k̄ = " + Num(row.k_mean) +
+              ", `lm` " + Num(kf) + ", `lm-adaptive` " + Num(ka) + " → " +
+              (df <= da ? "`lm`" : "`lm-adaptive`") + "\n";
+  }
+  if (compared > 0) {
+    out += "**Which LM the paper's numbers resemble.** Comparing k̄ on a log "
+           "scale, the paper's iteration counts are closer to fixed-λ `lm` "
+           "in " +
+           std::to_string(closer_fixed) + " of " + std::to_string(compared) +
+           " rows and to `lm-adaptive` in " + std::to_string(closer_adaptive) +
+           ":\n\n" + detail + "\n";
+  }
+  return out;
+}
+
+std::string ClosedLoopSummary(const ResultsIndex& index) {
+  std::string out = "## Closed-loop summary per scenario and design\n\n";
+  out +=
+      "Every closed-loop benchmark at the paper's T = 10 ms: implicit runs "
+      "with k_max removed (as in Table II), explicit runs with each "
+      "integrator as the scenario file says. Settling time: first time after "
+      "which ‖x − x*‖ stays below 5 cm (— when never). Run time: one whole "
+      "closed loop (build, simulation, metrics), median over repetitions.\n\n";
+  out += Header({"scenario", "design", "method", "success",
+                 "final error max (m)", "settling (s)", "τ̄ (µs)", "k̄",
+                 "failures", "deadline misses", "run (ms)"});
+  for (const std::string& name : index.WithPrefix("closed_loop/")) {
+    if (name.size() < 5 || name.compare(name.size() - 5, 5, "/T:10") != 0) {
+      continue;
+    }
+    // closed_loop/<scenario>/<design>/<method>/T:10
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (std::size_t pos; (pos = name.find('/', start)) != std::string::npos;
+         start = pos + 1) {
+      parts.push_back(name.substr(start, pos - start));
+    }
+    if (parts.size() < 4) continue;
+    const BenchmarkSummary& s = index.Get(name);
+    if (!s.ok) {
+      out += Row({parts[1], parts[2], "`" + parts[3] + "`", NotRun(s), "", "",
+                  "", "", "", "", ""});
+      continue;
+    }
+    const double settle = s.Get("settling_time");
+    out += Row({parts[1], parts[2], "`" + parts[3] + "`",
+                s.Get("success") == 1 ? "yes" : "**no**",
+                Num(s.Get("final_error_max")),
+                settle < 0 ? "—" : Num(settle), Us(s.Get("tau_mean")),
+                Num(s.Get("k_mean")), Int(s.Get("failures")),
+                Int(s.Get("deadline_misses")), Ms(s.real_time_s)});
+  }
+  return out + "\n";
+}
+
+std::string Replay(const ResultsIndex& index) {
+  std::string out = "## Replay: solve speed on identical inputs\n\n";
+  out +=
+      "Every backend solves the same recorded sequence (x_k, u_k) of the "
+      "reference run (implicit `lm`, the paper's protocol), each solve "
+      "warm-started from the recorded u_k, k_max removed (same cap as Table "
+      "II). Only the solve call is timed. SGM: shifted geometric mean "
+      "exp(mean(log(τ + 1 µs))) − 1 µs; ratio: SGM over the fastest SGM of "
+      "the scenario.\n\n";
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    out += "### " + ScenarioTitle(stem) + "\n\n";
+    out += Header({"backend", "median τ (µs)", "SGM τ (µs)", "mean τ (µs)",
+                   "ratio to fastest", "success rate", "iterations",
+                   "residual evals", "Jacobian evals"});
+    double fastest = std::numeric_limits<double>::infinity();
+    for (const std::string& solver : index.solvers()) {
+      const BenchmarkSummary& s =
+          index.Get(std::string("replay/") + stem + "/" + solver);
+      if (s.ok && s.Get("tau_sgm") > 0) {
+        fastest = std::min(fastest, s.Get("tau_sgm"));
+      }
+    }
+    for (const std::string& solver : index.solvers()) {
+      const BenchmarkSummary& s =
+          index.Get(std::string("replay/") + stem + "/" + solver);
+      if (!s.ok) {
+        out += Row({"`" + solver + "`", NotRun(s), "", "", "", "", "", "", ""});
+        continue;
+      }
+      out += Row({"`" + solver + "`", Us(s.Get("tau_median")),
+                  Us(s.Get("tau_sgm")), Us(s.Get("tau_mean")),
+                  Ratio(s.Get("tau_sgm") / fastest),
+                  Num(s.Get("success_rate")), Num(s.Get("iterations")),
+                  Num(s.Get("residual_evals")), Num(s.Get("jacobian_evals"))});
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string Profile(const ResultsIndex& index, const ReportLinks& links) {
+  const PerformanceProfile p = ComputePerformanceProfile(index);
+  std::string out = "## Performance profile\n\n";
+  out +=
+      "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
+      " Table II problems (scenario, T): cost = τ̄; a run that misses the "
+      "success criterion counts as not solved (ratio ∞). ρ(f) is the "
+      "fraction of problems a backend solves within f times the best "
+      "backend's τ̄.\n\n";
+  const std::vector<double> factors = {1, 2, 4, 10, 100};
+  std::vector<std::string> head = {"backend", "solved"};
+  for (double f : factors) head.push_back("ρ(" + Int(f) + ")");
+  out += Header(head);
+  for (const std::string& solver : index.solvers()) {
+    const auto& r = p.ratio.at(solver);
+    const long solved =
+        std::count_if(r.begin(), r.end(), [](double x) { return std::isfinite(x); });
+    std::vector<std::string> row = {
+        "`" + solver + "`",
+        std::to_string(solved) + " / " + std::to_string(r.size())};
+    for (double f : factors) row.push_back(Num(p.Fraction(solver, f)));
+    out += Row(row);
+  }
+  if (links.figures) {
+    out += "\n![Performance profile](" + links.figures_dir +
+           "/performance-profile.png)\n\n*Performance profile: fraction of "
+           "the Table II problems each backend solves within a factor of the "
+           "fastest τ̄.*\n";
+  }
+  return out + "\n";
+}
+
+std::string Jacobians(const ResultsIndex& index) {
+  std::string out = "## Jacobian methods\n\n";
+  out +=
+      "One evaluation of f, ∂f/∂u and ∂f/∂x per call on a random herd "
+      "(m evaders, n herders). `numeric` is central differences (as the "
+      "paper's MATLAB), `autodiff` Ceres Jets; max error is the largest "
+      "absolute difference from the analytic Jacobians.\n\n";
+  out += Header({"model", "m, n", "analytic (µs)", "numeric (µs)",
+                 "numeric / analytic", "autodiff (µs)", "autodiff / analytic",
+                 "numeric max error", "autodiff max error"});
+  std::vector<std::string> seen;
+  for (const std::string& name : index.WithPrefix("jacobian/")) {
+    // jacobian/<model>/<method>/m:<m>,n:<n>
+    const auto a = name.find('/', 9);
+    const auto b = name.find('/', a + 1);
+    if (a == std::string::npos || b == std::string::npos) continue;
+    const std::string model = name.substr(9, a - 9);
+    const std::string size = name.substr(b + 1);
+    const std::string key = model + "/" + size;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(key);
+    auto get = [&](const char* method) -> const BenchmarkSummary& {
+      return index.Get("jacobian/" + model + "/" + method + "/" + size);
+    };
+    const BenchmarkSummary &an = get("analytic"), &nu = get("numeric"),
+                           &ad = get("autodiff");
+    auto time = [](const BenchmarkSummary& s) {
+      return s.ok ? Us(s.real_time_s) : NotRun(s);
+    };
+    auto rel = [&](const BenchmarkSummary& s) {
+      return s.ok && an.ok ? Ratio(s.real_time_s / an.real_time_s) : "n/a";
+    };
+    auto err = [](const BenchmarkSummary& s) {
+      return s.ok ? Num(s.Get("max_error")) : "n/a";
+    };
+    std::string mn = size;
+    std::replace(mn.begin(), mn.end(), ',', ' ');
+    out += Row({model, mn, time(an), time(nu), rel(nu), time(ad), rel(ad),
+                err(nu), err(ad)});
+  }
+  return out + "\n";
+}
+
+std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
+  const auto sizes = ScalingSizes(index);
+  std::string out = "## Scaling with herd size\n\n";
+  out +=
+      "Seeded random herds of m Inverse evaders and n herders (a 2m × 2n "
+      "system) with a root 0.1 m per herder from the start; converged when "
+      "‖h‖ ≤ 1e-6. Median solve time in µs; † marks sizes where not every "
+      "solve converged (success rate in brackets).\n\n";
+  std::vector<std::string> head = {"backend"};
+  for (const auto& [m, n] : sizes) {
+    head.push_back("m=" + std::to_string(m) + " n=" + std::to_string(n));
+  }
+  out += Header(head);
+  for (const std::string& solver : index.solvers()) {
+    std::vector<std::string> row = {"`" + solver + "`"};
+    for (const auto& [m, n] : sizes) {
+      const BenchmarkSummary& s =
+          index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
+                    ",n:" + std::to_string(n));
+      if (!s.ok) {
+        row.push_back(s.present ? "n/a (" + s.error + ")" : "missing");
+        continue;
+      }
+      const double rate = s.Get("success_rate");
+      row.push_back(Us(s.Get("tau_median")) +
+                    (rate < 1 ? " † (" + Num(rate) + ")" : ""));
+    }
+    out += Row(row);
+  }
+  if (links.figures) {
+    out += "\n![Scaling](" + links.figures_dir +
+           "/scaling.png)\n\n*Median solve time against system size 2m "
+           "(log–log); solid: square herds (n = m), dashed: wide herds "
+           "(n = 2m); hollow markers: not every solve converged.*\n";
+  }
+  return out + "\n";
+}
+
+std::string WrapperOverhead(const ResultsIndex& index) {
+  std::string out = "## Wrapper overhead: direct library calls\n\n";
+  const auto names = index.WithPrefix("direct/");
+  if (names.empty()) {
+    return out + "No direct-call benchmarks in this file.\n\n";
+  }
+  out +=
+      "The same library called directly (set up once, the same residual, "
+      "Jacobian, algorithm, tolerances and budget) against the backend "
+      "through `RootSolver`, on every 10th sample of the table1-inverse "
+      "reference sequence. Time per pass (ms), median over repetitions.\n\n";
+  out += Header({"backend", "direct (ms)", "wrapped (ms)", "wrapped / direct",
+                 "iterations direct", "iterations wrapped",
+                 "success direct", "success wrapped"});
+  for (const std::string& name : names) {
+    const std::string rest = name.substr(7);  // <backend>/<scenario>
+    const std::string backend = rest.substr(0, rest.find('/'));
+    const BenchmarkSummary& d = index.Get(name);
+    const BenchmarkSummary& w = index.Get("wrapped/" + rest);
+    if (!d.ok || !w.ok) {
+      out += Row({"`" + backend + "`", d.ok ? Ms(d.real_time_s) : NotRun(d),
+                  w.ok ? Ms(w.real_time_s) : NotRun(w), "", "", "", "", ""});
+      continue;
+    }
+    out += Row({"`" + backend + "`", Ms(d.real_time_s), Ms(w.real_time_s),
+                Ratio(w.real_time_s / d.real_time_s), Num(d.Get("iterations")),
+                Num(w.Get("iterations")), Num(d.Get("success_rate")),
+                Num(w.Get("success_rate"))});
+  }
+  return out + "\n";
+}
+
+std::string Goals(const ResultsIndex& index) {
+  std::string out = "## Performance goals\n\n";
+  out += Header({"goal", "measured", "verdict"});
+  auto verdict = [](double value, double goal) {
+    if (std::isnan(value)) return std::string("not measured");
+    if (value <= goal) return std::string("met");
+    return "missed by " + Ratio(value / goal);
+  };
+  // Best backend on table1-inverse, T = 10 ms.
+  double best = kNaN;
+  std::string best_name;
+  for (const std::string& solver : index.solvers()) {
+    const BenchmarkSummary& s = index.Get(TableIIName("table1-inverse", solver, 10));
+    if (!s.ok || s.Get("success") != 1) continue;
+    const double tau = s.Get("tau_mean");
+    if (std::isnan(best) || tau < best) {
+      best = tau;
+      best_name = solver;
+    }
+  }
+  out += Row({"best backend τ̄ ≤ 5 µs (table1-inverse, T = 10 ms, successful runs)",
+              std::isnan(best) ? "n/a" : Us(best) + " µs (`" + best_name + "`)",
+              verdict(best, 5e-6)});
+  const BenchmarkSummary& lm = index.Get(TableIIName("table1-inverse", "lm", 10));
+  const double per_it = lm.ok && lm.Get("k_mean") > 0
+                            ? lm.Get("tau_mean") / lm.Get("k_mean")
+                            : kNaN;
+  out += Row({"`lm` τ̄ / k̄ ≤ 1 µs per iteration (same run)",
+              std::isnan(per_it) ? "n/a" : Us(per_it) + " µs", verdict(per_it, 1e-6)});
+  for (const std::string& name : index.WithPrefix("direct/")) {
+    const std::string rest = name.substr(7);
+    const BenchmarkSummary& d = index.Get(name);
+    const BenchmarkSummary& w = index.Get("wrapped/" + rest);
+    const double r = d.ok && w.ok ? w.real_time_s / d.real_time_s : kNaN;
+    out += Row({"`" + rest.substr(0, rest.find('/')) +
+                    "` wrapped ≤ 1.5× direct",
+                Ratio(r), verdict(r, 1.5)});
+  }
+  double best100 = kNaN;
+  std::string best100_name;
+  for (const std::string& solver : index.solvers()) {
+    const BenchmarkSummary& s = index.Get("scaling/" + solver + "/m:100,n:100");
+    if (!s.ok || s.Get("success_rate") < 1) continue;
+    const double tau = s.Get("tau_median");
+    if (std::isnan(best100) || tau < best100) {
+      best100 = tau;
+      best100_name = solver;
+    }
+  }
+  out += Row({"m = n = 100 ≤ 5 ms per solve (best backend, every solve converged)",
+              std::isnan(best100) ? "n/a (not in this run)"
+                                  : Ms(best100) + " ms (`" + best100_name + "`)",
+              verdict(best100, 5e-3)});
+  out += "\nWhere a goal is missed, docs/performance.md says why (profiles).\n\n";
+  return out;
+}
+
+std::string Figures(const ReportLinks& links) {
+  if (!links.figures) return "";
+  const std::string& d = links.figures_dir;
+  std::string out = "## Figures\n\n";
+  out += "![Fig. 2](" + d +
+         "/fig2-trajectories.png)\n\n*Fig. 2 (paper's layout): 5 herders and "
+         "5 evaders, (a) Inverse explicit, (b) Exponential explicit, (c) "
+         "Inverse implicit, (d) Exponential implicit, each as its scenario "
+         "file says (T = 10 ms, k_max = 20). Top: trajectories of herders "
+         "(blue dashed) and evaders (black) from the green squares to the "
+         "magenta pentagons, targets as red circles. Bottom: evader "
+         "coordinates against time, references dashed.*\n\n";
+  out += "![Fig. 3](" + d +
+         "/fig3-action-difference.png)\n\n*Fig. 3: explicit minus implicit "
+         "action (herder positions) over time, one colour per coordinate; "
+         "left Inverse, right Exponential.*\n\n";
+  out += "![Fig. 4](" + d +
+         "/fig4-time-varying.png)\n\n*Fig. 4: 3 herders and 3 heterogeneous "
+         "evaders (two Inverse, one Exponential) following sinusoidal "
+         "references for 500 s: whole run, time windows, and the worst "
+         "evader-to-reference distance of both designs.*\n\n";
+  return out;
+}
+
+std::string Errors(const ResultsIndex& index) {
+  std::string out;
+  for (const std::string& name : index.results().BaseNames()) {
+    const BenchmarkSummary& s = index.Get(name);
+    if (!s.ok) out += "- `" + name + "`: " + s.error + "\n";
+  }
+  if (out.empty()) return "";
+  return "## Benchmarks that did not run\n\nInfrastructure limits (a backend "
+         "not built in, a square-only backend on a wide herd), not solver "
+         "failures — those are counted in the tables above.\n\n" +
+         out + "\n";
+}
+
+}  // namespace
+
+std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
+  const auto& r = index.results();
+  std::string out = "# herdbench benchmark report\n\n";
+  out += "Generated by `herdbench report` from `" + links.results_file +
+         "` (" + r.Context("suite_mode", "unknown") + " suite, commit `" +
+         r.Context("herdbench_commit", "unknown") + "`, " +
+         r.Context("date", "date unknown") +
+         "). Regenerating from the same file gives this same text.\n\n";
+  out += "Contents: environment · Table II for every backend · closed-loop "
+         "summary · replay speed · performance profile · Jacobian methods · "
+         "scaling · wrapper overhead · performance goals · figures.\n\n";
+  out += Environment(index, links);
+  out += TableII(index);
+  out += ClosedLoopSummary(index);
+  out += Replay(index);
+  out += Profile(index, links);
+  out += Jacobians(index);
+  out += Scaling(index, links);
+  out += WrapperOverhead(index);
+  out += Goals(index);
+  out += Figures(links);
+  out += Errors(index);
+  return out;
+}
+
+}  // namespace herdbench::report

@@ -1,0 +1,188 @@
+#include "bench/report/report_writer.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "bench/report/report_data.h"
+#include "bench/report/report_markdown.h"
+#include "bench/results/benchmark_results.h"
+#include "sim/atomic_file.h"
+
+extern char** environ;
+
+#ifndef HERDBENCH_SOURCE_DIR
+#define HERDBENCH_SOURCE_DIR "."
+#endif
+
+namespace herdbench::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Runs args[0] (searched in PATH) with stdout/stderr inherited, or
+/// discarded when `quiet`; returns its exit status, -1 when it could not
+/// start or did not exit normally.
+int Spawn(const std::vector<std::string>& args, bool quiet) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) {
+    argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid = 0;
+  const int rc =
+      posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// A fresh, empty folder next to `near` (same file system, so renames out
+/// of it are atomic). Throws OutputError.
+std::string MakeStagingDir(const fs::path& near, const std::string& tag) {
+  std::error_code ec;
+  fs::create_directories(near, ec);
+  std::string pattern = (near / (".herdbench-" + tag + "-XXXXXX")).string();
+  if (mkdtemp(pattern.data()) == nullptr) {
+    throw OutputError(near.string() + ": cannot create a temporary folder");
+  }
+  return pattern;
+}
+
+/// Draws every figure into `figures_dir`: the plot data and trajectories
+/// are staged in a temporary folder, the PNGs drawn into another and moved
+/// over the old ones only when the script succeeded.
+void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
+                 const std::string& figures_dir) {
+  const std::string python = FindPlotInterpreter();
+  const std::string script = PlotScriptPath();
+  if (!fs::is_directory(files.trajectories_dir)) {
+    throw FigureError(files.trajectories_dir +
+                      ": figure trajectories not found (herdbench run writes "
+                      "them beside the results file)");
+  }
+  const fs::path parent = fs::path(figures_dir).parent_path().empty()
+                              ? fs::path(".")
+                              : fs::path(figures_dir).parent_path();
+  const std::string data = MakeStagingDir(parent, "figdata");
+  const std::string out = MakeStagingDir(parent, "figures");
+  auto cleanup = [&]() {
+    std::error_code ec;
+    fs::remove_all(data, ec);
+    fs::remove_all(out, ec);
+  };
+  try {
+    for (const auto& entry : fs::directory_iterator(files.trajectories_dir)) {
+      if (entry.path().extension() == ".csv") {
+        fs::copy_file(entry.path(), fs::path(data) / entry.path().filename());
+      }
+    }
+    WriteFileAtomically(data + "/scaling.csv", FormatScalingCsv(index));
+    WriteFileAtomically(
+        data + "/profile.csv",
+        FormatProfileCsv(ComputePerformanceProfile(index), index.solvers()));
+    const int rc =
+        Spawn({python, script, "--data", data, "--out", out}, /*quiet=*/false);
+    if (rc != 0) {
+      throw FigureError(script + " failed (exit " + std::to_string(rc) +
+                        "); the previous figures are unchanged");
+    }
+    fs::create_directories(figures_dir);
+    for (const auto& entry : fs::directory_iterator(out)) {
+      fs::rename(entry.path(), fs::path(figures_dir) / entry.path().filename());
+    }
+  } catch (const fs::filesystem_error& e) {
+    cleanup();
+    throw OutputError(std::string("figures: ") + e.what());
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  cleanup();
+}
+
+}  // namespace
+
+std::string TrajectoriesDirFor(const std::string& results_path) {
+  std::string base = results_path;
+  if (base.size() > 5 && base.compare(base.size() - 5, 5, ".json") == 0) {
+    base.resize(base.size() - 5);
+  }
+  return base + "-trajectories";
+}
+
+std::string FindPlotInterpreter() {
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("HERDBENCH_PYTHON"); env && *env) {
+    candidates.push_back(env);
+  }
+  candidates.push_back("/usr/bin/python3");
+  candidates.push_back("python3");
+  std::string tried;
+  for (const std::string& c : candidates) {
+    if (Spawn({c, "-c", "import matplotlib"}, /*quiet=*/true) == 0) return c;
+    tried += (tried.empty() ? "" : ", ") + c;
+  }
+  throw FigureError(
+      "no Python interpreter that imports matplotlib (tried " + tried +
+      "); install Debian's python3-matplotlib, set HERDBENCH_PYTHON, or "
+      "pass --no-figures");
+}
+
+std::string PlotScriptPath() {
+  std::string path = HERDBENCH_SOURCE_DIR "/bench/report/plot_figures.py";
+  if (const char* env = std::getenv("HERDBENCH_PLOT_SCRIPT"); env && *env) {
+    path = env;
+  }
+  if (!fs::is_regular_file(path)) {
+    throw FigureError(path + ": plotting script not found");
+  }
+  return path;
+}
+
+void WriteReport(const ReportFiles& given) {
+  ReportFiles files = given;
+  if (files.trajectories_dir.empty()) {
+    files.trajectories_dir = TrajectoriesDirFor(files.results_path);
+  }
+  const fs::path report_dir = fs::path(files.report_path).parent_path();
+  if (files.figures_dir.empty()) {
+    files.figures_dir = (report_dir.empty() ? fs::path("figures")
+                                            : report_dir / "figures")
+                            .string();
+  }
+  if (files.figures) FindPlotInterpreter();  // fail before any work
+  const results::BenchmarkResults results =
+      results::LoadBenchmarkResults(files.results_path);
+  const ResultsIndex index(results);
+  PrepareOutputDirectory(report_dir.empty() ? "." : report_dir.string());
+  if (files.figures) DrawFigures(index, files, files.figures_dir);
+
+  ReportLinks links;
+  links.figures = files.figures;
+  std::error_code ec;
+  const fs::path base = report_dir.empty() ? fs::path(".") : report_dir;
+  links.figures_dir =
+      fs::proximate(files.figures_dir, base, ec).generic_string();
+  if (ec) links.figures_dir = files.figures_dir;
+  links.results_file =
+      fs::proximate(files.results_path, base, ec).generic_string();
+  if (ec) links.results_file = files.results_path;
+  WriteFileAtomically(files.report_path, FormatReport(index, links));
+}
+
+}  // namespace herdbench::report
