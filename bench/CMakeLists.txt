@@ -62,3 +62,22 @@ add_executable(herdbench
   cli_baseline.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
+
+# The regression gate's instruction workload, run under callgrind by
+# `herdbench baseline` (which finds it next to itself). Without valgrind's
+# headers it still builds, with no-op measurement toggles.
+find_path(HERDBENCH_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)
+add_executable(herdbench-workload gate/workload/workload_main.cc)
+target_link_libraries(herdbench-workload PRIVATE herdbench_tools)
+target_compile_definitions(herdbench-workload PRIVATE
+  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
+  HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+if(HERDBENCH_VALGRIND_INCLUDE_DIR)
+  target_include_directories(herdbench-workload SYSTEM PRIVATE
+                             ${HERDBENCH_VALGRIND_INCLUDE_DIR})
+  target_compile_definitions(herdbench-workload PRIVATE HERDBENCH_HAVE_CALLGRIND=1)
+else()
+  target_compile_definitions(herdbench-workload PRIVATE HERDBENCH_HAVE_CALLGRIND=0)
+endif()
+add_dependencies(herdbench herdbench-workload herdbench-bench)

@@ -1,16 +1,36 @@
-// `herdbench baseline`: placeholder until its issue lands (exits 3).
-#include <cstdio>
+// `herdbench baseline [--out FILE] [--solvers a,b] [--instructions-only]
+// [--skip-instructions]`: measures the regression gate's suite (the quick
+// Google Benchmark suite and, per backend, the callgrind instruction count
+// of a fixed workload) and writes one results file, by default
+// results/baseline/baseline.json (the committed CI baseline). See
+// bench/gate/baseline.h. Exit codes: 0 written, 2 bad flags or output
+// folder, 3 a tool missing (valgrind, a sibling binary) or failing.
+#include <memory>
 
 #include "bench/cli_commands.h"
+#include "bench/gate/baseline.h"
 
 namespace herdbench::cli {
 
 Command AddBaselineCommand(CLI::App& app) {
-  app.add_subcommand("baseline", "Measure the regression-gate suite (regenerates results/baseline/) (not yet implemented)");
-  return []() {
-    std::fprintf(stderr, "herdbench baseline: not implemented yet\n");
-    return 3;
-  };
+  auto options = std::make_shared<gate::BaselineOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "baseline",
+      "Measure the regression-gate suite (benchmarks + callgrind instruction "
+      "counts) into one results file; regenerates the CI baseline");
+  cmd->add_option("--out", options->out,
+                  "results file to write (default "
+                  "results/baseline/baseline.json)");
+  cmd->add_option("--solvers", options->solvers,
+                     "backends to measure, comma-separated (default: all)")
+      ->delimiter(',');
+  auto* only = cmd->add_flag("--instructions-only", options->instructions_only,
+                             "only the instruction counts (no benchmark "
+                             "suite)");
+  cmd->add_flag("--skip-instructions", options->skip_instructions,
+                "only the benchmark suite (no valgrind)")
+      ->excludes(only);
+  return [options]() { return gate::RunBaseline(*options); };
 }
 
 }  // namespace herdbench::cli

@@ -20,7 +20,7 @@ if(HERDBENCH_TEST_SLOWDOWN)
   message(WARNING "HERDBENCH_TEST_SLOWDOWN is ON: the lm backend is deliberately "
                   "slowed (test only; never publish results of this build)")
   set_property(SOURCE lm_root_solver.cc APPEND PROPERTY
-               COMPILE_DEFINITIONS HERDBENCH_TEST_SLOWDOWN_SPINS=400)
+               COMPILE_DEFINITIONS HERDBENCH_TEST_SLOWDOWN_SPINS=250)
 endif()
 
 if(HERDBENCH_WITH_CERES)

@@ -302,6 +302,8 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
   const std::string hessian = options.GetChoice(
       "hessian", "exact", {"exact", "limited-memory"});
   const double fd_step = options.GetDouble("fd_step", 1e-7, 1e-12, 1e-2);
+  const int mumps_mem_percent =
+      options.GetInt("mumps_mem_percent", 100, 1, 100000);
   const int m = size.num_equations;
   auto native = std::make_unique<Native>();
   native->app = IpoptApplicationFactory();
@@ -321,6 +323,9 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
     SetOption(app, "max_cpu_time", common.time_limit_s);
   }
   SetOption(app, "hessian_approximation", hessian);
+  // Workspace only (see the header): Ipopt retries a factorization that
+  // runs out of it with twice the value, so the iterates do not change.
+  SetOption(app, "mumps_mem_percent", mumps_mem_percent);
   native->tnlp = new RootTnlp(m, size.num_unknowns, hessian == "exact",
                               fd_step);
   native->u_in.resize(size.num_unknowns);

@@ -31,6 +31,14 @@ namespace herdbench {
 ///    Ipopt's L-BFGS approximation (no extra evaluations).
 ///  - `fd_step` (double, default 1e-7, in [1e-12, 1e-2]): relative forward
 ///    difference step for `exact`: delta_j = fd_step * max(1, |u_j|).
+///  - `mumps_mem_percent` (int, default 100, in [1, 100000]): Ipopt's
+///    option of the same name, the workspace MUMPS reserves beyond its own
+///    estimate, in percent. With Ipopt's default, 1000, every factorization
+///    of a 10-40 unknown system allocated two 2 MB arrays that glibc gave
+///    back to the kernel on free: brk calls, page faults and heap trimming
+///    took about half of the solve. A value that turns out too small costs
+///    time only (MUMPS reports it and Ipopt refactorizes with twice the
+///    value), so the option never changes the iterates.
 /// No `linear_solver` option: only MUMPS works in this build.
 ///
 /// Common options (Ipopt's internal NLP scaling is switched off,
@@ -69,9 +77,13 @@ namespace herdbench {
 /// u out: the final iterate from finalize_solution; after a failed
 /// evaluation, the last point whose residual evaluated finitely.
 ///
-/// Limits: about 2 ms per tiny solve (timing statistics via getrusage and
-/// MUMPS workspace allocation on every factorization are not switchable in
-/// 3.11), so it is 100x slower than the Newton codes at 10x10.
+/// Limits: about 0.5 ms per iteration for up to 40 unknowns, whatever the
+/// size: 100x and more slower than the Newton codes at 10x10. The floor is
+/// not switchable in Ipopt 3.11 + MUMPS 5.5: Ipopt's timing statistics call
+/// getrusage around every timed task (a quarter of a 20-unknown solve),
+/// MUMPS recomputes the size of its saved instance on every call (a sixth),
+/// the algorithm re-reads its options on every solve, and a square solve
+/// ends with one more factorization for the final multipliers.
 /// thread_safe = false (Ipopt + MUMPS are not safe to run concurrently).
 /// Not allocation-free.
 class IpoptRootSolver final : public RootSolver {

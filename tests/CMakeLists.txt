@@ -7,7 +7,8 @@ add_library(herdbench_test_support STATIC ${HERDBENCH_TEST_SUPPORT})
 target_link_libraries(herdbench_test_support PUBLIC herdbench_sim GTest::gtest)
 target_compile_definitions(herdbench_test_support PRIVATE
   HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>")
+  HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>"
+  HERDBENCH_BENCH_PATH="$<TARGET_FILE:herdbench-bench>")
 
 # One test binary per source folder: tests/<folder>/*_test.cc.
 function(herdbench_add_test_folder folder)
@@ -31,4 +32,20 @@ herdbench_add_test_folder(cli nlohmann_json::nlohmann_json)
 if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.
   add_dependencies(herdbench_cli_tests herdbench)
+endif()
+herdbench_add_test_folder(gate herdbench_tools nlohmann_json::nlohmann_json)
+herdbench_add_test_folder(compare herdbench_tools)
+if(TARGET herdbench_compare_tests)
+  # The exit-code tests run the real command.
+  add_dependencies(herdbench_compare_tests herdbench)
+endif()
+herdbench_add_test_folder(bench herdbench_tools)
+if(TARGET herdbench_bench_tests)
+  # suite_binary_test runs the real herdbench-bench.
+  add_dependencies(herdbench_bench_tests herdbench-bench)
+endif()
+herdbench_add_test_folder(report herdbench_tools nlohmann_json::nlohmann_json)
+if(TARGET herdbench_report_tests)
+  # report_cli_test runs the real command.
+  add_dependencies(herdbench_report_tests herdbench)
 endif()

@@ -72,7 +72,7 @@ void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
     std::sort(times.begin(), times.end());
     const double median = times[times.size() / 2];
     std::fprintf(out_, " %10.4g %s", median, UnitName(last->time_unit));
-    for (const char* key : {"success", "success_rate", "k_mean", "iterations"}) {
+    for (const char* key : {"success", "success_rate", "k_mean", "solver_iterations"}) {
       const auto it = last->counters.find(key);
       if (it != last->counters.end()) {
         std::fprintf(out_, "  %s=%.4g", key, it->second.value);

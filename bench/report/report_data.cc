@@ -124,7 +124,7 @@ double PerformanceProfile::Fraction(const std::string& solver,
   const auto it = ratio.find(solver);
   if (it == ratio.end() || it->second.empty()) return 0.0;
   int within = 0;
-  for (double r : it->second) within += r <= factor ? 1 : 0;
+  for (double r : it->second) within += std::isfinite(r) && r <= factor ? 1 : 0;
   return static_cast<double>(within) / static_cast<double>(it->second.size());
 }
 

@@ -73,7 +73,7 @@ struct PerformanceProfile {
   std::vector<std::string> problems;  ///< "table1-inverse T=10 ms", ...
   /// ratio[solver][problem] (>= 1, or +inf).
   std::map<std::string, std::vector<double>> ratio;
-  /// Fraction of problems with ratio <= factor.
+  /// Fraction of problems solved (finite ratio) with ratio <= factor.
   double Fraction(const std::string& solver, double factor) const;
 };
 PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index);

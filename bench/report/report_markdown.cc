@@ -251,7 +251,7 @@ std::string Replay(const ResultsIndex& index) {
       out += Row({"`" + solver + "`", Us(s.Get("tau_median")),
                   Us(s.Get("tau_sgm")), Us(s.Get("tau_mean")),
                   Ratio(s.Get("tau_sgm") / fastest),
-                  Num(s.Get("success_rate")), Num(s.Get("iterations")),
+                  Num(s.Get("success_rate")), Num(s.Get("solver_iterations")),
                   Num(s.Get("residual_evals")), Num(s.Get("jacobian_evals"))});
     }
     out += "\n";
@@ -354,7 +354,7 @@ std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
           index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
                     ",n:" + std::to_string(n));
       if (!s.ok) {
-        row.push_back(s.present ? "n/a (" + s.error + ")" : "missing");
+        row.push_back(NotRun(s));
         continue;
       }
       const double rate = s.Get("success_rate");
@@ -397,8 +397,8 @@ std::string WrapperOverhead(const ResultsIndex& index) {
       continue;
     }
     out += Row({"`" + backend + "`", Ms(d.real_time_s), Ms(w.real_time_s),
-                Ratio(w.real_time_s / d.real_time_s), Num(d.Get("iterations")),
-                Num(w.Get("iterations")), Num(d.Get("success_rate")),
+                Ratio(w.real_time_s / d.real_time_s), Num(d.Get("solver_iterations")),
+                Num(w.Get("solver_iterations")), Num(d.Get("success_rate")),
                 Num(w.Get("success_rate"))});
   }
   return out + "\n";

@@ -18,10 +18,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 namespace herdbench::results {
 
@@ -231,7 +232,8 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     // C: " prefix: its position refers to the rewritten text.
     std::string message = e.what();
     const auto column = message.find("column ");
-    const auto colon = message.find(": ", column == std::string::npos ? 0 : column);
+    const auto colon =
+        message.find(": ", column == std::string::npos ? 0 : column);
     if (colon != std::string::npos) message = message.substr(colon + 2);
     error_message_ = message;
     return false;
@@ -272,7 +274,10 @@ std::string Describe(const Json& v) {
   if (v.is_number_float() && !std::isfinite(v.get<double>())) {
     const double d = v.get<double>();
     return std::string("a number (") +
-           (std::isnan(d) ? "NaN" : d > 0 ? "Infinity" : "-Infinity") + ")";
+           (std::isnan(d) ? "NaN"
+            : d > 0       ? "Infinity"
+                          : "-Infinity") +
+           ")";
   }
   std::string text = v.dump();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
@@ -315,7 +320,8 @@ class EntryReader {
   bool Bool(const char* key, bool fallback) const {
     const Json* v = Find(key);
     if (v == nullptr) return fallback;
-    if (!v->is_boolean()) Fail(key, "expected true or false, got " + Describe(*v));
+    if (!v->is_boolean())
+      Fail(key, "expected true or false, got " + Describe(*v));
     return v->get<bool>();
   }
   long Integer(const char* key, long fallback) const {
@@ -338,8 +344,10 @@ class EntryReader {
   double NumberValue(const Json& v, const std::string& key) const {
     if (v.is_null()) return kNaN;
     if (v.is_number()) return v.get<double>();
-    Fail(key, "expected a number (NaN, Infinity, -Infinity or null allowed), "
-              "got " + Describe(v));
+    Fail(key,
+         "expected a number (NaN, Infinity, -Infinity or null allowed), "
+         "got " +
+             Describe(v));
   }
 
  private:
@@ -351,13 +359,29 @@ class EntryReader {
 // The fixed fields Google Benchmark 1.7.1 writes in a benchmark entry
 // (json_reporter.cc); every other key is a user counter.
 const std::set<std::string>& KnownFields() {
-  static const std::set<std::string> fields = {
-      "name", "family_index", "per_family_instance_index", "run_name",
-      "run_type", "repetitions", "repetition_index", "threads",
-      "aggregate_name", "aggregate_unit", "error_occurred", "error_message",
-      "iterations", "real_time", "cpu_time", "time_unit", "label", "big_o",
-      "cpu_coefficient", "real_coefficient", "rms", "allocs_per_iter",
-      "max_bytes_used"};
+  static const std::set<std::string> fields = {"name",
+                                               "family_index",
+                                               "per_family_instance_index",
+                                               "run_name",
+                                               "run_type",
+                                               "repetitions",
+                                               "repetition_index",
+                                               "threads",
+                                               "aggregate_name",
+                                               "aggregate_unit",
+                                               "error_occurred",
+                                               "error_message",
+                                               "iterations",
+                                               "real_time",
+                                               "cpu_time",
+                                               "time_unit",
+                                               "label",
+                                               "big_o",
+                                               "cpu_coefficient",
+                                               "real_coefficient",
+                                               "rms",
+                                               "allocs_per_iter",
+                                               "max_bytes_used"};
   return fields;
 }
 
@@ -372,9 +396,9 @@ double SecondsPerUnit(const std::string& unit) {
 BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
                          const std::string& source) {
   if (!j.is_object()) {
-    throw ResultsError(source, path,
-                       "expected a benchmark entry (an object), got " +
-                           Describe(j));
+    throw ResultsError(
+        source, path,
+        "expected a benchmark entry (an object), got " + Describe(j));
   }
   const EntryReader r(j, path, source);
   BenchmarkEntry e;
@@ -383,8 +407,8 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
   e.name = r.String("name", "");
   e.run_type = r.String("run_type", "iteration");
   if (e.run_type != "iteration" && e.run_type != "aggregate") {
-    r.Fail("run_type",
-           "expected \"iteration\" or \"aggregate\", got \"" + e.run_type + "\"");
+    r.Fail("run_type", "expected \"iteration\" or \"aggregate\", got \"" +
+                           e.run_type + "\"");
   }
   e.aggregate_name = r.String("aggregate_name", "");
   r.String("aggregate_unit", "");
@@ -492,8 +516,7 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
   const RewrittenText rewritten = RewriteNonFinite(text);
   DomBuilder builder(rewritten.nulls);
   if (!Json::sax_parse(rewritten.text, &builder)) {
-    const std::size_t at =
-        OriginalOffset(rewritten, builder.error_position());
+    const std::size_t at = OriginalOffset(rewritten, builder.error_position());
     // The library reports the byte after the offending one (1-based).
     throw ResultsError(
         source, "",
@@ -533,9 +556,9 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
                        "(Google Benchmark JSON output)");
   }
   if (!benchmarks->is_array()) {
-    throw ResultsError(source, "benchmarks",
-                       "expected an array of benchmark entries, got " +
-                           Describe(*benchmarks));
+    throw ResultsError(
+        source, "benchmarks",
+        "expected an array of benchmark entries, got " + Describe(*benchmarks));
   }
   for (std::size_t i = 0; i < benchmarks->size(); ++i) {
     results.entries.push_back(ReadEntry(

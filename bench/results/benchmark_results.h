@@ -52,7 +52,7 @@ struct BenchmarkEntry {
   double iterations = 0;  ///< the fixed field (benchmark loop iterations)
   /// In time_unit; NaN when absent from the entry.
   double real_time = 0, cpu_time = 0;
-  std::string time_unit = "ns";  ///< "ns", "us", "ms" or "s"
+  std::string time_unit = "ns";            ///< "ns", "us", "ms" or "s"
   double real_time_s = 0, cpu_time_s = 0;  ///< the same, in seconds
   std::string label;
   /// Every key that is not a known Google Benchmark field, as a number

@@ -32,6 +32,7 @@ SuiteConfig DefaultSuiteConfig(bool quick) {
   c.quick = quick;
   c.repetitions = quick ? 1 : 3;
   c.closed_loop_repetitions = quick ? 1 : 3;
+  c.replay_stride = quick ? 5 : 1;
   c.min_time = quick ? 0.05 : 0.2;
   c.iteration_cap = 1000;
   c.solvers = RegisteredSolverNames();
@@ -113,6 +114,8 @@ void AddSuiteContext(const SuiteConfig& config) {
                               std::to_string(config.closed_loop_repetitions));
   benchmark::AddCustomContext("suite_min_time_s",
                               std::to_string(config.min_time));
+  benchmark::AddCustomContext("replay_stride",
+                              std::to_string(config.replay_stride));
   benchmark::AddCustomContext("iteration_cap",
                               std::to_string(config.iteration_cap));
   std::string solvers;

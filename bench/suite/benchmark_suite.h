@@ -43,6 +43,8 @@ struct SuiteConfig {
   /// Safety cap on iterations per solve where the protocol removes k_max
   /// (Table II closed loops, replay, scaling).
   int iteration_cap = 1000;
+  /// replay/: solve every replay_stride-th recorded sample (1 = all 2000).
+  int replay_stride = 1;
   /// Backends to benchmark (default: every registered one).
   std::vector<std::string> solvers;
 };

@@ -77,8 +77,10 @@ void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
   }
   ExperimentResult result;
   for (auto _ : state) {
+    // The result feeds the counters below, so the run cannot be optimised
+    // away. (No DoNotOptimize on a double here: with GCC 12, 1.7.1's "+r,m"
+    // constraint garbled the value it was given.)
     result = RunExperiment(scenario);
-    benchmark::DoNotOptimize(result.metrics.final_error_norm);
   }
   SetCounters(state, scenario, result);
   state.SetLabel(result.solver_library);

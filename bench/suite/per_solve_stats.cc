@@ -28,7 +28,7 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
     log_sum += std::log(t + kTauShift);
   }
   auto& c = state.counters;
-  c["iterations"] = iterations_ / n;
+  c["solver_iterations"] = iterations_ / n;
   c["residual_evals"] = residual_evals_ / n;
   c["jacobian_evals"] = jacobian_evals_ / n;
   c["success_rate"] = converged_ / n;

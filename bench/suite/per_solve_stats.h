@@ -23,7 +23,7 @@ class PerSolveStats {
   void Add(const SolveReport& report, double tau);
   std::size_t solves() const { return tau_.size(); }
 
-  /// Sets iterations, residual_evals, jacobian_evals (means per solve),
+  /// Sets solver_iterations, residual_evals, jacobian_evals (means per solve),
   /// success_rate, tau_mean, tau_median, tau_sgm (seconds), solves.
   void SetCounters(benchmark::State& state) const;
 

@@ -4,9 +4,12 @@
 // One benchmark iteration is one pass over the sequence; the manual time is
 // the sum of the solve calls only (SetSample and bookkeeping excluded).
 // Budget: the scenario's tolerances with k_max removed (iteration cap).
+// SuiteConfig::replay_stride > 1 (quick runs) solves every stride-th sample
+// only, still in order from their recorded warm starts.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "bench/suite/benchmark_suite.h"
@@ -19,7 +22,8 @@ namespace herdbench::bench {
 namespace {
 
 void RunReplay(benchmark::State& state, const std::string& stem,
-               const std::string& solver_name, int iteration_cap) {
+               const std::string& solver_name, int iteration_cap,
+               int stride) {
   const ReferenceSequence* seq = nullptr;
   std::unique_ptr<HerdingProblem> problem;
   std::unique_ptr<RootSolver> solver;
@@ -48,7 +52,8 @@ void RunReplay(benchmark::State& state, const std::string& stem,
   for (auto _ : state) {
     solver->ResetWarmState();
     double pass_time = 0;
-    for (const RecordedSample& s : seq->samples) {
+    for (std::size_t k = 0; k < seq->samples.size(); k += stride) {
+      const RecordedSample& s = seq->samples[k];
       problem->SetSample(s.x, s.t);
       u = s.u;
       const auto t0 = std::chrono::steady_clock::now();
@@ -73,7 +78,8 @@ int RegisterReplayBenchmarks(const SuiteConfig& config) {
     for (const std::string& solver : config.solvers) {
       const std::string name = std::string("replay/") + stem + "/" + solver;
       benchmark::RegisterBenchmark(name.c_str(), RunReplay, std::string(stem),
-                                   solver, config.iteration_cap)
+                                   solver, config.iteration_cap,
+                                   std::max(1, config.replay_stride))
           ->UseManualTime()
           ->MinTime(config.min_time)
           ->Repetitions(config.repetitions)

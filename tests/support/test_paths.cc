@@ -22,6 +22,14 @@ std::string CliPath() {
 #endif
 }
 
+std::string BenchBinaryPath() {
+#ifdef HERDBENCH_BENCH_PATH
+  return HERDBENCH_BENCH_PATH;
+#else
+  return "herdbench-bench";
+#endif
+}
+
 std::string MakeTempDir(const std::string& tag) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() /

@@ -10,6 +10,9 @@ std::string SourcePath(const std::string& relative);
 /// Absolute path of the built `herdbench` command.
 std::string CliPath();
 
+/// Absolute path of the built `herdbench-bench` (the Google Benchmark suite).
+std::string BenchBinaryPath();
+
 /// A fresh, empty temporary folder for one test (removed by the caller if it
 /// wants; kept on failure for inspection).
 std::string MakeTempDir(const std::string& tag);

@@ -1,0 +1,495 @@
+#include "bench/compare/compare_results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+namespace herdbench::compare {
+namespace {
+
+using results::BenchmarkEntry;
+using results::BenchmarkResults;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Relative slack of the deterministic means (per-solve averages repeat run
+// to run up to the order of floating-point summation).
+constexpr double kMeanSlack = 1e-9;
+// At most this many repetition values are quoted in a warning.
+constexpr std::size_t kQuotedValues = 6;
+
+enum class Direction { kHigherIsWorse, kLowerIsWorse, kFinalError };
+
+struct DeterministicMetric {
+  const char* name;
+  Direction direction;
+  bool mean;  // compared within kMeanSlack (else exactly)
+};
+
+constexpr DeterministicMetric kDeterministicMetrics[] = {
+    {"solver_iterations", Direction::kHigherIsWorse, true},
+    // Files whose counter shares Google Benchmark's "iterations" field name.
+    {"iterations", Direction::kHigherIsWorse, true},
+    {"residual_evals", Direction::kHigherIsWorse, true},
+    {"jacobian_evals", Direction::kHigherIsWorse, true},
+    {"k_mean", Direction::kHigherIsWorse, true},
+    {"k_max_seen", Direction::kHigherIsWorse, false},
+    {"failures", Direction::kHigherIsWorse, false},
+    {"success", Direction::kLowerIsWorse, false},
+    {"success_rate", Direction::kLowerIsWorse, true},
+    {"final_error_max", Direction::kFinalError, false},
+};
+
+constexpr char kInstructions[] = "instructions";
+constexpr char kDeadlineMisses[] = "deadline_misses";
+
+// ---- Formatting ------------------------------------------------------------
+
+std::string Printf(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string FormatValue(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return Printf("%.0f", v);
+  return Printf("%.10g", v);
+}
+
+std::string FormatSeconds(double s) {
+  if (std::isnan(s)) return "NaN";
+  if (std::isinf(s)) return s > 0 ? "Infinity" : "-Infinity";
+  const double a = std::fabs(s);
+  if (a == 0) return "0 s";
+  if (a < 1e-6) return Printf("%.4g ns", s * 1e9);
+  if (a < 1e-3) return Printf("%.4g us", s * 1e6);
+  if (a < 1) return Printf("%.4g ms", s * 1e3);
+  return Printf("%.4g s", s);
+}
+
+/// Relative change in percent; the absolute difference when the baseline
+/// is 0; "n/a" when either value is not finite.
+std::string FormatChange(double b, double c) {
+  if (!std::isfinite(b) || !std::isfinite(c)) return b == c ? "0" : "n/a";
+  if (b == c) return "0";
+  if (b == 0) return Printf("%+.6g", c - b);
+  return Printf("%+.3g %%", 100.0 * (c - b) / std::fabs(b));
+}
+
+std::string FormatP(double p) {
+  return Printf("%.2g", p);
+}
+
+std::string FormatDelta(double d) {
+  return Printf("%+.2f", d);
+}
+
+std::string ErrorText(const std::vector<const BenchmarkEntry*>& reps) {
+  for (const BenchmarkEntry* e : reps) {
+    if (e->error_occurred) {
+      return "error: " + (e->error_message.empty() ? std::string("(no message)")
+                                                   : e->error_message);
+    }
+  }
+  return "error";
+}
+
+// ---- Values -----------------------------------------------------------------
+
+bool SameValue(double a, double b, bool mean) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  if (a == b) return true;
+  return mean && std::isfinite(a) && std::isfinite(b) &&
+         std::fabs(a - b) <= kMeanSlack * std::max(std::fabs(a), std::fabs(b));
+}
+
+/// Median of the non-NaN values; NaN when there are none.
+double Median(std::vector<double> values) {
+  values.erase(std::remove_if(values.begin(), values.end(),
+                              [](double v) { return std::isnan(v); }),
+               values.end());
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 == 1 ? values[mid]
+                                : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+/// One side of a matched benchmark.
+struct Side {
+  std::vector<const BenchmarkEntry*> all;  // every repetition
+  std::vector<const BenchmarkEntry*> ok;   // the successful ones
+
+  bool Has(const std::string& counter) const {
+    return !ok.empty() && ok.front()->counters.count(counter) > 0;
+  }
+  double First(const std::string& counter) const {
+    return ok.front()->Counter(counter, kNaN);
+  }
+  std::vector<double> Values(const std::string& counter) const {
+    std::vector<double> v;
+    for (const BenchmarkEntry* e : ok) v.push_back(e->Counter(counter, kNaN));
+    return v;
+  }
+  std::vector<double> RealTimes() const {
+    std::vector<double> v;
+    for (const BenchmarkEntry* e : ok) v.push_back(e->real_time_s);
+    return v;
+  }
+};
+
+Side MakeSide(const BenchmarkResults& r, const std::string& name) {
+  Side s;
+  s.all = r.Repetitions(name);
+  for (const BenchmarkEntry* e : s.all) {
+    if (!e->error_occurred) s.ok.push_back(e);
+  }
+  return s;
+}
+
+/// Base names that have at least one per-repetition entry, in file order.
+std::vector<std::string> RepeatedBenchmarks(const BenchmarkResults& r) {
+  if (r.entries.empty()) {
+    throw results::ResultsError(
+        r.source, "benchmarks",
+        "empty; expected the benchmark entries of a Google Benchmark run");
+  }
+  std::vector<std::string> names;
+  for (const std::string& name : r.BaseNames()) {
+    if (!r.Repetitions(name).empty()) names.push_back(name);
+  }
+  if (names.empty()) {
+    throw results::ResultsError(
+        r.source, "benchmarks",
+        "no per-repetition entries (run_type \"iteration\"), only "
+        "aggregates; expected the repetitions (do not use "
+        "--benchmark_report_aggregates_only)");
+  }
+  return names;
+}
+
+// ---- Rows -------------------------------------------------------------------
+
+class BenchmarkComparison {
+ public:
+  BenchmarkComparison(const std::string& name, const Side& base,
+                      const Side& cur, const CompareOptions& options,
+                      ComparisonResult& out)
+      : name_(name), base_(base), cur_(cur), options_(options), out_(out) {}
+
+  void Run() {
+    NameCollisions();
+    if (!Status()) return;
+    for (const DeterministicMetric& m : kDeterministicMetrics) {
+      Deterministic(m);
+    }
+    Instructions();
+    DeadlineMisses();
+    if (!base_.Has(kInstructions) && !cur_.Has(kInstructions)) WallTime();
+  }
+
+ private:
+  ComparisonRow& Add(const std::string& metric, Gate gate, Verdict verdict,
+                     double b, double c, const std::string& note) {
+    ComparisonRow row;
+    row.benchmark = name_;
+    row.metric = metric;
+    row.gate = gate;
+    row.verdict = verdict;
+    row.baseline_value = b;
+    row.current_value = c;
+    row.baseline = FormatValue(b);
+    row.current = FormatValue(c);
+    row.change = FormatChange(b, c);
+    row.note = note;
+    out_.rows.push_back(row);
+    return out_.rows.back();
+  }
+
+  ComparisonRow& AddStatus(Gate gate, Verdict verdict, const std::string& b,
+                           const std::string& c, const std::string& note) {
+    ComparisonRow& row = Add("status", gate, verdict, kNaN, kNaN, note);
+    row.baseline = b;
+    row.current = c;
+    row.change = "";
+    return row;
+  }
+
+  void NameCollisions() {
+    for (const Side* side : {&base_, &cur_}) {
+      std::set<std::string> run_names;
+      for (const BenchmarkEntry* e : side->all) run_names.insert(e->run_name);
+      if (run_names.size() < 2) continue;
+      std::string list;
+      for (const std::string& n : run_names) {
+        list += (list.empty() ? "" : ", ") + n;
+      }
+      ComparisonRow& row =
+          AddStatus(Gate::kOther, Verdict::kWarning, "", "",
+                    std::string(side == &base_ ? "baseline" : "current") +
+                        ": several runs share this base name (" + list +
+                        "); their repetitions are pooled");
+      row.metric = "name";
+    }
+  }
+
+  /// Error status rows; false when there is nothing further to compare.
+  bool Status() {
+    const bool base_ok = !base_.ok.empty(), cur_ok = !cur_.ok.empty();
+    if (!base_ok && !cur_ok) {
+      AddStatus(Gate::kErrored, Verdict::kUnchanged, ErrorText(base_.all),
+                ErrorText(cur_.all), "errored on both sides");
+      return false;
+    }
+    if (base_ok && !cur_ok) {
+      AddStatus(Gate::kErrored, Verdict::kRegression, "ok", ErrorText(cur_.all),
+                "every repetition errored: the benchmark stopped working");
+      return false;
+    }
+    if (!base_ok && cur_ok) {
+      AddStatus(Gate::kErrored, Verdict::kNewData, ErrorText(base_.all), "ok",
+                "errored in the baseline, works now: nothing to compare");
+      return false;
+    }
+    for (const Side* side : {&base_, &cur_}) {
+      if (side->ok.size() == side->all.size()) continue;
+      const int errored = static_cast<int>(side->all.size() - side->ok.size());
+      AddStatus(Gate::kOther, Verdict::kWarning,
+                side == &base_ ? ErrorText(side->all) : "ok",
+                side == &cur_ ? ErrorText(side->all) : "ok",
+                std::to_string(errored) + " of " +
+                    std::to_string(side->all.size()) + " " +
+                    (side == &base_ ? "baseline" : "current") +
+                    " repetitions errored; the successful ones are compared");
+    }
+    return true;
+  }
+
+  void Disagreement(const Side& side, const char* which,
+                    const DeterministicMetric& m) {
+    const std::vector<double> values = side.Values(m.name);
+    bool disagree = false;
+    for (double v : values) disagree |= !SameValue(values.front(), v, m.mean);
+    if (!disagree) return;
+    std::string list;
+    for (std::size_t i = 0; i < values.size() && i < kQuotedValues; ++i) {
+      list += (i ? ", " : "") + FormatValue(values[i]);
+    }
+    if (values.size() > kQuotedValues) list += ", ...";
+    Add(m.name, Gate::kDeterministic, Verdict::kWarning, base_.First(m.name),
+        cur_.Has(m.name) ? cur_.First(m.name) : kNaN,
+        std::string(which) + " repetitions disagree (" + list +
+            "); the first successful one is compared");
+  }
+
+  /// NaN handling shared by the gated metrics; true when a row was added.
+  bool NotANumber(const std::string& metric, Gate gate, double b, double c) {
+    if (!std::isnan(b) && !std::isnan(c)) return false;
+    if (std::isnan(b) && std::isnan(c)) {
+      Add(metric, gate, Verdict::kUnchanged, b, c, "NaN on both sides");
+    } else {
+      Add(metric, gate, Verdict::kNotAvailable, b, c,
+          std::string("NaN in ") +
+              (std::isnan(b) ? "the baseline" : "current") + ": no verdict");
+    }
+    return true;
+  }
+
+  void Deterministic(const DeterministicMetric& m) {
+    if (!base_.Has(m.name)) return;  // new counters are not gated
+    if (!cur_.Has(m.name)) {
+      Add(m.name, Gate::kDeterministic, Verdict::kWarning, base_.First(m.name),
+          kNaN, "counter missing in current");
+      return;
+    }
+    Disagreement(base_, "baseline", m);
+    Disagreement(cur_, "current", m);
+    const double b = base_.First(m.name), c = cur_.First(m.name);
+    if (NotANumber(m.name, Gate::kDeterministic, b, c)) return;
+    Verdict verdict = Verdict::kUnchanged;
+    std::string note;
+    switch (m.direction) {
+      case Direction::kHigherIsWorse:
+        if (!SameValue(b, c, m.mean)) {
+          verdict = c > b ? Verdict::kRegression : Verdict::kImprovement;
+        }
+        note = "higher is worse";
+        break;
+      case Direction::kLowerIsWorse:
+        if (!SameValue(b, c, m.mean)) {
+          verdict = c < b ? Verdict::kRegression : Verdict::kImprovement;
+        }
+        note = "lower is worse";
+        break;
+      case Direction::kFinalError: {
+        const double tol = options_.final_error_tolerance;
+        if (c > b + tol) verdict = Verdict::kRegression;
+        if (c < b - tol) verdict = Verdict::kImprovement;
+        note = "higher is worse beyond " + Printf("%g", tol) + " m";
+        break;
+      }
+    }
+    if (verdict != Verdict::kUnchanged) {
+      Add(m.name, Gate::kDeterministic, verdict, b, c, note);
+    }
+  }
+
+  void Instructions() {
+    if (!base_.Has(kInstructions)) return;
+    if (!cur_.Has(kInstructions)) {
+      Add(kInstructions, Gate::kInstructions, Verdict::kWarning,
+          Median(base_.Values(kInstructions)), kNaN,
+          "counter missing in current");
+      return;
+    }
+    const double b = Median(base_.Values(kInstructions));
+    const double c = Median(cur_.Values(kInstructions));
+    if (NotANumber(kInstructions, Gate::kInstructions, b, c)) return;
+    const double t = options_.threshold_instructions;
+    Verdict verdict = Verdict::kUnchanged;
+    if (c > b * (1 + t)) verdict = Verdict::kRegression;
+    if (c < b * (1 - t)) verdict = Verdict::kImprovement;
+    if (verdict != Verdict::kUnchanged) {
+      Add(kInstructions, Gate::kInstructions, verdict, b, c,
+          "threshold " + Printf("%g", 100 * t) + " %");
+    }
+  }
+
+  void DeadlineMisses() {
+    if (!base_.Has(kDeadlineMisses) || !cur_.Has(kDeadlineMisses)) return;
+    const double b = base_.First(kDeadlineMisses);
+    const double c = cur_.First(kDeadlineMisses);
+    if (SameValue(b, c, false)) return;
+    Add(kDeadlineMisses, Gate::kOther, Verdict::kReported, b, c,
+        "not gated: depends on wall time");
+  }
+
+  void WallTime() {
+    const std::vector<double> b = base_.RealTimes(), c = cur_.RealTimes();
+    const MannWhitneyResult test = MannWhitneyU(b, c);
+    const double mb = Median(b), mc = Median(c);
+    const std::string sizes = std::to_string(test.n_a) + " vs " +
+                              std::to_string(test.n_b) + " repetitions";
+    std::string note;
+    Verdict verdict = Verdict::kUnchanged;
+    const bool reachable =
+        test.possible &&
+        SmallestTwoSidedPValue(test.n_a, test.n_b) < options_.alpha;
+    if (!reachable) ++out_.underpowered;
+    if (!test.possible) {
+      note = "U test not possible with " + sizes + " (needs 2 per side)";
+    } else {
+      const bool significant = test.p_value < options_.alpha;
+      if (significant) {
+        verdict = Verdict::kReported;
+        note = test.cliffs_delta > 0 ? "slower" : "faster";
+      } else {
+        note = "no significant change";
+      }
+      note += ", p = " + FormatP(test.p_value) +
+              (test.exact ? " (exact)" : " (normal approx.)") +
+              ", Cliff's delta " + FormatDelta(test.cliffs_delta) + ", " +
+              sizes;
+      if (!reachable) {
+        note += "; p < " + Printf("%g", options_.alpha) +
+                " is not reachable with so few";
+      }
+      note += "; not gated";
+    }
+    ComparisonRow& row =
+        Add("real_time", Gate::kWallTime, verdict, mb, mc, note);
+    row.baseline = FormatSeconds(mb) + " (median)";
+    row.current = FormatSeconds(mc) + " (median)";
+    row.test = test;
+  }
+
+  const std::string& name_;
+  const Side& base_;
+  const Side& cur_;
+  const CompareOptions& options_;
+  ComparisonResult& out_;
+};
+
+void ContextWarning(const BenchmarkResults& baseline,
+                    const BenchmarkResults& current, const std::string& key,
+                    ComparisonResult& out) {
+  const auto b = baseline.context.find(key), c = current.context.find(key);
+  const std::string bt =
+      b == baseline.context.end() ? "(absent)" : "\"" + b->second + "\"";
+  const std::string ct =
+      c == current.context.end() ? "(absent)" : "\"" + c->second + "\"";
+  if (bt == ct) return;
+  out.warnings.push_back("context \"" + key + "\" differs (baseline " + bt +
+                         ", current " + ct +
+                         "): the numbers are not comparable");
+}
+
+std::string Setup(const BenchmarkResults& r) {
+  std::string text;
+  for (const char* key :
+       {"suite_mode", "iteration_cap", "herdbench_commit", "machine", "date"}) {
+    const auto it = r.context.find(key);
+    if (it == r.context.end()) continue;
+    text += (text.empty() ? "" : ", ") + std::string(key) + " " + it->second;
+  }
+  return text;
+}
+
+}  // namespace
+
+int ComparisonResult::Count(Verdict verdict) const {
+  int n = 0;
+  for (const ComparisonRow& row : rows) n += row.verdict == verdict;
+  if (verdict == Verdict::kWarning) n += static_cast<int>(warnings.size());
+  return n;
+}
+
+int ComparisonResult::Regressions(Gate gate) const {
+  int n = 0;
+  for (const ComparisonRow& row : rows) {
+    n += row.verdict == Verdict::kRegression && row.gate == gate;
+  }
+  return n;
+}
+
+ComparisonResult CompareBenchmarkResults(const BenchmarkResults& baseline,
+                                         const BenchmarkResults& current,
+                                         const CompareOptions& options) {
+  ComparisonResult out;
+  out.baseline_source = baseline.source;
+  out.current_source = current.source;
+  out.baseline_setup = Setup(baseline);
+  out.current_setup = Setup(current);
+  const std::vector<std::string> base_names = RepeatedBenchmarks(baseline);
+  const std::vector<std::string> cur_names = RepeatedBenchmarks(current);
+  const std::set<std::string> base_set(base_names.begin(), base_names.end());
+  const std::set<std::string> cur_set(cur_names.begin(), cur_names.end());
+  std::vector<std::string> matched;
+  for (const std::string& name : base_names) {
+    (cur_set.count(name) ? matched : out.removed).push_back(name);
+  }
+  for (const std::string& name : cur_names) {
+    if (base_set.count(name) == 0) out.added.push_back(name);
+  }
+  if (matched.empty()) {
+    throw results::ResultsError(
+        current.source, "benchmarks",
+        "no benchmark in common with " + baseline.source +
+            "; expected the same benchmark names (e.g. '" + base_names.front() +
+            "' in the baseline, '" + cur_names.front() + "' here)");
+  }
+  out.matched = static_cast<int>(matched.size());
+  ContextWarning(baseline, current, "suite_mode", out);
+  ContextWarning(baseline, current, "iteration_cap", out);
+  ContextWarning(baseline, current, "replay_stride", out);
+  for (const std::string& name : matched) {
+    const Side base = MakeSide(baseline, name), cur = MakeSide(current, name);
+    BenchmarkComparison(name, base, cur, options, out).Run();
+  }
+  return out;
+}
+
+}  // namespace herdbench::compare

@@ -1,0 +1,197 @@
+// direct/ceres-tiny and direct/ceres: Ceres Solver 2.1 called directly,
+// configured as solvers/ceres_tiny_root_solver.cc and
+// solvers/ceres_root_solver.cc with their default options.
+
+#include "bench/suite/direct_call.h"
+
+#if HERDBENCH_HAVE_CERES
+#include <ceres/ceres.h>
+#include <ceres/tiny_solver.h>
+
+#include <algorithm>
+#include <vector>
+#endif
+
+namespace herdbench::bench {
+
+#if HERDBENCH_HAVE_CERES
+namespace {
+
+// ---- ceres-tiny: ceres::TinySolver on 1/2 ||h||^2 ------------------------
+// As the backend: compile-time sizes where it has them (the 10x10 system of
+// the Table I scenarios), cost_threshold = 1/2 tol^2, function_tolerance = 0,
+// gradient_tolerance = 1e-14, initial radius 1e4, max_num_iterations =
+// max_iterations + 1, parameter_tolerance = step_tolerance / (||u_in|| + 1)
+// per solve; iterations = linear solves.
+
+template <int M, int N>
+struct TinyFunctor {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = M, NUM_PARAMETERS = N };
+  CountedResidual* residual = nullptr;
+  int NumResiduals() const { return residual->num_equations(); }
+  int NumParameters() const { return residual->num_unknowns(); }
+  bool operator()(const double* x, double* r, double* J) const {
+    return (*residual)(x, r, J);
+  }
+};
+
+template <int M, int N>
+class DirectCeresTiny final : public DirectSolver {
+ public:
+  DirectCeresTiny(HerdingResidual& residual, const CommonOptions& common)
+      : DirectSolver(residual), step_tolerance_(common.step_tolerance) {
+    functor_.residual = &residual_;
+    x_.resize(residual.num_unknowns());
+    auto& o = solver_.options;
+    o.max_num_iterations = common.max_iterations + 1;
+    o.gradient_tolerance = 1e-14;
+    o.function_tolerance = 0.0;
+    o.cost_threshold =
+        0.5 * common.residual_tolerance * common.residual_tolerance;
+    o.initial_trust_region_radius = 1e4;
+  }
+
+  void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
+    residual_.ResetCounts();
+    solver_.options.parameter_tolerance = step_tolerance_ / (u.norm() + 1.0);
+    x_ = u;
+    const auto& summary = solver_.Solve(functor_, &x_);
+    u = x_;
+    // The loop index at a break is the number of linear solves; a loop that
+    // ran out ends one past it.
+    report.iterations = summary.status == Solver::HIT_MAX_ITERATIONS
+                            ? summary.iterations - 1
+                            : summary.iterations;
+    ReportCounts(report);
+  }
+
+ private:
+  using Solver = ceres::TinySolver<TinyFunctor<M, N>>;
+  Solver solver_;
+  TinyFunctor<M, N> functor_;
+  typename Solver::Parameters x_;
+  double step_tolerance_;
+};
+
+// ---- ceres: ceres::Solve, one residual block on one parameter block -----
+// As the backend: DENSE_QR, LEVENBERG_MARQUARDT, SILENT, one thread,
+// max_num_iterations = max_iterations, no time limit, function_tolerance
+// 1e-15, gradient_tolerance 1e-16, parameter_tolerance = step_tolerance /
+// (||u_in|| + 1) per solve, and an iteration callback that ends the solve
+// once 1/2 ||h||^2 <= 1/2 tol^2; iterations = Summary::iterations.size() - 1.
+
+using RowMajorMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// h(u) with Ceres' row-major Jacobian, from the column-major one.
+class HerdingCost final : public ceres::CostFunction {
+ public:
+  explicit HerdingCost(CountedResidual& residual)
+      : residual_(residual),
+        jacobian_(residual.num_equations(), residual.num_unknowns()) {
+    set_num_residuals(residual.num_equations());
+    mutable_parameter_block_sizes()->push_back(residual.num_unknowns());
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const bool want_j = jacobians != nullptr && jacobians[0] != nullptr;
+    if (!residual_(parameters[0], residuals,
+                   want_j ? jacobian_.data() : nullptr)) {
+      return false;
+    }
+    if (want_j) {
+      Eigen::Map<RowMajorMatrix>(jacobians[0], jacobian_.rows(),
+                                 jacobian_.cols()) = jacobian_;
+    }
+    return true;
+  }
+
+ private:
+  CountedResidual& residual_;
+  mutable Eigen::MatrixXd jacobian_;
+};
+
+class StopOnSmallCost final : public ceres::IterationCallback {
+ public:
+  explicit StopOnSmallCost(double cost) : cost_(cost) {}
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& summary) override {
+    return summary.cost <= cost_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                                 : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  double cost_;
+};
+
+class DirectCeres final : public DirectSolver {
+ public:
+  DirectCeres(HerdingResidual& residual, const CommonOptions& common)
+      : DirectSolver(residual),
+        x_(Eigen::VectorXd::Zero(residual.num_unknowns())),
+        stop_(0.5 * common.residual_tolerance * common.residual_tolerance),
+        step_tolerance_(common.step_tolerance) {
+    problem_.AddResidualBlock(new HerdingCost(residual_), nullptr, x_.data());
+    options_.linear_solver_type = ceres::DENSE_QR;
+    options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    options_.logging_type = ceres::SILENT;
+    options_.num_threads = 1;
+    options_.max_num_iterations = common.max_iterations;
+    options_.max_solver_time_in_seconds = 1e9;
+    options_.function_tolerance = 1e-15;
+    options_.gradient_tolerance = 1e-16;
+    options_.callbacks.push_back(&stop_);
+  }
+
+  void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
+    residual_.ResetCounts();
+    options_.parameter_tolerance = step_tolerance_ / (u.norm() + 1.0);
+    x_ = u;
+    ceres::Solve(options_, &problem_, &summary_);
+    if (summary_.IsSolutionUsable()) u = x_;
+    report.iterations =
+        std::max(0, static_cast<int>(summary_.iterations.size()) - 1);
+    ReportCounts(report);
+  }
+
+ private:
+  Eigen::VectorXd x_;  // the parameter block (never resized)
+  StopOnSmallCost stop_;
+  double step_tolerance_;
+  ceres::Problem problem_;  // owns the cost function
+  ceres::Solver::Options options_;
+  ceres::Solver::Summary summary_;
+};
+
+}  // namespace
+
+std::unique_ptr<DirectSolver> MakeDirectCeresTiny(HerdingResidual& residual,
+                                                  const CommonOptions& common) {
+  if (residual.num_equations() == 10 && residual.num_unknowns() == 10) {
+    return std::make_unique<DirectCeresTiny<10, 10>>(residual, common);
+  }
+  return std::make_unique<DirectCeresTiny<Eigen::Dynamic, Eigen::Dynamic>>(
+      residual, common);
+}
+
+std::unique_ptr<DirectSolver> MakeDirectCeres(HerdingResidual& residual,
+                                              const CommonOptions& common) {
+  return std::make_unique<DirectCeres>(residual, common);
+}
+
+#else  // !HERDBENCH_HAVE_CERES
+
+std::unique_ptr<DirectSolver> MakeDirectCeresTiny(HerdingResidual&,
+                                                  const CommonOptions&) {
+  return nullptr;
+}
+std::unique_ptr<DirectSolver> MakeDirectCeres(HerdingResidual&,
+                                              const CommonOptions&) {
+  return nullptr;
+}
+
+#endif  // HERDBENCH_HAVE_CERES
+
+}  // namespace herdbench::bench

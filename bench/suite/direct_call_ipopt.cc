@@ -1,0 +1,233 @@
+// direct/ipopt: Ipopt 3.11 + MUMPS called directly through a TNLP,
+// configured as solvers/ipopt_root_solver.cc with its default options: the
+// same formulation (square: min 0 s.t. h = 0; wide: min 1/2 ||u - u_k||^2
+// s.t. h = 0, no bounds), the same options (print_level 0, sb, no options
+// file, nlp_scaling_method none, tol = residual_tolerance, constr_viol_tol =
+// acceptable_constr_viol_tol = residual_tolerance / sqrt(m), max_iter =
+// max_iterations, exact Hessian, mumps_mem_percent 100), the same exact
+// Hessian (forward differences of the analytic J^T lambda, step 1e-7
+// max(1, |u_j|)), OptimizeTNLP once and ReOptimizeTNLP afterwards.
+// Iterations = Ipopt's iteration count.
+
+#include "bench/suite/direct_call.h"
+
+#if HERDBENCH_HAVE_IPOPT
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#endif
+
+namespace herdbench::bench {
+
+#if HERDBENCH_HAVE_IPOPT
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+constexpr Number kNoBound = 2e19;  // Ipopt reads |bound| >= 1e19 as none
+constexpr double kFdStep = 1e-7;   // the backend's default fd_step
+
+/// h(u) = 0 as a TNLP (dense Jacobian, dense lower-triangle Hessian).
+class HerdingTnlp final : public Ipopt::TNLP {
+ public:
+  explicit HerdingTnlp(CountedResidual& residual)
+      : residual_(residual),
+        m_(residual.num_equations()),
+        n_(residual.num_unknowns()),
+        start_(n_),
+        x_out_(n_),
+        J0_(m_, n_),
+        Jp_(m_, n_),
+        xp_(n_),
+        g0_(n_),
+        H_(n_, n_) {}
+
+  void set_start(const Eigen::Ref<Eigen::VectorXd>& u) { start_ = u; }
+  const Eigen::VectorXd& solution() const { return x_out_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = n_;
+    m = m_;
+    nnz_jac_g = m_ * n_;
+    nnz_h_lag = n_ * (n_ + 1) / 2;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
+                       Number* g_u) override {
+    std::fill(x_l, x_l + n_, -kNoBound);
+    std::fill(x_u, x_u + n_, kNoBound);
+    std::fill(g_l, g_l + m_, 0.0);
+    std::fill(g_u, g_u + m_, 0.0);
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool, Number*, Number*,
+                          Index, bool, Number*) override {
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n_) = start_;
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = wide() ? 0.5 * (Map(x) - start_).squaredNorm() : 0.0;
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    Eigen::Map<Eigen::VectorXd> g(grad, n_);
+    if (wide()) {
+      g = Map(x) - start_;
+    } else {
+      g.setZero();
+    }
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    return residual_(x, g, nullptr);
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow,
+                  Index* jCol, Number* values) override {
+    if (values == nullptr) {  // column-major, like the residual's J
+      for (int k = 0; k < m_ * n_; ++k) {
+        iRow[k] = k % m_;
+        jCol[k] = k / m_;
+      }
+      return true;
+    }
+    return residual_(x, nullptr, values);
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index,
+              const Number* lambda, bool, Index, Index* iRow, Index* jCol,
+              Number* values) override {
+    if (values == nullptr) {  // lower triangle, row by row
+      int k = 0;
+      for (int i = 0; i < n_; ++i) {
+        for (int j = 0; j <= i; ++j, ++k) {
+          iRow[k] = i;
+          jCol[k] = j;
+        }
+      }
+      return true;
+    }
+    if (!ConstraintHessian(x, lambda)) return false;
+    if (wide()) H_.diagonal().array() += obj_factor;
+    int k = 0;
+    for (int i = 0; i < n_; ++i) {
+      for (int j = 0; j <= i; ++j) values[k++] = 0.5 * (H_(i, j) + H_(j, i));
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x,
+                         const Number*, const Number*, Index, const Number*,
+                         const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    if (x != nullptr) x_out_ = Map(x);
+  }
+
+ private:
+  bool wide() const { return m_ < n_; }
+  Eigen::Map<const Eigen::VectorXd> Map(const Number* x) const {
+    return Eigen::Map<const Eigen::VectorXd>(x, n_);
+  }
+
+  /// H_ = sum_i lambda_i nabla^2 h_i(x) by forward differences of J^T lambda
+  /// (zero without an evaluation when lambda = 0).
+  bool ConstraintHessian(const Number* x, const Number* lambda) {
+    H_.setZero();
+    const Eigen::Map<const Eigen::VectorXd> lam(lambda, m_);
+    if (lam.cwiseAbs().maxCoeff() == 0.0) return true;
+    if (!residual_(x, nullptr, J0_.data())) return false;
+    g0_.noalias() = J0_.transpose() * lam;
+    xp_ = Map(x);
+    for (int j = 0; j < n_; ++j) {
+      const double saved = xp_[j];
+      xp_[j] = saved + kFdStep * std::max(1.0, std::abs(saved));
+      const double step = xp_[j] - saved;
+      if (!residual_(xp_.data(), nullptr, Jp_.data())) return false;
+      H_.col(j).noalias() = Jp_.transpose() * lam;
+      H_.col(j) = (H_.col(j) - g0_) / step;
+      xp_[j] = saved;
+    }
+    return true;
+  }
+
+  CountedResidual& residual_;
+  const int m_, n_;
+  Eigen::VectorXd start_, x_out_;
+  Eigen::MatrixXd J0_, Jp_;
+  Eigen::VectorXd xp_, g0_;
+  Eigen::MatrixXd H_;
+};
+
+class DirectIpopt final : public DirectSolver {
+ public:
+  DirectIpopt(HerdingResidual& residual, const CommonOptions& common)
+      : DirectSolver(residual),
+        app_(IpoptApplicationFactory()),
+        tnlp_(new HerdingTnlp(residual_)),
+        tnlp_owner_(tnlp_) {
+    Ipopt::OptionsList& o = *app_->Options();
+    const double viol =
+        common.residual_tolerance / std::sqrt(double(residual.num_equations()));
+    bool ok =
+        o.SetIntegerValue("print_level", 0) && o.SetStringValue("sb", "yes");
+    ok = ok && app_->Initialize("") == Ipopt::Solve_Succeeded;
+    ok = ok && o.SetStringValue("nlp_scaling_method", "none") &&
+         o.SetNumericValue("tol", common.residual_tolerance) &&
+         o.SetNumericValue("constr_viol_tol", viol) &&
+         o.SetNumericValue("acceptable_constr_viol_tol", viol) &&
+         o.SetIntegerValue("max_iter", common.max_iterations) &&
+         o.SetStringValue("hessian_approximation", "exact") &&
+         o.SetIntegerValue("mumps_mem_percent", 100);
+    if (!ok) throw std::runtime_error("ipopt: setup failed");
+  }
+
+  void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
+    residual_.ResetCounts();
+    tnlp_->set_start(u);
+    const Ipopt::ApplicationReturnStatus status =
+        reoptimize_ ? app_->ReOptimizeTNLP(tnlp_owner_)
+                    : app_->OptimizeTNLP(tnlp_owner_);
+    reoptimize_ = status >= Ipopt::Maximum_CpuTime_Exceeded;
+    u = tnlp_->solution();
+    const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics();
+    report.iterations = IsValid(stats) ? stats->IterationCount() : 0;
+    ReportCounts(report);
+  }
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  HerdingTnlp* tnlp_;                        // owned by tnlp_owner_
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp_owner_;  // the argument Ipopt takes
+  bool reoptimize_ = false;  // the previous solve left Ipopt reusable
+};
+
+}  // namespace
+
+std::unique_ptr<DirectSolver> MakeDirectIpopt(HerdingResidual& residual,
+                                              const CommonOptions& common) {
+  return std::make_unique<DirectIpopt>(residual, common);
+}
+
+#else  // !HERDBENCH_HAVE_IPOPT
+
+std::unique_ptr<DirectSolver> MakeDirectIpopt(HerdingResidual&,
+                                              const CommonOptions&) {
+  return nullptr;
+}
+
+#endif  // HERDBENCH_HAVE_IPOPT
+
+}  // namespace herdbench::bench

@@ -1,0 +1,139 @@
+// direct/kinsol: SUNDIALS 6 KINSOL called directly, configured as
+// solvers/kinsol_root_solver.cc with its default options: KIN_LINESEARCH,
+// dense LU (SUNLinSol_Dense) with the analytic Jacobian, msbset = 1 (exact
+// Newton), fnormtol = residual_tolerance / sqrt(m), scsteptol =
+// step_tolerance, mxiter = max_iterations, unit scaling, error messages off.
+// Square systems only. Iterations = KINGetNumNonlinSolvIters.
+
+#include "bench/suite/direct_call.h"
+
+#if HERDBENCH_HAVE_KINSOL
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#endif
+
+namespace herdbench::bench {
+
+#if HERDBENCH_HAVE_KINSOL
+namespace {
+
+class DirectKinsol final : public DirectSolver {
+ public:
+  DirectKinsol(HerdingResidual& residual, const CommonOptions& common)
+      : DirectSolver(residual) {
+    const sunindextype n = residual.num_unknowns();
+    if (residual.num_equations() != n) {
+      throw std::runtime_error("kinsol: square systems only");
+    }
+    if (SUNContext_Create(nullptr, &context_) != 0) Fail("SUNContext_Create");
+    u_ = N_VNew_Serial(n, context_);
+    scale_ = N_VNew_Serial(n, context_);
+    J_ = SUNDenseMatrix(n, n, context_);
+    if (u_ == nullptr || scale_ == nullptr || J_ == nullptr) Fail("alloc");
+    N_VConst(1.0, scale_);
+    linear_solver_ = SUNLinSol_Dense(u_, J_, context_);
+    kinsol_ = KINCreate(context_);
+    if (linear_solver_ == nullptr || kinsol_ == nullptr) Fail("create");
+    Check(KINSetErrFile(kinsol_, nullptr), "KINSetErrFile");
+    Check(KINInit(kinsol_, &Residual, u_), "KINInit");
+    Check(KINSetUserData(kinsol_, this), "KINSetUserData");
+    Check(KINSetLinearSolver(kinsol_, linear_solver_, J_),
+          "KINSetLinearSolver");
+    Check(KINSetJacFn(kinsol_, &Jacobian), "KINSetJacFn");
+    Check(KINSetMaxSetupCalls(kinsol_, 1), "KINSetMaxSetupCalls");
+    Check(KINSetFuncNormTol(kinsol_,
+                            common.residual_tolerance / std::sqrt(double(n))),
+          "KINSetFuncNormTol");
+    Check(
+        KINSetScaledStepTol(kinsol_, common.step_tolerance > 0
+                                         ? common.step_tolerance
+                                         : std::numeric_limits<double>::min()),
+        "KINSetScaledStepTol");
+    Check(KINSetNumMaxIters(kinsol_, common.max_iterations),
+          "KINSetNumMaxIters");
+  }
+
+  ~DirectKinsol() override { Free(); }
+
+  void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
+    residual_.ResetCounts();
+    Eigen::Map<Eigen::VectorXd> uu(N_VGetArrayPointer(u_), u.size());
+    uu = u;
+    KINSol(kinsol_, u_, KIN_LINESEARCH, scale_, scale_);
+    u = uu;
+    long iterations = 0;
+    KINGetNumNonlinSolvIters(kinsol_, &iterations);
+    report.iterations = static_cast<int>(iterations);
+    ReportCounts(report);
+  }
+
+ private:
+  static int Residual(N_Vector u, N_Vector h, void* data) {
+    auto* self = static_cast<DirectKinsol*>(data);
+    return self->residual_(N_VGetArrayPointer(u), N_VGetArrayPointer(h),
+                           nullptr)
+               ? 0
+               : -1;
+  }
+  static int Jacobian(N_Vector u, N_Vector, SUNMatrix J, void* data, N_Vector,
+                      N_Vector) {
+    auto* self = static_cast<DirectKinsol*>(data);
+    return self->residual_(N_VGetArrayPointer(u), nullptr,
+                           SUNDenseMatrix_Data(J))
+               ? 0
+               : -1;
+  }
+
+  void Check(int flag, const char* what) {
+    if (flag != KIN_SUCCESS) Fail(what);
+  }
+  /// Frees what was created (a throwing constructor runs no destructor).
+  [[noreturn]] void Fail(const char* what) {
+    Free();
+    throw std::runtime_error(std::string("kinsol: ") + what + " failed");
+  }
+  void Free() {
+    if (kinsol_ != nullptr) KINFree(&kinsol_);
+    if (linear_solver_ != nullptr) SUNLinSolFree(linear_solver_);
+    if (J_ != nullptr) SUNMatDestroy(J_);
+    if (scale_ != nullptr) N_VDestroy(scale_);
+    if (u_ != nullptr) N_VDestroy(u_);
+    if (context_ != nullptr) SUNContext_Free(&context_);
+    linear_solver_ = nullptr;
+    J_ = nullptr;
+    scale_ = u_ = nullptr;
+  }
+
+  SUNContext context_ = nullptr;
+  N_Vector u_ = nullptr;
+  N_Vector scale_ = nullptr;  // ones: u_scale and f_scale
+  SUNMatrix J_ = nullptr;
+  SUNLinearSolver linear_solver_ = nullptr;
+  void* kinsol_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<DirectSolver> MakeDirectKinsol(HerdingResidual& residual,
+                                               const CommonOptions& common) {
+  return std::make_unique<DirectKinsol>(residual, common);
+}
+
+#else  // !HERDBENCH_HAVE_KINSOL
+
+std::unique_ptr<DirectSolver> MakeDirectKinsol(HerdingResidual&,
+                                               const CommonOptions&) {
+  return nullptr;
+}
+
+#endif  // HERDBENCH_HAVE_KINSOL
+
+}  // namespace herdbench::bench

@@ -1,0 +1,185 @@
+// PerSolveStats (bench/suite/per_solve_stats.h): the per-solve counters of
+// the replay, scaling and direct/wrapped families, on crafted reports and
+// times.
+//
+// SetCounters only writes into a benchmark::State, which only Google
+// Benchmark can construct; so each case registers a one-iteration benchmark
+// that feeds the crafted solves to a PerSolveStats, runs it in-process and
+// reads the counters back through a reporter.
+#include "bench/suite/per_solve_stats.h"
+
+#include <benchmark/benchmark.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace herdbench::bench {
+namespace {
+
+/// Keeps the user counters of every run it is given.
+class CounterCapture : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      ++runs_;
+      errored_ |= run.error_occurred;
+      for (const auto& [key, counter] : run.counters) {
+        counters_[key] = counter.value;
+      }
+    }
+  }
+  int runs() const { return runs_; }
+  bool errored() const { return errored_; }
+  const std::map<std::string, double>& counters() const { return counters_; }
+
+ private:
+  int runs_ = 0;
+  bool errored_ = false;
+  std::map<std::string, double> counters_;
+};
+
+struct Solve {
+  SolveStatus status;
+  int iterations, residual_evals, jacobian_evals;
+  double tau;
+};
+
+SolveReport MakeReport(const Solve& s) {
+  SolveReport r;
+  r.status = s.status;
+  r.iterations = s.iterations;
+  r.residual_evaluations = s.residual_evals;
+  r.jacobian_evaluations = s.jacobian_evals;
+  r.solve_time_s = 1.0;  // must not matter: tau is passed separately
+  return r;
+}
+
+/// The counters PerSolveStats::SetCounters sets after `solves`.
+std::map<std::string, double> CountersAfter(const std::vector<Solve>& solves) {
+  static int next_id = 0;
+  const std::string name = "per_solve_stats_test_" + std::to_string(next_id++);
+  benchmark::RegisterBenchmark(name.c_str(), [solves](benchmark::State& state) {
+    PerSolveStats stats;
+    for (auto _ : state) {
+      for (const Solve& s : solves) stats.Add(MakeReport(s), s.tau);
+    }
+    stats.SetCounters(state);
+  })->Iterations(1);
+  CounterCapture capture;
+  const std::size_t ran =
+      benchmark::RunSpecifiedBenchmarks(&capture, "^" + name + "(/|$)");
+  benchmark::ClearRegisteredBenchmarks();
+  EXPECT_EQ(ran, 1u);
+  EXPECT_EQ(capture.runs(), 1);
+  EXPECT_FALSE(capture.errored());
+  return capture.counters();
+}
+
+double At(const std::map<std::string, double>& counters,
+          const std::string& key) {
+  const auto it = counters.find(key);
+  EXPECT_NE(it, counters.end()) << "no counter " << key;
+  return it == counters.end() ? -1.0 : it->second;
+}
+
+constexpr double kUs = 1e-6;
+
+TEST(PerSolveStats, CountsSolves) {
+  PerSolveStats stats;
+  stats.Reserve(10);
+  EXPECT_EQ(stats.solves(), 0u);
+  stats.Add(MakeReport({SolveStatus::kConverged, 1, 2, 1, kUs}), kUs);
+  stats.Add(MakeReport({SolveStatus::kStalled, 1, 2, 1, kUs}), kUs);
+  EXPECT_EQ(stats.solves(), 2u);
+}
+
+TEST(PerSolveStats, MeansPerSolveAndSuccessRate) {
+  const auto c = CountersAfter({
+      {SolveStatus::kConverged, 2, 3, 2, 1 * kUs},
+      {SolveStatus::kMaxIterations, 4, 5, 4, 7 * kUs},
+      {SolveStatus::kConverged, 9, 10, 9, 3 * kUs},
+  });
+  EXPECT_DOUBLE_EQ(At(c, "solver_iterations"), 5.0);
+  EXPECT_DOUBLE_EQ(At(c, "residual_evals"), 6.0);
+  EXPECT_DOUBLE_EQ(At(c, "jacobian_evals"), 5.0);
+  EXPECT_DOUBLE_EQ(At(c, "success_rate"), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(At(c, "solves"), 3.0);
+  EXPECT_NEAR(At(c, "tau_mean"), 11.0 / 3.0 * kUs, 1e-18);
+  // Odd count, given unsorted: the middle one.
+  EXPECT_DOUBLE_EQ(At(c, "tau_median"), 3 * kUs);
+  // exp(mean(log(tau + 1 us))) - 1 us: the shifted times 2, 8, 4 us have
+  // geometric mean 4 us.
+  EXPECT_NEAR(At(c, "tau_sgm"), 3 * kUs, 1e-15);
+}
+
+TEST(PerSolveStats, SetsExactlyTheDocumentedCounters) {
+  const auto c = CountersAfter({{SolveStatus::kConverged, 1, 1, 1, kUs}});
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : c) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "jacobian_evals", "residual_evals", "solver_iterations",
+                      "solves", "success_rate", "tau_mean", "tau_median",
+                      "tau_sgm"}));
+}
+
+TEST(PerSolveStats, MedianOfAnEvenCountAveragesTheMiddlePair) {
+  const auto c = CountersAfter({
+      {SolveStatus::kConverged, 1, 1, 1, 4 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 1 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 10 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 2 * kUs},
+  });
+  EXPECT_DOUBLE_EQ(At(c, "tau_median"), 3 * kUs);
+  EXPECT_DOUBLE_EQ(At(c, "tau_mean"), 4.25 * kUs);
+  EXPECT_DOUBLE_EQ(At(c, "success_rate"), 1.0);
+}
+
+TEST(PerSolveStats, ShiftedGeometricMeanDampsTheFastestSolves) {
+  // Shifted times 1 us and 4 us: geometric mean 2 us, so SGM = 1 us, below
+  // the 1.5 us mean.
+  const auto c = CountersAfter({
+      {SolveStatus::kConverged, 1, 1, 1, 0.0},
+      {SolveStatus::kConverged, 1, 1, 1, 3 * kUs},
+  });
+  EXPECT_NEAR(At(c, "tau_sgm"), 1 * kUs, 1e-15);
+  EXPECT_DOUBLE_EQ(At(c, "tau_mean"), 1.5 * kUs);
+  EXPECT_DOUBLE_EQ(At(c, "tau_median"), 1.5 * kUs);
+}
+
+TEST(PerSolveStats, ShiftedGeometricMeanOfEqualTimesIsThatTime) {
+  const auto c = CountersAfter({
+      {SolveStatus::kConverged, 1, 1, 1, 250 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 250 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 250 * kUs},
+  });
+  EXPECT_NEAR(At(c, "tau_sgm"), 250 * kUs, 1e-15);
+}
+
+TEST(PerSolveStats, ZeroTimesGiveZeroShiftedGeometricMean) {
+  const auto c = CountersAfter({{SolveStatus::kConverged, 1, 1, 1, 0.0}});
+  EXPECT_NEAR(At(c, "tau_sgm"), 0.0, 1e-18);
+}
+
+TEST(PerSolveStats, OnlyConvergedSolvesCountAsSuccess) {
+  const auto c = CountersAfter({
+      {SolveStatus::kStalled, 3, 4, 3, kUs},
+      {SolveStatus::kNumericalFailure, 3, 4, 3, kUs},
+      {SolveStatus::kEvaluationFailed, 3, 4, 3, kUs},
+      {SolveStatus::kTimeLimit, 3, 4, 3, kUs},
+      {SolveStatus::kNotRun, 0, 0, 0, kUs},
+  });
+  EXPECT_DOUBLE_EQ(At(c, "success_rate"), 0.0);
+  EXPECT_DOUBLE_EQ(At(c, "solver_iterations"), 12.0 / 5.0);
+  EXPECT_DOUBLE_EQ(At(c, "residual_evals"), 16.0 / 5.0);
+}
+
+TEST(PerSolveStats, NoSolvesSetNoCounters) {
+  EXPECT_TRUE(CountersAfter({}).empty());
+}
+
+}  // namespace
+}  // namespace herdbench::bench

@@ -1,0 +1,144 @@
+// End-to-end tests of `herdbench-bench`, the suite as a plain Google
+// Benchmark binary: benchmark names (a contract with the report and the
+// gate), the JSON it writes (context and counters), and its own flags.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "bench/results/benchmark_results.h"
+#include "solvers/solver_registry.h"
+#include "tests/support/run_command.h"
+#include "tests/support/test_paths.h"
+
+namespace herdbench::bench {
+namespace {
+
+using ::herdbench::testing::CommandResult;
+
+CommandResult RunBench(const std::vector<std::string>& args) {
+  return testing::RunCommand(testing::BenchBinaryPath(), args);
+}
+
+/// Runs the quick suite restricted to `filter` with JSON on stdout.
+results::BenchmarkResults RunJson(const std::string& filter) {
+  const CommandResult r = RunBench(
+      {"--quick", "--benchmark_filter=" + filter, "--benchmark_min_time=0.01",
+       "--min-time=0.01", "--benchmark_format=json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return results::ParseBenchmarkResults(r.out, "herdbench-bench stdout");
+}
+
+bool Contains(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
+
+TEST(SuiteBinary, JacobianRunWritesContextAndCounters) {
+  const std::string name = "jacobian/inverse/analytic/m:5,n:5";
+  const results::BenchmarkResults r = RunJson("^" + name);
+  const auto reps = r.Repetitions(name);
+  ASSERT_EQ(reps.size(), 1u);  // --quick: one repetition
+  EXPECT_FALSE(reps[0]->error_occurred) << reps[0]->error_message;
+  EXPECT_EQ(reps[0]->Counter("max_error", -1), 0.0);
+  EXPECT_GT(reps[0]->iterations, 0);
+  EXPECT_EQ(r.BaseNames(), std::vector<std::string>{name});
+  for (const char* key : {"herdbench_commit", "compiler", "build_type",
+                          "machine", "suite_mode", "iteration_cap",
+                          "library:lm", "solvers"}) {
+    EXPECT_FALSE(r.Context(key).empty()) << key;
+  }
+  EXPECT_EQ(r.Context("suite_mode"), "quick");
+  EXPECT_EQ(r.Context("iteration_cap"), "1000");
+  EXPECT_EQ(r.Context("library:lm"), MakeRootSolverOrThrow("lm")->library_version());
+  std::string all;
+  for (const std::string& s : RegisteredSolverNames()) {
+    all += (all.empty() ? "" : ",") + s;
+  }
+  EXPECT_EQ(r.Context("solvers"), all);
+}
+
+TEST(SuiteBinary, ExplicitEulerClosedLoopReachesTheTargets) {
+  const std::string name = "closed_loop/table1-inverse/explicit/euler/T:10";
+  const results::BenchmarkResults r = RunJson("^" + name);
+  const auto reps = r.Repetitions(name);
+  ASSERT_EQ(reps.size(), 1u);
+  const results::BenchmarkEntry& e = *reps[0];
+  EXPECT_FALSE(e.error_occurred) << e.error_message;
+  EXPECT_EQ(e.Counter("success", -1), 1.0);
+  EXPECT_EQ(e.Counter("k_mean", -1), 1.0);
+  EXPECT_EQ(e.Counter("samples", -1), 2000.0);
+  EXPECT_DOUBLE_EQ(e.Counter("T", -1), 0.01);
+  const double final_error = e.Counter("final_error_max", -1);
+  EXPECT_GE(final_error, 0.0);
+  EXPECT_LT(final_error, 0.05);
+  EXPECT_EQ(e.Counter("failures", -1), 0.0);
+}
+
+TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
+  const CommandResult r = RunBench({"--benchmark_list_tests", "--quick"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* family :
+       {"closed_loop/", "replay/", "jacobian/", "scaling/"}) {
+    EXPECT_TRUE(Contains(r.out, "\n" + std::string(family)) ||
+                r.out.rfind(family, 0) == 0)
+        << family;
+  }
+  for (const std::string& solver : RegisteredSolverNames()) {
+    for (const char* T : {"10", "100", "500"}) {
+      for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+        const std::string name = std::string("closed_loop/") + stem +
+                                 "/implicit/" + solver + "/T:" + T + "/";
+        EXPECT_TRUE(Contains(r.out, name)) << name;
+      }
+    }
+    EXPECT_TRUE(Contains(r.out, "replay/table1-inverse/" + solver + "/"))
+        << solver;
+    EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
+  }
+  // --quick drops the large sizes.
+  EXPECT_FALSE(Contains(r.out, "m:100,n:100")) << r.out;
+}
+
+TEST(SuiteBinary, SolversFlagRestrictsTheBackends) {
+  const CommandResult r =
+      RunBench({"--benchmark_list_tests", "--quick", "--solvers=lm,kinsol"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "closed_loop/table1-inverse/implicit/lm/T:10/"));
+  EXPECT_TRUE(
+      Contains(r.out, "closed_loop/table1-inverse/implicit/kinsol/T:10/"));
+  EXPECT_FALSE(
+      Contains(r.out, "closed_loop/table1-inverse/implicit/lm-adaptive/"));
+  EXPECT_FALSE(Contains(r.out, "scaling/ipopt/"));
+}
+
+TEST(SuiteBinary, UnknownSolverIsRejected) {
+  const CommandResult r = RunBench({"--solvers=nonexistent"});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_TRUE(Contains(r.err, "nonexistent")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "--solvers")) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;  // nothing was run
+}
+
+TEST(SuiteBinary, ZeroRepetitionsAreRejected) {
+  const CommandResult r = RunBench({"--repetitions=0"});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_TRUE(Contains(r.err, "--repetitions")) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(SuiteBinary, MalformedNumbersAreRejected) {
+  for (const char* arg : {"--closed-loop-repetitions=x", "--repetitions=2.5",
+                          "--min-time=0", "--min-time=-1"}) {
+    const CommandResult r = RunBench({arg});
+    EXPECT_EQ(r.exit_code, 2) << arg << r.out << r.err;
+  }
+}
+
+TEST(SuiteBinary, UnknownFlagIsRejected) {
+  const CommandResult r = RunBench({"--benchmark_filtr=x"});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_TRUE(Contains(r.err, "--benchmark_filtr")) << r.err;
+}
+
+}  // namespace
+}  // namespace herdbench::bench

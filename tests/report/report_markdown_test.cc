@@ -1,0 +1,328 @@
+// The text of REPORT.md (bench/report/report_markdown.h) on a small
+// hand-written Google Benchmark 1.7.1 file: every backend in every
+// per-backend table (missing and errored runs marked), the paper's Table II
+// values, deterministic text, and figure links only when figures exist.
+#include "bench/report/report_markdown.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "tests/compare/results_json.h"
+
+namespace herdbench::report {
+namespace {
+
+using ::herdbench::testing::Concat;
+using ::herdbench::testing::ErroredRepetition;
+using ::herdbench::testing::Parse;
+using ::herdbench::testing::Repetition;
+using ::herdbench::testing::Repetitions;
+using ::herdbench::testing::ResultsFile;
+
+const std::vector<std::string> kSolvers = {"lm", "lm-adaptive", "kinsol"};
+
+std::string ClosedLoop(const std::string& stem, const std::string& solver,
+                       int T_ms) {
+  return TableIIName(stem, solver, T_ms) + "/iterations:1/repeats:3";
+}
+
+std::string Replay(const std::string& stem, const std::string& solver) {
+  return "replay/" + stem + "/" + solver +
+         "/min_time:0.200/repeats:3/manual_time";
+}
+
+std::string Scaling(const std::string& solver, int m, int n) {
+  return "scaling/" + solver + "/m:" + std::to_string(m) +
+         ",n:" + std::to_string(n) + "/min_time:0.050/repeats:3/manual_time";
+}
+
+/// `lm` ran everything, `lm-adaptive` errored on a few runs and is missing
+/// elsewhere, `kinsol` is in the context only.
+std::string CraftedFile() {
+  std::vector<std::vector<std::string>> parts;
+  for (const PaperTableIIRow& row : PaperTableII()) {
+    parts.push_back(Repetitions(
+        ClosedLoop(row.scenario, "lm", row.T_ms), 3,
+        "\"tau_mean\": 2e-06, \"tau_std\": NaN, \"k_mean\": 3, "
+        "\"k_std\": 1.5, \"eta_mean\": 0.0005, \"eta_std\": 0.0002, "
+        "\"success\": 1, \"failures\": 0"));
+  }
+  const std::string adaptive = ClosedLoop("table1-inverse", "lm-adaptive", 10);
+  parts.push_back({ErroredRepetition(adaptive, 0, "lm-adaptive: boom"),
+                   ErroredRepetition(adaptive, 1, "lm-adaptive: boom"),
+                   ErroredRepetition(adaptive, 2, "lm-adaptive: boom")});
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    parts.push_back(Repetitions(
+        Replay(stem, "lm"), 3,
+        "\"tau_median\": 3e-06, \"tau_sgm\": 2.5e-06, \"tau_mean\": 4e-06, "
+        "\"success_rate\": 1, \"solver_iterations\": 4.5, "
+        "\"residual_evals\": 6, \"jacobian_evals\": 5"));
+  }
+  parts.push_back({ErroredRepetition(Replay("table1-inverse", "lm-adaptive"),
+                                     0, "replay failed")});
+  const std::string ok = "\"tau_median\": 2.5e-05, \"success_rate\": 1";
+  parts.push_back(Repetitions(Scaling("lm", 5, 5), 3, ok));
+  parts.push_back(Repetitions(Scaling("lm", 5, 10), 3, ok));
+  parts.push_back({ErroredRepetition(Scaling("lm-adaptive", 5, 10), 0,
+                                     "lm-adaptive: square systems only")});
+  parts.push_back({Repetition(
+      "closed_loop/table1-inverse/explicit/euler/T:10/iterations:1/repeats:3",
+      0, 50,
+      "\"success\": 1, \"final_error_max\": 0.01, \"settling_time\": -1, "
+      "\"tau_mean\": 1e-06, \"k_mean\": 1, \"failures\": 0, "
+      "\"deadline_misses\": 0")});
+  return ResultsFile(
+      Concat(parts),
+      "\"suite_mode\": \"quick\", \"iteration_cap\": \"1000\", "
+      "\"herdbench_commit\": \"abc123\", \"date\": "
+      "\"2024-01-02T03:04:05+00:00\", \"solvers\": \"lm,lm-adaptive,kinsol\", "
+      "\"library:lm\": \"built-in\"");
+}
+
+ReportLinks Links(bool figures) {
+  ReportLinks links;
+  links.results_file = "some-machine/2024-01-02-abc123-quick.json";
+  links.figures_dir = "figures";
+  links.figures = figures;
+  return links;
+}
+
+std::string Report(bool figures) {
+  const results::BenchmarkResults results = Parse(CraftedFile());
+  const ResultsIndex index(results);
+  return FormatReport(index, Links(figures));
+}
+
+/// The text under the heading line `heading` up to the next heading of the
+/// same or a higher level.
+std::string Section(const std::string& text, const std::string& heading) {
+  const auto at = text.find("\n" + heading + "\n");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no heading '" << heading << "'";
+    return "";
+  }
+  const std::string level = heading.substr(0, heading.find(' '));
+  std::size_t end = text.size();
+  for (std::string h = "#"; h.size() <= level.size(); h += "#") {
+    end = std::min(end, text.find("\n" + h + " ", at + 1));
+  }
+  return text.substr(at + 1, end - at);
+}
+
+/// The table rows of `section` for a backend.
+std::vector<std::string> BackendRows(const std::string& section,
+                                     const std::string& solver) {
+  std::vector<std::string> rows;
+  const std::string start = "| `" + solver + "` |";
+  for (std::size_t at = 0; at < section.size();) {
+    const auto end = section.find('\n', at);
+    const std::string line = section.substr(at, end - at);
+    if (line.rfind(start, 0) == 0) rows.push_back(line);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return rows;
+}
+
+bool Contains(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
+
+std::vector<std::string> TableIIHeadings() {
+  std::vector<std::string> out;
+  for (const PaperTableIIRow& row : PaperTableII()) {
+    out.push_back(std::string("### ") +
+                  (std::string(row.scenario) == "table1-inverse"
+                       ? "Inverse"
+                       : "Exponential") +
+                  ", T = " + std::to_string(row.T_ms) + " ms");
+  }
+  return out;
+}
+
+TEST(FormatReport, EveryBackendAppearsInEveryPerBackendTable) {
+  const std::string text = Report(true);
+  std::vector<std::string> tables;
+  for (const std::string& h : TableIIHeadings()) tables.push_back(Section(text, h));
+  const std::string replay =
+      Section(text, "## Replay: solve speed on identical inputs");
+  tables.push_back(Section(replay, "### Inverse"));
+  tables.push_back(Section(replay, "### Exponential"));
+  tables.push_back(Section(text, "## Scaling with herd size"));
+  tables.push_back(Section(text, "## Performance profile"));
+  ASSERT_EQ(tables.size(), 10u);
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    for (const std::string& solver : kSolvers) {
+      EXPECT_EQ(BackendRows(tables[t], solver).size(), 1u)
+          << "table " << t << ", backend " << solver << ":\n" << tables[t];
+    }
+  }
+}
+
+TEST(FormatReport, TableTwoMarksMissingAndErroredRuns) {
+  const std::string text = Report(false);
+  for (const std::string& h : TableIIHeadings()) {
+    const std::string table = Section(text, h);
+    const auto kinsol = BackendRows(table, "kinsol");
+    ASSERT_EQ(kinsol.size(), 1u) << h;
+    EXPECT_EQ(kinsol[0].rfind("| `kinsol` | missing |", 0), 0u) << kinsol[0];
+    const auto adaptive = BackendRows(table, "lm-adaptive");
+    ASSERT_EQ(adaptive.size(), 1u) << h;
+    const std::string expected = h == "### Inverse, T = 10 ms"
+                                     ? "| `lm-adaptive` | not run: lm-adaptive: boom |"
+                                     : "| `lm-adaptive` | missing |";
+    EXPECT_EQ(adaptive[0].rfind(expected, 0), 0u) << h << ": " << adaptive[0];
+  }
+}
+
+TEST(FormatReport, TableTwoRowOfARun) {
+  const std::string table = Section(Report(false), "### Inverse, T = 10 ms");
+  const auto lm = BackendRows(table, "lm");
+  ASSERT_EQ(lm.size(), 1u);
+  // tau 2 us (the paper's 1.8 ms is 900 times that), tau / k = 0.667 us.
+  EXPECT_EQ(lm[0],
+            "| `lm` | yes | 2.00 | 900× | 3.00 | 1.50 | 0.5 | 0.2 | 0 | 0.667 |");
+}
+
+TEST(FormatReport, ShowsThePaperTableTwoValues) {
+  const std::string text = Report(false);
+  EXPECT_TRUE(Contains(Section(text, "### Inverse, T = 10 ms"),
+                       "| paper (MATLAB) | yes | 1800 | 1× | 2.40 | 5.40 | 0.7 "
+                       "| 0.6 |"));
+  EXPECT_TRUE(Contains(Section(text, "### Inverse, T = 100 ms"),
+                       "| paper (MATLAB) | yes | 3900 | 1× | 8.20 | 28.9 |"));
+  EXPECT_TRUE(Contains(Section(text, "### Exponential, T = 500 ms"),
+                       "| paper (MATLAB) | no (marked failing) | 279400 | 1× "
+                       "| 930 | 276 | 1141 | 634 |"));
+}
+
+TEST(FormatReport, ReplayMarksMissingAndErroredRuns) {
+  const std::string replay =
+      Section(Report(false), "## Replay: solve speed on identical inputs");
+  const std::string inverse = Section(replay, "### Inverse");
+  const auto lm = BackendRows(inverse, "lm");
+  ASSERT_EQ(lm.size(), 1u);
+  EXPECT_EQ(lm[0],
+            "| `lm` | 3.00 | 2.50 | 4.00 | 1.00× | 1.00 | 4.50 | 6.00 | 5.00 |");
+  const auto adaptive = BackendRows(inverse, "lm-adaptive");
+  ASSERT_EQ(adaptive.size(), 1u);
+  EXPECT_EQ(adaptive[0].rfind("| `lm-adaptive` | not run: replay failed |", 0),
+            0u)
+      << adaptive[0];
+  for (const char* heading : {"### Inverse", "### Exponential"}) {
+    const auto kinsol = BackendRows(Section(replay, heading), "kinsol");
+    ASSERT_EQ(kinsol.size(), 1u) << heading;
+    EXPECT_EQ(kinsol[0].rfind("| `kinsol` | missing |", 0), 0u) << kinsol[0];
+  }
+}
+
+TEST(FormatReport, ScalingMarksMissingRuns) {
+  const std::string scaling = Section(Report(false), "## Scaling with herd size");
+  EXPECT_TRUE(Contains(scaling, "| backend | m=5 n=5 | m=5 n=10 |")) << scaling;
+  EXPECT_EQ(BackendRows(scaling, "lm"),
+            std::vector<std::string>{"| `lm` | 25.0 | 25.0 |"});
+  EXPECT_EQ(BackendRows(scaling, "kinsol"),
+            std::vector<std::string>{"| `kinsol` | missing | missing |"});
+  const auto adaptive = BackendRows(scaling, "lm-adaptive");
+  ASSERT_EQ(adaptive.size(), 1u);
+  EXPECT_EQ(adaptive[0].rfind("| `lm-adaptive` | missing | ", 0), 0u)
+      << adaptive[0];
+  EXPECT_TRUE(Contains(adaptive[0], "lm-adaptive: square systems only"))
+      << adaptive[0];
+}
+
+TEST(FormatReport, ScalingMarksErroredRunsAsNotRun) {
+  // Like every other per-backend table: "not run: <message>".
+  const std::string scaling = Section(Report(false), "## Scaling with herd size");
+  EXPECT_EQ(BackendRows(scaling, "lm-adaptive"),
+            std::vector<std::string>{
+                "| `lm-adaptive` | missing | not run: lm-adaptive: square "
+                "systems only |"});
+}
+
+TEST(FormatReport, ProfileCountsSolvedProblems) {
+  const std::string profile = Section(Report(false), "## Performance profile");
+  EXPECT_EQ(BackendRows(profile, "lm"),
+            std::vector<std::string>{
+                "| `lm` | 6 / 6 | 1.00 | 1.00 | 1.00 | 1.00 | 1.00 |"});
+  for (const char* solver : {"lm-adaptive", "kinsol"}) {
+    EXPECT_EQ(BackendRows(profile, solver),
+              std::vector<std::string>{"| `" + std::string(solver) +
+                                       "` | 0 / 6 | 0 | 0 | 0 | 0 | 0 |"});
+  }
+}
+
+TEST(FormatReport, ListsTheRunsThatDidNotRun) {
+  const std::string errors =
+      Section(Report(false), "## Benchmarks that did not run");
+  EXPECT_TRUE(Contains(
+      errors,
+      "- `closed_loop/table1-inverse/implicit/lm-adaptive/T:10`: lm-adaptive: "
+      "boom\n"));
+  EXPECT_TRUE(Contains(errors,
+                       "- `replay/table1-inverse/lm-adaptive`: replay failed\n"));
+  EXPECT_TRUE(Contains(errors,
+                       "- `scaling/lm-adaptive/m:5,n:10`: lm-adaptive: square "
+                       "systems only\n"));
+  EXPECT_FALSE(Contains(errors, "kinsol")) << errors;  // missing, not errored
+}
+
+TEST(FormatReport, NamesTheSourceAndEnvironment) {
+  const std::string text = Report(false);
+  EXPECT_EQ(text.rfind("# herdbench benchmark report\n", 0), 0u);
+  EXPECT_TRUE(Contains(
+      text,
+      "from `some-machine/2024-01-02-abc123-quick.json` (quick suite, commit "
+      "`abc123`, 2024-01-02T03:04:05+00:00)"));
+  const std::string env = Section(text, "## Environment");
+  EXPECT_TRUE(Contains(env, "| herdbench commit | `abc123` |"));
+  EXPECT_TRUE(Contains(env, "| backend `lm` | `built-in` |"));
+  EXPECT_TRUE(Contains(env, "| iteration cap (k_max removed) | `1000` |"));
+  EXPECT_TRUE(Contains(Section(text, "## Table II for every backend"),
+                       "safety cap: 1000 iterations"));
+}
+
+TEST(FormatReport, SameInputGivesTheSameText) {
+  const std::string text = CraftedFile();
+  const results::BenchmarkResults a = Parse(text), b = Parse(text);
+  const ResultsIndex index_a(a), index_b(b);
+  const std::string first = FormatReport(index_a, Links(true));
+  EXPECT_EQ(first, FormatReport(index_b, Links(true)));
+  EXPECT_EQ(first, FormatReport(index_a, Links(true)));
+  EXPECT_EQ(Report(false), Report(false));
+}
+
+TEST(FormatReport, FigureLinksOnlyWithFigures) {
+  const std::string with = Report(true);
+  EXPECT_TRUE(Contains(with, "](figures/performance-profile.png)"));
+  EXPECT_TRUE(Contains(with, "](figures/scaling.png)"));
+  EXPECT_TRUE(Contains(with, "](figures/fig2-trajectories.png)"));
+  EXPECT_TRUE(Contains(with, "](figures/fig3-action-difference.png)"));
+  EXPECT_TRUE(Contains(with, "](figures/fig4-time-varying.png)"));
+  EXPECT_TRUE(Contains(with, "\n## Figures\n"));
+
+  const std::string without = Report(false);
+  EXPECT_FALSE(Contains(without, "!["));
+  EXPECT_FALSE(Contains(without, ".png"));
+  EXPECT_FALSE(Contains(without, "\n## Figures\n"));
+  // Everything else is the same.
+  EXPECT_EQ(Section(without, "## Table II for every backend"),
+            Section(with, "## Table II for every backend"));
+}
+
+TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
+  const results::BenchmarkResults results =
+      Parse(ResultsFile({}, "\"solvers\": \"lm\""));
+  const ResultsIndex index(results);
+  const std::string text = FormatReport(index, Links(false));
+  EXPECT_TRUE(Contains(text, "| paper (MATLAB) | yes | 1800 |"));
+  EXPECT_EQ(BackendRows(Section(text, "### Inverse, T = 10 ms"), "lm"),
+            std::vector<std::string>{"| `lm` | missing |  |  |  |  |  |  |  |  |"});
+  EXPECT_FALSE(Contains(text, "## Benchmarks that did not run"));
+}
+
+}  // namespace
+}  // namespace herdbench::report
