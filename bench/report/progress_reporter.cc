@@ -40,47 +40,50 @@ bool ProgressReporter::ReportContext(const Context& context) {
 }
 
 void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
-  if (runs.empty()) return;
-  // One call per benchmark: its repetitions, then its aggregates.
-  std::vector<double> times;
-  const Run* last = nullptr;
-  std::string error;
+  // Google Benchmark 1.7.1 calls this once per repetition and once more
+  // with the aggregates; a benchmark is done after its last repetition.
   for (const Run& r : runs) {
     if (r.run_type != Run::RT_Iteration) continue;
     if (r.error_occurred) {
-      error = r.error_message;
-      continue;
+      error_ = r.error_message;
+    } else {
+      times_.push_back(r.GetAdjustedRealTime());
+      last_ = r;
+      has_last_ = true;
     }
-    times.push_back(r.GetAdjustedRealTime());
-    last = &r;
-  }
-  ++done_;
-  const double elapsed = std::chrono::duration<double>(
-                             std::chrono::steady_clock::now() - start_)
-                             .count();
-  std::string name = runs.front().run_name.function_name;
-  if (total_ > 0) {
-    std::fprintf(out_, "[%4d/%d %6.0fs] %-58s", done_, total_, elapsed,
-                 name.c_str());
-  } else {
-    std::fprintf(out_, "[%4d %6.0fs] %-58s", done_, elapsed, name.c_str());
-  }
-  if (last == nullptr) {
-    ++errors_;
-    std::fprintf(out_, " ERROR: %s\n", error.c_str());
-  } else {
-    std::sort(times.begin(), times.end());
-    const double median = times[times.size() / 2];
-    std::fprintf(out_, " %10.4g %s", median, UnitName(last->time_unit));
-    for (const char* key : {"success", "success_rate", "k_mean", "solver_iterations"}) {
-      const auto it = last->counters.find(key);
-      if (it != last->counters.end()) {
-        std::fprintf(out_, "  %s=%.4g", key, it->second.value);
+    if (r.repetition_index + 1 < r.repetitions) continue;
+    ++done_;
+    const double elapsed = std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - start_)
+                               .count();
+    const std::string name = r.run_name.function_name;
+    if (total_ > 0) {
+      std::fprintf(out_, "[%4d/%d %6.0fs] %-58s", done_, total_, elapsed,
+                   name.c_str());
+    } else {
+      std::fprintf(out_, "[%4d %6.0fs] %-58s", done_, elapsed, name.c_str());
+    }
+    if (!has_last_) {
+      ++errors_;
+      std::fprintf(out_, " ERROR: %s\n", error_.c_str());
+    } else {
+      std::sort(times_.begin(), times_.end());
+      std::fprintf(out_, " %10.4g %s", times_[times_.size() / 2],
+                   UnitName(last_.time_unit));
+      for (const char* key :
+           {"success", "success_rate", "k_mean", "solver_iterations"}) {
+        const auto it = last_.counters.find(key);
+        if (it != last_.counters.end()) {
+          std::fprintf(out_, "  %s=%.4g", key, it->second.value);
+        }
       }
+      std::fprintf(out_, "\n");
     }
-    std::fprintf(out_, "\n");
+    std::fflush(out_);
+    times_.clear();
+    error_.clear();
+    has_last_ = false;
   }
-  std::fflush(out_);
 }
 
 void ProgressReporter::Finalize() {

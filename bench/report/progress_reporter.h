@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace herdbench::report {
 
@@ -29,6 +31,11 @@ class ProgressReporter final : public benchmark::BenchmarkReporter {
   int errors_ = 0;
   std::FILE* out_;
   std::chrono::steady_clock::time_point start_;
+  // The benchmark in progress (its repetitions arrive one call each).
+  std::vector<double> times_;
+  std::string error_;
+  Run last_;
+  bool has_last_ = false;
 };
 
 }  // namespace herdbench::report
