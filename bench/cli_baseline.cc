@@ -22,7 +22,7 @@ Command AddBaselineCommand(CLI::App& app) {
                   "results file to write (default "
                   "results/baseline/baseline.json)");
   cmd->add_option("--solvers", options->solvers,
-                     "backends to measure, comma-separated (default: all)")
+                  "backends to measure, comma-separated (default: all)")
       ->delimiter(',');
   auto* only = cmd->add_flag("--instructions-only", options->instructions_only,
                              "only the instruction counts (no benchmark "

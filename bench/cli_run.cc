@@ -120,7 +120,8 @@ Command AddRunCommand(CLI::App& app) {
       std::fprintf(stderr, "herdbench run: error: %s\n", e.what());
       return 3;
     }
-    std::printf("report: %s\n", files.report_path.c_str());
+    std::printf("report: %s (figures in %s/figures/)\n",
+                files.report_path.c_str(), args->results_dir.c_str());
     return 0;
   };
 }

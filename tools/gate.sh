@@ -8,7 +8,8 @@
 # Usage: tools/gate.sh [extra `herdbench compare` flags, e.g.
 #                       --threshold-instructions 0.05]
 # Environment:
-#   HERDBENCH_GATE_BASELINE  baseline file (default results/baseline/baseline.json)
+#   HERDBENCH_GATE_BASELINE  baseline file
+#                            (default results/baseline/baseline.json)
 #   HERDBENCH_GATE_OUT       folder for current.json and compare.md
 #                            (default: a new temporary folder)
 #   HERDBENCH_GATE_SOLVERS   comma-separated backends to measure (default: all)
@@ -28,7 +29,8 @@ if [ ! -f "$baseline" ]; then
        "'herdbench baseline' (docs/ci.md)" >&2
   exit 2
 fi
-out="${HERDBENCH_GATE_OUT:-$(mktemp -d "${TMPDIR:-/tmp}/herdbench-gate.XXXXXX")}"
+out="${HERDBENCH_GATE_OUT:-}"
+[ -n "$out" ] || out=$(mktemp -d "${TMPDIR:-/tmp}/herdbench-gate.XXXXXX")
 mkdir -p "$out"
 
 start=$SECONDS
@@ -40,7 +42,8 @@ else
     -DHERDBENCH_WERROR=ON >/dev/null
 fi
 # `herdbench` depends on herdbench-bench and herdbench-workload.
-cmake --build "$build" --target herdbench -- -j"${HERDBENCH_GATE_JOBS:-$(nproc)}"
+jobs="${HERDBENCH_GATE_JOBS:-$(nproc)}"
+cmake --build "$build" --target herdbench -- -j"$jobs"
 echo "gate: build took $((SECONDS - start)) s"
 
 herdbench="$build/bench/herdbench"
@@ -61,7 +64,7 @@ rc=0
 "$herdbench" compare "$baseline" "$out/current.json" --out "$out/compare.md" \
   "$@" || rc=$?
 case "$rc" in
-  0) verdict="PASS (no regression in the gated counters and instruction counts)" ;;
+  0) verdict="PASS (gated counters and instruction counts did not regress)" ;;
   1) verdict="FAIL (performance regression; see the report)" ;;
   *) verdict="ERROR (herdbench compare exit $rc: unusable input)" ;;
 esac

@@ -26,7 +26,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
-out="${HERDBENCH_GATE_OUT:-$(mktemp -d "${TMPDIR:-/tmp}/herdbench-gate-selftest.XXXXXX")}"
+out="${HERDBENCH_GATE_OUT:-}"
+[ -n "$out" ] || out=$(mktemp -d "${TMPDIR:-/tmp}/herdbench-gate-selftest.XXXXXX")
 mkdir -p "$out"
 
 jobs="${HERDBENCH_GATE_JOBS:-$(nproc)}"
@@ -49,7 +50,8 @@ else
   configure "$build"
 fi
 cmake --build "$build" --target herdbench -- -j"$jobs"
-configure "$slowed_build" -DHERDBENCH_BUILD_TESTS=OFF -DHERDBENCH_TEST_SLOWDOWN=ON
+configure "$slowed_build" -DHERDBENCH_BUILD_TESTS=OFF \
+  -DHERDBENCH_TEST_SLOWDOWN=ON
 cmake --build "$slowed_build" --target herdbench -- -j"$jobs"
 echo "gate-selftest: builds took $((SECONDS - start)) s"
 
@@ -77,7 +79,9 @@ fi
 ref=$(instructions "$out/reference.json")
 unchanged=$(instructions "$out/unchanged.json")
 slow=$(instructions "$out/slowed.json")
-change() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%+.3f %%", 100 * (b - a) / a }'; }
+change() {  # change A B: (B - A) / A in percent
+  awk -v a="$1" -v b="$2" 'BEGIN { printf "%+.3f %%", 100 * (b - a) / a }'
+}
 echo "gate-selftest: lm instructions: reference $ref," \
      "unchanged $unchanged ($(change "$ref" "$unchanged"))," \
      "slowed $slow ($(change "$ref" "$slow"))"
@@ -97,7 +101,8 @@ check() {  # check WHAT EXPECTED ACTUAL
     failures=$((failures + 1))
   fi
 }
-check "unchanged rebuild passes the instruction gate" 0 "$(compare_exit unchanged)"
+check "unchanged rebuild passes the instruction gate" 0 \
+  "$(compare_exit unchanged)"
 check "slowed build fails the instruction gate" 1 "$(compare_exit slowed)"
 echo "gate-selftest: files in $out"
 if [ "$failures" -ne 0 ]; then

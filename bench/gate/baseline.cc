@@ -162,8 +162,8 @@ std::string RunSuite(const std::string& bench, const BaselineOptions& options,
   for (std::size_t i = 1; i < spec.argv.size(); ++i) {
     shown += " " + spec.argv[i];
   }
-  std::printf("herdbench baseline: benchmark suite: %s%s\n",
-              kBenchProgram, shown.c_str());
+  std::printf("herdbench baseline: benchmark suite: %s%s\n", kBenchProgram,
+              shown.c_str());
   std::fflush(stdout);
   const auto start = Clock::now();
   const int rc = RunChild(spec);
@@ -175,9 +175,9 @@ std::string RunSuite(const std::string& bench, const BaselineOptions& options,
   std::string text = ReadFile(out);
   try {
     const int entries = CheckResultsShape(text, kBenchProgram);
-    std::printf("herdbench baseline: benchmark suite done: %d entries in "
-                "%.0f s\n",
-                entries, SecondsSince(start));
+    std::printf(
+        "herdbench baseline: benchmark suite done: %d entries in %.0f s\n",
+        entries, SecondsSince(start));
   } catch (const ResultsShapeError& e) {
     code = Fail(e.what());
     return "";
@@ -227,10 +227,10 @@ bool MeasureInstructions(const std::string& valgrind,
          tmp.path() + ")");
     return false;
   }
-  std::printf("herdbench baseline:   instructions/%-14s %15s Ir  %3d solves"
-              "  %5.1f s\n",
-              backend.c_str(), GroupDigits(count.instructions).c_str(),
-              count.solves, SecondsSince(start));
+  std::printf(
+      "herdbench baseline:   instructions/%-14s %15s Ir  %3d solves  %5.1f s\n",
+      backend.c_str(), GroupDigits(count.instructions).c_str(), count.solves,
+      SecondsSince(start));
   std::fflush(stdout);
   return true;
 }
@@ -274,7 +274,8 @@ int Measure(const BaselineOptions& options) {
   }
   if (run_instructions) {
     if (::access(workload.c_str(), X_OK) != 0) {
-      return Fail(workload + " not found (build the herdbench-workload target)");
+      return Fail(workload +
+                  " not found (build the herdbench-workload target)");
     }
     valgrind = FindOnPath("valgrind");
     if (valgrind.empty()) {
@@ -310,8 +311,7 @@ int Measure(const BaselineOptions& options) {
     version.stdout_path = tmp.File("valgrind.version");
     if (RunChild(version) != 0) return Fail(valgrind + " --version failed");
     const std::string tool = Trim(ReadFile(version.stdout_path));
-    std::printf("herdbench baseline: instruction counts (%s, callgrind): "
-                "%s\n",
+    std::printf("herdbench baseline: instruction counts (%s, callgrind): %s\n",
                 tool.c_str(), InstructionWorkloadDescription().c_str());
     std::fflush(stdout);
     std::vector<std::string> skipped;
@@ -331,9 +331,9 @@ int Measure(const BaselineOptions& options) {
       build = summary;
     }
     for (const std::string& name : skipped) {
-      std::printf("herdbench baseline:   instructions/%-14s skipped (not "
-                  "built in)\n",
-                  name.c_str());
+      std::printf(
+          "herdbench baseline:   instructions/%-14s skipped (not built in)\n",
+          name.c_str());
     }
     if (!run_suite) {
       // No suite context to extend: describe the machine and the build.
@@ -365,9 +365,9 @@ int Measure(const BaselineOptions& options) {
     return Fail(e.what());
   }
   WriteFileAtomically(options.out, text);
-  std::printf("herdbench baseline: wrote %s (%zu instruction entries) in "
-              "%.0f s\n",
-              options.out.c_str(), counts.size(), SecondsSince(start));
+  std::printf(
+      "herdbench baseline: wrote %s (%zu instruction entries) in %.0f s\n",
+      options.out.c_str(), counts.size(), SecondsSince(start));
   return kBaselineOk;
 }
 

@@ -20,9 +20,9 @@
 namespace herdbench::gate {
 
 /// The herdbench-bench flags of the gate suite (besides --benchmark_out*).
-inline constexpr const char* kGateSuiteFlags[] = {
-    "--quick", "--repetitions=5", "--closed-loop-repetitions=1",
-    "--min-time=0.02"};
+inline constexpr const char* kGateSuiteFlags[] = {"--quick", "--repetitions=5",
+                                                  "--closed-loop-repetitions=1",
+                                                  "--min-time=0.02"};
 
 struct BaselineOptions {
   /// The results file to write (parent folders are created).

@@ -52,7 +52,8 @@ std::uint64_t ParseCallgrindInstructionTotal(const std::string& text,
       if (i == events.size()) {
         throw CallgrindOutputError(source +
                                    ": callgrind output does not count Ir "
-                                   "(events: " + line.substr(7) + ")");
+                                   "(events: " +
+                                   line.substr(7) + ")");
       }
       have_events = true;
       ir_index = i;
@@ -64,8 +65,7 @@ std::uint64_t ParseCallgrindInstructionTotal(const std::string& text,
       }
       std::uint64_t value = 0;
       if (!ColumnValue(line.substr(is_totals ? 7 : 8), ir_index, value)) {
-        throw CallgrindOutputError(source + ": unreadable line '" + line +
-                                   "'");
+        throw CallgrindOutputError(source + ": unreadable line '" + line + "'");
       }
       (is_totals ? totals : summaries) += value;
       (is_totals ? have_totals : have_summary) = true;

@@ -33,7 +33,9 @@ class FileActions {
 std::vector<char*> CStrings(const std::vector<std::string>& items) {
   std::vector<char*> out;
   out.reserve(items.size() + 1);
-  for (const std::string& s : items) out.push_back(const_cast<char*>(s.c_str()));
+  for (const std::string& s : items) {
+    out.push_back(const_cast<char*>(s.c_str()));
+  }
   out.push_back(nullptr);
   return out;
 }
@@ -79,8 +81,8 @@ int RunChild(const ChildSpec& spec) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
-      throw ChildError(program + ": waiting for it failed: " +
-                       std::strerror(errno));
+      throw ChildError(program +
+                       ": waiting for it failed: " + std::strerror(errno));
     }
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+
 #include <nlohmann/json.hpp>
 
 namespace herdbench::gate {
@@ -133,8 +134,8 @@ class Scanner {
   }
 
   [[noreturn]] void Fail(const std::string& message) const {
-    throw ResultsShapeError(source_ + ": not a Google Benchmark results file: " +
-                            message);
+    throw ResultsShapeError(
+        source_ + ": not a Google Benchmark results file: " + message);
   }
 
  private:
@@ -142,7 +143,9 @@ class Scanner {
   const std::string& source_;
 };
 
-std::string Quoted(const std::string& s) { return nlohmann::json(s).dump(); }
+std::string Quoted(const std::string& s) {
+  return nlohmann::json(s).dump();
+}
 
 // Bare NaN / Infinity / -Infinity outside strings replaced by null.
 std::string NullNonFinite(const std::string& text) {
@@ -184,20 +187,28 @@ std::string NullNonFinite(const std::string& text) {
 
 std::string FormatInstructionEntry(const InstructionCount& c) {
   const std::string name = Quoted(kInstructionsPrefix + c.backend);
-  return "    {\n"
-         "      \"name\": " + name + ",\n"
-         "      \"run_name\": " + name + ",\n"
-         "      \"run_type\": \"iteration\",\n"
-         "      \"repetitions\": 1,\n"
-         "      \"repetition_index\": 0,\n"
-         "      \"threads\": 1,\n"
-         "      \"iterations\": 1,\n"
-         "      \"real_time\": 0,\n"
-         "      \"cpu_time\": 0,\n"
-         "      \"time_unit\": \"ns\",\n"
-         "      \"instructions\": " + std::to_string(c.instructions) + ",\n"
-         "      \"solves\": " + std::to_string(c.solves) + "\n"
-         "    }";
+  const std::pair<const char*, std::string> fields[] = {
+      {"name", name},
+      {"run_name", name},
+      {"run_type", "\"iteration\""},
+      {"repetitions", "1"},
+      {"repetition_index", "0"},
+      {"threads", "1"},
+      {"iterations", "1"},
+      {"real_time", "0"},
+      {"cpu_time", "0"},
+      {"time_unit", "\"ns\""},
+      {"instructions", std::to_string(c.instructions)},
+      {"solves", std::to_string(c.solves)},
+  };
+  std::string out = "    {";
+  const char* separator = "\n";
+  for (const auto& [key, value] : fields) {
+    out += separator;
+    out += "      \"" + std::string(key) + "\": " + value;
+    separator = ",\n";
+  }
+  return out + "\n    }";
 }
 
 std::string AppendInstructionResults(
@@ -241,8 +252,9 @@ std::string AppendInstructionResults(
   return out;
 }
 
-std::string MakeInstructionResults(const ContextEntries& context,
-                                   const std::vector<InstructionCount>& counts) {
+std::string MakeInstructionResults(
+    const ContextEntries& context,
+    const std::vector<InstructionCount>& counts) {
   const std::string skeleton =
       "{\n  \"context\": {\n  },\n  \"benchmarks\": [\n  ]\n}\n";
   return AppendInstructionResults(skeleton, "(new file)", context, counts);

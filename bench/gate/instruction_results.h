@@ -53,10 +53,9 @@ std::string FormatInstructionEntry(const InstructionCount& count);
 /// to its "benchmarks" array. Throws ResultsShapeError naming `source` when
 /// the text is not an object with a "context" object and a "benchmarks"
 /// array, or when a key of `context` is already in it.
-std::string AppendInstructionResults(const std::string& results_json,
-                                     const std::string& source,
-                                     const ContextEntries& context,
-                                     const std::vector<InstructionCount>& counts);
+std::string AppendInstructionResults(
+    const std::string& results_json, const std::string& source,
+    const ContextEntries& context, const std::vector<InstructionCount>& counts);
 
 /// A whole results file holding only `context` and `counts`, in the same
 /// layout.

@@ -1,11 +1,12 @@
 #include "bench/gate/instruction_workload.h"
 
-#include <Eigen/Core>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "bench/suite/problem_sets.h"
 #include "control/herding_residual.h"

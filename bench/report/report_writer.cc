@@ -26,10 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Runs args[0] (searched in PATH) with stdout/stderr inherited, or
-/// discarded when `quiet`; returns its exit status, -1 when it could not
-/// start or did not exit normally.
-int Spawn(const std::vector<std::string>& args, bool quiet) {
+/// Runs args[0] (searched in PATH) with stdout/stderr inherited, stdout
+/// discarded when `quiet_stdout`, both when `quiet`; returns its exit
+/// status, -1 when it could not start or did not exit normally.
+int Spawn(const std::vector<std::string>& args, bool quiet,
+          bool quiet_stdout = false) {
   std::vector<char*> argv;
   for (const std::string& a : args) {
     argv.push_back(const_cast<char*>(a.c_str()));
@@ -37,8 +38,10 @@ int Spawn(const std::vector<std::string>& args, bool quiet) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (quiet) {
+  if (quiet || quiet_stdout) {
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  }
+  if (quiet) {
     posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   }
   pid_t pid = 0;
@@ -96,7 +99,8 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
         data + "/profile.csv",
         FormatProfileCsv(ComputePerformanceProfile(index), index.solvers()));
     const int rc =
-        Spawn({python, script, "--data", data, "--out", out}, /*quiet=*/false);
+        Spawn({python, script, "--data", data, "--out", out}, /*quiet=*/false,
+              /*quiet_stdout=*/true);  // it lists the staging paths
     if (rc != 0) {
       throw FigureError(script + " failed (exit " + std::to_string(rc) +
                         "); the previous figures are unchanged");

@@ -5,9 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "bench/gate/child_process.h"
 #include "solvers/solver_registry.h"
@@ -68,14 +69,16 @@ TEST_F(BaselineCli, BadFlagsExitTwo) {
     EXPECT_EQ(o.exit_code, 2) << args.front() << "\n" << o.out << o.err;
     EXPECT_FALSE(o.err.empty());
   }
-  EXPECT_NE(Baseline({"--solvers", "no-such-solver"}).err.find("no-such-solver"),
-            std::string::npos);
+  EXPECT_NE(
+      Baseline({"--solvers", "no-such-solver"}).err.find("no-such-solver"),
+      std::string::npos);
 }
 
 TEST_F(BaselineCli, MissingValgrindExitsThreeAndSaysSo) {
   const std::string out = dir_ + "/b.json";
-  const Outcome o = Baseline({"--instructions-only", "--solvers", "lm", "--out", out},
-                             std::vector<std::string>{"PATH=/nonexistent"});
+  const Outcome o =
+      Baseline({"--instructions-only", "--solvers", "lm", "--out", out},
+               std::vector<std::string>{"PATH=/nonexistent"});
   EXPECT_EQ(o.exit_code, 3) << o.out << o.err;
   EXPECT_NE(o.err.find("valgrind not found"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(out));
@@ -100,10 +103,11 @@ TEST_F(BaselineCli, WritesInstructionCountsThatRepeat) {
     EXPECT_EQ(e["solves"], 20);
     EXPECT_GT(e["instructions"].get<std::uint64_t>(), 100000u);
     counts.push_back(e["instructions"].get<std::uint64_t>());
-    EXPECT_NE(j["context"]["instructions_tool"].get<std::string>().find(
-                  "valgrind"),
-              std::string::npos);
-    EXPECT_FALSE(j["context"]["instructions_workload"].get<std::string>().empty());
+    EXPECT_NE(
+        j["context"]["instructions_tool"].get<std::string>().find("valgrind"),
+        std::string::npos);
+    EXPECT_FALSE(
+        j["context"]["instructions_workload"].get<std::string>().empty());
   }
   EXPECT_EQ(counts[0], counts[1]);
 }

@@ -40,7 +40,8 @@ TEST(ChildProcess, ReportsASignalAs128PlusItsNumber) {
 TEST(ChildProcess, RedirectsAndSetsFolderAndEnvironment) {
   const std::string dir = testing::MakeTempDir("gate-child");
   ChildSpec spec;
-  spec.argv = {"/bin/sh", "-c", "pwd; echo \"[$HERDBENCH_X][$HOME]\"; echo e >&2"};
+  spec.argv = {"/bin/sh", "-c",
+               "pwd; echo \"[$HERDBENCH_X][$HOME]\"; echo e >&2"};
   spec.working_directory = "/";
   spec.environment = std::vector<std::string>{"HERDBENCH_X=1"};
   spec.stdout_path = dir + "/out.txt";
@@ -53,7 +54,8 @@ TEST(ChildProcess, RedirectsAndSetsFolderAndEnvironment) {
 
 TEST(ChildProcess, ThrowsWhenTheProgramCannotStart) {
   EXPECT_THROW(RunChild(Command({"/nonexistent/program"})), ChildError);
-  EXPECT_THROW(RunChild(Command({"herdbench-no-such-program-on-path"})), ChildError);
+  EXPECT_THROW(RunChild(Command({"herdbench-no-such-program-on-path"})),
+               ChildError);
   EXPECT_THROW(RunChild({}), ChildError);
 }
 

@@ -4,9 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace herdbench::gate {
 namespace {
@@ -65,13 +66,14 @@ TEST(InstructionResults, AppendOnlyInsertsText) {
       {{"lm", 2096157, 20}, {"ceres", 4680645, 20}});
   // Removing what was inserted gives the original back, byte for byte.
   std::string stripped = merged;
-  const std::string ctx_added = ",\n    \"instructions_tool\": \"valgrind-3.19.0\"";
+  const std::string ctx_added =
+      ",\n    \"instructions_tool\": \"valgrind-3.19.0\"";
   const auto ctx_at = stripped.find(ctx_added);
   ASSERT_NE(ctx_at, std::string::npos) << merged;
   stripped.erase(ctx_at, ctx_added.size());
-  const std::string entries = ",\n" + FormatInstructionEntry({"lm", 2096157, 20}) +
-                              ",\n" +
-                              FormatInstructionEntry({"ceres", 4680645, 20});
+  const std::string entries =
+      ",\n" + FormatInstructionEntry({"lm", 2096157, 20}) + ",\n" +
+      FormatInstructionEntry({"ceres", 4680645, 20});
   const auto bench_at = stripped.find(entries);
   ASSERT_NE(bench_at, std::string::npos) << merged;
   stripped.erase(bench_at, entries.size());
@@ -119,11 +121,12 @@ TEST(InstructionResults, RejectsFilesOfAnotherShape) {
 
 TEST(InstructionResults, ShapeCheckAcceptsNanTokensOnly) {
   EXPECT_EQ(CheckResultsShape(kSuite, "s"), 1);
-  EXPECT_THROW(CheckResultsShape("{\"context\": {}, \"benchmarks\": [NaNx]}",
-                                 "s"),
-               ResultsShapeError);
-  EXPECT_THROW(CheckResultsShape("{\"context\": {}, \"benchmarks\": [{}]}", "s"),
-               ResultsShapeError);
+  EXPECT_THROW(
+      CheckResultsShape("{\"context\": {}, \"benchmarks\": [NaNx]}", "s"),
+      ResultsShapeError);
+  EXPECT_THROW(
+      CheckResultsShape("{\"context\": {}, \"benchmarks\": [{}]}", "s"),
+      ResultsShapeError);
   EXPECT_THROW(CheckResultsShape("not json", "s"), ResultsShapeError);
 }
 

@@ -66,7 +66,8 @@ TEST(InstructionWorkload, SummaryRoundTripsThroughJson) {
   const std::string line = WorkloadSummaryJson(s);
   EXPECT_EQ(line.find('\n'), std::string::npos);
   EXPECT_EQ(WorkloadSummaryJson(ParseWorkloadSummaryJson(line)), line);
-  EXPECT_THROW(ParseWorkloadSummaryJson("{\"backend\": 1}"), std::runtime_error);
+  EXPECT_THROW(ParseWorkloadSummaryJson("{\"backend\": 1}"),
+               std::runtime_error);
   EXPECT_THROW(ParseWorkloadSummaryJson("garbage"), std::runtime_error);
 }
 

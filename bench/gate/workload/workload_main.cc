@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
     summary.herdbench_commit = HERDBENCH_GIT_COMMIT;
     summary.compiler = HERDBENCH_COMPILER;
     summary.build_type = HERDBENCH_BUILD_TYPE;
-    std::printf("%s\n",
-                herdbench::gate::WorkloadSummaryJson(summary).c_str());
+    std::printf("%s\n", herdbench::gate::WorkloadSummaryJson(summary).c_str());
     return std::fflush(stdout) == 0 ? 0 : 3;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "herdbench-workload: error: %s\n", e.what());
@@ -88,8 +87,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "herdbench-workload: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "herdbench-workload: internal error: %s\n",
-                 e.what());
+    std::fprintf(stderr, "herdbench-workload: internal error: %s\n", e.what());
     return 3;
   }
 }
