@@ -36,10 +36,11 @@ mkdir -p "$out"
 start=$SECONDS
 build="${HERDBENCH_GATE_BUILD_DIR:-build/release}"
 if [ -z "${HERDBENCH_GATE_BUILD_DIR:-}" ]; then
-  cmake --preset release >/dev/null
+  cmake --preset release -DHERDBENCH_TEST_SLOWDOWN=OFF >/dev/null
 else
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DHERDBENCH_WERROR=ON >/dev/null
+    -DHERDBENCH_WERROR=ON -DHERDBENCH_SANITIZE=OFF \
+    -DHERDBENCH_TEST_SLOWDOWN=OFF >/dev/null
 fi
 # `herdbench` depends on herdbench-bench and herdbench-workload.
 jobs="${HERDBENCH_GATE_JOBS:-$(nproc)}"

@@ -37,7 +37,8 @@ configure() {  # configure DIR [CACHE ARGS]: like the release preset
   local dir=$1
   shift
   if ! cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-       -DHERDBENCH_WERROR=ON "$@" >"$out/configure.log" 2>&1; then
+       -DHERDBENCH_WERROR=ON -DHERDBENCH_SANITIZE=OFF "$@" \
+       >"$out/configure.log" 2>&1; then
     cat "$out/configure.log" >&2
     echo "gate-selftest: ERROR: configuring $dir failed" >&2
     exit 2
@@ -45,9 +46,9 @@ configure() {  # configure DIR [CACHE ARGS]: like the release preset
 }
 start=$SECONDS
 if [ -z "${HERDBENCH_GATE_BUILD_DIR:-}" ]; then
-  cmake --preset release >/dev/null
+  cmake --preset release -DHERDBENCH_TEST_SLOWDOWN=OFF >/dev/null
 else
-  configure "$build"
+  configure "$build" -DHERDBENCH_TEST_SLOWDOWN=OFF
 fi
 cmake --build "$build" --target herdbench -- -j"$jobs"
 configure "$slowed_build" -DHERDBENCH_BUILD_TESTS=OFF \

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -37,9 +36,16 @@ const char kSuite[] = R"({
 }
 )";
 
-nlohmann::ordered_json ParseLeniently(const std::string& text) {
-  return nlohmann::ordered_json::parse(std::regex_replace(
-      text, std::regex(R"((-?Infinity|NaN)(?=[,\n]))"), "null"));
+// The fixture's non-finite values, made JSON (each follows ": ", which no
+// string of the fixture contains before NaN / Infinity).
+nlohmann::ordered_json ParseLeniently(std::string text) {
+  for (const std::string token : {"-Infinity", "Infinity", "NaN"}) {
+    for (auto at = text.find(": " + token); at != std::string::npos;
+         at = text.find(": " + token, at)) {
+      text.replace(at + 2, token.size(), "null");
+    }
+  }
+  return nlohmann::ordered_json::parse(text);
 }
 
 TEST(InstructionResults, EntryHasGoogleBenchmarksShape) {
