@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -203,9 +203,16 @@ TEST_F(ReportCli, RunWritesResultsTrajectoriesAndReport) {
   const bool json_first = fs::path(files[0]).extension() == ".json";
   const std::string json = files[json_first ? 0 : 1];
   ASSERT_GT(json.size(), 11u) << json;
-  EXPECT_TRUE(std::regex_match(json.substr(0, 11),
-                               std::regex("[0-9]{4}-[0-9]{2}-[0-9]{2}-")))
-      << json;
+  // YYYY-MM-DD- (no std::regex: GCC 12 under ASan warns inside <regex>).
+  const std::string date = json.substr(0, 11);
+  bool date_shaped = true;
+  for (std::size_t i = 0; i < date.size(); ++i) {
+    const bool dash = i == 4 || i == 7 || i == 10;
+    date_shaped = date_shaped &&
+                  (dash ? date[i] == '-'
+                        : std::isdigit(static_cast<unsigned char>(date[i])) != 0);
+  }
+  EXPECT_TRUE(date_shaped) << json;
   EXPECT_EQ(json.substr(11), bench::GitCommit() + "-quick.json");
   const std::string stem = json.substr(0, json.size() - 5);
   EXPECT_EQ(files[json_first ? 1 : 0], stem + "-trajectories");
