@@ -1,21 +1,16 @@
 #include "bench/report/report_writer.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
+#include "bench/gate/child_process.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
-
-extern char** environ;
 
 #ifndef HERDBENCH_SOURCE_DIR
 #define HERDBENCH_SOURCE_DIR "."
@@ -26,32 +21,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Runs args[0] (searched in PATH) with stdout/stderr inherited, stdout
-/// discarded when `quiet_stdout`, both when `quiet`; returns its exit
-/// status, -1 when it could not start or did not exit normally.
+/// Runs args[0] (searched in PATH) through the gate's child-process
+/// helper; stdout (and stderr when `quiet`) discarded when asked. Returns the
+/// exit status, -1 when it could not be started.
 int Spawn(const std::vector<std::string>& args, bool quiet,
           bool quiet_stdout = false) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) {
-    argv.push_back(const_cast<char*>(a.c_str()));
+  gate::ChildSpec spec;
+  spec.argv = args;
+  if (quiet || quiet_stdout) spec.stdout_path = "/dev/null";
+  if (quiet) spec.stderr_path = "/dev/null";
+  try {
+    return gate::RunChild(spec);
+  } catch (const gate::ChildError&) {
+    return -1;
   }
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet || quiet_stdout) {
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  }
-  if (quiet) {
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  }
-  pid_t pid = 0;
-  const int rc =
-      posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 /// A fresh, empty folder next to `near` (same file system, so renames out

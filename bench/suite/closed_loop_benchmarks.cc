@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/suite/benchmark_suite.h"
+#include "bench/suite/problem_sets.h"
 #include "sim/experiment.h"
 #include "sim/scenario_file.h"
 #include "solvers/solver_registry.h"
@@ -60,14 +61,10 @@ void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
     scenario = LoadScenario(ResolveScenarioPath(c.scenario_path), c.overrides);
     if (scenario.controller.design == "implicit") {
       const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
-      if (!solver->available()) {
-        state.SkipWithError((scenario.solver.name + ": not built in").c_str());
-        return;
-      }
-      if (!solver->capabilities().wide_systems &&
-          scenario.num_herders() != scenario.num_evaders()) {
-        state.SkipWithError(
-            (scenario.solver.name + ": square systems only").c_str());
+      const std::string reason = CannotRunReason(
+          *solver, scenario.num_evaders(), scenario.num_herders());
+      if (!reason.empty()) {
+        state.SkipWithError(reason.c_str());
         return;
       }
     }

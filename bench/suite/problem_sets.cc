@@ -44,6 +44,15 @@ CommonOptions PerSolveOptions(const Scenario& s, int iteration_cap) {
   return o;
 }
 
+std::string CannotRunReason(const RootSolver& solver, int m, int n) {
+  const std::string name(solver.name());
+  if (!solver.available()) return name + ": not built in";
+  if (m != n && !solver.capabilities().wide_systems) {
+    return name + ": square systems only";
+  }
+  return "";
+}
+
 RandomHerdProblem MakeRandomHerdProblem(int m, int n, std::uint32_t seed) {
   if (m < 1 || n < m) {
     throw std::invalid_argument("random herd: need 1 <= m <= n");

@@ -12,6 +12,7 @@
 
 #include "models/herding_problem.h"
 #include "sim/scenario.h"
+#include "solvers/root_solver.h"
 #include "solvers/solver_options.h"
 
 namespace herdbench::bench {
@@ -42,6 +43,12 @@ std::unique_ptr<HerdingProblem> MakeScenarioProblem(const Scenario& scenario);
 /// Solver options of the per-solve families: the scenario's tolerances and
 /// epsilon, the iteration budget replaced by `iteration_cap` (k_max removed).
 CommonOptions PerSolveOptions(const Scenario& scenario, int iteration_cap);
+
+/// Why `solver` cannot run a herd of m evaders and n herders ("<name>: not
+/// built in", "<name>: square systems only"), or "" when it can. The
+/// families report a non-empty reason with SkipWithError.
+std::string CannotRunReason(const RootSolver& solver, int num_evaders,
+                            int num_herders);
 
 /// A seeded random herd whose root u* is known by construction.
 ///

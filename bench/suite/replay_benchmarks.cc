@@ -31,8 +31,11 @@ void RunReplay(benchmark::State& state, const std::string& stem,
     seq = &GetReferenceSequence(stem);
     problem = MakeScenarioProblem(seq->scenario);
     solver = MakeRootSolverOrThrow(solver_name);
-    if (!solver->available()) {
-      state.SkipWithError((solver_name + ": not built in").c_str());
+    const std::string reason =
+        CannotRunReason(*solver, seq->scenario.num_evaders(),
+                        seq->scenario.num_herders());
+    if (!reason.empty()) {
+      state.SkipWithError(reason.c_str());
       return;
     }
     const auto& options = seq->scenario.solver.options;

@@ -33,12 +33,9 @@ void RunScaling(benchmark::State& state, const std::string& solver_name,
       instances.push_back(MakeRandomHerdProblem(m, n, 1000u * m + n + i));
     }
     solver = MakeRootSolverOrThrow(solver_name);
-    if (!solver->available()) {
-      state.SkipWithError((solver_name + ": not built in").c_str());
-      return;
-    }
-    if (!solver->capabilities().wide_systems && m != n) {
-      state.SkipWithError((solver_name + ": square systems only").c_str());
+    const std::string reason = CannotRunReason(*solver, m, n);
+    if (!reason.empty()) {
+      state.SkipWithError(reason.c_str());
       return;
     }
     CommonOptions common;
