@@ -35,10 +35,7 @@ SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
                ? last_root_
                : u;
   SolveReport report = solver_->Solve(residual_, guess_);
-  const bool hard_failure = report.status == SolveStatus::kNumericalFailure ||
-                            report.status == SolveStatus::kEvaluationFailed ||
-                            report.status == SolveStatus::kNotRun;
-  if (!hard_failure) {
+  if (!IsHardFailure(report.status)) {
     last_root_ = guess_;
     has_root_ = true;
   }

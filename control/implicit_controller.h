@@ -18,8 +18,9 @@ enum class WarmStart {
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
 /// any RootSolver and command v_k = (u_root - u_k) / T.
 ///
-/// Failure behaviour (DESIGN §6): when the solve fails hard (numerical
-/// failure, evaluation failure, not run) the controller holds its last
+/// Failure behaviour: when the solve fails hard (IsHardFailure: numerical
+/// failure, evaluation failure, not run, or an iterate the library flagged as
+/// diverging or infeasible) the controller holds its last
 /// command — it keeps steering towards the last root it accepted — and the
 /// report's status says so. A solve that merely stopped early
 /// (max_iterations, stalled, time_limit) returns its best finite iterate,

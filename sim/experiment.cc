@@ -41,6 +41,7 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   common.step_tolerance = s.solver.step_tolerance;
   common.max_iterations = s.solver.k_max;
   common.time_limit_s = s.solver.time_limit;
+  common.profile = s.solver.profile;
   auto problem = MakeProblem(s);
   try {
     solver->Setup({problem->action_size(), problem->state_size()}, common,

@@ -56,6 +56,7 @@ RunMetrics ComputeRunMetrics(const Trajectory& tr, double success_radius,
     out.k_max_seen = std::max(out.k_max_seen, rep.iterations);
     if (rep.status != SolveStatus::kConverged) ++out.failures;
     if (rep.solve_time_s > tr.sample_time) ++out.deadline_misses;
+    if (rep.stopped_by != StopTest::kNone) ++out.stopped_by[StopLabel(rep)];
   }
   return out;
 }

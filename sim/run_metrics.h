@@ -25,6 +25,9 @@ struct RunMetrics {
   double tau_mean_s = 0, tau_std_s = 0;
   int failures = 0;         ///< samples whose status is not converged
   int deadline_misses = 0;  ///< samples with tau > T
+  /// Which stopping test ended each solve: StopLabel -> samples (implicit
+  /// design; the explicit design has no stopping test and leaves it empty).
+  std::map<std::string, int> stopped_by;
 };
 
 /// Means and population standard deviations over the controller samples.

@@ -114,6 +114,10 @@ std::string FormatSummaryJson(const Scenario& s, const ExperimentResult& r) {
   std::map<std::string, int> counts;
   for (const SolveReport& rep : tr.reports) ++counts[std::string(ToString(rep.status))];
   j["status_counts"] = counts;
+  j["stopped_by"] = m.stopped_by;
+  j["profile"] = s.controller.design == "implicit"
+                     ? std::string(ToString(s.solver.profile))
+                     : std::string("none");
   j["seed"] = s.seed;
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["solver_library"] = r.solver_library;

@@ -12,6 +12,7 @@
 #include "models/jacobian_method.h"
 #include "models/sinusoid_reference.h"
 #include "models/waypoint_reference.h"
+#include "solvers/solver_options.h"
 
 namespace herdbench {
 
@@ -55,6 +56,9 @@ struct ScenarioSolver {
   double step_tolerance = 1e-3;       ///< epsilon (m)
   double residual_tolerance = 1e-3;   ///< converged when ||h||_2 <= this
   double time_limit = 0.0;            ///< seconds per solve, 0 = none
+  /// Settings of everything the fields above do not fix
+  /// (`solver.profile`: library-defaults | warm-start).
+  SettingsProfile profile = SettingsProfile::kWarmStart;
   /// Backend-specific options as text, per backend name
   /// (`solver.options.<backend>.<option>`); only those of `name` are used,
   /// so one file can carry tuned options for several backends.

@@ -367,8 +367,8 @@ const Names& ControllerNames() {
 }
 
 const Names& SolverNames() {
-  static const Names names = {"name",      "k_max",      "step_tolerance", "residual_tolerance",
-                              "time_limit", "options"};
+  static const Names names = {"name",       "k_max",   "step_tolerance", "residual_tolerance",
+                              "time_limit", "profile", "options"};
   return names;
 }
 
@@ -668,6 +668,14 @@ void ReadSolver(const Field& top, ScenarioSolver& s) {
   s.residual_tolerance =
       OptionalNumber(section, "residual_tolerance", Bound::kPositive, s.residual_tolerance);
   s.time_limit = OptionalNumber(section, "time_limit", Bound::kNonNegative, s.time_limit);
+  const Field profile = section.At("profile");
+  if (profile.present()) {
+    const char* expected = "a settings profile: library-defaults or warm-start";
+    const std::string text = profile.Text(expected);
+    if (!ParseSettingsProfile(text, &s.profile)) {
+      profile.Fail(std::string("expected ") + expected + ", got '" + text + "'");
+    }
+  }
   ReadSolverOptions(section.At("options"), s.options);
 }
 

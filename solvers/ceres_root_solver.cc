@@ -4,6 +4,7 @@
 #include <ceres/version.h>
 
 #include <algorithm>
+#include <utility>
 #include <stdexcept>
 
 #include "solvers/backend_factories.h"
@@ -122,30 +123,56 @@ std::string CeresRootSolver::library_version() const {
 void CeresRootSolver::DoSetup(const ProblemSize& size,
                               const CommonOptions& common,
                               BackendOptions& options) {
+  const bool warm = common.profile == SettingsProfile::kWarmStart;
+  const ceres::Solver::Options defaults;
+  // Library defaults: what ceres::Solver::Options says (Debian's build:
+  // SPARSE_NORMAL_CHOLESKY, LM, radius 1e4, the three tolerances below).
   const std::string linear = options.GetChoice(
-      "linear_solver", "dense_qr", {"dense_qr", "dense_normal_cholesky"});
+      "linear_solver", warm ? "dense_qr" : "sparse_normal_cholesky",
+      {"dense_qr", "dense_normal_cholesky", "sparse_normal_cholesky"});
   const std::string region =
       options.GetChoice("trust_region", "levenberg_marquardt",
                         {"levenberg_marquardt", "dogleg"});
+  const double radius = options.GetDouble(
+      "initial_trust_region_radius",
+      warm ? 1.0 : defaults.initial_trust_region_radius, 1e-12, 1e32);
+  const double function_tolerance = options.GetDouble(
+      "function_tolerance", warm ? 1e-15 : defaults.function_tolerance, 0.0,
+      1.0);
+  const double gradient_tolerance = options.GetDouble(
+      "gradient_tolerance", warm ? 1e-16 : defaults.gradient_tolerance, 0.0,
+      1.0);
+  relative_step_tolerance_ = warm ? -1.0 : defaults.parameter_tolerance;
+  if (options.Has("parameter_tolerance")) {
+    relative_step_tolerance_ =
+        options.GetDouble("parameter_tolerance", 0.0, 0.0, 1.0);
+  }
   const double cost_target =
       0.5 * common.residual_tolerance * common.residual_tolerance;
   auto ws = std::make_unique<ceres_detail::Workspace>(
       size.num_equations, size.num_unknowns, cost_target);
   ceres::Solver::Options& o = ws->options;
   o.linear_solver_type = linear == "dense_qr" ? ceres::DENSE_QR
-                                              : ceres::DENSE_NORMAL_CHOLESKY;
+                         : linear == "dense_normal_cholesky"
+                             ? ceres::DENSE_NORMAL_CHOLESKY
+                             : ceres::SPARSE_NORMAL_CHOLESKY;
   o.trust_region_strategy_type = region == "dogleg"
                                      ? ceres::DOGLEG
                                      : ceres::LEVENBERG_MARQUARDT;
+  o.initial_trust_region_radius = radius;
+  o.max_trust_region_radius = std::max(o.max_trust_region_radius, radius);
+  // Output only: nothing printed in either profile.
   o.logging_type = ceres::SILENT;
   o.minimizer_progress_to_stdout = false;
   o.num_threads = 1;
   o.max_num_iterations = common.max_iterations;
   o.max_solver_time_in_seconds =
       common.time_limit_s > 0 ? common.time_limit_s : 1e9;
-  o.function_tolerance = 1e-15;
-  o.gradient_tolerance = 1e-16;
-  o.parameter_tolerance = common.step_tolerance;
+  o.function_tolerance = function_tolerance;
+  o.gradient_tolerance = gradient_tolerance;
+  o.parameter_tolerance = relative_step_tolerance_ >= 0
+                              ? relative_step_tolerance_
+                              : defaults.parameter_tolerance;
   o.callbacks.push_back(&ws->stop);
   std::string error;
   if (!o.IsValid(&error)) {
@@ -155,12 +182,34 @@ void CeresRootSolver::DoSetup(const ProblemSize& size,
   ws_ = std::move(ws);
 }
 
+namespace {
+
+/// The stopping test and a short name for Ceres' CONVERGENCE message.
+std::pair<StopTest, const char*> ConvergenceTest(const std::string& message) {
+  if (message.rfind("Parameter tolerance", 0) == 0) {
+    return {StopTest::kStep, "parameter_tolerance"};
+  }
+  if (message.rfind("Gradient tolerance", 0) == 0) {
+    return {StopTest::kLibrary, "gradient_tolerance"};
+  }
+  if (message.rfind("Function tolerance", 0) == 0) {
+    return {StopTest::kLibrary, "function_tolerance"};
+  }
+  return {StopTest::kLibrary, "CONVERGENCE"};
+}
+
+}  // namespace
+
 void CeresRootSolver::DoSolve(ResidualFunction& problem,
                               Eigen::Ref<Eigen::VectorXd> u,
                               SolveReport& report) {
   ceres_detail::Workspace& ws = *ws_;
-  ws.options.parameter_tolerance =
-      common_options().step_tolerance / (u.norm() + 1.0);
+  if (relative_step_tolerance_ < 0) {
+    // warm-start: the step test in units of u (Ceres' test is relative:
+    // ||dx|| <= (||x|| + ptol) ptol).
+    ws.options.parameter_tolerance =
+        common_options().step_tolerance / (u.norm() + 1.0);
+  }
   ws.x = u;
   ws.cost->Begin(problem);
   ceres::Solve(ws.options, &ws.problem, &ws.summary);
@@ -169,6 +218,28 @@ void CeresRootSolver::DoSolve(ResidualFunction& problem,
   report.status = MapTermination(s, ws.cost->failed());
   report.native_code = static_cast<int>(s.termination_type);
   report.native_message = s.message;
+  switch (s.termination_type) {
+    case ceres::USER_SUCCESS:
+      report.stopped_by = StopTest::kResidual;
+      report.native_message = "residual below tolerance";
+      break;
+    case ceres::CONVERGENCE: {
+      const auto [test, name] = ConvergenceTest(s.message);
+      report.stopped_by = test;
+      report.native_message = name;
+      break;
+    }
+    case ceres::NO_CONVERGENCE:
+      report.stopped_by = report.status == SolveStatus::kTimeLimit
+                              ? StopTest::kTimeLimit
+                              : StopTest::kMaxIterations;
+      break;
+    default:
+      report.stopped_by = StopTest::kFailure;
+      report.native_message = ws.cost->failed() ? "evaluation_failed"
+                                                : "FAILURE";
+      break;
+  }
   // Summary::iterations holds iteration 0 (the initial evaluation) too.
   report.iterations =
       std::max(0, static_cast<int>(s.iterations.size()) - 1);

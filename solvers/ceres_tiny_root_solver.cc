@@ -79,6 +79,7 @@ struct Functor {
 /// TinySolver options for one solve.
 struct Settings {
   double cost_threshold = 0;
+  double function_tolerance = 0;
   double gradient_tolerance = 0;
   double parameter_tolerance = 0;
   int max_num_iterations = 0;
@@ -122,7 +123,7 @@ class EngineImpl final : public Engine {
     o.max_num_iterations = s.max_num_iterations;
     o.gradient_tolerance = s.gradient_tolerance;
     o.parameter_tolerance = s.parameter_tolerance;
-    o.function_tolerance = 0.0;
+    o.function_tolerance = s.function_tolerance;
     o.cost_threshold = s.cost_threshold;
     o.initial_trust_region_radius = s.initial_trust_region_radius;
     x_ = u;
@@ -177,6 +178,20 @@ SolveStatus MapStatus(int status) {
   }
 }
 
+StopTest StopTestOf(int status) {
+  using S = ceres::TinySolver<Functor<Eigen::Dynamic, Eigen::Dynamic>>;
+  switch (status) {
+    case S::COST_TOO_SMALL:
+      return StopTest::kResidual;  // cost_threshold = 1/2 tol^2
+    case S::HIT_MAX_ITERATIONS:
+      return StopTest::kMaxIterations;
+    case S::RELATIVE_STEP_SIZE_TOO_SMALL:
+      return StopTest::kStep;
+    default:  // GRADIENT_TOO_SMALL, COST_CHANGE_TOO_SMALL
+      return StopTest::kLibrary;
+  }
+}
+
 const char* StatusMessage(int status) {
   static constexpr const char* kNames[] = {
       "GRADIENT_TOO_SMALL", "RELATIVE_STEP_SIZE_TOO_SMALL", "COST_TOO_SMALL",
@@ -208,12 +223,30 @@ std::string CeresTinyRootSolver::library_version() const {
 }
 
 void CeresTinyRootSolver::DoSetup(const ProblemSize& size,
-                                  const CommonOptions&,
+                                  const CommonOptions& common,
                                   BackendOptions& options) {
-  gradient_tolerance_ =
-      options.GetDouble("gradient_tolerance", 1e-14, 1e-300, 1.0);
-  initial_radius_ =
-      options.GetDouble("initial_trust_region_radius", 1e4, 1e-12, 1e32);
+  const bool warm = common.profile == SettingsProfile::kWarmStart;
+  using Defaults = ceres::TinySolver<
+      ceres_tiny_detail::Functor<Eigen::Dynamic, Eigen::Dynamic>>::Options;
+  const Defaults defaults;
+  // warm-start: TinySolver's absolute cost-change test (a known pitfall:
+  // the 2.1 code compares |2 delta cost| with function_tolerance) is off,
+  // the step test is in units of u, and the first damping is 1 instead of
+  // 1e-4, so the first step from a far warm start is not a Newton step.
+  gradient_tolerance_ = options.GetDouble(
+      "gradient_tolerance", warm ? 1e-14 : defaults.gradient_tolerance, 0.0,
+      1.0);
+  function_tolerance_ = options.GetDouble(
+      "function_tolerance", warm ? 0.0 : defaults.function_tolerance, 0.0,
+      1e300);
+  initial_radius_ = options.GetDouble(
+      "initial_trust_region_radius",
+      warm ? 1.0 : defaults.initial_trust_region_radius, 1e-12, 1e32);
+  relative_step_tolerance_ = warm ? -1.0 : defaults.parameter_tolerance;
+  if (options.Has("parameter_tolerance")) {
+    relative_step_tolerance_ =
+        options.GetDouble("parameter_tolerance", 0.0, 0.0, 1.0);
+  }
   engine_ = ceres_tiny_detail::MakeEngine(size.num_equations,
                                           size.num_unknowns);
 }
@@ -226,7 +259,10 @@ void CeresTinyRootSolver::DoSolve(ResidualFunction& problem,
   Settings s;
   s.cost_threshold = 0.5 * opt.residual_tolerance * opt.residual_tolerance;
   s.gradient_tolerance = gradient_tolerance_;
-  s.parameter_tolerance = opt.step_tolerance / (u.norm() + 1.0);
+  s.function_tolerance = function_tolerance_;
+  s.parameter_tolerance = relative_step_tolerance_ >= 0
+                              ? relative_step_tolerance_
+                              : opt.step_tolerance / (u.norm() + 1.0);
   s.max_num_iterations = opt.max_iterations + 1;
   s.initial_trust_region_radius = initial_radius_;
 
@@ -239,8 +275,10 @@ void CeresTinyRootSolver::DoSolve(ResidualFunction& problem,
     report.status = SolveStatus::kEvaluationFailed;
     report.native_code = kEvaluationFailedCode;
     report.native_message = "evaluation failed at an accepted iterate";
+    report.stopped_by = StopTest::kFailure;
     return;
   }
+  report.stopped_by = StopTestOf(out.status);
   report.status = MapStatus(out.status);
   report.native_code = out.status;
   report.native_message = StatusMessage(out.status);

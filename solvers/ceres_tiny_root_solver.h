@@ -88,7 +88,11 @@ class CeresTinyRootSolver final : public RootSolver {
                SolveReport& report) override;
 
   double gradient_tolerance_ = 1e-14;
+  double function_tolerance_ = 0.0;
   double initial_radius_ = 1e4;
+  /// TinySolver's parameter_tolerance when fixed; < 0: step_tolerance /
+  /// (||u|| + 1) per solve (warm-start).
+  double relative_step_tolerance_ = -1.0;
   std::unique_ptr<ceres_tiny_detail::Engine> engine_;
 };
 

@@ -82,6 +82,8 @@ class EigenHybridRootSolver final : public RootSolver {
                SolveReport& report) override;
 
   std::unique_ptr<eigen_hybrid_detail::Workspace> ws_;
+  /// hybrj's xtol when fixed; < 0: step_tolerance / (||u_in|| + 1) per solve.
+  double relative_xtol_ = -1.0;
 };
 
 }  // namespace herdbench

@@ -1,6 +1,7 @@
 #include "solvers/ipopt_root_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <IpoptConfig.h>
@@ -28,9 +29,11 @@ constexpr Number kInfiniteBound = 2e19;  // |bound| >= 1e19 means none
 /// Owned through Ipopt::SmartPtr; the same object serves every solve.
 class RootTnlp final : public Ipopt::TNLP {
  public:
-  RootTnlp(int m, int n, bool exact_hessian, double fd_step)
+  RootTnlp(int m, int n, bool exact_hessian, double fd_step,
+           double box_half_width, double residual_tolerance)
       : m_(m), n_(n), wide_(m < n), exact_hessian_(exact_hessian),
-        fd_step_(fd_step), start_point_(n), anchor_(n), x_out_(n),
+        fd_step_(fd_step), box_half_width_(box_half_width),
+        residual_tolerance_(residual_tolerance), start_point_(n), anchor_(n), x_out_(n),
         last_good_(n), J0_(m, n), Jp_(m, n), xp_(n), g0_(n), H_(n, n) {}
 
   /// Prepares one solve from the warm start u.
@@ -38,7 +41,7 @@ class RootTnlp final : public Ipopt::TNLP {
              double time_limit_s) {
     problem_ = &problem;
     start_point_ = anchor_ = x_out_ = last_good_ = u;
-    failed_ = timed_out_ = false;
+    failed_ = timed_out_ = residual_reached_ = false;
     time_limit_s_ = time_limit_s;
     start_ = std::chrono::steady_clock::now();
   }
@@ -46,6 +49,7 @@ class RootTnlp final : public Ipopt::TNLP {
 
   bool failed() const { return failed_; }
   bool timed_out() const { return timed_out_; }
+  bool residual_reached() const { return residual_reached_; }
   const Eigen::VectorXd& solution() const {
     return failed_ ? last_good_ : x_out_;
   }
@@ -63,8 +67,13 @@ class RootTnlp final : public Ipopt::TNLP {
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
                        Number* g_u) override {
     for (int j = 0; j < n_; ++j) {
-      x_l[j] = -kInfiniteBound;
-      x_u[j] = kInfiniteBound;
+      if (box_half_width_ > 0) {  // warm-start: u_k +- half width
+        x_l[j] = anchor_[j] - box_half_width_;
+        x_u[j] = anchor_[j] + box_half_width_;
+      } else {
+        x_l[j] = -kInfiniteBound;
+        x_u[j] = kInfiniteBound;
+      }
     }
     for (int i = 0; i < m_; ++i) g_l[i] = g_u[i] = 0.0;
     return true;
@@ -140,10 +149,19 @@ class RootTnlp final : public Ipopt::TNLP {
     if (x != nullptr) x_out_ = Map(x);
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number,
                              Number, Number, Number, Number, Number, Number,
-                             Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+                             Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities* cq) override {
+    // The comparison's convergence test on the current iterate, before
+    // Ipopt's own tests at the same iterate (the callback runs first). The
+    // restoration phase works on another problem: not tested there.
+    if (mode == Ipopt::RegularMode && cq != nullptr &&
+        cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_2) <=
+            residual_tolerance_) {
+      residual_reached_ = true;
+      return false;
+    }
     if (time_limit_s_ <= 0) return true;
     const double elapsed = std::chrono::duration<double>(
                                std::chrono::steady_clock::now() - start_)
@@ -201,6 +219,9 @@ class RootTnlp final : public Ipopt::TNLP {
   const int m_, n_;
   const bool wide_, exact_hessian_;
   const double fd_step_;
+  const double box_half_width_;     // 0: no bounds
+  const double residual_tolerance_;
+  bool residual_reached_ = false;
   ResidualFunction* problem_ = nullptr;
   bool failed_ = false, timed_out_ = false;
   double time_limit_s_ = 0.0;
@@ -225,16 +246,17 @@ Verdict MapStatus(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Feasible_Point_Found:
       return {S::kConverged, "Feasible_Point_Found"};
     case Ipopt::Infeasible_Problem_Detected:
-      return {S::kStalled, "Infeasible_Problem_Detected"};
+      return {S::kDiverged, "Infeasible_Problem_Detected"};
     case Ipopt::Search_Direction_Becomes_Too_Small:
       return {S::kStalled, "Search_Direction_Becomes_Too_Small"};
     case Ipopt::Diverging_Iterates:
-      return {S::kNumericalFailure, "Diverging_Iterates"};
+      return {S::kDiverged, "Diverging_Iterates"};
     case Ipopt::User_Requested_Stop:
       return {S::kTimeLimit, "User_Requested_Stop"};
     case Ipopt::Maximum_Iterations_Exceeded:
       return {S::kMaxIterations, "Maximum_Iterations_Exceeded"};
-    case Ipopt::Restoration_Failed: return {S::kStalled, "Restoration_Failed"};
+    case Ipopt::Restoration_Failed:
+      return {S::kDiverged, "Restoration_Failed"};
     case Ipopt::Error_In_Step_Computation:
       return {S::kNumericalFailure, "Error_In_Step_Computation"};
     case Ipopt::Maximum_CpuTime_Exceeded:
@@ -255,6 +277,16 @@ Verdict MapStatus(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Internal_Error: return {S::kNumericalFailure, "Internal_Error"};
   }
   return {S::kNumericalFailure, "unknown ApplicationReturnStatus"};
+}
+
+StopTest StopTestOf(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kMaxIterations: return StopTest::kMaxIterations;
+    case SolveStatus::kTimeLimit: return StopTest::kTimeLimit;
+    case SolveStatus::kStalled: return StopTest::kLibrary;
+    case SolveStatus::kConverged: return StopTest::kLibrary;
+    default: return StopTest::kFailure;
+  }
 }
 
 }  // namespace
@@ -299,11 +331,30 @@ void SetOption(Ipopt::IpoptApplication& app, const std::string& name,
 void IpoptRootSolver::DoSetup(const ProblemSize& size,
                               const CommonOptions& common,
                               BackendOptions& options) {
+  const bool warm = common.profile == SettingsProfile::kWarmStart;
   const std::string hessian = options.GetChoice(
       "hessian", "exact", {"exact", "limited-memory"});
   const double fd_step = options.GetDouble("fd_step", 1e-7, 1e-12, 1e-2);
+  // Ipopt's default is 1000; warm-start 100 (same iterates, no 2 MB
+  // allocation per factorization; see the header).
   const int mumps_mem_percent =
-      options.GetInt("mumps_mem_percent", 100, 1, 100000);
+      options.GetInt("mumps_mem_percent", warm ? 100 : 1000, 1, 100000);
+  // warm-start: bounds u_k +- 1 m keep the iterates (and the restoration
+  // phase) near the warm start; 0 = no bounds, as Ipopt's problem has none.
+  const double box = options.GetDouble("box_half_width", warm ? 1.0 : 0.0,
+                                       0.0, 1e9);
+  // Infeasible_Problem_Detected ends the restoration phase at a local
+  // minimiser of the constraint violation. Without bounds that point can be
+  // anywhere (traced at 1e3-1e14 m here), so it is discarded (status
+  // diverged, the warm start is kept). Inside the box u_k +- half width it is
+  // a bounded best effort, used like any stalled iterate (not a root).
+  const std::string infeasible = options.GetChoice(
+      "infeasible_point", warm ? "use_if_bounded" : "discard",
+      {"discard", "use_if_bounded"});
+  native_infeasible_usable_ = infeasible == "use_if_bounded" && box > 0;
+  const std::string scaling = options.GetChoice(
+      "nlp_scaling_method", warm ? "none" : "gradient-based",
+      {"none", "gradient-based"});
   const int m = size.num_equations;
   auto native = std::make_unique<Native>();
   native->app = IpoptApplicationFactory();
@@ -313,11 +364,16 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
   if (app.Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("ipopt: IpoptApplication::Initialize failed");
   }
-  const double viol = common.residual_tolerance / std::sqrt(double(m));
-  SetOption(app, "nlp_scaling_method", "none");
-  SetOption(app, "tol", common.residual_tolerance);
-  SetOption(app, "constr_viol_tol", viol);
-  SetOption(app, "acceptable_constr_viol_tol", viol);
+  SetOption(app, "nlp_scaling_method", scaling);
+  if (warm) {
+    // Ipopt's own tests imply ||h||_2 <= tol (max-norm <= tol / sqrt(m)), so
+    // they never end a solve the residual test would not; library-defaults
+    // keeps Ipopt's tighter defaults (tol 1e-8, constr_viol_tol 1e-4).
+    const double viol = common.residual_tolerance / std::sqrt(double(m));
+    SetOption(app, "tol", viol);
+    SetOption(app, "constr_viol_tol", viol);
+    SetOption(app, "acceptable_constr_viol_tol", viol);
+  }
   SetOption(app, "max_iter", common.max_iterations);
   if (common.time_limit_s > 0) {
     SetOption(app, "max_cpu_time", common.time_limit_s);
@@ -327,7 +383,7 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
   // runs out of it with twice the value, so the iterates do not change.
   SetOption(app, "mumps_mem_percent", mumps_mem_percent);
   native->tnlp = new RootTnlp(m, size.num_unknowns, hessian == "exact",
-                              fd_step);
+                              fd_step, box, common.residual_tolerance);
   native->u_in.resize(size.num_unknowns);
   native_ = std::move(native);
 }
@@ -350,12 +406,29 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   tnlp.End();
   nat.can_reoptimize = status >= Ipopt::Maximum_CpuTime_Exceeded;
   Verdict verdict = MapStatus(status);
+  StopTest test = verdict.status == SolveStatus::kDiverged
+                      ? StopTest::kFailure
+                      : StopTestOf(verdict.status);
   if (tnlp.failed()) {
     verdict.status = SolveStatus::kEvaluationFailed;
+    test = StopTest::kFailure;
+  } else if (status == Ipopt::User_Requested_Stop && tnlp.residual_reached()) {
+    verdict = {SolveStatus::kConverged, "residual below tolerance"};
+    test = StopTest::kResidual;
   } else if (status == Ipopt::User_Requested_Stop && !tnlp.timed_out()) {
     verdict.status = SolveStatus::kNumericalFailure;
+    test = StopTest::kFailure;
+  } else if (status == Ipopt::Infeasible_Problem_Detected &&
+             native_infeasible_usable_) {
+    verdict.status = SolveStatus::kStalled;  // inside the box: best effort
+    test = StopTest::kLibrary;
+  } else if (status == Ipopt::Solve_Succeeded ||
+             status == Ipopt::Solved_To_Acceptable_Level ||
+             status == Ipopt::Feasible_Point_Found) {
+    test = StopTest::kLibrary;  // Ipopt's own optimality test
   }
   report.status = verdict.status;
+  report.stopped_by = test;
   report.native_code = static_cast<int>(status);
   report.native_message = verdict.message;
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = nat.app->Statistics();

@@ -107,6 +107,8 @@ class IpoptRootSolver final : public RootSolver {
                SolveReport& report) override;
 
   std::unique_ptr<Native> native_;
+  /// warm-start with a box: Infeasible_Problem_Detected's point is used.
+  bool native_infeasible_usable_ = false;
 };
 
 }  // namespace herdbench

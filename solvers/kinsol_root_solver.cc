@@ -69,29 +69,37 @@ T NotNull(T p) {
 struct Verdict {
   SolveStatus status;
   const char* message;
+  StopTest test = StopTest::kFailure;
 };
 
 Verdict MapFlag(int flag) {
   switch (flag) {
-    case KIN_SUCCESS: return {SolveStatus::kConverged, "KIN_SUCCESS"};
+    // fnormtol = tol / sqrt(m) on the max-norm implies the residual test.
+    case KIN_SUCCESS:
+      return {SolveStatus::kConverged, "KIN_SUCCESS", StopTest::kResidual};
     case KIN_INITIAL_GUESS_OK:
-      return {SolveStatus::kConverged, "KIN_INITIAL_GUESS_OK"};
+      return {SolveStatus::kConverged, "KIN_INITIAL_GUESS_OK",
+              StopTest::kResidual};
     case KIN_STEP_LT_STPTOL:
-      return {SolveStatus::kStalled, "KIN_STEP_LT_STPTOL"};
+      return {SolveStatus::kStalled, "KIN_STEP_LT_STPTOL", StopTest::kStep};
     case KIN_MAXITER_REACHED:
-      return {SolveStatus::kMaxIterations, "KIN_MAXITER_REACHED"};
+      return {SolveStatus::kMaxIterations, "KIN_MAXITER_REACHED",
+              StopTest::kMaxIterations};
     case KIN_LINESEARCH_NONCONV:
-      return {SolveStatus::kStalled, "KIN_LINESEARCH_NONCONV"};
+      return {SolveStatus::kStalled, "KIN_LINESEARCH_NONCONV",
+              StopTest::kLibrary};
     case KIN_LINESEARCH_BCFAIL:
-      return {SolveStatus::kStalled, "KIN_LINESEARCH_BCFAIL"};
+      return {SolveStatus::kStalled, "KIN_LINESEARCH_BCFAIL",
+              StopTest::kLibrary};
     case KIN_SYSFUNC_FAIL:
       return {SolveStatus::kEvaluationFailed, "KIN_SYSFUNC_FAIL"};
     case KIN_FIRST_SYSFUNC_ERR:
       return {SolveStatus::kEvaluationFailed, "KIN_FIRST_SYSFUNC_ERR"};
     case KIN_REPTD_SYSFUNC_ERR:
       return {SolveStatus::kEvaluationFailed, "KIN_REPTD_SYSFUNC_ERR"};
-    case KIN_MXNEWT_5X_EXCEEDED:
-      return {SolveStatus::kNumericalFailure, "KIN_MXNEWT_5X_EXCEEDED"};
+    case KIN_MXNEWT_5X_EXCEEDED:  // mapped by the backend's option
+      return {SolveStatus::kDiverged, "KIN_MXNEWT_5X_EXCEEDED",
+              StopTest::kLibrary};
     case KIN_LINSOLV_NO_RECOVERY:
       return {SolveStatus::kNumericalFailure, "KIN_LINSOLV_NO_RECOVERY"};
     case KIN_LSETUP_FAIL:
@@ -121,9 +129,25 @@ std::string KinsolRootSolver::library_version() const {
 void KinsolRootSolver::DoSetup(const ProblemSize& size,
                                const CommonOptions& common,
                                BackendOptions& options) {
+  const bool warm = common.profile == SettingsProfile::kWarmStart;
   const std::string strategy =
       options.GetChoice("strategy", "linesearch", {"linesearch", "none"});
-  const int msbset = options.GetInt("max_setup_calls", 1, 1, 1000);
+  // KINSOL's own default msbset is 10 (modified Newton); warm-start: exact
+  // Newton, the analytic Jacobian being cheap next to a wasted iteration.
+  const int msbset = options.GetInt("max_setup_calls", warm ? 1 : 10, 1, 1000);
+  // 0 = KINSOL's default, 1000 ||u_0|| (kilometres here); warm-start: 1 m,
+  // the most a warm-started root moves in one sample.
+  const double max_newton_step =
+      options.GetDouble("max_newton_step", warm ? 1.0 : 0.0, 0.0, 1e300);
+  const std::string on_5x =
+      options.GetChoice("max_newton_5x", warm ? "improved_iterate" : "failure",
+                        {"failure", "improved_iterate"});
+  mxnewt_5x_usable_ = on_5x == "improved_iterate";
+  // KINSOL's default scsteptol is uround^(2/3); warm-start: epsilon.
+  const double step_tolerance =
+      warm ? (common.step_tolerance > 0 ? common.step_tolerance
+                                        : std::numeric_limits<double>::min())
+           : 0.0;  // 0: KINSOL's default
   strategy_ = strategy == "none" ? KIN_NONE : KIN_LINESEARCH;
   const sunindextype n = size.num_unknowns;
 
@@ -143,15 +167,14 @@ void KinsolRootSolver::DoSetup(const ProblemSize& size,
         "KINSetLinearSolver");
   Check(KINSetJacFn(mem, &KinsolCallbacks::Jacobian), "KINSetJacFn");
   Check(KINSetMaxSetupCalls(mem, msbset), "KINSetMaxSetupCalls");
+  Check(KINSetMaxNewtonStep(mem, max_newton_step), "KINSetMaxNewtonStep");
   Check(KINSetFuncNormTol(mem, common.residual_tolerance / std::sqrt(double(n))),
         "KINSetFuncNormTol");
-  Check(KINSetScaledStepTol(mem, common.step_tolerance > 0
-                                     ? common.step_tolerance
-                                     : std::numeric_limits<double>::min()),
-        "KINSetScaledStepTol");
+  Check(KINSetScaledStepTol(mem, step_tolerance), "KINSetScaledStepTol");
   Check(KINSetNumMaxIters(mem, common.max_iterations), "KINSetNumMaxIters");
   native_ = std::move(native);
   last_good_.resize(n);
+  converged_u_.resize(n);
 }
 
 bool KinsolRootSolver::TimeUp() const {
@@ -179,6 +202,14 @@ int KinsolRootSolver::EvaluateResidual(const double* u, double* h) {
     return -1;
   }
   last_good_ = Eigen::Map<const Eigen::VectorXd>(u, size().num_unknowns);
+  // The comparison's residual test, exactly, at every point KINSOL
+  // evaluates (its own test is the sufficient max-norm one): stop here.
+  if (Eigen::Map<const Eigen::VectorXd>(h, m).norm() <=
+      common_options().residual_tolerance) {
+    converged_u_ = last_good_;
+    residual_reached_ = true;
+    return -1;
+  }
   return 0;
 }
 
@@ -199,7 +230,7 @@ void KinsolRootSolver::DoSolve(ResidualFunction& problem,
                                Eigen::Ref<Eigen::VectorXd> u,
                                SolveReport& report) {
   problem_ = &problem;
-  residual_failed_ = jacobian_failed_ = timed_out_ = false;
+  residual_failed_ = jacobian_failed_ = timed_out_ = residual_reached_ = false;
   start_ = std::chrono::steady_clock::now();
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd> uu(N_VGetArrayPointer(native_->u), u.size());
@@ -207,17 +238,32 @@ void KinsolRootSolver::DoSolve(ResidualFunction& problem,
   const int flag = KINSol(native_->kinsol, native_->u, strategy_,
                           native_->scale, native_->scale);
   problem_ = nullptr;
-  Verdict verdict = MapFlag(flag);
-  if (timed_out_) verdict = {SolveStatus::kTimeLimit, verdict.message};
-  if (residual_failed_ || jacobian_failed_) {
-    verdict.status = SolveStatus::kEvaluationFailed;
-  }
-  report.status = verdict.status;
-  report.native_code = flag;
-  report.native_message = verdict.message;
   long iterations = 0;
   KINGetNumNonlinSolvIters(native_->kinsol, &iterations);
   report.iterations = static_cast<int>(iterations);
+  report.native_code = flag;
+  if (residual_reached_) {
+    report.status = SolveStatus::kConverged;
+    report.stopped_by = StopTest::kResidual;
+    report.native_message = "residual below tolerance";
+    u = converged_u_;
+    return;
+  }
+  Verdict verdict = MapFlag(flag);
+  if (flag == KIN_MXNEWT_5X_EXCEEDED && mxnewt_5x_usable_) {
+    verdict.status = SolveStatus::kStalled;  // KINSOL's improved iterate
+  }
+  if (timed_out_) {
+    verdict.status = SolveStatus::kTimeLimit;
+    verdict.test = StopTest::kTimeLimit;
+  }
+  if (residual_failed_ || jacobian_failed_) {
+    verdict.status = SolveStatus::kEvaluationFailed;
+    verdict.test = StopTest::kFailure;
+  }
+  report.status = verdict.status;
+  report.stopped_by = verdict.test;
+  report.native_message = verdict.message;
   if (residual_failed_ || jacobian_failed_ || !uu.allFinite()) {
     u = last_good_;
   } else {

@@ -94,8 +94,11 @@ class KinsolRootSolver final : public RootSolver {
   bool residual_failed_ = false;
   bool jacobian_failed_ = false;
   bool timed_out_ = false;
+  bool residual_reached_ = false;
+  bool mxnewt_5x_usable_ = true;
   std::chrono::steady_clock::time_point start_;
   Eigen::VectorXd last_good_;
+  Eigen::VectorXd converged_u_;  // the point that passed the residual test
 };
 
 }  // namespace herdbench

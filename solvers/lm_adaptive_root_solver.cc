@@ -16,22 +16,28 @@ constexpr double kLambdaMax = 1e20;
 void Finish(SolveReport& report, int code) {
   struct Entry {
     SolveStatus status;
+    StopTest test;
     const char* message;
   };
   static constexpr Entry kEntries[] = {
-      {SolveStatus::kConverged, "residual below tolerance"},
-      {SolveStatus::kConverged, "accepted step below step_tolerance"},
-      {SolveStatus::kStalled, "rejected step below step_tolerance"},
-      {SolveStatus::kMaxIterations, "max_iterations trial steps"},
-      {SolveStatus::kTimeLimit, "time limit reached"},
-      {SolveStatus::kEvaluationFailed,
-       "residual or Jacobian evaluation failed at an accepted iterate"},
-      {SolveStatus::kStalled, "damping reached its maximum"},
-      {SolveStatus::kNumericalFailure,
-       "Cholesky of the damped matrix failed at maximal damping"},
+      {SolveStatus::kConverged, StopTest::kResidual,
+       "residual below tolerance"},
+      {SolveStatus::kConverged, StopTest::kStep,
+       "accepted step below step_tolerance"},
+      {SolveStatus::kStalled, StopTest::kStep,
+       "rejected step below step_tolerance"},
+      {SolveStatus::kMaxIterations, StopTest::kMaxIterations,
+       "max_iterations trial steps"},
+      {SolveStatus::kTimeLimit, StopTest::kTimeLimit, "time limit reached"},
+      {SolveStatus::kEvaluationFailed, StopTest::kFailure,
+       "evaluation failed at an accepted iterate"},
+      {SolveStatus::kStalled, StopTest::kLibrary, "damping_at_maximum"},
+      {SolveStatus::kNumericalFailure, StopTest::kFailure,
+       "cholesky_failed_at_maximal_damping"},
   };
   report.native_code = code;
   report.status = kEntries[code].status;
+  report.stopped_by = kEntries[code].test;
   report.native_message = kEntries[code].message;
 }
 

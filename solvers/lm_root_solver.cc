@@ -41,6 +41,7 @@ void LmRootSolver::DoSetup(const ProblemSize& size, const CommonOptions&,
                            BackendOptions& options) {
   lambda_ = options.GetDouble("lambda", 0.1, std::numeric_limits<double>::min(),
                               1e12);
+  stop_on_residual_ = options.GetBool("stop_on_residual", true);
   const int m = size.num_equations;
   const int n = size.num_unknowns;
   use_dual_form_ = m < n;
@@ -158,9 +159,11 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
   const bool timed = opt.time_limit_s > 0;
   const auto start = std::chrono::steady_clock::now();
   const double eps2 = opt.step_tolerance * opt.step_tolerance;
+  const double tol2 = opt.residual_tolerance * opt.residual_tolerance;
   report.status = SolveStatus::kMaxIterations;
   report.native_code = 1;
   report.native_message = "k_max updates applied";
+  report.stopped_by = StopTest::kMaxIterations;
   for (int k = 0; k < opt.max_iterations; ++k) {
 #ifdef HERDBENCH_TEST_SLOWDOWN_SPINS
     TestSlowdown();
@@ -170,12 +173,21 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
       report.status = SolveStatus::kEvaluationFailed;
       report.native_code = 3;
       report.native_message = "residual evaluation failed";
+      report.stopped_by = StopTest::kFailure;
+      return;
+    }
+    if (stop_on_residual_ && h_.squaredNorm() <= tol2) {
+      report.status = SolveStatus::kConverged;
+      report.native_code = 5;
+      report.native_message = "residual below tolerance";
+      report.stopped_by = StopTest::kResidual;
       return;
     }
     if (!step(J_, h_, delta_)) {
       report.status = SolveStatus::kNumericalFailure;
       report.native_code = 4;
       report.native_message = "damped normal matrix not positive definite";
+      report.stopped_by = StopTest::kFailure;
       return;
     }
     u -= delta_;
@@ -184,6 +196,7 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
       report.status = SolveStatus::kConverged;
       report.native_code = 0;
       report.native_message = "step below epsilon";
+      report.stopped_by = StopTest::kStep;
       return;
     }
     if (timed && std::chrono::duration<double>(
@@ -192,6 +205,7 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
       report.status = SolveStatus::kTimeLimit;
       report.native_code = 2;
       report.native_message = "time limit reached";
+      report.stopped_by = StopTest::kTimeLimit;
       return;
     }
   }

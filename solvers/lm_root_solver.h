@@ -11,13 +11,20 @@ namespace herdbench {
 /// reference protocol states it:
 ///
 ///   repeat up to max_iterations (k_max) times:
+///     [stop_on_residual only] stop if ||h(u)||_2 <= residual_tolerance
 ///     Delta = (J^T J + lambda I)^{-1} J^T h(u);  u <- u - Delta
 ///     stop after this update if ||Delta||_2 <= step_tolerance (epsilon)
 ///
 /// with a fixed lambda, no step rejection and the analytic Jacobian the
 /// problem provides. `iterations` = updates applied. Native codes: 0 = step
 /// below epsilon, 1 = k_max updates applied, 2 = time limit, 3 = evaluation
-/// failed, 4 = linear solve failed.
+/// failed, 4 = linear solve failed, 5 = residual below tolerance.
+///
+/// The paper's LM stops on epsilon alone; the comparison gives every backend
+/// the same residual test, so `stop_on_residual` (default true) adds it,
+/// tested on the h the iteration evaluates anyway (no extra evaluation). The
+/// paper's scenarios set it to false to follow the paper exactly. Both
+/// settings profiles are the same for this built-in backend.
 ///
 /// For wide systems (m < n) the same step is computed from the smaller
 /// m x m system through the identity (J^T J + lambda I)^{-1} J^T
@@ -28,7 +35,8 @@ namespace herdbench {
 /// product, Cholesky and triangular solves unrolled); other sizes the
 /// dynamic Eigen one. Both compute the same step up to rounding.
 ///
-/// Options: `lambda` (damping, default 0.1 as in the paper's Table I, > 0).
+/// Options: `lambda` (damping, default 0.1 as in the paper's Table I, > 0),
+/// `stop_on_residual` (bool, default true).
 /// Allocation-free after Setup.
 class LmRootSolver final : public RootSolver {
  public:
@@ -55,6 +63,7 @@ class LmRootSolver final : public RootSolver {
   bool DynamicStep();
 
   double lambda_ = 0.1;
+  bool stop_on_residual_ = true;
   bool use_dual_form_ = false;
   Eigen::VectorXd h_;
   Eigen::MatrixXd J_;

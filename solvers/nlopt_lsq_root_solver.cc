@@ -29,26 +29,36 @@ std::string NloptLsqRootSolver::library_version() const {
 void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
                                  const CommonOptions& common,
                                  BackendOptions& options) {
+  const bool warm = common.profile == SettingsProfile::kWarmStart;
   algorithm_ = options.GetChoice("algorithm", "slsqp",
                                  {"slsqp", "lbfgs", "tnewton-precond-restart"});
   const int max_evaluations =
       options.GetInt("max_evaluations", 0, 0, 1000000000);
   const int vector_storage = options.GetInt("vector_storage", 20, 1, 10000);
+  // warm-start: bounds u_k +- 1 m and the step test in units of u; NLopt's
+  // defaults have neither.
+  box_half_width_ = options.GetDouble("box_half_width", warm ? 1.0 : 0.0,
+                                      0.0, 1e9);
+  const double xtol = options.GetDouble(
+      "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
   const int m = size.num_equations;
   const int n = size.num_unknowns;
   // Behind a pointer: nlopt::opt's callback data point at the opt itself.
   opt_ = std::make_unique<nlopt::opt>(AlgorithmFromName(algorithm_), n);
   opt_->set_min_objective(&Objective, this);
+  // NLopt's own stop value is the residual test exactly: f <= 1/2 tol^2.
   opt_->set_stopval(0.5 * common.residual_tolerance *
                     common.residual_tolerance);
-  opt_->set_xtol_abs(common.step_tolerance);
-  opt_->set_maxeval(max_evaluations > 0 ? max_evaluations
-                                        : common.max_iterations);
+  if (xtol > 0) opt_->set_xtol_abs(xtol);
+  if (max_evaluations > 0) opt_->set_maxeval(max_evaluations);
   opt_->set_maxtime(common.time_limit_s);
   // NLopt's default storage for LBFGS/TNEWTON grows with maxeval (up to
   // ~10 MB / n doubles, tens of ms to allocate per solve): always set it.
   opt_->set_vector_storage(vector_storage);
+  tests_.Setup(n, common.residual_tolerance, common.max_iterations);
   x_.assign(n, 0.0);
+  lower_.assign(n, -HUGE_VAL);
+  upper_.assign(n, HUGE_VAL);
   last_good_.resize(n);
   h_.resize(m);
   J_.resize(m, n);
@@ -72,6 +82,9 @@ double NloptLsqRootSolver::Objective(unsigned n, const double* x, double* grad,
     return HUGE_VAL;
   }
   self->last_good_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+  if (self->tests_.Check(x, self->h_.norm(), grad != nullptr)) {
+    self->opt_->force_stop();
+  }
   if (grad != nullptr) {
     Eigen::Map<Eigen::VectorXd>(grad, n).noalias() =
         self->J_.transpose() * self->h_;
@@ -84,21 +97,21 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
                                  SolveReport& report) {
   problem_ = &problem;
   evaluation_failed_ = false;
+  tests_.Begin();
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
+  if (box_half_width_ > 0) {
+    for (int j = 0; j < u.size(); ++j) {
+      lower_[j] = u[j] - box_half_width_;
+      upper_[j] = u[j] + box_half_width_;
+    }
+    opt_->set_lower_bounds(lower_);
+    opt_->set_upper_bounds(upper_);
+  }
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
-  const auto verdict = nlopt_internal::MapResult(code, evaluation_failed_);
-  report.status = verdict.status;
-  report.native_code = code;
-  report.native_message = verdict.message;
-  report.iterations = opt_->get_numevals();
-  const Eigen::Map<const Eigen::VectorXd> x(x_.data(), u.size());
-  if (evaluation_failed_ || !x.allFinite()) {
-    u = last_good_;
-  } else {
-    u = x;
-  }
+  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_,
+                              last_good_, u, report);
 }
 
 std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -88,6 +89,9 @@ class NloptLsqRootSolver final : public RootSolver {
 
   std::string algorithm_ = "slsqp";
   std::unique_ptr<nlopt::opt> opt_;
+  nlopt_internal::CallbackTests tests_;
+  double box_half_width_ = 0.0;        // 0: no bounds
+  std::vector<double> lower_, upper_;  // u_k -+ box_half_width
   ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
   bool evaluation_failed_ = false;
   std::vector<double> x_;                // NLopt's in/out iterate

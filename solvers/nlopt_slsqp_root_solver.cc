@@ -77,6 +77,61 @@ bool AllFinite(const double* values, long count) {
   return true;
 }
 
+void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
+                 const std::vector<double>& x_out,
+                 const Eigen::VectorXd& last_good,
+                 Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) {
+  report.native_code = code;
+  report.iterations = tests.iterations();
+  const Eigen::Map<const Eigen::VectorXd> x(x_out.data(), u.size());
+  if (evaluation_failed) {
+    const Verdict verdict = MapResult(code, true);
+    report.status = verdict.status;
+    report.native_message = verdict.message;
+    report.stopped_by = StopTest::kFailure;
+    u = last_good;
+  } else if (tests.residual_reached() || tests.budget_reached()) {
+    const bool residual = tests.residual_reached();
+    report.status =
+        residual ? SolveStatus::kConverged : SolveStatus::kMaxIterations;
+    report.stopped_by =
+        residual ? StopTest::kResidual : StopTest::kMaxIterations;
+    report.native_message =
+        residual ? "residual below tolerance" : "k_max iterations";
+    u = tests.stop_point();
+  } else if (tests.looping()) {
+    report.status = SolveStatus::kStalled;
+    report.stopped_by = StopTest::kLibrary;
+    report.native_message = "line_search_without_progress";
+    u = tests.stop_point();
+  } else {
+    const Verdict verdict = MapResult(code, false);
+    report.status = verdict.status;
+    report.native_message = verdict.message;
+    switch (code) {
+      case nlopt::XTOL_REACHED:
+        report.stopped_by = StopTest::kStep;
+        break;
+      case nlopt::MAXTIME_REACHED:
+        report.stopped_by = StopTest::kTimeLimit;
+        break;
+      case nlopt::MAXEVAL_REACHED:
+        report.stopped_by = StopTest::kMaxIterations;
+        break;
+      case nlopt::SUCCESS:
+      case nlopt::STOPVAL_REACHED:
+      case nlopt::FTOL_REACHED:
+      case nlopt::ROUNDOFF_LIMITED:
+        report.stopped_by = StopTest::kLibrary;
+        break;
+      default:
+        report.stopped_by = StopTest::kFailure;
+        break;
+    }
+    u = x.allFinite() ? Eigen::VectorXd(x) : last_good;
+  }
+}
+
 }  // namespace nlopt_internal
 
 NloptSlsqpRootSolver::NloptSlsqpRootSolver() = default;
@@ -89,25 +144,33 @@ std::string NloptSlsqpRootSolver::library_version() const {
 void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
                                    const CommonOptions& common,
                                    BackendOptions& options) {
+  const bool warm = common.profile == SettingsProfile::kWarmStart;
   const int max_evaluations =
       options.GetInt("max_evaluations", 0, 0, 1000000000);
+  // warm-start: bounds u_k +- 1 m (SLSQP takes bounds natively) and the
+  // step test in units of u; NLopt's defaults have neither.
+  box_half_width_ = options.GetDouble("box_half_width", warm ? 1.0 : 0.0,
+                                      0.0, 1e9);
+  const double xtol = options.GetDouble(
+      "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
   const int m = size.num_equations;
   const int n = size.num_unknowns;
   // A fresh opt each Setup: nlopt::opt's callback data point at the opt
   // object itself, so it lives behind a pointer and is never copied.
   opt_ = std::make_unique<nlopt::opt>(nlopt::LD_SLSQP, n);
   opt_->set_min_objective(&Objective, this);
+  // The constraint tolerance is part of the convergence test's mapping:
+  // |h_i| <= tol / sqrt(m) for all i implies ||h||_2 <= tol.
   const double tol = common.residual_tolerance / std::sqrt(double(m));
   opt_->add_equality_mconstraint(&Constraints, this,
                                  std::vector<double>(m, tol));
-  opt_->set_xtol_abs(common.step_tolerance);
-  opt_->set_stopval(common.step_tolerance > 0
-                        ? 0.5 * common.step_tolerance * common.step_tolerance
-                        : -HUGE_VAL);
-  opt_->set_maxeval(max_evaluations > 0 ? max_evaluations
-                                        : common.max_iterations);
+  if (xtol > 0) opt_->set_xtol_abs(xtol);
+  if (max_evaluations > 0) opt_->set_maxeval(max_evaluations);
   opt_->set_maxtime(common.time_limit_s);
+  tests_.Setup(n, common.residual_tolerance, common.max_iterations);
   x_.assign(n, 0.0);
+  lower_.assign(n, -HUGE_VAL);
+  upper_.assign(n, HUGE_VAL);
   anchor_.resize(n);
   last_good_.resize(n);
   J_.resize(m, n);
@@ -144,6 +207,11 @@ void NloptSlsqpRootSolver::Constraints(unsigned m, double* result, unsigned n,
     return;
   }
   self->last_good_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+  if (self->tests_.Check(
+          x, Eigen::Map<const Eigen::VectorXd>(result, m).norm(),
+          grad != nullptr)) {
+    self->opt_->force_stop();
+  }
   if (grad != nullptr) {
     // NLopt wants grad[i * n + j] = dc_i/dx_j (row-major m x n), which is
     // the memory layout of the column-major n x m matrix J^T.
@@ -156,22 +224,22 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
                                    SolveReport& report) {
   problem_ = &problem;
   evaluation_failed_ = false;
+  tests_.Begin();
   anchor_ = u;
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
+  if (box_half_width_ > 0) {
+    for (int j = 0; j < u.size(); ++j) {
+      lower_[j] = u[j] - box_half_width_;
+      upper_[j] = u[j] + box_half_width_;
+    }
+    opt_->set_lower_bounds(lower_);
+    opt_->set_upper_bounds(upper_);
+  }
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
-  const auto verdict = nlopt_internal::MapResult(code, evaluation_failed_);
-  report.status = verdict.status;
-  report.native_code = code;
-  report.native_message = verdict.message;
-  report.iterations = opt_->get_numevals();
-  const Eigen::Map<const Eigen::VectorXd> x(x_.data(), u.size());
-  if (evaluation_failed_ || !x.allFinite()) {
-    u = last_good_;
-  } else {
-    u = x;
-  }
+  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_,
+                              last_good_, u, report);
 }
 
 std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {

@@ -13,6 +13,99 @@ class opt;
 
 namespace herdbench {
 
+namespace nlopt_internal {
+
+/// Uniform verdict and static message for an nlopt_result code;
+/// `callback_failed` tells FORCED_STOP from our callback apart.
+struct Verdict {
+  SolveStatus status;
+  std::string_view message;
+};
+Verdict MapResult(int nlopt_result, bool callback_failed);
+
+/// Runs opt.optimize(x, f) and returns the nlopt_result code, catching every
+/// exception the C++ wrapper throws (it throws on all negative codes; x is
+/// already updated when it does).
+int RunOptimize(nlopt::opt& opt, std::vector<double>& x) noexcept;
+
+/// "NLopt <major>.<minor>.<bugfix>" from the linked library.
+std::string LibraryVersion();
+
+/// True when all `count` values are finite.
+bool AllFinite(const double* values, long count);
+
+/// The comparison's tests inside an NLopt callback, which NLopt lacks:
+/// iterations are counted as gradient evaluations after the first (one per
+/// accepted iterate; line-search trials evaluate without a gradient), and
+/// the solve is force-stopped at the first point with ||h||_2 <=
+/// residual_tolerance or at the gradient evaluation of iterate k_max.
+/// The point that ended the solve is kept (NLopt's own x after a forced
+/// stop is the best point it tracked, which may be another).
+///
+/// A guard besides: more than kMaxTrialsPerIteration evaluations without a
+/// gradient (no iteration completed) end the solve as stalled. NLopt
+/// 2.7.1's SLSQP was seen here re-evaluating one point without end on a
+/// problem without a root (h = u^2 + 1 from a warm start, no xtol); Kraft's
+/// line search itself takes at most 10 trials per iteration.
+class CallbackTests {
+ public:
+  void Setup(int n, double residual_tolerance, int max_iterations) {
+    residual_tolerance_ = residual_tolerance;
+    max_iterations_ = max_iterations;
+    stop_point_.resize(n);
+  }
+  static constexpr int kMaxTrialsPerIteration = 100;
+
+  void Begin() {
+    gradient_evaluations_ = 0;
+    trials_since_gradient_ = 0;
+    residual_reached_ = budget_reached_ = looping_ = false;
+  }
+  /// After a successful evaluation at x with residual norm `h_norm`: true
+  /// when the solve must stop now.
+  bool Check(const double* x, double h_norm, bool with_gradient) {
+    if (with_gradient) {
+      ++gradient_evaluations_;
+      trials_since_gradient_ = 0;
+    } else {
+      ++trials_since_gradient_;
+    }
+    if (h_norm <= residual_tolerance_) {
+      residual_reached_ = true;
+    } else if (with_gradient && iterations() >= max_iterations_) {
+      budget_reached_ = true;
+    } else if (trials_since_gradient_ > kMaxTrialsPerIteration) {
+      looping_ = true;
+    } else {
+      return false;
+    }
+    stop_point_ = Eigen::Map<const Eigen::VectorXd>(x, stop_point_.size());
+    return true;
+  }
+  int iterations() const {
+    return gradient_evaluations_ > 0 ? gradient_evaluations_ - 1 : 0;
+  }
+  bool residual_reached() const { return residual_reached_; }
+  bool budget_reached() const { return budget_reached_; }
+  bool looping() const { return looping_; }
+  const Eigen::VectorXd& stop_point() const { return stop_point_; }
+
+ private:
+  double residual_tolerance_ = 0.0;
+  int max_iterations_ = 0;
+  int gradient_evaluations_ = 0;
+  int trials_since_gradient_ = 0;
+  bool residual_reached_ = false, budget_reached_ = false, looping_ = false;
+  Eigen::VectorXd stop_point_;
+};
+
+/// Fills report and u after an NLopt solve that used CallbackTests.
+void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
+                 const std::vector<double>& x, const Eigen::VectorXd& last_good,
+                 Eigen::Ref<Eigen::VectorXd> u, SolveReport& report);
+
+}  // namespace nlopt_internal
+
 /// `nlopt-slsqp`: the minimum-change action with NLopt 2.7.1's LD_SLSQP
 /// (Kraft's SQP with a dense BFGS Hessian):
 ///
@@ -84,32 +177,14 @@ class NloptSlsqpRootSolver final : public RootSolver {
   std::unique_ptr<nlopt::opt> opt_;
   ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
   bool evaluation_failed_ = false;
+  double box_half_width_ = 0.0;          // 0: no bounds
   std::vector<double> x_;                // NLopt's in/out iterate
+  std::vector<double> lower_, upper_;    // u_k -+ box_half_width
   Eigen::VectorXd anchor_;               // u_k
   Eigen::VectorXd last_good_;            // last finitely evaluated point
   Eigen::MatrixXd J_;                    // column-major m x n scratch
+  nlopt_internal::CallbackTests tests_;
 };
 
-namespace nlopt_internal {
 
-/// Uniform verdict and static message for an nlopt_result code;
-/// `callback_failed` tells FORCED_STOP from our callback apart.
-struct Verdict {
-  SolveStatus status;
-  std::string_view message;
-};
-Verdict MapResult(int nlopt_result, bool callback_failed);
-
-/// Runs opt.optimize(x, f) and returns the nlopt_result code, catching every
-/// exception the C++ wrapper throws (it throws on all negative codes; x is
-/// already updated when it does).
-int RunOptimize(nlopt::opt& opt, std::vector<double>& x) noexcept;
-
-/// "NLopt <major>.<minor>.<bugfix>" from the linked library.
-std::string LibraryVersion();
-
-/// True when all `count` values are finite.
-bool AllFinite(const double* values, long count);
-
-}  // namespace nlopt_internal
 }  // namespace herdbench

@@ -28,6 +28,24 @@ class CountingResidual final : public ResidualFunction {
   ResidualFunction& inner_;
 };
 
+/// The stopping test implied by a status, for backends that do not name it.
+StopTest DefaultStopTest(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged:
+      return StopTest::kResidual;
+    case SolveStatus::kMaxIterations:
+      return StopTest::kMaxIterations;
+    case SolveStatus::kTimeLimit:
+      return StopTest::kTimeLimit;
+    case SolveStatus::kStalled:
+      return StopTest::kLibrary;
+    case SolveStatus::kNotRun:
+      return StopTest::kNone;
+    default:
+      return StopTest::kFailure;
+  }
+}
+
 }  // namespace
 
 void RootSolver::Setup(const ProblemSize& size, const CommonOptions& common,
@@ -89,10 +107,18 @@ SolveReport RootSolver::Solve(ResidualFunction& problem,
   if (!u.allFinite()) {
     u = u_in_;
     report.status = SolveStatus::kNumericalFailure;
+    report.stopped_by = StopTest::kFailure;
+  }
+  if (report.status == SolveStatus::kDiverged) {
+    u = u_in_;  // the library flagged its iterate: never used as a root
+  }
+  if (report.stopped_by == StopTest::kNone) {
+    report.stopped_by = DefaultStopTest(report.status);
   }
   report.step_norm = (u - u_in_).norm();
   // The harness's own verdict: native stopping rules differ, and several
-  // report success when h is not small.
+  // report success when h is not small. A returned point that passes the
+  // convergence test is converged whatever the library said.
   bool evaluated = false;
   try {
     evaluated = problem.Evaluate(u.data(), residual_.data(), nullptr) &&
@@ -104,10 +130,7 @@ SolveReport RootSolver::Solve(ResidualFunction& problem,
                                    : std::numeric_limits<double>::quiet_NaN();
   const bool small = evaluated && std::isfinite(report.residual_norm) &&
                      report.residual_norm <= common_.residual_tolerance;
-  const bool hard_failure = report.status == SolveStatus::kNumericalFailure ||
-                            report.status == SolveStatus::kEvaluationFailed ||
-                            report.status == SolveStatus::kNotRun;
-  if (small && !hard_failure) {
+  if (small) {
     report.status = SolveStatus::kConverged;
   } else if (!evaluated) {
     report.status = SolveStatus::kEvaluationFailed;

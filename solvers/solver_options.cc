@@ -26,6 +26,22 @@ std::string Range(double lo, double hi) {
 
 }  // namespace
 
+const char* ToString(SettingsProfile profile) {
+  return profile == SettingsProfile::kLibraryDefaults ? "library-defaults"
+                                                      : "warm-start";
+}
+
+bool ParseSettingsProfile(const std::string& name, SettingsProfile* profile) {
+  if (name == "library-defaults") {
+    *profile = SettingsProfile::kLibraryDefaults;
+  } else if (name == "warm-start") {
+    *profile = SettingsProfile::kWarmStart;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 void ValidateCommonOptions(const CommonOptions& o) {
   auto check = [](bool ok, const char* field, const char* expected) {
     if (!ok) {

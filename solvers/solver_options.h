@@ -7,6 +7,23 @@
 
 namespace herdbench {
 
+/// Which settings a backend uses for everything the common options do not
+/// fix (docs/solvers.md lists each backend's settings per profile):
+///  - kLibraryDefaults: the library's documented defaults; only the
+///    convergence test (residual_tolerance) and the iteration budget
+///    (max_iterations) are mapped onto it.
+///  - kWarmStart: the settings a knowledgeable user of that library picks
+///    for a small, warm-started root-finding problem, identical for every
+///    problem, with the library's other stopping tests set so that they do
+///    not fire before the residual test.
+/// Backend options given explicitly always override the profile.
+enum class SettingsProfile { kLibraryDefaults, kWarmStart };
+
+/// "library-defaults" / "warm-start".
+const char* ToString(SettingsProfile profile);
+/// Inverse of ToString; false for an unknown name.
+bool ParseSettingsProfile(const std::string& name, SettingsProfile* profile);
+
 /// Options every backend maps onto its library (what each one means for a
 /// given backend is documented in docs/solvers.md).
 struct CommonOptions {
@@ -18,6 +35,8 @@ struct CommonOptions {
   int max_iterations = 100;
   /// Wall-time budget per solve in seconds; 0 means none.
   double time_limit_s = 0.0;
+  /// Settings of everything else.
+  SettingsProfile profile = SettingsProfile::kWarmStart;
 };
 
 /// Throws std::invalid_argument naming the offending field when a common

@@ -679,7 +679,9 @@ def figure_scaling(data, out_dir):
 def figure_profile(data, out_dir):
     """Dolan-More performance profile: fraction solved within a factor of the best."""
     curves = data.profile()
-    styles = solver_styles(list(curves))
+    # Entries are "<solver>/<profile>": colour and marker by solver, solid
+    # for warm-start, dashed for library-defaults.
+    styles = solver_styles(list(dict.fromkeys(k.split("/")[0] for k in curves)))
     finite = [f for factors, _ in curves.values() for f in factors if math.isfinite(f)]
     right = max(max(finite, default=1.0) * 1.5, 2.0)
     fig, ax = plt.subplots(figsize=(9.5, 5.6), layout="constrained")
@@ -692,8 +694,10 @@ def figure_profile(data, out_dir):
         if x[-1] < right:
             x.append(right)
             y.append(y[-1])
-        ax.step(x, y, where="post", color=styles[solver]["color"], lw=1.7,
-                label=f"{solver} ({y[-1]:.0%} solved)")
+        base, _, profile = solver.partition("/")
+        ax.step(x, y, where="post", color=styles[base]["color"], lw=1.7,
+                linestyle="--" if profile == "library-defaults" else "-",
+                label=f"{base} {profile} ({y[-1]:.0%} solved)".replace("  ", " "))
     ax.set_xscale("log")
     ax.set_xlim(1.0, right)
     ticks = [b * 10 ** e for e in range(0, int(math.log10(right)) + 1)

@@ -1,5 +1,7 @@
 #include "bench/report/report_data.h"
 
+#include "bench/benchmark_names.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -79,7 +81,13 @@ ResultsIndex::ResultsIndex(const results::BenchmarkResults& results)
     std::set<std::string> seen;
     for (const std::string& name : order_) {
       if (name.rfind("replay/", 0) != 0) continue;
-      const std::string solver = name.substr(name.rfind('/') + 1);
+      // replay/<scenario>/<solver>[/<profile>]
+      const auto a = name.find('/', 7);
+      if (a == std::string::npos) continue;
+      const auto b = name.find('/', a + 1);
+      const std::string solver = name.substr(a + 1, b == std::string::npos
+                                                        ? std::string::npos
+                                                        : b - a - 1);
       if (seen.insert(solver).second) solvers_.push_back(solver);
     }
   }
@@ -114,9 +122,103 @@ const std::vector<PaperTableIIRow>& PaperTableII() {
 }
 
 std::string TableIIName(const std::string& scenario, const std::string& solver,
-                        int T_ms) {
-  return "closed_loop/" + scenario + "/implicit/" + solver +
-         "/T:" + std::to_string(T_ms);
+                        const std::string& profile, int T_ms) {
+  return bench_names::TableII(scenario, solver, profile, T_ms);
+}
+
+const std::vector<std::string>& Profiles() {
+  static const std::vector<std::string> profiles(
+      std::begin(bench_names::kProfiles), std::end(bench_names::kProfiles));
+  return profiles;
+}
+
+std::vector<std::string> ProfileEntries(const ResultsIndex& index) {
+  std::vector<std::string> out;
+  for (const std::string& solver : index.solvers()) {
+    for (const std::string& profile : Profiles()) {
+      out.push_back(solver + "/" + profile);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+/// (share, label) of every counter `<prefix><label>`, largest first.
+std::vector<std::pair<double, std::string>> Shares(const BenchmarkSummary& s,
+                                                   const std::string& prefix) {
+  std::vector<std::pair<double, std::string>> out;
+  for (const auto& [key, value] : s.counters) {
+    if (key.rfind(prefix, 0) == 0 && value > 0) {
+      out.push_back({value, key.substr(prefix.size())});
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  return out;
+}
+
+std::string Percent(double share) {
+  char text[32];
+  if (share >= 0.995 || share < 0.01) {
+    std::snprintf(text, sizeof text, "%.2g %%", 100 * share);
+  } else {
+    std::snprintf(text, sizeof text, "%.0f %%", 100 * share);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string StoppedBy(const BenchmarkSummary& run) {
+  std::string out;
+  for (const auto& [share, label] : Shares(run, bench_names::kStoppedByPrefix)) {
+    if (share < 0.005) continue;
+    if (!out.empty()) out += ", ";
+    out += label + " " + Percent(share);
+  }
+  return out.empty() ? "n/a" : out;
+}
+
+std::string WhyItFails(const BenchmarkSummary& run) {
+  if (!run.ok || run.Get("success") == 1.0) return "";
+  std::string out;
+  const double error = run.Get("final_error_max");
+  char text[96];
+  if (std::isfinite(error)) {
+    std::snprintf(text, sizeof text,
+                  "ends with an evader %.3g m from its target (success: "
+                  "5 cm)",
+                  error);
+    out = text;
+  } else {
+    out = "the run ended without a finite final error";
+  }
+  std::string unconverged;
+  double total = 0;
+  for (const auto& [share, status] : Shares(run, bench_names::kStatusPrefix)) {
+    if (status == "converged") continue;
+    total += share;
+    if (!unconverged.empty()) unconverged += ", ";
+    unconverged += status + " " + Percent(share);
+  }
+  if (total > 0) {
+    out += "; " + Percent(total) + " of the solves did not converge (" +
+           unconverged + ")";
+    std::string tests;
+    for (const auto& [share, label] :
+         Shares(run, bench_names::kStoppedByPrefix)) {
+      if (label == "residual" || share < 0.005) continue;
+      if (!tests.empty()) tests += ", ";
+      tests += label + " " + Percent(share);
+    }
+    if (!tests.empty()) out += ", stopped by " + tests;
+  } else {
+    out += "; every solve converged: the controller, not the solver, misses "
+           "(the herd took another path)";
+  }
+  return out;
 }
 
 double PerformanceProfile::Fraction(const std::string& solver,
@@ -130,22 +232,25 @@ double PerformanceProfile::Fraction(const std::string& solver,
 
 PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index) {
   PerformanceProfile p;
-  std::vector<std::vector<double>> cost;  // [problem][solver]
+  const std::vector<std::string> entries = ProfileEntries(index);
+  std::vector<std::vector<double>> cost;  // [problem][entry]
   for (const PaperTableIIRow& row : PaperTableII()) {
     p.problems.push_back(std::string(row.scenario) + " T=" +
                          std::to_string(row.T_ms) + " ms");
     std::vector<double> c;
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(TableIIName(row.scenario, solver, row.T_ms));
-      const double tau = s.Get("tau_mean");
-      const bool solved = s.ok && s.Get("success") == 1.0 && tau > 0;
-      c.push_back(solved ? tau : kInf);
+      for (const std::string& profile : Profiles()) {
+        const BenchmarkSummary& s =
+            index.Get(TableIIName(row.scenario, solver, profile, row.T_ms));
+        const double tau = s.Get("tau_mean");
+        const bool solved = s.ok && s.Get("success") == 1.0 && tau > 0;
+        c.push_back(solved ? tau : kInf);
+      }
     }
     cost.push_back(c);
   }
-  for (std::size_t k = 0; k < index.solvers().size(); ++k) {
-    std::vector<double>& r = p.ratio[index.solvers()[k]];
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    std::vector<double>& r = p.ratio[entries[k]];
     for (const std::vector<double>& c : cost) {
       const double best = *std::min_element(c.begin(), c.end());
       r.push_back(std::isfinite(best) && std::isfinite(c[k]) ? c[k] / best

@@ -62,26 +62,42 @@ struct PaperTableIIRow {
 };
 const std::vector<PaperTableIIRow>& PaperTableII();
 
-/// The closed-loop Table II benchmark name of a backend.
+/// The closed-loop Table II benchmark name of a backend under a profile.
 std::string TableIIName(const std::string& scenario, const std::string& solver,
-                        int T_ms);
+                        const std::string& profile, int T_ms);
+
+/// The settings profiles of the comparison, in report order.
+const std::vector<std::string>& Profiles();
+
+/// "<solver>/<profile>" for every backend of the run and every profile: the
+/// entries the comparison tables and the performance profile rank.
+std::vector<std::string> ProfileEntries(const ResultsIndex& index);
 
 /// Dolan–Moré performance profile over the Table II problems (scenario, T):
 /// cost = tau_mean of the run; a run that failed (success = 0, error or
-/// missing) has ratio +inf.
+/// missing) has ratio +inf. One curve per backend and settings profile.
 struct PerformanceProfile {
   std::vector<std::string> problems;  ///< "table1-inverse T=10 ms", ...
-  /// ratio[solver][problem] (>= 1, or +inf).
+  /// ratio["<solver>/<profile>"][problem] (>= 1, or +inf).
   std::map<std::string, std::vector<double>> ratio;
   /// Fraction of problems solved (finite ratio) with ratio <= factor.
   double Fraction(const std::string& solver, double factor) const;
 };
 PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index);
 
-/// CSV of the profile's step points: solver,factor,fraction (factor "inf"
-/// for problems never solved).
+/// CSV of the profile's step points: solver,factor,fraction with solver =
+/// "<solver>/<profile>" (factor "inf" for problems never solved).
 std::string FormatProfileCsv(const PerformanceProfile& profile,
-                             const std::vector<std::string>& solvers);
+                             const std::vector<std::string>& entries);
+
+/// One line on why a closed-loop run failed, from its counters: how far the
+/// herd ended from its targets, the share of unconverged solves by status
+/// and the stopping tests that ended most of them. "" for a successful run.
+std::string WhyItFails(const BenchmarkSummary& run);
+
+/// The stopping tests of a run as "residual 97 %, step 3 %" (largest
+/// first, shares below 0.5 % left out).
+std::string StoppedBy(const BenchmarkSummary& run);
 
 /// The scaling family's sizes present in the file, square first then wide.
 std::vector<std::pair<int, int>> ScalingSizes(const ResultsIndex& index);

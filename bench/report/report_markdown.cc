@@ -1,5 +1,7 @@
 #include "bench/report/report_markdown.h"
 
+#include "bench/benchmark_names.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -110,54 +112,79 @@ std::string Environment(const ResultsIndex& index, const ReportLinks& links) {
 
 std::string TableII(const ResultsIndex& index) {
   const std::string cap = index.results().Context("iteration_cap", "?");
-  std::string out = "## Table II for every backend\n\n";
+  const std::string tol = index.results().Context("residual_tolerance", "?");
+  const std::string eps = index.results().Context("step_tolerance", "?");
+  std::string out = "## Table II for every backend and settings profile\n\n";
   out +=
       "Implicit design on both Table I scenarios with T ∈ {10, 100, 500} ms "
       "and k_max removed (safety cap: " +
       cap +
-      " iterations per solve); the scenario files' tolerances otherwise "
-      "(converged when ‖h‖ ≤ 1e-2 m/s, ε = 1 mm) and each backend's options "
-      "from the file (`lm`: fixed λ = 0.1 as in the paper; `lm-adaptive`: "
-      "Marquardt rule from λ₀ = 0.1). τ̄ is the mean wall time of one solve "
-      "(µs, the median over repetitions of the per-run mean); k̄, σ(k), η̄, "
-      "σ(η) are per-sample means and population standard deviations; success "
-      "= every evader within 5 cm of its target at the end. The paper's row "
-      "is its MATLAB implementation (Table II of the paper).\n\n";
+      " iterations per solve). One convergence test for every backend: a "
+      "solve is converged when ‖h‖₂ ≤ " +
+      tol + " m/s (ε = " + eps +
+      " m), given to each library as its own stopping test or enforced by "
+      "the wrapper after every evaluation, and decided by the harness on the "
+      "returned point (docs/solvers.md). Each backend runs under both "
+      "settings profiles: `warm-start` (the settings a knowledgeable user of "
+      "that library picks for a small warm-started root-finding problem, "
+      "identical for every scenario) and `library-defaults` (the library's "
+      "documented defaults, only the convergence test and k_max mapped); the "
+      "built-in `lm` (fixed λ = 0.1 as in the paper, plus the residual test) "
+      "and `lm-adaptive` (Marquardt rule from λ₀ = 0.1) are the same under "
+      "both. τ̄ is the mean wall time of one solve (µs, the median over "
+      "repetitions of the per-run mean); k̄, σ(k), η̄, σ(η) are per-sample "
+      "means and population standard deviations; success = every evader "
+      "within 5 cm of its target at the end; stopped by = the share of "
+      "samples each stopping test ended. The paper's row is its MATLAB "
+      "implementation (its Table II: LM stopped on ε = 1 mm alone, so its η̄ "
+      "is not bound by a residual test). A single closed-loop run is "
+      "chaotic: a slightly different early solve can send the herd down "
+      "another path, so read success here with the replay below.\n\n";
   for (const PaperTableIIRow& row : PaperTableII()) {
     out += "### " + ScenarioTitle(row.scenario) + ", T = " +
            std::to_string(row.T_ms) + " ms\n\n";
-    out += Header({"backend", "success", "τ̄ (µs)", "speed-up vs paper", "k̄",
-                   "σ(k)", "η̄ ·10⁻³", "σ(η) ·10⁻³", "failures",
-                   "τ̄ / k̄ (µs)"});
-    out += Row({"paper (MATLAB)", row.failed ? "no (marked failing)" : "yes",
+    out += Header({"backend", "profile", "success", "τ̄ (µs)",
+                   "speed-up vs paper", "k̄", "σ(k)", "η̄ ·10⁻³",
+                   "σ(η) ·10⁻³", "failures", "τ̄ / k̄ (µs)", "stopped by"});
+    out += Row({"paper (MATLAB)", "—", row.failed ? "no (marked failing)" : "yes",
                 Num(row.tau_ms * 1e3), "1×", Num(row.k_mean), Num(row.k_std),
-                Num(row.eta_mean_e3), Num(row.eta_std_e3), "", ""});
+                Num(row.eta_mean_e3), Num(row.eta_std_e3), "", "", "ε"});
+    std::string why;
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(TableIIName(row.scenario, solver, row.T_ms));
-      if (!s.ok) {
-        out += Row({"`" + solver + "`", NotRun(s), "", "", "", "", "", "", "",
-                    ""});
-        continue;
+      for (const std::string& profile : Profiles()) {
+        const BenchmarkSummary& s =
+            index.Get(TableIIName(row.scenario, solver, profile, row.T_ms));
+        if (!s.ok) {
+          out += Row({"`" + solver + "`", profile, NotRun(s), "", "", "", "",
+                      "", "", "", "", ""});
+          continue;
+        }
+        const double tau = s.Get("tau_mean"), k = s.Get("k_mean");
+        const bool success = s.Get("success") == 1;
+        out += Row({"`" + solver + "`", profile, success ? "yes" : "**no**",
+                    Us(tau), Ratio(row.tau_ms * 1e-3 / tau), Num(k),
+                    Num(s.Get("k_std")), Num(s.Get("eta_mean") * 1e3),
+                    Num(s.Get("eta_std") * 1e3), Int(s.Get("failures")),
+                    k > 0 ? Us(tau / k) : "n/a", StoppedBy(s)});
+        if (!success) {
+          why += "- `" + solver + "` (" + profile + "): " + WhyItFails(s) +
+                 ".\n";
+        }
       }
-      const double tau = s.Get("tau_mean"), k = s.Get("k_mean");
-      out += Row({"`" + solver + "`", s.Get("success") == 1 ? "yes" : "**no**",
-                  Us(tau), Ratio(row.tau_ms * 1e-3 / tau), Num(k),
-                  Num(s.Get("k_std")), Num(s.Get("eta_mean") * 1e3),
-                  Num(s.Get("eta_std") * 1e3), Int(s.Get("failures")),
-                  k > 0 ? Us(tau / k) : "n/a"});
     }
+    if (!why.empty()) out += "\nWhy the failing rows fail:\n\n" + why;
     out += "\n";
   }
   // Which LM variant the paper's iteration counts resemble.
   int closer_fixed = 0, closer_adaptive = 0, compared = 0;
   std::string detail;
+  const std::string warm = Profiles().front();
   for (const PaperTableIIRow& row : PaperTableII()) {
     const double kf =
-        index.Get(TableIIName(row.scenario, "lm", row.T_ms)).Get("k_mean");
-    const double ka = index.Get(TableIIName(row.scenario, "lm-adaptive",
-                                            row.T_ms))
-                          .Get("k_mean");
+        index.Get(TableIIName(row.scenario, "lm", warm, row.T_ms)).Get("k_mean");
+    const double ka =
+        index.Get(TableIIName(row.scenario, "lm-adaptive", warm, row.T_ms))
+            .Get("k_mean");
     if (std::isnan(kf) || std::isnan(ka) || kf <= 0 || ka <= 0) continue;
     ++compared;
     const double df = std::fabs(std::log(kf / row.k_mean));
@@ -170,8 +197,8 @@ std::string TableII(const ResultsIndex& index) {
   }
   if (compared > 0) {
     out += "**Which LM the paper's numbers resemble.** Comparing k̄ on a log "
-           "scale, the paper's iteration counts are closer to fixed-λ `lm` "
-           "in " +
+           "scale (both stopping on the residual test here, the paper's on "
+           "ε), the paper's iteration counts are closer to fixed-λ `lm` in " +
            std::to_string(closer_fixed) + " of " + std::to_string(compared) +
            " rows and to `lm-adaptive` in " + std::to_string(closer_adaptive) +
            ":\n\n" + detail + "\n";
@@ -183,18 +210,20 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
   std::string out = "## Closed-loop summary per scenario and design\n\n";
   out +=
       "Every closed-loop benchmark at the paper's T = 10 ms: implicit runs "
-      "with k_max removed (as in Table II), explicit runs with each "
-      "integrator as the scenario file says. Settling time: first time after "
-      "which ‖x − x*‖ stays below 5 cm (— when never). Run time: one whole "
-      "closed loop (build, simulation, metrics), median over repetitions.\n\n";
-  out += Header({"scenario", "design", "method", "success",
+      "as in Table II (both profiles), explicit runs and the Fig. 4 run with "
+      "each integrator or solver as the scenario file says. Settling time: "
+      "first time after which ‖x − x*‖ stays below 5 cm (— when never). Run "
+      "time: one whole closed loop (build, simulation, metrics), median over "
+      "repetitions.\n\n";
+  out += Header({"scenario", "design", "method", "profile", "success",
                  "final error max (m)", "settling (s)", "τ̄ (µs)", "k̄",
-                 "failures", "deadline misses", "run (ms)"});
+                 "failures", "deadline misses", "run (ms)", "stopped by"});
+  std::string why;
   for (const std::string& name : index.WithPrefix("closed_loop/")) {
     if (name.size() < 5 || name.compare(name.size() - 5, 5, "/T:10") != 0) {
       continue;
     }
-    // closed_loop/<scenario>/<design>/<method>/T:10
+    // closed_loop/<scenario>/<design>/<method>[/<profile>]/T:10
     std::vector<std::string> parts;
     std::size_t start = 0;
     for (std::size_t pos; (pos = name.find('/', start)) != std::string::npos;
@@ -202,57 +231,77 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
       parts.push_back(name.substr(start, pos - start));
     }
     if (parts.size() < 4) continue;
+    const std::string profile = parts.size() >= 5 ? parts[4] : "—";
     const BenchmarkSummary& s = index.Get(name);
     if (!s.ok) {
-      out += Row({parts[1], parts[2], "`" + parts[3] + "`", NotRun(s), "", "",
-                  "", "", "", "", ""});
+      out += Row({parts[1], parts[2], "`" + parts[3] + "`", profile, NotRun(s),
+                  "", "", "", "", "", "", "", ""});
       continue;
     }
     const double settle = s.Get("settling_time");
-    out += Row({parts[1], parts[2], "`" + parts[3] + "`",
-                s.Get("success") == 1 ? "yes" : "**no**",
-                Num(s.Get("final_error_max")),
+    const bool success = s.Get("success") == 1;
+    const bool implicit = parts[2] == "implicit";
+    out += Row({parts[1], parts[2], "`" + parts[3] + "`", profile,
+                success ? "yes" : "**no**", Num(s.Get("final_error_max")),
                 settle < 0 ? "—" : Num(settle), Us(s.Get("tau_mean")),
                 Num(s.Get("k_mean")), Int(s.Get("failures")),
-                Int(s.Get("deadline_misses")), Ms(s.real_time_s)});
+                Int(s.Get("deadline_misses")), Ms(s.real_time_s),
+                implicit ? StoppedBy(s) : "—"});
+    if (!success) {
+      why += "- " + parts[1] + " " + parts[2] + " `" + parts[3] + "`" +
+             (parts.size() >= 5 ? " (" + profile + ")" : "") + ": " +
+             WhyItFails(s) + ".\n";
+    }
   }
+  if (!why.empty()) out += "\nWhy the failing rows fail:\n\n" + why;
   return out + "\n";
 }
 
 std::string Replay(const ResultsIndex& index) {
-  std::string out = "## Replay: solve speed on identical inputs\n\n";
+  std::string out = "## Replay: solve speed and reliability on identical inputs\n\n";
   out +=
       "Every backend solves the same recorded sequence (x_k, u_k) of the "
       "reference run (implicit `lm`, the paper's protocol), each solve "
-      "warm-started from the recorded u_k, k_max removed (same cap as Table "
-      "II). Only the solve call is timed. SGM: shifted geometric mean "
+      "warm-started from the recorded u_k, with the comparison's convergence "
+      "test and k_max removed (same cap and tolerances as Table II), under "
+      "both settings profiles. Identical inputs make this the place to "
+      "compare solvers; the closed loops above add each backend's own "
+      "trajectory. Only the solve call is timed. SGM: shifted geometric mean "
       "exp(mean(log(τ + 1 µs))) − 1 µs; ratio: SGM over the fastest SGM of "
       "the scenario.\n\n";
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     out += "### " + ScenarioTitle(stem) + "\n\n";
-    out += Header({"backend", "median τ (µs)", "SGM τ (µs)", "mean τ (µs)",
-                   "ratio to fastest", "success rate", "iterations",
-                   "residual evals", "Jacobian evals"});
+    out += Header({"backend", "profile", "median τ (µs)", "SGM τ (µs)",
+                   "mean τ (µs)", "ratio to fastest", "success rate",
+                   "iterations", "residual evals", "Jacobian evals",
+                   "stopped by"});
     double fastest = std::numeric_limits<double>::infinity();
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(std::string("replay/") + stem + "/" + solver);
-      if (s.ok && s.Get("tau_sgm") > 0) {
-        fastest = std::min(fastest, s.Get("tau_sgm"));
+      for (const std::string& profile : Profiles()) {
+        const BenchmarkSummary& s =
+            index.Get(bench_names::Replay(stem, solver, profile));
+        if (s.ok && s.Get("tau_sgm") > 0) {
+          fastest = std::min(fastest, s.Get("tau_sgm"));
+        }
       }
     }
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(std::string("replay/") + stem + "/" + solver);
-      if (!s.ok) {
-        out += Row({"`" + solver + "`", NotRun(s), "", "", "", "", "", "", ""});
-        continue;
+      for (const std::string& profile : Profiles()) {
+        const BenchmarkSummary& s =
+            index.Get(bench_names::Replay(stem, solver, profile));
+        if (!s.ok) {
+          out += Row({"`" + solver + "`", profile, NotRun(s), "", "", "", "",
+                      "", "", "", ""});
+          continue;
+        }
+        out += Row({"`" + solver + "`", profile, Us(s.Get("tau_median")),
+                    Us(s.Get("tau_sgm")), Us(s.Get("tau_mean")),
+                    Ratio(s.Get("tau_sgm") / fastest),
+                    Num(s.Get("success_rate")),
+                    Num(s.Get("solver_iterations")),
+                    Num(s.Get("residual_evals")),
+                    Num(s.Get("jacobian_evals")), StoppedBy(s)});
       }
-      out += Row({"`" + solver + "`", Us(s.Get("tau_median")),
-                  Us(s.Get("tau_sgm")), Us(s.Get("tau_mean")),
-                  Ratio(s.Get("tau_sgm") / fastest),
-                  Num(s.Get("success_rate")), Num(s.Get("solver_iterations")),
-                  Num(s.Get("residual_evals")), Num(s.Get("jacobian_evals"))});
     }
     out += "\n";
   }
@@ -264,22 +313,24 @@ std::string Profile(const ResultsIndex& index, const ReportLinks& links) {
   std::string out = "## Performance profile\n\n";
   out +=
       "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
-      " Table II problems (scenario, T): cost = τ̄; a run that misses the "
-      "success criterion counts as not solved (ratio ∞). ρ(f) is the "
-      "fraction of problems a backend solves within f times the best "
-      "backend's τ̄.\n\n";
+      " Table II problems (scenario, T), one entry per backend and settings "
+      "profile: cost = τ̄; a run that misses the success criterion counts as "
+      "not solved (ratio ∞). ρ(f) is the fraction of problems an entry "
+      "solves within f times the best entry's τ̄. Six single closed-loop "
+      "runs: a ranking of speed, not a verdict on reliability.\n\n";
   const std::vector<double> factors = {1, 2, 4, 10, 100};
-  std::vector<std::string> head = {"backend", "solved"};
+  std::vector<std::string> head = {"backend", "profile", "solved"};
   for (double f : factors) head.push_back("ρ(" + Int(f) + ")");
   out += Header(head);
-  for (const std::string& solver : index.solvers()) {
-    const auto& r = p.ratio.at(solver);
+  for (const std::string& entry : ProfileEntries(index)) {
+    const auto& r = p.ratio.at(entry);
     const long solved =
         std::count_if(r.begin(), r.end(), [](double x) { return std::isfinite(x); });
+    const auto slash = entry.find('/');
     std::vector<std::string> row = {
-        "`" + solver + "`",
+        "`" + entry.substr(0, slash) + "`", entry.substr(slash + 1),
         std::to_string(solved) + " / " + std::to_string(r.size())};
-    for (double f : factors) row.push_back(Num(p.Fraction(solver, f)));
+    for (double f : factors) row.push_back(Num(p.Fraction(entry, f)));
     out += Row(row);
   }
   if (links.figures) {
@@ -416,18 +467,22 @@ std::string Goals(const ResultsIndex& index) {
   double best = kNaN;
   std::string best_name;
   for (const std::string& solver : index.solvers()) {
-    const BenchmarkSummary& s = index.Get(TableIIName("table1-inverse", solver, 10));
-    if (!s.ok || s.Get("success") != 1) continue;
-    const double tau = s.Get("tau_mean");
-    if (std::isnan(best) || tau < best) {
-      best = tau;
-      best_name = solver;
+    for (const std::string& profile : Profiles()) {
+      const BenchmarkSummary& s =
+          index.Get(TableIIName("table1-inverse", solver, profile, 10));
+      if (!s.ok || s.Get("success") != 1) continue;
+      const double tau = s.Get("tau_mean");
+      if (std::isnan(best) || tau < best) {
+        best = tau;
+        best_name = "`" + solver + "`, " + profile;
+      }
     }
   }
   out += Row({"best backend τ̄ ≤ 5 µs (table1-inverse, T = 10 ms, successful runs)",
-              std::isnan(best) ? "n/a" : Us(best) + " µs (`" + best_name + "`)",
+              std::isnan(best) ? "n/a" : Us(best) + " µs (" + best_name + ")",
               verdict(best, 5e-6)});
-  const BenchmarkSummary& lm = index.Get(TableIIName("table1-inverse", "lm", 10));
+  const BenchmarkSummary& lm =
+      index.Get(TableIIName("table1-inverse", "lm", Profiles().front(), 10));
   const double per_it = lm.ok && lm.Get("k_mean") > 0
                             ? lm.Get("tau_mean") / lm.Get("k_mean")
                             : kNaN;
@@ -508,7 +563,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          r.Context("herdbench_commit", "unknown") + "`, " +
          r.Context("date", "date unknown") +
          "). Regenerating from the same file gives this same text.\n\n";
-  out += "Contents: environment · Table II for every backend · closed-loop "
+  out += "Contents: environment · Table II for every backend and profile · closed-loop "
          "summary · replay speed · performance profile · Jacobian methods · "
          "scaling · wrapper overhead · performance goals · figures.\n\n";
   out += Environment(index, links);

@@ -80,7 +80,8 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
     WriteFileAtomically(data + "/scaling.csv", FormatScalingCsv(index));
     WriteFileAtomically(
         data + "/profile.csv",
-        FormatProfileCsv(ComputePerformanceProfile(index), index.solvers()));
+        FormatProfileCsv(ComputePerformanceProfile(index),
+                         ProfileEntries(index)));
     const int rc =
         Spawn({python, script, "--data", data, "--out", out}, /*quiet=*/false,
               /*quiet_stdout=*/true);  // it lists the staging paths

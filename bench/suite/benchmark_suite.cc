@@ -118,6 +118,12 @@ void AddSuiteContext(const SuiteConfig& config) {
                               std::to_string(config.replay_stride));
   benchmark::AddCustomContext("iteration_cap",
                               std::to_string(config.iteration_cap));
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", config.residual_tolerance);
+  benchmark::AddCustomContext("residual_tolerance", text);
+  std::snprintf(text, sizeof text, "%.17g", config.step_tolerance);
+  benchmark::AddCustomContext("step_tolerance", text);
+  benchmark::AddCustomContext("profiles", "warm-start,library-defaults");
   std::string solvers;
   for (const std::string& name : config.solvers) {
     solvers += (solvers.empty() ? "" : ",") + name;

@@ -1,16 +1,23 @@
 #pragma once
 
-// The Google Benchmark suite of herdbench (DESIGN §5), registered
+// The Google Benchmark suite of herdbench (docs/benchmarks.md), registered
 // programmatically. Families and names (the names are a contract: the report
 // and the regression gate parse them):
 //
-//   closed_loop/<scenario>/<design>/<method>/T:<ms>
-//       one whole closed-loop run per iteration (Build + simulate + metrics);
-//       implicit runs use the Table II protocol (k_max removed, capped at
-//       SuiteConfig::iteration_cap).
-//   replay/<scenario>/<solver>
+//   closed_loop/<scenario>/implicit/<solver>/<profile>/T:<ms>
+//       Table II: one whole closed-loop run per iteration (Build + simulate
+//       + metrics) with the comparison's protocol: k_max removed (capped at
+//       SuiteConfig::iteration_cap), residual tolerance 1e-3 m/s, epsilon
+//       1e-6, every backend stopping on the residual test, under each
+//       settings profile (warm-start, library-defaults).
+//   closed_loop/<scenario>/explicit/<integrator>/T:<ms>,
+//   closed_loop/fig4-time-varying/implicit/lm/T:10
+//       the explicit design and the paper's Fig. 4 run as the scenario files
+//       give them (the paper's protocol).
+//   replay/<scenario>/<solver>/<profile>
 //       every backend solves the same recorded (x_k, u_k) sequence of a
-//       reference run; manual time = the solve calls only.
+//       reference run with the comparison's tolerances; manual time = the
+//       solve calls only.
 //   jacobian/<model>/<method>/m:<m>,n:<n>
 //       one f, df/du, df/dx evaluation per iteration.
 //   scaling/<solver>/m:<m>,n:<n>
@@ -43,6 +50,11 @@ struct SuiteConfig {
   /// Safety cap on iterations per solve where the protocol removes k_max
   /// (Table II closed loops, replay, scaling).
   int iteration_cap = 1000;
+  /// The comparison's convergence test ||h||_2 <= residual_tolerance (m/s)
+  /// and step tolerance (m) for Table II, replay and scaling: tight enough
+  /// that eta is on the paper's scale, epsilon small so the residual binds.
+  double residual_tolerance = 1e-3;
+  double step_tolerance = 1e-6;
   /// replay/: solve every replay_stride-th recorded sample (1 = all 2000).
   int replay_stride = 1;
   /// Backends to benchmark (default: every registered one).

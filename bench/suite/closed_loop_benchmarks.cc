@@ -1,18 +1,25 @@
-// closed_loop/<scenario>/<design>/<method>/T:<ms>: one whole closed-loop run
-// per iteration (scenario build, simulation, metrics).
+// closed_loop/...: one whole closed-loop run per iteration (scenario build,
+// simulation, metrics).
 //
-// Implicit runs follow the Table II protocol: the scenario file with T
-// replaced and k_max removed (capped at SuiteConfig::iteration_cap). Explicit
-// runs use the scenario file as written with the named integrator.
+// Table II (closed_loop/<scenario>/implicit/<solver>/<profile>/T:<ms>): the
+// comparison's protocol on the Table I scenario files, T replaced, k_max
+// removed (capped at SuiteConfig::iteration_cap), residual tolerance and
+// epsilon from SuiteConfig (1e-3 m/s, 1e-6), every backend stopping on the
+// residual test (lm included), under each settings profile. Explicit runs
+// and the Fig. 4 run use the scenario files as written (the paper's
+// protocol).
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
+#include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "sim/experiment.h"
 #include "sim/scenario_file.h"
@@ -53,6 +60,14 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   c["residual_evals"] = static_cast<double>(residual_evals);
   c["jacobian_evals"] = static_cast<double>(jacobian_evals);
   c["T"] = s.T;
+  const double samples = static_cast<double>(r.trajectory.reports.size());
+  std::map<std::string, double> stopped, statuses;
+  for (const auto& [label, count] : m.stopped_by) stopped[label] = count;
+  for (const SolveReport& rep : r.trajectory.reports) {
+    statuses[std::string(ToString(rep.status))] += 1.0;
+  }
+  SetShareCounters(state, bench_names::kStoppedByPrefix, stopped, samples);
+  SetShareCounters(state, bench_names::kStatusPrefix, statuses, samples);
 }
 
 void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
@@ -103,20 +118,31 @@ int Register(const std::string& name, ClosedLoopCase c, int repetitions) {
 int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
   int count = 0;
   const std::string cap = std::to_string(config.iteration_cap);
-  // Table II: both Table I scenarios, implicit, T in {10, 100, 500} ms.
+  // Table II: both Table I scenarios, implicit, T in {10, 100, 500} ms,
+  // every backend under each settings profile.
+  char tol[32], eps[32];
+  std::snprintf(tol, sizeof tol, "%.17g", config.residual_tolerance);
+  std::snprintf(eps, sizeof eps, "%.17g", config.step_tolerance);
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     for (const std::string& solver : config.solvers) {
-      for (double T : {0.01, 0.1, 0.5}) {
-        const std::string name = std::string("closed_loop/") + stem +
-                                 "/implicit/" + solver +
-                                 "/T:" + FormatMilliseconds(T);
-        count += Register(name,
-                          {std::string("paper/") + stem,
-                           {{"controller.design", "implicit"},
-                            {"solver.name", solver},
-                            {"solver.k_max", cap},
-                            {"T", FormatSeconds(T)}}},
-                          config.closed_loop_repetitions);
+      for (const char* profile : bench_names::kProfiles) {
+        for (double T : {0.01, 0.1, 0.5}) {
+          const int T_ms = static_cast<int>(std::lround(T * 1000));
+          std::vector<ScenarioOverride> overrides = {
+              {"controller.design", "implicit"},
+              {"solver.name", solver},
+              {"solver.profile", profile},
+              {"solver.k_max", cap},
+              {"solver.residual_tolerance", tol},
+              {"solver.step_tolerance", eps},
+              {"T", FormatSeconds(T)}};
+          if (solver == "lm") {
+            overrides.push_back({"solver.options.lm.stop_on_residual", "true"});
+          }
+          count += Register(bench_names::TableII(stem, solver, profile, T_ms),
+                            {std::string("paper/") + stem, overrides},
+                            config.closed_loop_repetitions);
+        }
       }
     }
     // The explicit design with each integrator at the paper's T.

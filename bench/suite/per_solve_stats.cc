@@ -1,5 +1,7 @@
 #include "bench/suite/per_solve_stats.h"
 
+#include "bench/benchmark_names.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +13,17 @@ void PerSolveStats::Add(const SolveReport& report, double tau) {
   residual_evals_ += report.residual_evaluations;
   jacobian_evals_ += report.jacobian_evaluations;
   converged_ += report.status == SolveStatus::kConverged ? 1.0 : 0.0;
+  stopped_by_[StopLabel(report)] += 1.0;
+  statuses_[std::string(ToString(report.status))] += 1.0;
+}
+
+void SetShareCounters(benchmark::State& state, const std::string& prefix,
+                      const std::map<std::string, double>& counts,
+                      double total) {
+  if (!(total > 0)) return;
+  for (const auto& [key, count] : counts) {
+    state.counters[prefix + key] = count / total;
+  }
 }
 
 void PerSolveStats::SetCounters(benchmark::State& state) const {
@@ -36,6 +49,8 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
   c["tau_median"] = median;
   c["tau_sgm"] = std::exp(log_sum / n) - kTauShift;
   c["solves"] = n;
+  SetShareCounters(state, bench_names::kStoppedByPrefix, stopped_by_, n);
+  SetShareCounters(state, bench_names::kStatusPrefix, statuses_, n);
 }
 
 }  // namespace herdbench::bench

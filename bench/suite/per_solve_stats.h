@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "solvers/solve_report.h"
@@ -24,13 +26,21 @@ class PerSolveStats {
   std::size_t solves() const { return tau_.size(); }
 
   /// Sets solver_iterations, residual_evals, jacobian_evals (means per solve),
-  /// success_rate, tau_mean, tau_median, tau_sgm (seconds), solves.
+  /// success_rate, tau_mean, tau_median, tau_sgm (seconds), solves, and the
+  /// shares of solves per stopping test (stopped_by:<label>) and per status
+  /// (status:<name>).
   void SetCounters(benchmark::State& state) const;
 
  private:
   std::vector<double> tau_;
   double iterations_ = 0, residual_evals_ = 0, jacobian_evals_ = 0;
   double converged_ = 0;
+  std::map<std::string, double> stopped_by_, statuses_;
 };
+
+/// Adds `<prefix><key>` = count / total for every entry of `counts`.
+void SetShareCounters(benchmark::State& state, const std::string& prefix,
+                      const std::map<std::string, double>& counts,
+                      double total);
 
 }  // namespace herdbench::bench

@@ -1,9 +1,11 @@
-// replay/<scenario>/<solver>: every backend solves the same recorded
-// (x_k, u_k) sequence of the scenario's reference run (implicit `lm`, the
-// paper's protocol), each solve warm-started from the recorded u_k, in order.
-// One benchmark iteration is one pass over the sequence; the manual time is
-// the sum of the solve calls only (SetSample and bookkeeping excluded).
-// Budget: the scenario's tolerances with k_max removed (iteration cap).
+// replay/<scenario>/<solver>/<profile>: every backend solves the same
+// recorded (x_k, u_k) sequence of the scenario's reference run (implicit
+// `lm`, the paper's protocol), each solve warm-started from the recorded u_k,
+// in order. One benchmark iteration is one pass over the sequence; the
+// manual time is the sum of the solve calls only (SetSample and bookkeeping
+// excluded). Budget: the comparison's tolerances (SuiteConfig: residual
+// 1e-3 m/s, epsilon 1e-6, every backend stopping on the residual test) with
+// k_max removed (iteration cap), under the named settings profile.
 // SuiteConfig::replay_stride > 1 (quick runs) solves every stride-th sample
 // only, still in order from their recorded warm starts.
 
@@ -11,7 +13,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <utility>
 
+#include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
@@ -21,9 +26,17 @@
 namespace herdbench::bench {
 namespace {
 
-void RunReplay(benchmark::State& state, const std::string& stem,
-               const std::string& solver_name, int iteration_cap,
-               int stride) {
+struct ReplayCase {
+  std::string stem, solver, profile;
+  int iteration_cap = 0;
+  int stride = 1;
+  double residual_tolerance = 0, step_tolerance = 0;
+};
+
+void RunReplay(benchmark::State& state, const ReplayCase& c) {
+  const std::string& stem = c.stem;
+  const std::string& solver_name = c.solver;
+  const int stride = c.stride;
   const ReferenceSequence* seq = nullptr;
   std::unique_ptr<HerdingProblem> problem;
   std::unique_ptr<RootSolver> solver;
@@ -40,11 +53,18 @@ void RunReplay(benchmark::State& state, const std::string& stem,
     }
     const auto& options = seq->scenario.solver.options;
     const auto it = options.find(solver_name);
-    solver->Setup({problem->action_size(), problem->state_size()},
-                  PerSolveOptions(seq->scenario, iteration_cap),
-                  BackendOptions(it == options.end()
-                                     ? std::map<std::string, std::string>{}
-                                     : it->second));
+    BackendOptions backend(it == options.end()
+                               ? std::map<std::string, std::string>{}
+                               : it->second);
+    if (solver_name == "lm") backend.Set("stop_on_residual", "true");
+    CommonOptions common = PerSolveOptions(seq->scenario, c.iteration_cap);
+    common.residual_tolerance = c.residual_tolerance;
+    common.step_tolerance = c.step_tolerance;
+    if (!ParseSettingsProfile(c.profile, &common.profile)) {
+      throw std::invalid_argument("unknown profile " + c.profile);
+    }
+    solver->Setup({problem->action_size(), problem->state_size()}, common,
+                  std::move(backend));
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;
@@ -79,15 +99,23 @@ int RegisterReplayBenchmarks(const SuiteConfig& config) {
   int count = 0;
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     for (const std::string& solver : config.solvers) {
-      const std::string name = std::string("replay/") + stem + "/" + solver;
-      benchmark::RegisterBenchmark(name.c_str(), RunReplay, std::string(stem),
-                                   solver, config.iteration_cap,
-                                   std::max(1, config.replay_stride))
-          ->UseManualTime()
-          ->MinTime(config.min_time)
-          ->Repetitions(config.repetitions)
-          ->Unit(benchmark::kMillisecond);
-      ++count;
+      for (const char* profile : bench_names::kProfiles) {
+        ReplayCase c{stem,
+                     solver,
+                     profile,
+                     config.iteration_cap,
+                     std::max(1, config.replay_stride),
+                     config.residual_tolerance,
+                     config.step_tolerance};
+        benchmark::RegisterBenchmark(
+            bench_names::Replay(stem, solver, profile).c_str(), RunReplay,
+            std::move(c))
+            ->UseManualTime()
+            ->MinTime(config.min_time)
+            ->Repetitions(config.repetitions)
+            ->Unit(benchmark::kMillisecond);
+        ++count;
+      }
     }
   }
   return count;

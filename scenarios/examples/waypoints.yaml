@@ -20,4 +20,4 @@ reference:
       targets: [[0.0, 0.8], [0.0, -0.8]]
 solver:
   options:
-    lm: {lambda: 0.1}
+    lm: {lambda: 0.1, stop_on_residual: false}  # the paper's LM

@@ -38,5 +38,6 @@ solver:
   step_tolerance: 1.0e-3
   residual_tolerance: 1.0e-2  # ||f - f*|| <= 1 cm/s counts as converged
   options:                    # per backend; only the selected one's are used
-    lm: {lambda: 0.1}          # the paper's fixed damping
+    # The paper's LM: fixed damping, stops on the step epsilon alone.
+    lm: {lambda: 0.1, stop_on_residual: false}
     lm-adaptive: {lambda: 0.1} # initial damping (Marquardt rule)

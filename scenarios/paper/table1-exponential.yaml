@@ -52,6 +52,10 @@ solver:
   # ||h|| = ||f - f*|| is at most 1 cm/s (2.5 % of v_max); the paper's LM
   # itself stops on the step size epsilon alone.
   residual_tolerance: 1.0e-2
+  # Settings of the library backends (docs/solvers.md); the built-in lm
+  # and lm-adaptive are the same under both profiles.
+  profile: warm-start
   options:                    # per backend; only the selected one's are used
-    lm: {lambda: 0.1}          # the paper's fixed damping
+    # The paper's LM: fixed damping, stops on the step epsilon alone.
+    lm: {lambda: 0.1, stop_on_residual: false}
     lm-adaptive: {lambda: 0.1} # initial damping (Marquardt rule)

@@ -58,6 +58,25 @@ SolveReport MakeReport(const Solve& s) {
   return r;
 }
 
+/// The counters PerSolveStats::SetCounters sets after `reports` (each with
+/// tau = 1 us).
+std::map<std::string, double> CountersOfReports(
+    const std::vector<SolveReport>& reports) {
+  static int next_id = 0;
+  const std::string name = "per_solve_reports_test_" + std::to_string(next_id++);
+  benchmark::RegisterBenchmark(name.c_str(), [reports](benchmark::State& state) {
+    PerSolveStats stats;
+    for (auto _ : state) {
+      for (const SolveReport& r : reports) stats.Add(r, 1e-6);
+    }
+    stats.SetCounters(state);
+  })->Iterations(1);
+  CounterCapture capture;
+  benchmark::RunSpecifiedBenchmarks(&capture, "^" + name + "(/|$)");
+  benchmark::ClearRegisteredBenchmarks();
+  return capture.counters();
+}
+
 /// The counters PerSolveStats::SetCounters sets after `solves`.
 std::map<std::string, double> CountersAfter(const std::vector<Solve>& solves) {
   static int next_id = 0;
@@ -120,10 +139,27 @@ TEST(PerSolveStats, SetsExactlyTheDocumentedCounters) {
   const auto c = CountersAfter({{SolveStatus::kConverged, 1, 1, 1, kUs}});
   std::vector<std::string> keys;
   for (const auto& [key, value] : c) keys.push_back(key);
+  // The report's solve with no stopped_by set gets the base's label from
+  // its status only inside RootSolver::Solve; a bare report is "not_run".
   EXPECT_EQ(keys, (std::vector<std::string>{
                       "jacobian_evals", "residual_evals", "solver_iterations",
-                      "solves", "success_rate", "tau_mean", "tau_median",
-                      "tau_sgm"}));
+                      "solves", "status:converged", "stopped_by:not_run",
+                      "success_rate", "tau_mean", "tau_median", "tau_sgm"}));
+}
+
+TEST(PerSolveStats, SharesOfStoppingTestsAndStatuses) {
+  SolveReport a;
+  a.status = SolveStatus::kConverged;
+  a.stopped_by = StopTest::kResidual;
+  SolveReport b;
+  b.status = SolveStatus::kStalled;
+  b.stopped_by = StopTest::kLibrary;
+  b.native_message = "KIN_LINESEARCH_NONCONV";
+  const auto c = CountersOfReports({a, a, a, b});
+  EXPECT_DOUBLE_EQ(At(c, "stopped_by:residual"), 0.75);
+  EXPECT_DOUBLE_EQ(At(c, "stopped_by:KIN_LINESEARCH_NONCONV"), 0.25);
+  EXPECT_DOUBLE_EQ(At(c, "status:converged"), 0.75);
+  EXPECT_DOUBLE_EQ(At(c, "status:stalled"), 0.25);
 }
 
 TEST(PerSolveStats, MedianOfAnEvenCountAveragesTheMiddlePair) {

@@ -86,13 +86,19 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
   for (const std::string& solver : RegisteredSolverNames()) {
     for (const char* T : {"10", "100", "500"}) {
       for (const char* stem : {"table1-inverse", "table1-exponential"}) {
-        const std::string name = std::string("closed_loop/") + stem +
-                                 "/implicit/" + solver + "/T:" + T + "/";
-        EXPECT_TRUE(Contains(r.out, name)) << name;
+        for (const char* profile : {"warm-start", "library-defaults"}) {
+          const std::string name = std::string("closed_loop/") + stem +
+                                   "/implicit/" + solver + "/" + profile +
+                                   "/T:" + T + "/";
+          EXPECT_TRUE(Contains(r.out, name)) << name;
+        }
       }
     }
-    EXPECT_TRUE(Contains(r.out, "replay/table1-inverse/" + solver + "/"))
-        << solver;
+    for (const char* profile : {"warm-start", "library-defaults"}) {
+      EXPECT_TRUE(Contains(r.out, "replay/table1-inverse/" + solver + "/" +
+                                      profile + "/"))
+          << solver << " " << profile;
+    }
     EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
   }
   // --quick drops the large sizes.
@@ -103,9 +109,10 @@ TEST(SuiteBinary, SolversFlagRestrictsTheBackends) {
   const CommandResult r =
       RunBench({"--benchmark_list_tests", "--quick", "--solvers=lm,kinsol"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(Contains(r.out, "closed_loop/table1-inverse/implicit/lm/T:10/"));
-  EXPECT_TRUE(
-      Contains(r.out, "closed_loop/table1-inverse/implicit/kinsol/T:10/"));
+  EXPECT_TRUE(Contains(
+      r.out, "closed_loop/table1-inverse/implicit/lm/warm-start/T:10/"));
+  EXPECT_TRUE(Contains(
+      r.out, "closed_loop/table1-inverse/implicit/kinsol/warm-start/T:10/"));
   EXPECT_FALSE(
       Contains(r.out, "closed_loop/table1-inverse/implicit/lm-adaptive/"));
   EXPECT_FALSE(Contains(r.out, "scaling/ipopt/"));

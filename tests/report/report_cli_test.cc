@@ -58,12 +58,12 @@ std::vector<std::string> Listing(const std::string& dir) {
 std::string CraftedResults() {
   return testing::ResultsFile(
       {testing::Repetition(
-           "closed_loop/table1-inverse/implicit/lm/T:10/iterations:1/repeats:1",
+           "closed_loop/table1-inverse/implicit/lm/warm-start/T:10/iterations:1/repeats:1",
            0, 40,
            "\"tau_mean\": 2e-06, \"k_mean\": 3, \"success\": 1, "
            "\"tau_std\": NaN"),
        testing::Repetition(
-           "replay/table1-inverse/lm/min_time:0.200/repeats:1/manual_time", 0,
+           "replay/table1-inverse/lm/warm-start/min_time:0.200/repeats:1/manual_time", 0,
            5, "\"tau_median\": 3e-06, \"tau_sgm\": 3e-06")},
       "\"suite_mode\": \"quick\", \"iteration_cap\": \"1000\", "
       "\"solvers\": \"lm,kinsol\"");

@@ -157,7 +157,7 @@ TEST(ResultsIndex, WithPrefixKeepsFileOrder) {
 
 std::string TableII(const std::string& stem, const std::string& solver,
                     int T_ms) {
-  return TableIIName(stem, solver, T_ms) + "/iterations:1/repeats:3";
+  return TableIIName(stem, solver, "warm-start", T_ms) + "/iterations:1/repeats:3";
 }
 
 /// Counters of a successful run with mean solve time `tau` (JSON text).
@@ -206,14 +206,15 @@ TEST(PerformanceProfile, ProblemsAreTheTableTwoRows) {
                             "table1-exponential T=10 ms",
                             "table1-exponential T=100 ms",
                             "table1-exponential T=500 ms"}));
-  EXPECT_EQ(p.ratio.size(), 2u);
+  EXPECT_EQ(p.ratio.size(), 4u);  // two backends x two profiles
+  for (double r : p.ratio.at("alpha/library-defaults")) EXPECT_EQ(r, kInf);
 }
 
 TEST(PerformanceProfile, RatiosToTheBestSolvedRun) {
   const Indexed f(ProfileFile());
   const PerformanceProfile p = ComputePerformanceProfile(f.index);
-  const std::vector<double> alpha = p.ratio.at("alpha");
-  const std::vector<double> beta = p.ratio.at("beta");
+  const std::vector<double> alpha = p.ratio.at("alpha/warm-start");
+  const std::vector<double> beta = p.ratio.at("beta/warm-start");
   ASSERT_EQ(alpha.size(), 6u);
   ASSERT_EQ(beta.size(), 6u);
   // inverse T=10 and T=100: exact ratios.
@@ -237,13 +238,13 @@ TEST(PerformanceProfile, RatiosToTheBestSolvedRun) {
 TEST(PerformanceProfile, FractionWithinAFactor) {
   const Indexed f(ProfileFile());
   const PerformanceProfile p = ComputePerformanceProfile(f.index);
-  EXPECT_DOUBLE_EQ(p.Fraction("alpha", 1.0), 2.0 / 6);
-  EXPECT_DOUBLE_EQ(p.Fraction("alpha", 1.99), 2.0 / 6);
-  EXPECT_DOUBLE_EQ(p.Fraction("alpha", 2.0), 3.0 / 6);
-  EXPECT_DOUBLE_EQ(p.Fraction("alpha", 1e9), 3.0 / 6);
-  EXPECT_DOUBLE_EQ(p.Fraction("beta", 1.0), 3.0 / 6);
-  EXPECT_DOUBLE_EQ(p.Fraction("beta", 2.0), 4.0 / 6);
-  EXPECT_DOUBLE_EQ(p.Fraction("nobody", 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(p.Fraction("alpha/warm-start", 1.0), 2.0 / 6);
+  EXPECT_DOUBLE_EQ(p.Fraction("alpha/warm-start", 1.99), 2.0 / 6);
+  EXPECT_DOUBLE_EQ(p.Fraction("alpha/warm-start", 2.0), 3.0 / 6);
+  EXPECT_DOUBLE_EQ(p.Fraction("alpha/warm-start", 1e9), 3.0 / 6);
+  EXPECT_DOUBLE_EQ(p.Fraction("beta/warm-start", 1.0), 3.0 / 6);
+  EXPECT_DOUBLE_EQ(p.Fraction("beta/warm-start", 2.0), 4.0 / 6);
+  EXPECT_DOUBLE_EQ(p.Fraction("nobody/warm-start", 2.0), 0.0);
 }
 
 TEST(PerformanceProfile, MissingBackendIsNeverSolved) {
@@ -251,15 +252,15 @@ TEST(PerformanceProfile, MissingBackendIsNeverSolved) {
                                           1, Solved("1e-6")),
                               "\"solvers\": \"alpha,ghost\""));
   const PerformanceProfile p = ComputePerformanceProfile(f.index);
-  EXPECT_DOUBLE_EQ(p.ratio.at("alpha")[0], 1.0);
-  for (double r : p.ratio.at("ghost")) EXPECT_EQ(r, kInf);
-  EXPECT_DOUBLE_EQ(p.Fraction("ghost", 100.0), 0.0);
+  EXPECT_DOUBLE_EQ(p.ratio.at("alpha/warm-start")[0], 1.0);
+  for (double r : p.ratio.at("ghost/warm-start")) EXPECT_EQ(r, kInf);
+  EXPECT_DOUBLE_EQ(p.Fraction("ghost/warm-start", 100.0), 0.0);
 }
 
 TEST(FormatProfileCsv, OnePointPerDistinctFiniteRatio) {
   const Indexed f(ProfileFile());
   const std::string csv =
-      FormatProfileCsv(ComputePerformanceProfile(f.index), {"alpha", "beta"});
+      FormatProfileCsv(ComputePerformanceProfile(f.index), {"alpha/warm-start", "beta/warm-start"});
   // The finite step points (the "inf" rows are checked below).
   std::string finite;
   for (std::size_t at = 0, end; at < csv.size(); at = end + 1) {
@@ -269,10 +270,10 @@ TEST(FormatProfileCsv, OnePointPerDistinctFiniteRatio) {
   }
   EXPECT_EQ(finite,
             "solver,factor,fraction\n"
-            "alpha,1,0.333333\n"
-            "alpha,2,0.5\n"
-            "beta,1,0.5\n"
-            "beta,2,0.666667\n");
+            "alpha/warm-start,1,0.333333\n"
+            "alpha/warm-start,2,0.5\n"
+            "beta/warm-start,1,0.5\n"
+            "beta/warm-start,2,0.666667\n");
 }
 
 TEST(FormatProfileCsv, InfinityPointHoldsTheFractionSolved) {
@@ -280,22 +281,22 @@ TEST(FormatProfileCsv, InfinityPointHoldsTheFractionSolved) {
   // legend shows as "% solved", must be the fraction of problems solved.
   const Indexed f(ProfileFile());
   const std::string csv =
-      FormatProfileCsv(ComputePerformanceProfile(f.index), {"alpha", "beta"});
+      FormatProfileCsv(ComputePerformanceProfile(f.index), {"alpha/warm-start", "beta/warm-start"});
   EXPECT_EQ(csv,
             "solver,factor,fraction\n"
-            "alpha,1,0.333333\n"
-            "alpha,2,0.5\n"
-            "alpha,inf,0.5\n"
-            "beta,1,0.5\n"
-            "beta,2,0.666667\n"
-            "beta,inf,0.666667\n");
+            "alpha/warm-start,1,0.333333\n"
+            "alpha/warm-start,2,0.5\n"
+            "alpha/warm-start,inf,0.5\n"
+            "beta/warm-start,1,0.5\n"
+            "beta/warm-start,2,0.666667\n"
+            "beta/warm-start,inf,0.666667\n");
 }
 
 TEST(FormatProfileCsv, FollowsTheGivenSolverOrderAndSkipsUnknown) {
   const Indexed f(ProfileFile());
   const std::string csv = FormatProfileCsv(ComputePerformanceProfile(f.index),
-                                           {"beta", "ghost", "alpha"});
-  const auto beta = csv.find("\nbeta,1,"), alpha = csv.find("\nalpha,1,");
+                                           {"beta/warm-start", "ghost/warm-start", "alpha/warm-start"});
+  const auto beta = csv.find("\nbeta/warm-start,1,"), alpha = csv.find("\nalpha/warm-start,1,");
   ASSERT_NE(beta, std::string::npos) << csv;
   ASSERT_NE(alpha, std::string::npos) << csv;
   EXPECT_LT(beta, alpha);
@@ -371,8 +372,8 @@ TEST(PaperTableII, HasThePublishedRows) {
 }
 
 TEST(TableIIName, IsTheClosedLoopImplicitName) {
-  EXPECT_EQ(TableIIName("table1-inverse", "lm", 100),
-            "closed_loop/table1-inverse/implicit/lm/T:100");
+  EXPECT_EQ(TableIIName("table1-inverse", "lm", "warm-start", 100),
+            "closed_loop/table1-inverse/implicit/lm/warm-start/T:100");
 }
 
 }  // namespace

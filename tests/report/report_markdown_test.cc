@@ -26,12 +26,13 @@ const std::vector<std::string> kSolvers = {"lm", "lm-adaptive", "kinsol"};
 
 std::string ClosedLoop(const std::string& stem, const std::string& solver,
                        int T_ms) {
-  return TableIIName(stem, solver, T_ms) + "/iterations:1/repeats:3";
+  return TableIIName(stem, solver, "warm-start", T_ms) +
+         "/iterations:1/repeats:3";
 }
 
 std::string Replay(const std::string& stem, const std::string& solver) {
   return "replay/" + stem + "/" + solver +
-         "/min_time:0.200/repeats:3/manual_time";
+         "/warm-start/min_time:0.200/repeats:3/manual_time";
 }
 
 std::string Scaling(const std::string& solver, int m, int n) {
@@ -148,15 +149,17 @@ TEST(FormatReport, EveryBackendAppearsInEveryPerBackendTable) {
   std::vector<std::string> tables;
   for (const std::string& h : TableIIHeadings()) tables.push_back(Section(text, h));
   const std::string replay =
-      Section(text, "## Replay: solve speed on identical inputs");
+      Section(text, "## Replay: solve speed and reliability on identical inputs");
   tables.push_back(Section(replay, "### Inverse"));
   tables.push_back(Section(replay, "### Exponential"));
   tables.push_back(Section(text, "## Scaling with herd size"));
   tables.push_back(Section(text, "## Performance profile"));
   ASSERT_EQ(tables.size(), 10u);
   for (std::size_t t = 0; t < tables.size(); ++t) {
+    // One row per settings profile, except in the scaling table (t = 8).
+    const std::size_t rows = t == 8 ? 1u : Profiles().size();
     for (const std::string& solver : kSolvers) {
-      EXPECT_EQ(BackendRows(tables[t], solver).size(), 1u)
+      EXPECT_EQ(BackendRows(tables[t], solver).size(), rows)
           << "table " << t << ", backend " << solver << ":\n" << tables[t];
     }
   }
@@ -167,13 +170,18 @@ TEST(FormatReport, TableTwoMarksMissingAndErroredRuns) {
   for (const std::string& h : TableIIHeadings()) {
     const std::string table = Section(text, h);
     const auto kinsol = BackendRows(table, "kinsol");
-    ASSERT_EQ(kinsol.size(), 1u) << h;
-    EXPECT_EQ(kinsol[0].rfind("| `kinsol` | missing |", 0), 0u) << kinsol[0];
+    ASSERT_EQ(kinsol.size(), 2u) << h;
+    EXPECT_EQ(kinsol[0].rfind("| `kinsol` | warm-start | missing |", 0), 0u)
+        << kinsol[0];
+    EXPECT_EQ(kinsol[1].rfind("| `kinsol` | library-defaults | missing |", 0),
+              0u)
+        << kinsol[1];
     const auto adaptive = BackendRows(table, "lm-adaptive");
-    ASSERT_EQ(adaptive.size(), 1u) << h;
-    const std::string expected = h == "### Inverse, T = 10 ms"
-                                     ? "| `lm-adaptive` | not run: lm-adaptive: boom |"
-                                     : "| `lm-adaptive` | missing |";
+    ASSERT_EQ(adaptive.size(), 2u) << h;
+    const std::string expected =
+        h == "### Inverse, T = 10 ms"
+            ? "| `lm-adaptive` | warm-start | not run: lm-adaptive: boom |"
+            : "| `lm-adaptive` | warm-start | missing |";
     EXPECT_EQ(adaptive[0].rfind(expected, 0), 0u) << h << ": " << adaptive[0];
   }
 }
@@ -181,41 +189,47 @@ TEST(FormatReport, TableTwoMarksMissingAndErroredRuns) {
 TEST(FormatReport, TableTwoRowOfARun) {
   const std::string table = Section(Report(false), "### Inverse, T = 10 ms");
   const auto lm = BackendRows(table, "lm");
-  ASSERT_EQ(lm.size(), 1u);
-  // tau 2 us (the paper's 1.8 ms is 900 times that), tau / k = 0.667 us.
+  ASSERT_EQ(lm.size(), 2u);
+  // tau 2 us (the paper's 1.8 ms is 900 times that), tau / k = 0.667 us;
+  // no stopped_by counters in the file.
   EXPECT_EQ(lm[0],
-            "| `lm` | yes | 2.00 | 900× | 3.00 | 1.50 | 0.5 | 0.2 | 0 | 0.667 |");
+            "| `lm` | warm-start | yes | 2.00 | 900× | 3.00 | 1.50 | 0.5 | 0.2 "
+            "| 0 | 0.667 | n/a |");
+  EXPECT_EQ(lm[1].rfind("| `lm` | library-defaults | missing |", 0), 0u);
 }
 
 TEST(FormatReport, ShowsThePaperTableTwoValues) {
   const std::string text = Report(false);
   EXPECT_TRUE(Contains(Section(text, "### Inverse, T = 10 ms"),
-                       "| paper (MATLAB) | yes | 1800 | 1× | 2.40 | 5.40 | 0.7 "
+                       "| paper (MATLAB) | — | yes | 1800 | 1× | 2.40 | 5.40 | 0.7 "
                        "| 0.6 |"));
   EXPECT_TRUE(Contains(Section(text, "### Inverse, T = 100 ms"),
-                       "| paper (MATLAB) | yes | 3900 | 1× | 8.20 | 28.9 |"));
+                       "| paper (MATLAB) | — | yes | 3900 | 1× | 8.20 | 28.9 |"));
   EXPECT_TRUE(Contains(Section(text, "### Exponential, T = 500 ms"),
-                       "| paper (MATLAB) | no (marked failing) | 279400 | 1× "
+                       "| paper (MATLAB) | — | no (marked failing) | 279400 | 1× "
                        "| 930 | 276 | 1141 | 634 |"));
 }
 
 TEST(FormatReport, ReplayMarksMissingAndErroredRuns) {
   const std::string replay =
-      Section(Report(false), "## Replay: solve speed on identical inputs");
+      Section(Report(false), "## Replay: solve speed and reliability on identical inputs");
   const std::string inverse = Section(replay, "### Inverse");
   const auto lm = BackendRows(inverse, "lm");
-  ASSERT_EQ(lm.size(), 1u);
+  ASSERT_EQ(lm.size(), 2u);
   EXPECT_EQ(lm[0],
-            "| `lm` | 3.00 | 2.50 | 4.00 | 1.00× | 1.00 | 4.50 | 6.00 | 5.00 |");
+            "| `lm` | warm-start | 3.00 | 2.50 | 4.00 | 1.00× | 1.00 | 4.50 "
+            "| 6.00 | 5.00 | n/a |");
   const auto adaptive = BackendRows(inverse, "lm-adaptive");
-  ASSERT_EQ(adaptive.size(), 1u);
-  EXPECT_EQ(adaptive[0].rfind("| `lm-adaptive` | not run: replay failed |", 0),
+  ASSERT_EQ(adaptive.size(), 2u);
+  EXPECT_EQ(adaptive[0].rfind(
+                "| `lm-adaptive` | warm-start | not run: replay failed |", 0),
             0u)
       << adaptive[0];
   for (const char* heading : {"### Inverse", "### Exponential"}) {
     const auto kinsol = BackendRows(Section(replay, heading), "kinsol");
-    ASSERT_EQ(kinsol.size(), 1u) << heading;
-    EXPECT_EQ(kinsol[0].rfind("| `kinsol` | missing |", 0), 0u) << kinsol[0];
+    ASSERT_EQ(kinsol.size(), 2u) << heading;
+    EXPECT_EQ(kinsol[0].rfind("| `kinsol` | warm-start | missing |", 0), 0u)
+        << kinsol[0];
   }
 }
 
@@ -246,12 +260,14 @@ TEST(FormatReport, ScalingMarksErroredRunsAsNotRun) {
 TEST(FormatReport, ProfileCountsSolvedProblems) {
   const std::string profile = Section(Report(false), "## Performance profile");
   EXPECT_EQ(BackendRows(profile, "lm"),
-            std::vector<std::string>{
-                "| `lm` | 6 / 6 | 1.00 | 1.00 | 1.00 | 1.00 | 1.00 |"});
+            (std::vector<std::string>{
+                "| `lm` | warm-start | 6 / 6 | 1.00 | 1.00 | 1.00 | 1.00 | "
+                "1.00 |",
+                "| `lm` | library-defaults | 0 / 6 | 0 | 0 | 0 | 0 | 0 |"}));
   for (const char* solver : {"lm-adaptive", "kinsol"}) {
-    EXPECT_EQ(BackendRows(profile, solver),
-              std::vector<std::string>{"| `" + std::string(solver) +
-                                       "` | 0 / 6 | 0 | 0 | 0 | 0 | 0 |"});
+    for (const std::string& row : BackendRows(profile, solver)) {
+      EXPECT_TRUE(Contains(row, "| 0 / 6 | 0 | 0 | 0 | 0 | 0 |")) << row;
+    }
   }
 }
 
@@ -260,10 +276,10 @@ TEST(FormatReport, ListsTheRunsThatDidNotRun) {
       Section(Report(false), "## Benchmarks that did not run");
   EXPECT_TRUE(Contains(
       errors,
-      "- `closed_loop/table1-inverse/implicit/lm-adaptive/T:10`: lm-adaptive: "
+      "- `closed_loop/table1-inverse/implicit/lm-adaptive/warm-start/T:10`: lm-adaptive: "
       "boom\n"));
   EXPECT_TRUE(Contains(errors,
-                       "- `replay/table1-inverse/lm-adaptive`: replay failed\n"));
+                       "- `replay/table1-inverse/lm-adaptive/warm-start`: replay failed\n"));
   EXPECT_TRUE(Contains(errors,
                        "- `scaling/lm-adaptive/m:5,n:10`: lm-adaptive: square "
                        "systems only\n"));
@@ -281,7 +297,7 @@ TEST(FormatReport, NamesTheSourceAndEnvironment) {
   EXPECT_TRUE(Contains(env, "| herdbench commit | `abc123` |"));
   EXPECT_TRUE(Contains(env, "| backend `lm` | `built-in` |"));
   EXPECT_TRUE(Contains(env, "| iteration cap (k_max removed) | `1000` |"));
-  EXPECT_TRUE(Contains(Section(text, "## Table II for every backend"),
+  EXPECT_TRUE(Contains(Section(text, "## Table II for every backend and settings profile"),
                        "safety cap: 1000 iterations"));
 }
 
@@ -309,8 +325,8 @@ TEST(FormatReport, FigureLinksOnlyWithFigures) {
   EXPECT_FALSE(Contains(without, ".png"));
   EXPECT_FALSE(Contains(without, "\n## Figures\n"));
   // Everything else is the same.
-  EXPECT_EQ(Section(without, "## Table II for every backend"),
-            Section(with, "## Table II for every backend"));
+  EXPECT_EQ(Section(without, "## Table II for every backend and settings profile"),
+            Section(with, "## Table II for every backend and settings profile"));
 }
 
 TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
@@ -318,9 +334,12 @@ TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
       Parse(ResultsFile({}, "\"solvers\": \"lm\""));
   const ResultsIndex index(results);
   const std::string text = FormatReport(index, Links(false));
-  EXPECT_TRUE(Contains(text, "| paper (MATLAB) | yes | 1800 |"));
+  EXPECT_TRUE(Contains(text, "| paper (MATLAB) | — | yes | 1800 |"));
   EXPECT_EQ(BackendRows(Section(text, "### Inverse, T = 10 ms"), "lm"),
-            std::vector<std::string>{"| `lm` | missing |  |  |  |  |  |  |  |  |"});
+            (std::vector<std::string>{
+                "| `lm` | warm-start | missing |  |  |  |  |  |  |  |  |  |",
+                "| `lm` | library-defaults | missing |  |  |  |  |  |  |  |  "
+                "|  |"}));
   EXPECT_FALSE(Contains(text, "## Benchmarks that did not run"));
 }
 

@@ -1,5 +1,5 @@
 // Conformance of every registered root-solver backend to the RootSolver
-// contract (DESIGN §3, docs/solvers-*.md): one parameterised suite, one
+// contract (docs/solvers.md): one parameterised suite, one
 // instance per registry name. Each case checks the harness's recomputed
 // residual_norm against the tolerance, the uniform status, that u stays
 // finite and that the evaluation counts are sensible.
@@ -72,16 +72,9 @@ class Conformance : public ::testing::TestWithParam<std::string> {
   bool IsNlopt() const { return name().rfind("nlopt-", 0) == 0; }
   bool Wide() const { return solver_->capabilities().wide_systems; }
 
-  /// The backend options a generous budget needs: the NLopt backends count
-  /// evaluations (line-search trials included) against max_iterations, so
-  /// they get 20x as many through their documented `max_evaluations`.
-  BackendOptions Generous(int max_iterations) const {
-    BackendOptions options;
-    if (IsNlopt()) {
-      options.Set("max_evaluations", std::to_string(20 * max_iterations));
-    }
-    return options;
-  }
+  /// Backend options of a generous budget: none any more, since every
+  /// backend counts iterations (not evaluations) against max_iterations.
+  BackendOptions Generous(int /*max_iterations*/) const { return {}; }
 
   /// The tolerance the planted tests ask for. nlopt-lsq minimises ||h||^2,
   /// which squares J's conditioning; its documentation measured failures
@@ -112,12 +105,13 @@ class Conformance : public ::testing::TestWithParam<std::string> {
     if (r.status == SolveStatus::kConverged) {
       EXPECT_LE(r.residual_norm, tolerance);
     } else if (ok) {
-      // Never a non-converged verdict while ||h|| meets the target (unless
-      // the backend reported a hard failure, which the harness keeps).
-      if (!IsOneOf(r.status, {SolveStatus::kNumericalFailure,
-                              SolveStatus::kEvaluationFailed})) {
-        EXPECT_GT(r.residual_norm, tolerance) << ToString(r.status);
-      }
+      // Never a non-converged verdict while ||h|| meets the target, whatever
+      // the library said.
+      EXPECT_GT(r.residual_norm, tolerance) << ToString(r.status);
+    }
+    EXPECT_NE(r.stopped_by, StopTest::kNone);
+    if (r.status == SolveStatus::kDiverged) {
+      EXPECT_EQ(r.step_norm, 0.0) << "a diverged iterate was returned";
     }
   }
 
@@ -436,7 +430,6 @@ TEST_P(Conformance, OneIterationIsNotEnough) {
   CommonOptions common;
   common.residual_tolerance = 1e-10;
   common.max_iterations = 1;
-  // No backend option: for NLopt max_iterations = 1 means one evaluation.
   solver_->Setup({10, 10}, common);
   Eigen::VectorXd u = problem.StartAtDistance(1.0, 6);
   const SolveReport r = solver_->Solve(problem, u);
@@ -445,6 +438,268 @@ TEST_P(Conformance, OneIterationIsNotEnough) {
       << ToString(r.status) << " native " << r.native_code << " '"
       << r.native_message << "' ||h|| = " << r.residual_norm;
   EXPECT_LE(r.iterations, 1);
+}
+
+
+// ---- One convergence test, k_max in iterations (the fair comparison) -------
+
+/// Forwards to a problem and records every point where h was evaluated.
+class RecordingProblem final : public ResidualFunction {
+ public:
+  explicit RecordingProblem(ResidualFunction& inner) : inner_(inner) {}
+  int num_unknowns() const override { return inner_.num_unknowns(); }
+  int num_equations() const override { return inner_.num_equations(); }
+  bool Evaluate(const double* u, double* h, double* J) override {
+    const bool ok = inner_.Evaluate(u, h, J);
+    if (ok && h != nullptr) {
+      const Eigen::Map<const Eigen::VectorXd> x(u, num_unknowns());
+      points.emplace_back(x);
+      norms.push_back(Eigen::Map<const Eigen::VectorXd>(h, num_equations()).norm());
+    }
+    return ok;
+  }
+  std::vector<Eigen::VectorXd> points;
+  std::vector<double> norms;
+
+ private:
+  ResidualFunction& inner_;
+};
+
+// Every backend stops at the first point it evaluates (or, for libraries
+// that test accepted iterates only, accepts) with ||h||_2 <= tol, returns
+// that point, and evaluates h at no other point afterwards: the one
+// convergence test binds for all, not each library's own rules.
+void ExpectStopsAtFirstPointMeetingTest(RootSolver& solver,
+                                        SettingsProfile profile) {
+  PlantedProblem planted(10, 10, 51);
+  CommonOptions common;
+  common.residual_tolerance = 1e-3;
+  common.step_tolerance = 1e-6;
+  common.max_iterations = 200;
+  common.profile = profile;
+  solver.Setup({10, 10}, common);
+  const Eigen::VectorXd start = planted.StartAtDistance(1.0, 8);
+  Eigen::VectorXd u = start;
+  RecordingProblem problem(planted);
+  const SolveReport r = solver.Solve(problem, u);
+  ASSERT_EQ(r.status, SolveStatus::kConverged)
+      << ToString(r.status) << " '" << r.native_message << "'";
+  EXPECT_EQ(r.stopped_by, StopTest::kResidual) << StopLabel(r);
+  // The last entry is the harness's own check of u.
+  ASSERT_GE(problem.points.size(), 2u);
+  std::size_t first = 0;
+  while (first < problem.points.size() && problem.norms[first] > 1e-3) ++first;
+  ASSERT_LT(first, problem.points.size() - 1);
+  EXPECT_GT(problem.norms[first], 1e-6)
+      << "the test fired late: the first point meeting it is far below tol";
+  for (std::size_t k = first + 1; k < problem.points.size(); ++k) {
+    EXPECT_EQ(problem.points[k], problem.points[first])
+        << "h evaluated at another point after the test was met (evaluation "
+        << k << " of " << problem.points.size() << ", first meeting at "
+        << first << ")";
+  }
+  EXPECT_EQ(u, problem.points[first]);
+}
+
+TEST_P(Conformance, StopsAtFirstPointMeetingResidualTestWarmStart) {
+  ExpectStopsAtFirstPointMeetingTest(*solver_, SettingsProfile::kWarmStart);
+}
+
+TEST_P(Conformance, StopsAtFirstPointMeetingResidualTestLibraryDefaults) {
+  ExpectStopsAtFirstPointMeetingTest(*solver_,
+                                     SettingsProfile::kLibraryDefaults);
+}
+
+// A warm start that already solves h = 0 costs no iteration.
+TEST_P(Conformance, SolvedWarmStartCostsNoIteration) {
+  PlantedProblem problem(6, 6, 52);
+  CommonOptions common;
+  common.residual_tolerance = 1e-3;
+  common.max_iterations = 50;
+  solver_->Setup({6, 6}, common);
+  Eigen::VectorXd u = problem.StartAtDistance(1e-6, 9);
+  const SolveReport r = solver_->Solve(problem, u);
+  EXPECT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_EQ(r.iterations, 0) << StopLabel(r);
+  EXPECT_EQ(r.step_norm, 0.0);
+}
+
+// k_max counts iterations (accepted or trial steps, one linear solve each),
+// never evaluations: a solve that needs more ends after exactly k_max.
+TEST_P(Conformance, IterationBudgetCountsIterations) {
+  PlantedProblem problem(10, 10, 53);
+  CommonOptions common;
+  common.residual_tolerance = 1e-12;
+  common.step_tolerance = 0.0;
+  common.max_iterations = 3;
+  solver_->Setup({10, 10}, common);
+  Eigen::VectorXd u = problem.StartAtDistance(2.0, 10);
+  const SolveReport r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  ASSERT_EQ(r.status, SolveStatus::kMaxIterations)
+      << ToString(r.status) << " '" << r.native_message << "'";
+  EXPECT_EQ(r.stopped_by, StopTest::kMaxIterations);
+  EXPECT_EQ(r.iterations, 3);
+  if (IsNlopt()) {
+    // One gradient at the start, one per iteration; line-search trials
+    // evaluate h only and are not iterations.
+    EXPECT_EQ(r.jacobian_evaluations, r.iterations + 1);
+  }
+}
+
+// The paper's Table I, Exponential, at t = 0: the herders start 3 m away
+// and 1/2 ||h||^2 has a plateau at infinity (h -> -f* as the herders leave)
+// lower than at the start. With the warm-start settings no backend may walk
+// onto the plateau: whatever it returns stays near the herd and is no worse
+// than the start. (No backend reaches 1e-3 here: lm-adaptive, ceres and
+// ceres-tiny all stop at the same local minimum, ||h|| = 0.0165, where the
+// scared switch makes h discontinuous; the closed loop gets past it as the
+// herd moves.)
+TEST_P(Conformance, TableOneExponentialFromThreeMetres) {
+  const Scenario s =
+      LoadScenario(testing::SourcePath("scenarios/paper/table1-exponential.yaml"));
+  auto problem = MakeHerdingProblem(s);
+  HerdingResidual residual(*problem);
+  Eigen::VectorXd x(2 * s.num_evaders()), u0(2 * s.num_herders());
+  for (int j = 0; j < s.num_evaders(); ++j) {
+    x[2 * j] = s.evaders[j].position[0];
+    x[2 * j + 1] = s.evaders[j].position[1];
+  }
+  for (int i = 0; i < s.num_herders(); ++i) {
+    u0[2 * i] = s.herders[i][0];
+    u0[2 * i + 1] = s.herders[i][1];
+  }
+  problem->SetSample(x, 0.0);
+  CommonOptions common;
+  common.residual_tolerance = 1e-3;
+  common.step_tolerance = 1e-6;
+  common.max_iterations = 1000;
+  common.profile = SettingsProfile::kWarmStart;
+  BackendOptions options;
+  if (name() == "lm") options.Set("lambda", "0.1");
+  solver_->Setup({residual.num_unknowns(), residual.num_equations()}, common,
+                 options);
+  Eigen::VectorXd u = u0;
+  const SolveReport r = solver_->Solve(residual, u);
+  CheckReport(r, residual, u, common.residual_tolerance);
+  RecordProperty("table1_exponential_t0",
+                 std::string(ToString(r.status)) + " " + StopLabel(r) +
+                     " |h|=" + std::to_string(r.residual_norm) +
+                     " moved=" + std::to_string((u - u0).norm()));
+  // Every herder stays within the herd's neighbourhood (the evaders span
+  // about 4 m): no iterate from the plateau is ever returned.
+  for (int i = 0; i < s.num_herders(); ++i) {
+    EXPECT_LT((u.segment<2>(2 * i) - u0.segment<2>(2 * i)).norm(), 6.0)
+        << "herder " << i << " sent to " << u.segment<2>(2 * i).transpose();
+  }
+  Eigen::VectorXd h0(residual.num_equations());
+  ASSERT_TRUE(residual.Evaluate(u0.data(), h0.data(), nullptr));
+  EXPECT_LE(r.residual_norm, h0.norm() + 1e-12)
+      << ToString(r.status) << " '" << r.native_message << "'";
+}
+
+// An iterate the library itself flags as infeasible or diverging is never
+// returned (Ipopt's restoration phase ends far away on a problem without a
+// root; the controller must not chase that point). Under warm-start Ipopt's
+// box u_k +- 1 m bounds that point, which is then a best effort (stalled).
+TEST_P(Conformance, FlaggedIterateIsNeverReturned) {
+  UnreachableRootProblem problem(3);
+  for (SettingsProfile profile :
+       {SettingsProfile::kLibraryDefaults, SettingsProfile::kWarmStart}) {
+    CommonOptions common;
+    common.max_iterations = 200;
+    common.profile = profile;
+    solver_->Setup({3, 3}, common);
+    const Eigen::VectorXd start = problem.Start(8);
+    Eigen::VectorXd u = start;
+    const SolveReport r = solver_->Solve(problem, u);
+    CheckReport(r, problem, u, common.residual_tolerance);
+    if (name() == "ipopt" && profile == SettingsProfile::kLibraryDefaults) {
+      EXPECT_EQ(r.status, SolveStatus::kDiverged)
+          << ToString(r.status) << " '" << r.native_message << "'";
+    }
+    if (name() == "ipopt" && profile == SettingsProfile::kWarmStart) {
+      EXPECT_LE((u - start).lpNorm<Eigen::Infinity>(), 1.0 + 1e-9);
+    }
+    if (r.status == SolveStatus::kDiverged) {
+      EXPECT_EQ(u, start);
+    }
+  }
+}
+
+// KINSOL: five steps at the step bound in a row (MXNEWT_5X) leave an
+// improved iterate; warm-start uses it, library-defaults treats it as KINSOL
+// documents it (an error: not used).
+TEST_P(Conformance, KinsolMaxNewtonStepFiveTimes) {
+  if (name() != "kinsol") GTEST_SKIP() << "KINSOL only";
+  PlantedProblem problem(6, 6, 54);
+  const Eigen::VectorXd start = problem.StartAtDistance(20.0, 11);
+  for (const char* handling : {"improved_iterate", "failure"}) {
+    SCOPED_TRACE(handling);
+    CommonOptions common;
+    common.residual_tolerance = 1e-8;
+    common.max_iterations = 200;
+    BackendOptions options;
+    options.Set("max_newton_step", "1");
+    options.Set("max_newton_5x", handling);
+    solver_->Setup({6, 6}, common, options);
+    Eigen::VectorXd u = start;
+    const SolveReport r = solver_->Solve(problem, u);
+    CheckReport(r, problem, u, common.residual_tolerance);
+    ASSERT_EQ(std::string(r.native_message), "KIN_MXNEWT_5X_EXCEEDED");
+    Eigen::VectorXd h0(6);
+    ASSERT_TRUE(problem.Evaluate(start.data(), h0.data(), nullptr));
+    if (std::string(handling) == "improved_iterate") {
+      EXPECT_EQ(r.status, SolveStatus::kStalled);
+      EXPECT_LT(r.residual_norm, h0.norm());
+      EXPECT_GT(r.step_norm, 4.0);  // five steps of length <= 1 were taken
+    } else {
+      EXPECT_EQ(r.status, SolveStatus::kDiverged);
+      EXPECT_EQ(u, start);
+    }
+  }
+}
+
+// Both profiles set up; every option the warm-start settings use can be set
+// explicitly (a scenario may override any of them).
+TEST_P(Conformance, ProfilesAndTheirOptions) {
+  const std::map<std::string, std::map<std::string, std::string>> knobs = {
+      {"ceres", {{"initial_trust_region_radius", "1"},
+                 {"linear_solver", "dense_qr"},
+                 {"function_tolerance", "1e-15"},
+                 {"gradient_tolerance", "1e-16"}}},
+      {"ceres-tiny", {{"initial_trust_region_radius", "1"},
+                      {"function_tolerance", "0"}}},
+      {"eigen-hybrid", {{"factor", "0.1"}}},
+      {"kinsol", {{"max_newton_step", "1"},
+                  {"max_newton_5x", "improved_iterate"},
+                  {"max_setup_calls", "1"}}},
+      {"ipopt", {{"box_half_width", "1"}, {"mumps_mem_percent", "100"},
+                 {"nlp_scaling_method", "none"},
+                 {"infeasible_point", "use_if_bounded"}}},
+      {"nlopt-slsqp", {{"box_half_width", "1"}, {"xtol_abs", "1e-6"}}},
+      {"nlopt-lsq", {{"box_half_width", "1"}, {"xtol_abs", "1e-6"}}},
+      {"lm", {{"stop_on_residual", "true"}}},
+  };
+  PlantedProblem problem(4, 4, 55);
+  for (SettingsProfile profile :
+       {SettingsProfile::kLibraryDefaults, SettingsProfile::kWarmStart}) {
+    SCOPED_TRACE(ToString(profile));
+    CommonOptions common;
+    common.residual_tolerance = 1e-8;
+    common.max_iterations = 200;
+    common.profile = profile;
+    BackendOptions options;
+    const auto it = knobs.find(name());
+    if (it != knobs.end()) {
+      for (const auto& [key, value] : it->second) options.Set(key, value);
+    }
+    ASSERT_NO_THROW(solver_->Setup({4, 4}, common, options));
+    Eigen::VectorXd u = problem.StartAtDistance(0.3, 12);
+    const SolveReport r = solver_->Solve(problem, u);
+    CheckReport(r, problem, u, common.residual_tolerance);
+    EXPECT_EQ(r.status, SolveStatus::kConverged) << StopLabel(r);
+  }
 }
 
 // ---- Options ----------------------------------------------------------------

@@ -141,21 +141,62 @@ TEST_F(RootSolverBase, StalledAndTimeLimitBelowToleranceBecomeConverged) {
   }
 }
 
-TEST_F(RootSolverBase, HardFailuresAreKeptEvenWhenTheResidualIsSmall) {
+TEST_F(RootSolverBase, SmallResidualIsConvergedWhateverTheLibrarySaid) {
   const Eigen::VectorXd root = problem_.root();
   for (SolveStatus claimed :
-       {SolveStatus::kNumericalFailure, SolveStatus::kEvaluationFailed}) {
+       {SolveStatus::kNumericalFailure, SolveStatus::kEvaluationFailed,
+        SolveStatus::kMaxIterations}) {
     solver_.script = [root, claimed](ResidualFunction&,
                                      Eigen::Ref<Eigen::VectorXd> u,
                                      SolveReport& r) {
       u = root;
       r.status = claimed;
     };
-    Eigen::VectorXd u = root;
+    Eigen::VectorXd u = start_;
     const SolveReport r = solver_.Solve(problem_, u);
-    EXPECT_EQ(r.status, claimed) << ToString(claimed);
+    EXPECT_EQ(r.status, SolveStatus::kConverged) << ToString(claimed);
     EXPECT_LE(r.residual_norm, common_.residual_tolerance);
+    EXPECT_EQ(u, root);
   }
+}
+
+TEST_F(RootSolverBase, DivergedIterateIsReplacedByTheWarmStart) {
+  solver_.script = [](ResidualFunction&, Eigen::Ref<Eigen::VectorXd> u,
+                      SolveReport& r) {
+    u.array() += 1e6;  // where a restoration phase might end
+    r.status = SolveStatus::kDiverged;
+    r.native_message = "Infeasible_Problem_Detected";
+  };
+  Eigen::VectorXd u = start_;
+  const SolveReport r = solver_.Solve(problem_, u);
+  EXPECT_EQ(r.status, SolveStatus::kDiverged);
+  EXPECT_EQ(u, start_);
+  EXPECT_EQ(r.step_norm, 0.0);
+  EXPECT_EQ(r.stopped_by, StopTest::kFailure);
+  EXPECT_EQ(StopLabel(r), "Infeasible_Problem_Detected");
+  EXPECT_TRUE(IsHardFailure(r.status));
+}
+
+TEST_F(RootSolverBase, StopTestDefaultsFromTheStatus) {
+  const Eigen::VectorXd root = problem_.root();
+  solver_.script = [root](ResidualFunction&, Eigen::Ref<Eigen::VectorXd> u,
+                          SolveReport& r) {
+    u = root;
+    r.status = SolveStatus::kConverged;
+  };
+  Eigen::VectorXd u = start_;
+  SolveReport r = solver_.Solve(problem_, u);
+  EXPECT_EQ(r.stopped_by, StopTest::kResidual);
+  EXPECT_EQ(StopLabel(r), "residual");
+  solver_.script = [](ResidualFunction&, Eigen::Ref<Eigen::VectorXd>,
+                      SolveReport& r) {
+    r.status = SolveStatus::kStalled;
+    r.stopped_by = StopTest::kLibrary;
+    r.native_message = "GRADIENT_TOO_SMALL";
+  };
+  u = start_;
+  r = solver_.Solve(problem_, u);
+  EXPECT_EQ(StopLabel(r), "GRADIENT_TOO_SMALL");
 }
 
 TEST_F(RootSolverBase, NonFiniteOutputIsRestoredToTheInput) {

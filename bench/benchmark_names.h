@@ -1,0 +1,36 @@
+#pragma once
+
+// The names of the comparison's benchmarks and of the counters that the
+// suite writes and the report reads: one definition for both, so the two
+// cannot drift apart. Names are a contract (docs/benchmarks.md).
+
+#include <string>
+
+namespace herdbench::bench_names {
+
+/// The settings profiles in report order (solver.profile values).
+inline const char* const kProfiles[] = {"warm-start", "library-defaults"};
+
+/// closed_loop/<scenario>/implicit/<solver>/<profile>/T:<ms>: Table II.
+inline std::string TableII(const std::string& scenario,
+                           const std::string& solver,
+                           const std::string& profile, int T_ms) {
+  return "closed_loop/" + scenario + "/implicit/" + solver + "/" + profile +
+         "/T:" + std::to_string(T_ms);
+}
+
+/// replay/<scenario>/<solver>/<profile>.
+inline std::string Replay(const std::string& scenario,
+                          const std::string& solver,
+                          const std::string& profile) {
+  return "replay/" + scenario + "/" + solver + "/" + profile;
+}
+
+/// Counter prefix of the share of solves each stopping test ended
+/// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).
+inline const char kStoppedByPrefix[] = "stopped_by:";
+/// Counter prefix of the share of solves per uniform status
+/// ("status:converged", "status:stalled", ...).
+inline const char kStatusPrefix[] = "status:";
+
+}  // namespace herdbench::bench_names
