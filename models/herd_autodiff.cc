@@ -35,7 +35,7 @@ bool HerdEvaluator::EvaluateAutoDiff(const double* x, const double* u,
   bool finite = true;
   auto run = [&]() {
     for (int j = 0; j < m; ++j) {
-      EvaderVelocity(herd_->evader(j), flags_[j] != 0, xj.data() + j * kDim,
+      EvaderVelocity(herd_.evader(j), flags_[j] != 0, xj.data() + j * kDim,
                      uj.data(), n, fj.data() + j * kDim);
     }
   };

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "models/evader_velocity.h"
 
@@ -28,15 +29,15 @@ std::optional<JacobianMethod> ParseJacobianMethod(std::string_view name) {
   return std::nullopt;
 }
 
-HerdEvaluator::HerdEvaluator(const Herd& herd, int num_herders,
+HerdEvaluator::HerdEvaluator(Herd herd, int num_herders,
                              JacobianMethod method)
-    : herd_(&herd), num_herders_(num_herders), method_(method) {
+    : herd_(std::move(herd)), num_herders_(num_herders), method_(method) {
   if (!IsJacobianMethodAvailable(method)) {
     throw std::invalid_argument(
         "Jacobian method '" + std::string(ToString(method)) +
         "' is not built into this binary (needs HERDBENCH_WITH_CERES=ON)");
   }
-  const int m = herd.num_evaders();
+  const int m = herd_.num_evaders();
   flags_.assign(m, 0);
   x_work_.assign(kDim * m, 0.0);
   u_work_.assign(kDim * num_herders, 0.0);
@@ -48,10 +49,10 @@ bool HerdEvaluator::Evaluate(const double* x, const double* u, double* f,
                              double* dfdu, double* dfdx) {
   if (method_ == JacobianMethod::kAnalytic ||
       (dfdu == nullptr && dfdx == nullptr)) {
-    return herd_->EvaluateAnalytic(x, u, num_herders_, f, dfdu, dfdx);
+    return herd_.EvaluateAnalytic(x, u, num_herders_, f, dfdu, dfdx);
   }
   for (int j = 0; j < num_evaders(); ++j) {
-    flags_[j] = IsScared(herd_->evader(j), x + j * kDim, u, num_herders_);
+    flags_[j] = IsScared(herd_.evader(j), x + j * kDim, u, num_herders_);
   }
   if (method_ == JacobianMethod::kCentralDifference) {
     return EvaluateCentralDifference(x, u, f, dfdu, dfdx);
@@ -62,7 +63,7 @@ bool HerdEvaluator::Evaluate(const double* x, const double* u, double* f,
 void HerdEvaluator::FrozenVelocities(const double* x, const double* u,
                                      double* f) const {
   for (int j = 0; j < num_evaders(); ++j) {
-    EvaderVelocity(herd_->evader(j), flags_[j] != 0, x + j * kDim, u,
+    EvaderVelocity(herd_.evader(j), flags_[j] != 0, x + j * kDim, u,
                    num_herders_, f + j * kDim);
   }
 }

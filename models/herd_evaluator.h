@@ -13,16 +13,20 @@ namespace herdbench {
 /// at (x, u) and held fixed while differentiating (DESIGN §1), so the three
 /// methods agree on both sides of the switch boundary.
 ///
+/// The evaluator holds its own copy of the herd (a few parameters per
+/// evader), so copies and moves of it, and of the HerdingProblem that
+/// contains one, are self-contained.
+///
 /// Not thread safe (scratch); use one evaluator per thread.
 class HerdEvaluator {
  public:
   /// Throws std::invalid_argument for an unavailable method.
-  HerdEvaluator(const Herd& herd, int num_herders, JacobianMethod method);
+  HerdEvaluator(Herd herd, int num_herders, JacobianMethod method);
 
-  int num_evaders() const { return herd_->num_evaders(); }
+  int num_evaders() const { return herd_.num_evaders(); }
   int num_herders() const { return num_herders_; }
   JacobianMethod method() const { return method_; }
-  const Herd& herd() const { return *herd_; }
+  const Herd& herd() const { return herd_; }
 
   /// x: kDim*m, u: kDim*n. f (kDim*m) is required; dfdu (kDim*m x kDim*n)
   /// and dfdx (kDim*m x kDim*m) are optional, column-major, leading dimension
@@ -38,7 +42,7 @@ class HerdEvaluator {
   /// f with the switch frozen to flags_ (for perturbed points).
   void FrozenVelocities(const double* x, const double* u, double* f) const;
 
-  const Herd* herd_;
+  Herd herd_;
   int num_herders_;
   JacobianMethod method_;
   std::vector<char> flags_;  // scared switch at the base point (0/1)

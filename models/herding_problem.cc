@@ -9,21 +9,20 @@ namespace herdbench {
 HerdingProblem::HerdingProblem(Herd herd, int num_herders,
                                std::shared_ptr<const Reference> reference,
                                double k_f, JacobianMethod method)
-    : herd_(std::move(herd)),
-      num_herders_(num_herders),
+    : num_herders_(num_herders),
       reference_(std::move(reference)),
       k_f_(k_f),
-      evaluator_(herd_, num_herders, method) {
-  if (herd_.num_evaders() < 1) {
+      evaluator_(std::move(herd), num_herders, method) {
+  if (num_evaders() < 1) {
     throw std::invalid_argument("herding problem: at least one evader needed");
   }
   if (num_herders_ < 1) {
     throw std::invalid_argument("herding problem: at least one herder needed");
   }
-  if (!reference_ || reference_->num_evaders() != herd_.num_evaders()) {
+  if (!reference_ || reference_->num_evaders() != num_evaders()) {
     throw std::invalid_argument(
         "herding problem: the reference must give one target per evader (" +
-        std::to_string(herd_.num_evaders()) + ")");
+        std::to_string(num_evaders()) + ")");
   }
   if (!(k_f_ > 0)) {
     throw std::invalid_argument("herding problem: K_f must be > 0");

@@ -17,7 +17,9 @@ namespace herdbench {
 ///
 /// Usage per control sample: SetSample(x_k, t_k) caches the reference and f*,
 /// then Evaluate(u, ...) any number of times. Holds evaluation scratch: not
-/// thread safe, one instance per controller.
+/// thread safe, one instance per controller. Copies and moves are
+/// independent problems (the herd lives in the evaluator; the immutable
+/// reference is shared).
 class HerdingProblem {
  public:
   /// Throws std::invalid_argument when sizes disagree, K_f <= 0, or the
@@ -26,12 +28,12 @@ class HerdingProblem {
                  std::shared_ptr<const Reference> reference, double k_f,
                  JacobianMethod method = JacobianMethod::kAnalytic);
 
-  int num_evaders() const { return herd_.num_evaders(); }
+  int num_evaders() const { return evaluator_.num_evaders(); }
   int num_herders() const { return num_herders_; }
   int state_size() const { return kDim * num_evaders(); }
   int action_size() const { return kDim * num_herders_; }
   double k_f() const { return k_f_; }
-  const Herd& herd() const { return herd_; }
+  const Herd& herd() const { return evaluator_.herd(); }
   const Reference& reference() const { return *reference_; }
   JacobianMethod jacobian_method() const { return evaluator_.method(); }
 
@@ -51,7 +53,6 @@ class HerdingProblem {
                 double* J_x = nullptr, double* f = nullptr);
 
  private:
-  Herd herd_;
   int num_herders_;
   std::shared_ptr<const Reference> reference_;
   double k_f_;
