@@ -9,7 +9,7 @@ namespace herdbench {
 
 /// A herding controller: at sample k it turns (x_k, u_k, t_k) into a herder
 /// velocity command v_k (kDim*n); the simulator then applies
-/// u_{k+1} = u_k + T * sat(v_k) per herder (DESIGN §2, step 4).
+/// u_{k+1} = u_k + T * sat(v_k) per herder (docs/mathematics.md §7, step 4).
 ///   implicit design: v_k = (u_root - u_k) / T
 ///   explicit design: v_k = du/dt from the action dynamics (or, with rk4 /
 ///                    adaptive integration, the mean rate over the sample)

@@ -29,7 +29,8 @@ struct ExplicitControllerOptions {
   double rel_tol = 1e-6;
 };
 
-/// The explicit design (DESIGN §1, with the paper's formula corrected):
+/// The explicit design (docs/mathematics.md §5, with the paper's formula
+/// corrected):
 ///   du/dt = J_u^T (J_u J_u^T + mu I)^{-1} (-K_h h - J_x f - dh/dt|_(x,u))
 /// The last term is the reference's feed-forward, -d2x*/dt2 - K_f dx*/dt;
 /// it is zero for static references (Table I), and makes dh/dt = -K_h h hold

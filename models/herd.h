@@ -17,7 +17,7 @@ namespace herdbench {
 ///   inverse:      B = gamma (I / r^3 - 3 d d^T / r^5)
 ///   exponential:  B = g exp(-r^2/sigma^2) (I - 2 d d^T / sigma^2)
 /// where g is alpha or beta*alpha by the scared switch evaluated at (x, u)
-/// and held constant (DESIGN §1).
+/// and held constant (docs/mathematics.md §2).
 class Herd {
  public:
   Herd() = default;

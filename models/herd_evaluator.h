@@ -10,8 +10,8 @@ namespace herdbench {
 /// Evaluates f(x, u) and the Jacobians df/du, df/dx of a herd by one
 /// JacobianMethod, with scratch buffers sized once (no allocation per call).
 /// Whatever the method, the exponential model's scared switch is evaluated
-/// at (x, u) and held fixed while differentiating (DESIGN §1), so the three
-/// methods agree on both sides of the switch boundary.
+/// at (x, u) and held fixed while differentiating (docs/mathematics.md §2),
+/// so the three methods agree on both sides of the switch boundary.
 ///
 /// The evaluator holds its own copy of the herd (a few parameters per
 /// evader), so copies and moves of it, and of the HerdingProblem that

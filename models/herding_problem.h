@@ -9,8 +9,8 @@
 
 namespace herdbench {
 
-/// The herding problem of DESIGN §1 for one herd model, n herders, a
-/// reference and a gain K_f (times the identity):
+/// The herding problem (docs/mathematics.md §3) for one herd model, n
+/// herders, a reference and a gain K_f (times the identity):
 ///   f*(x, t) = dx*/dt - K_f (x - x*(t))
 ///   h(x, u, t) = f(x, u) - f*(x, t)
 ///   J_u = df/du,   J_x = df/dx + K_f I,   dh/dt|_(x,u) = -d2x*/dt2 - K_f dx*/dt

@@ -7,7 +7,8 @@
 namespace herdbench {
 
 /// Scales every agent's velocity vector (kDim entries each, `agents` of them
-/// stacked in v) down to norm v_max when it is larger (DESIGN §2). A
+/// stacked in v) down to norm v_max when it is larger (docs/mathematics.md
+/// §7). A
 /// non-finite vector is left as is, so failures stay visible.
 inline void SaturateAgentVelocities(double* v, int agents, double v_max) {
   for (int a = 0; a < agents; ++a) {

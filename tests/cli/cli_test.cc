@@ -1,7 +1,7 @@
 // End-to-end tests of the `herdbench` command: outputs and their contracts
-// (DESIGN §4), and bad input (DESIGN §6): for each class a message that
-// names the file and field, exit code 2, and no output file left behind or
-// half-written.
+// (docs/contracts.md), and bad input (docs/contracts.md, exit codes): for
+// each class a message that names the file and field, exit code 2, and no
+// output file left behind or half-written.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -1,8 +1,8 @@
-// An independent, deliberately plain implementation of DESIGN §2 (the
-// reference protocol) for the Table I scenarios: its own evader models, its
-// own Jacobian, its own fixed-lambda LM and explicit Euler update, sharing no
-// code with models/, solvers/, control/ or sim/. herdbench's trajectories
-// must match it to about 1e-9.
+// An independent, deliberately plain implementation of the reference
+// protocol (docs/mathematics.md §7) for the Table I scenarios: its own evader
+// models, its own Jacobian, its own fixed-lambda LM and explicit Euler
+// update, sharing no code with models/, solvers/, control/ or sim/.
+// herdbench's trajectories must match it to about 1e-9.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

@@ -1,5 +1,5 @@
 // Conformance of every registered root-solver backend to the RootSolver
-// contract (DESIGN §3, docs/solvers-*.md): one parameterised suite, one
+// contract (docs/solvers.md): one parameterised suite, one
 // instance per registry name. Each case checks the harness's recomputed
 // residual_norm against the tolerance, the uniform status, that u stays
 // finite and that the evaluation counts are sensible.
