@@ -9,15 +9,17 @@
 
 namespace herdbench {
 
-/// The herding problem of DESIGN §1 for one herd model, n herders, a
-/// reference and a gain K_f (times the identity):
+/// The herding problem (docs/mathematics.md §3) for one herd model, n
+/// herders, a reference and a gain K_f (times the identity):
 ///   f*(x, t) = dx*/dt - K_f (x - x*(t))
 ///   h(x, u, t) = f(x, u) - f*(x, t)
 ///   J_u = df/du,   J_x = df/dx + K_f I,   dh/dt|_(x,u) = -d2x*/dt2 - K_f dx*/dt
 ///
 /// Usage per control sample: SetSample(x_k, t_k) caches the reference and f*,
 /// then Evaluate(u, ...) any number of times. Holds evaluation scratch: not
-/// thread safe, one instance per controller.
+/// thread safe, one instance per controller. Copies and moves are
+/// independent problems (the herd lives in the evaluator; the immutable
+/// reference is shared).
 class HerdingProblem {
  public:
   /// Throws std::invalid_argument when sizes disagree, K_f <= 0, or the
@@ -26,12 +28,12 @@ class HerdingProblem {
                  std::shared_ptr<const Reference> reference, double k_f,
                  JacobianMethod method = JacobianMethod::kAnalytic);
 
-  int num_evaders() const { return herd_.num_evaders(); }
+  int num_evaders() const { return evaluator_.num_evaders(); }
   int num_herders() const { return num_herders_; }
   int state_size() const { return kDim * num_evaders(); }
   int action_size() const { return kDim * num_herders_; }
   double k_f() const { return k_f_; }
-  const Herd& herd() const { return herd_; }
+  const Herd& herd() const { return evaluator_.herd(); }
   const Reference& reference() const { return *reference_; }
   JacobianMethod jacobian_method() const { return evaluator_.method(); }
 
@@ -51,7 +53,6 @@ class HerdingProblem {
                 double* J_x = nullptr, double* f = nullptr);
 
  private:
-  Herd herd_;
   int num_herders_;
   std::shared_ptr<const Reference> reference_;
   double k_f_;
