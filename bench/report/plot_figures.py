@@ -13,7 +13,7 @@ header name, never by position, and extra columns are ignored:
   trajectory-<scenario>-<design>.csv
       for <scenario> in table1-inverse, table1-exponential, fig4-time-varying
       and <design> in implicit, explicit: the columns of `herdbench simulate`'s
-      trajectory.csv (DESIGN section 4). Used here: t, p{j}_x, p{j}_y (j = 1..m),
+      trajectory.csv (docs/contracts.md). Used here: t, p{j}_x, p{j}_y (j = 1..m),
       h{i}_x, h{i}_y (i = 1..n), r{j}_x, r{j}_y, all finite numbers in every
       row, at least two rows, t strictly increasing. The rows may be a
       decimation of the samples. The controller fields (iterations, residual,

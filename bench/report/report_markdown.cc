@@ -101,6 +101,10 @@ std::string Environment(const ResultsIndex& index, const ReportLinks& links) {
   add("repetitions (per-solve / closed loop)", "suite_repetitions");
   add("closed-loop repetitions", "suite_closed_loop_repetitions");
   add("iteration cap (k_max removed)", "iteration_cap");
+  add("residual tolerance of the comparison (m/s)", "residual_tolerance");
+  add("step tolerance ε of the comparison (m)", "step_tolerance");
+  add("settings profiles", "profiles");
+  add("one repetition only (closed loop, replay)", "single_repetition_solvers");
   out +=
       "\nGoogle Benchmark as packaged by Debian reports its own build as "
       "\"debug\"; that concerns the library's bookkeeping only, not the "
@@ -447,8 +451,12 @@ std::string WrapperOverhead(const ResultsIndex& index) {
                   w.ok ? Ms(w.real_time_s) : NotRun(w), "", "", "", "", ""});
       continue;
     }
+    const bool same_work =
+        d.Get("solver_iterations") == w.Get("solver_iterations");
     out += Row({"`" + backend + "`", Ms(d.real_time_s), Ms(w.real_time_s),
-                Ratio(w.real_time_s / d.real_time_s), Num(d.Get("solver_iterations")),
+                same_work ? Ratio(w.real_time_s / d.real_time_s)
+                          : "not comparable (iterations differ)",
+                Num(d.Get("solver_iterations")),
                 Num(w.Get("solver_iterations")), Num(d.Get("success_rate")),
                 Num(w.Get("success_rate"))});
   }
@@ -492,10 +500,15 @@ std::string Goals(const ResultsIndex& index) {
     const std::string rest = name.substr(7);
     const BenchmarkSummary& d = index.Get(name);
     const BenchmarkSummary& w = index.Get("wrapped/" + rest);
-    const double r = d.ok && w.ok ? w.real_time_s / d.real_time_s : kNaN;
+    const bool same_work = d.ok && w.ok &&
+                           d.Get("solver_iterations") == w.Get("solver_iterations");
+    const double r = same_work ? w.real_time_s / d.real_time_s : kNaN;
     out += Row({"`" + rest.substr(0, rest.find('/')) +
                     "` wrapped ≤ 1.5× direct",
-                Ratio(r), verdict(r, 1.5)});
+                same_work ? Ratio(r) : "n/a",
+                same_work ? verdict(r, 1.5)
+                          : "not comparable: the direct call does different "
+                            "work (iterations differ)"});
   }
   double best100 = kNaN;
   std::string best100_name;

@@ -124,6 +124,11 @@ void AddSuiteContext(const SuiteConfig& config) {
   std::snprintf(text, sizeof text, "%.17g", config.step_tolerance);
   benchmark::AddCustomContext("step_tolerance", text);
   benchmark::AddCustomContext("profiles", "warm-start,library-defaults");
+  std::string single;
+  for (const std::string& name : config.single_repetition_solvers) {
+    single += (single.empty() ? "" : ",") + name;
+  }
+  benchmark::AddCustomContext("single_repetition_solvers", single);
   std::string solvers;
   for (const std::string& name : config.solvers) {
     solvers += (solvers.empty() ? "" : ",") + name;

@@ -59,6 +59,18 @@ struct SuiteConfig {
   int replay_stride = 1;
   /// Backends to benchmark (default: every registered one).
   std::vector<std::string> solvers;
+  /// Backends whose closed-loop and replay benchmarks run one repetition
+  /// only: one Ipopt closed loop or replay pass takes 10-80 s here, and the
+  /// deterministic counters are the same in every repetition.
+  std::vector<std::string> single_repetition_solvers = {"ipopt"};
+
+  /// Repetitions of a closed-loop or replay benchmark of `solver`.
+  int RepetitionsOf(const std::string& solver, int repetitions) const {
+    for (const std::string& slow : single_repetition_solvers) {
+      if (slow == solver) return 1;
+    }
+    return repetitions;
+  }
 };
 
 /// The default configuration of a full or a quick run.

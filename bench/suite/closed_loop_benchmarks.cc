@@ -139,9 +139,10 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
           if (solver == "lm") {
             overrides.push_back({"solver.options.lm.stop_on_residual", "true"});
           }
-          count += Register(bench_names::TableII(stem, solver, profile, T_ms),
-                            {std::string("paper/") + stem, overrides},
-                            config.closed_loop_repetitions);
+          count += Register(
+              bench_names::TableII(stem, solver, profile, T_ms),
+              {std::string("paper/") + stem, overrides},
+              config.RepetitionsOf(solver, config.closed_loop_repetitions));
         }
       }
     }

@@ -112,7 +112,7 @@ int RegisterReplayBenchmarks(const SuiteConfig& config) {
             std::move(c))
             ->UseManualTime()
             ->MinTime(config.min_time)
-            ->Repetitions(config.repetitions)
+            ->Repetitions(config.RepetitionsOf(solver, config.repetitions))
             ->Unit(benchmark::kMillisecond);
         ++count;
       }
