@@ -161,7 +161,11 @@ std::vector<std::pair<double, std::string>> Shares(const BenchmarkSummary& s,
 
 std::string Percent(double share) {
   char text[32];
-  if (share >= 0.995 || share < 0.01) {
+  if (share >= 1.0) {
+    std::snprintf(text, sizeof text, "100 %%");
+  } else if (share >= 0.99) {
+    std::snprintf(text, sizeof text, "%.1f %%", 100 * share);
+  } else if (share < 0.01) {
     std::snprintf(text, sizeof text, "%.2g %%", 100 * share);
   } else {
     std::snprintf(text, sizeof text, "%.0f %%", 100 * share);
@@ -215,8 +219,8 @@ std::string WhyItFails(const BenchmarkSummary& run) {
     }
     if (!tests.empty()) out += ", stopped by " + tests;
   } else {
-    out += "; every solve converged: the controller, not the solver, misses "
-           "(the herd took another path)";
+    out += "; every solve converged, so the miss comes from the closed loop "
+           "(speed saturation, the path the herd took), not from the solver";
   }
   return out;
 }

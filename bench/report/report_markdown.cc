@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace herdbench::report {
@@ -116,8 +117,17 @@ std::string Environment(const ResultsIndex& index, const ReportLinks& links) {
 
 std::string TableII(const ResultsIndex& index) {
   const std::string cap = index.results().Context("iteration_cap", "?");
-  const std::string tol = index.results().Context("residual_tolerance", "?");
-  const std::string eps = index.results().Context("step_tolerance", "?");
+  const auto short_number = [&](const char* key) {
+    const std::string text = index.results().Context(key, "?");
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str()) return text;
+    char out[32];
+    std::snprintf(out, sizeof out, "%g", value);
+    return std::string(out);
+  };
+  const std::string tol = short_number("residual_tolerance");
+  const std::string eps = short_number("step_tolerance");
   std::string out = "## Table II for every backend and settings profile\n\n";
   out +=
       "Implicit design on both Table I scenarios with T ∈ {10, 100, 500} ms "
