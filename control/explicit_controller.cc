@@ -1,6 +1,7 @@
 #include "control/explicit_controller.h"
 
 #include <boost/numeric/odeint.hpp>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -125,7 +126,7 @@ bool ExplicitController::IntegrateRk4(const Eigen::VectorXd& x,
 bool ExplicitController::IntegrateAdaptive(const Eigen::VectorXd& x,
                                            const Eigen::VectorXd& u, double t,
                                            Eigen::Ref<Eigen::VectorXd> velocity,
-                                           int* evaluations) {
+                                           int* evaluations, bool* budget_spent) {
   namespace odeint = boost::numeric::odeint;
   using State = std::vector<double>;
   const int s = problem_->state_size();
@@ -144,9 +145,24 @@ bool ExplicitController::IntegrateAdaptive(const Eigen::VectorXd& x,
   auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<State>>(
       options_.abs_tol, options_.rel_tol);
   const double T = options_.sample_time;
-  odeint::integrate_adaptive(stepper, system, state, t, t + T, T);
+  // Steps (accepted or not) are counted and bounded: tolerances that cannot
+  // be met would otherwise shrink the step without end.
+  const double end = t + T;
+  double time = t, dt = T;
+  int attempts = 0;
+  *budget_spent = false;
+  // The same end tests as odeint::integrate_adaptive.
+  const double eps = std::numeric_limits<double>::epsilon();
+  while (ok && end - time > eps) {
+    if (attempts++ >= options_.max_adaptive_steps || !(dt > 0.0)) {
+      *budget_spent = true;
+      break;
+    }
+    if (time + dt - end > eps) dt = end - time;
+    stepper.try_step(system, state, time, dt);
+  }
   *evaluations = count;
-  if (!ok) return false;
+  if (!ok || *budget_spent) return false;
   for (int k = 0; k < u.size(); ++k) velocity[k] = (state[s + k] - u[k]) / T;
   return velocity.allFinite();
 }
@@ -159,6 +175,7 @@ SolveReport ExplicitController::Compute(const Eigen::VectorXd& x,
   double eta = 0.0;
   bool ok = ActionRate(x, u, t, udot_, xdot_, &eta);
   int evaluations = 1;
+  bool budget_spent = false;
   if (ok) {
     switch (options_.integrator) {
       case ExplicitIntegrator::kEuler:
@@ -168,7 +185,7 @@ SolveReport ExplicitController::Compute(const Eigen::VectorXd& x,
         ok = IntegrateRk4(x, u, t, velocity, &evaluations);
         break;
       case ExplicitIntegrator::kAdaptive:
-        ok = IntegrateAdaptive(x, u, t, velocity, &evaluations);
+        ok = IntegrateAdaptive(x, u, t, velocity, &evaluations, &budget_spent);
         break;
     }
   }
@@ -181,6 +198,11 @@ SolveReport ExplicitController::Compute(const Eigen::VectorXd& x,
   if (ok) {
     report.status = SolveStatus::kConverged;
     report.native_message = "action dynamics evaluated";
+  } else if (budget_spent) {
+    velocity = last_velocity_;  // hold the last command
+    report.status = SolveStatus::kMaxIterations;
+    report.native_message = "adaptive integrator: step budget of the sample spent "
+                            "(tolerances too tight?)";
   } else {
     velocity = last_velocity_;  // hold the last command
     report.status = SolveStatus::kNumericalFailure;

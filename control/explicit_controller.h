@@ -27,6 +27,9 @@ struct ExplicitControllerOptions {
   double v_max = 0.4;       ///< saturation used in the controller's model
   double abs_tol = 1e-8;    ///< adaptive integrator
   double rel_tol = 1e-6;
+  /// Steps (accepted or rejected) the adaptive integrator may take per
+  /// sample; beyond, the sample ends with status max_iterations.
+  int max_adaptive_steps = 10000;
 };
 
 /// The explicit design (DESIGN §1, with the paper's formula corrected):
@@ -68,9 +71,11 @@ class ExplicitController final : public Controller {
   bool IntegrateRk4(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                     double t, Eigen::Ref<Eigen::VectorXd> velocity,
                     int* evaluations);
+  /// False when the rate is not finite; *budget_spent when it took more
+  /// than ExplicitControllerOptions::max_adaptive_steps steps.
   bool IntegrateAdaptive(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                          double t, Eigen::Ref<Eigen::VectorXd> velocity,
-                         int* evaluations);
+                         int* evaluations, bool* budget_spent);
   /// The model's saturated closed-loop rate of z = [x; u].
   bool ModelRate(const Eigen::VectorXd& z, double t, Eigen::VectorXd& dz);
 

@@ -7,6 +7,7 @@ add_library(herdbench_sim
   run_outputs.cc
   scenario.cc
   scenario_file.cc
+  text_safety.cc
   trajectory.cc
 )
 target_link_libraries(herdbench_sim PUBLIC herdbench_control

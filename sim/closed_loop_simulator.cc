@@ -4,6 +4,82 @@
 #include "models/saturation.h"
 
 namespace herdbench {
+namespace {
+
+/// Keeps every column in a Trajectory.
+class TrajectoryRecorder : public ClosedLoopObserver {
+ public:
+  TrajectoryRecorder(Trajectory& traj, int m, int n, int steps) : traj_(traj) {
+    traj.t.resize(steps + 1);
+    traj.evaders.resize(kDim * m, steps + 1);
+    traj.herders.resize(kDim * n, steps + 1);
+    traj.reference.resize(kDim * m, steps + 1);
+    traj.command.resize(kDim * n, steps);
+    traj.reports.resize(steps);
+  }
+  void OnSample(const ClosedLoopSample& s) override {
+    traj_.t[s.k] = s.t;
+    traj_.evaders.col(s.k) = *s.x;
+    traj_.herders.col(s.k) = *s.u;
+    traj_.reference.col(s.k) = *s.reference;
+    if (s.report != nullptr) {
+      traj_.reports[s.k] = *s.report;
+      traj_.command.col(s.k) = *s.command;
+    }
+  }
+
+ private:
+  Trajectory& traj_;
+};
+
+}  // namespace
+
+ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
+                                const Reference& reference,
+                                const Eigen::VectorXd& x0,
+                                const Eigen::VectorXd& u0,
+                                const SimulationSettings& settings,
+                                ClosedLoopObserver& observer) {
+  const int m = plant.num_evaders();
+  const int n = static_cast<int>(u0.size()) / kDim;
+  const int steps = settings.steps;
+  const double T = settings.sample_time;
+  ClosedLoopOutcome outcome;
+  outcome.steps = steps;
+
+  Eigen::VectorXd x = x0, u = u0;
+  Eigen::VectorXd f(kDim * m), v(kDim * n), r(kDim * m);
+  for (int k = 0;; ++k) {
+    ClosedLoopSample sample;
+    sample.k = k;
+    sample.t = k * T;
+    sample.x = &x;
+    sample.u = &u;
+    sample.reference = &r;
+    reference.Evaluate(sample.t, r.data(), nullptr, nullptr);
+    if (k == steps || outcome.non_finite_state) {
+      sample.non_finite_end = outcome.non_finite_state;
+      observer.OnSample(sample);
+      break;
+    }
+    const SolveReport report = controller.Compute(x, u, sample.t, v);
+    sample.report = &report;
+    sample.command = &v;
+    observer.OnSample(sample);
+    plant.Velocities(x.data(), u.data(), n, f.data());
+    SaturateAgentVelocities(f.data(), m, settings.v_max);
+    SaturateAgentVelocities(v.data(), n, settings.v_max);
+    x += T * f;
+    u += T * v;
+    if (!x.allFinite() || !u.allFinite()) {
+      // Nothing sensible follows a NaN or infinite state: end the run here,
+      // with that state as its final column.
+      outcome.non_finite_state = true;
+      outcome.steps = k + 1;
+    }
+  }
+  return outcome;
+}
 
 Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
                               const Reference& reference,
@@ -12,36 +88,23 @@ Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
                               const SimulationSettings& settings) {
   const int m = plant.num_evaders();
   const int n = static_cast<int>(u0.size()) / kDim;
-  const int steps = settings.steps;
-  const double T = settings.sample_time;
   Trajectory traj;
   traj.num_evaders = m;
   traj.num_herders = n;
-  traj.sample_time = T;
-  traj.steps = steps;
-  traj.t.resize(steps + 1);
-  traj.evaders.resize(kDim * m, steps + 1);
-  traj.herders.resize(kDim * n, steps + 1);
-  traj.reference.resize(kDim * m, steps + 1);
-  traj.command.resize(kDim * n, steps);
-  traj.reports.resize(steps);
-
-  Eigen::VectorXd x = x0, u = u0;
-  Eigen::VectorXd f(kDim * m), v(kDim * n);
-  for (int k = 0;; ++k) {
-    const double t = k * T;
-    traj.t[k] = t;
-    traj.evaders.col(k) = x;
-    traj.herders.col(k) = u;
-    reference.Evaluate(t, traj.reference.col(k).data(), nullptr, nullptr);
-    if (k == steps) break;
-    traj.reports[k] = controller.Compute(x, u, t, v);
-    traj.command.col(k) = v;
-    plant.Velocities(x.data(), u.data(), n, f.data());
-    SaturateAgentVelocities(f.data(), m, settings.v_max);
-    SaturateAgentVelocities(v.data(), n, settings.v_max);
-    x += T * f;
-    u += T * v;
+  traj.sample_time = settings.sample_time;
+  TrajectoryRecorder recorder(traj, m, n, settings.steps);
+  const ClosedLoopOutcome outcome =
+      RunClosedLoop(controller, plant, reference, x0, u0, settings, recorder);
+  traj.steps = outcome.steps;
+  traj.non_finite_state = outcome.non_finite_state;
+  if (outcome.steps != settings.steps) {
+    const int columns = outcome.steps + 1;
+    traj.t.resize(columns);
+    traj.evaders.conservativeResize(Eigen::NoChange, columns);
+    traj.herders.conservativeResize(Eigen::NoChange, columns);
+    traj.reference.conservativeResize(Eigen::NoChange, columns);
+    traj.command.conservativeResize(Eigen::NoChange, outcome.steps);
+    traj.reports.resize(outcome.steps);
   }
   return traj;
 }

@@ -15,16 +15,56 @@ struct SimulationSettings {
   double v_max = 0.4;         ///< saturation of every agent's speed
 };
 
+/// One recorded column of a run: sample k with the controller's report, or
+/// the final column (report and command null).
+struct ClosedLoopSample {
+  int k = 0;
+  double t = 0.0;
+  const Eigen::VectorXd* x = nullptr;          ///< evader positions x_k
+  const Eigen::VectorXd* u = nullptr;          ///< herder positions u_k
+  const Eigen::VectorXd* reference = nullptr;  ///< x*(t_k)
+  const SolveReport* report = nullptr;         ///< null for the final column
+  const Eigen::VectorXd* command = nullptr;    ///< v_k, null for the final column
+  /// The final column of a run stopped by a non-finite state.
+  bool non_finite_end = false;
+};
+
+/// Receives every column of a run as it happens, so a run need not keep its
+/// trajectory in memory (sim/run_outputs.h streams it to disk). May throw;
+/// the run then stops with that exception.
+class ClosedLoopObserver {
+ public:
+  virtual ~ClosedLoopObserver() = default;
+  virtual void OnSample(const ClosedLoopSample& sample) = 0;
+};
+
+/// How a run ended.
+struct ClosedLoopOutcome {
+  int steps = 0;  ///< samples run (the planned number unless it diverged)
+  /// The state x_{k+1} or u_{k+1} after sample k was not finite: the run
+  /// stopped there, the final column holds that state (at t_{k+1}).
+  bool non_finite_state = false;
+};
+
 /// The closed loop of DESIGN §2, step for step. At sample k (x_k, u_k, t_k):
-///   1. record the sample;
-///   2. v_k = controller.Compute(x_k, u_k, t_k);
-///   3. x_{k+1} = x_k + T sat(f_plant(x_k, u_k)) — the plant's own herd,
+///   1. v_k = controller.Compute(x_k, u_k, t_k); the sample is handed to
+///      the observer;
+///   2. x_{k+1} = x_k + T sat(f_plant(x_k, u_k)) — the plant's own herd,
 ///      which may differ from the controller's model;
-///   4. u_{k+1} = u_k + T sat(v_k).
-/// t_k = k T is computed from k (no accumulated rounding).
+///   3. u_{k+1} = u_k + T sat(v_k).
+/// t_k = k T is computed from k (no accumulated rounding). A non-finite
+/// x_{k+1} or u_{k+1} ends the run (see ClosedLoopOutcome).
 ///
 /// `plant` is the true evader dynamics, `reference` only recorded here (the
 /// controller has its own copy inside its HerdingProblem).
+ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
+                                const Reference& reference,
+                                const Eigen::VectorXd& x0,
+                                const Eigen::VectorXd& u0,
+                                const SimulationSettings& settings,
+                                ClosedLoopObserver& observer);
+
+/// The same, recording the whole trajectory in memory.
 Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
                               const Reference& reference,
                               const Eigen::VectorXd& x0,

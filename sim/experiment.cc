@@ -129,12 +129,43 @@ Experiment Experiment::Build(const Scenario& s) {
   return e;
 }
 
-ExperimentResult RunExperiment(const Scenario& s) {
-  Experiment e = Experiment::Build(s);
+namespace {
+
+SimulationSettings SettingsOf(const Scenario& s) {
   SimulationSettings settings;
   settings.sample_time = s.T;
   settings.steps = s.steps();
   settings.v_max = s.v_max;
+  return settings;
+}
+
+/// Hands each column to two observers.
+class Tee : public ClosedLoopObserver {
+ public:
+  Tee(ClosedLoopObserver& a, ClosedLoopObserver& b) : a_(a), b_(b) {}
+  void OnSample(const ClosedLoopSample& sample) override {
+    a_.OnSample(sample);
+    b_.OnSample(sample);
+  }
+
+ private:
+  ClosedLoopObserver& a_;
+  ClosedLoopObserver& b_;
+};
+
+}  // namespace
+
+RunMetrics RunExperimentStreamed(const Scenario& s, Experiment& e, ClosedLoopObserver& observer) {
+  RunMetricsAccumulator metrics(s.T, s.success_radius);
+  Tee both(metrics, observer);
+  const ClosedLoopOutcome outcome =
+      RunClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, SettingsOf(s), both);
+  return metrics.Finish(outcome);
+}
+
+ExperimentResult RunExperiment(const Scenario& s) {
+  Experiment e = Experiment::Build(s);
+  const SimulationSettings settings = SettingsOf(s);
   ExperimentResult result;
   result.trajectory = SimulateClosedLoop(*e.controller, e.plant, *e.reference,
                                          e.x0, e.u0, settings);

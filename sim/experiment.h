@@ -6,6 +6,7 @@
 #include "control/controller.h"
 #include "models/herd.h"
 #include "models/reference.h"
+#include "sim/closed_loop_simulator.h"
 #include "sim/run_metrics.h"
 #include "sim/scenario.h"
 #include "sim/trajectory.h"
@@ -40,5 +41,11 @@ struct ExperimentResult {
 
 /// Builds and runs the closed loop, then computes the metrics.
 ExperimentResult RunExperiment(const Scenario& scenario);
+
+/// Runs a built experiment without keeping its trajectory: every column
+/// goes to `observer` (e.g. a RunOutputWriter) as the run goes; returns the
+/// metrics. Memory does not grow with the number of samples.
+RunMetrics RunExperimentStreamed(const Scenario& scenario, Experiment& experiment,
+                                 ClosedLoopObserver& observer);
 
 }  // namespace herdbench

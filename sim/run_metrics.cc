@@ -4,60 +4,117 @@
 #include <cmath>
 
 namespace herdbench {
-namespace {
 
-/// Mean and population standard deviation (two-pass, for accuracy).
-template <typename Get>
-void MeanStd(int count, Get get, double* mean, double* stddev) {
-  if (count == 0) {
-    *mean = *stddev = 0.0;
-    return;
-  }
-  double sum = 0.0;
-  for (int k = 0; k < count; ++k) sum += get(k);
-  *mean = sum / count;
-  double sq = 0.0;
-  for (int k = 0; k < count; ++k) {
-    const double d = get(k) - *mean;
-    sq += d * d;
-  }
-  *stddev = std::sqrt(sq / count);
+void RunMetricsAccumulator::Moments::Add(double value) {
+  ++count;
+  sum += value;
+  const double delta = value - mean;
+  mean += delta / count;
+  m2 += delta * (value - mean);
 }
 
-}  // namespace
+void RunMetricsAccumulator::Moments::Get(double* mean_out, double* std_out) const {
+  if (count == 0) {
+    *mean_out = *std_out = 0.0;
+    return;
+  }
+  *mean_out = sum / count;
+  *std_out = std::sqrt(std::max(0.0, m2) / count);
+  if (std::isnan(m2)) *std_out = m2;
+}
+
+RunMetricsAccumulator::RunMetricsAccumulator(double sample_time, double success_radius,
+                                             double settle_threshold, int error_at_every_s)
+    : sample_time_(sample_time),
+      success_radius_(success_radius),
+      settle_threshold_(settle_threshold),
+      every_s_(error_at_every_s < 1 ? 1 : error_at_every_s) {
+  next_error_at_s_ = every_s_;
+  next_error_at_k_ = std::llround(next_error_at_s_ / sample_time_);
+}
+
+// The next multiple of every_s_ whose nearest sample comes after `after_k`:
+// the number of error_at entries grows with the samples, not with
+// duration / every_s_.
+void RunMetricsAccumulator::ScheduleErrorAt(int after_k) {
+  const double every = every_s_;
+  double s = std::ceil((after_k + 0.5) * sample_time_ / every) * every;
+  if (s <= next_error_at_s_) s = next_error_at_s_ + every;
+  while (std::llround(s / sample_time_) <= after_k) s += every;
+  next_error_at_s_ = s;
+  next_error_at_k_ = std::llround(s / sample_time_);
+}
+
+void RunMetricsAccumulator::OnSample(const ClosedLoopSample& sample) {
+  const double norm = ErrorNorm(*sample.x, *sample.reference);
+  Add(sample.k, sample.t, norm, sample.report);
+  if (sample.report == nullptr) {
+    ended_ = true;
+    out_.final_p.assign(sample.x->data(), sample.x->data() + sample.x->size());
+    out_.final_h.assign(sample.u->data(), sample.u->data() + sample.u->size());
+    out_.final_error_norm = norm;
+    out_.final_error_max = ErrorMax(*sample.x, *sample.reference);
+  }
+}
+
+void RunMetricsAccumulator::Add(int k, double t, double error_norm, const SolveReport* report) {
+  if (k == next_error_at_k_) {
+    // Whole seconds fit an int: durations are at most 1e9 s (validation).
+    if (next_error_at_s_ <= 2e9) out_.error_at[static_cast<int>(next_error_at_s_)] = error_norm;
+    ScheduleErrorAt(k);
+  }
+  const bool missed = !(error_norm < settle_threshold_);  // NaN misses
+  if (!missed && last_missed_) settle_candidate_t_ = t;
+  last_missed_ = missed;
+  if (report == nullptr) return;
+  k_.Add(static_cast<double>(report->iterations));
+  eta_.Add(report->residual_norm);
+  tau_.Add(report->solve_time_s);
+  out_.k_max_seen = std::max(out_.k_max_seen, report->iterations);
+  if (report->status != SolveStatus::kConverged) ++out_.failures;
+  if (report->solve_time_s > sample_time_) ++out_.deadline_misses;
+  ++out_.status_counts[std::string(ToString(report->status))];
+}
+
+RunMetrics RunMetricsAccumulator::Finish(const ClosedLoopOutcome& outcome) const {
+  RunMetrics out = out_;
+  out.steps = outcome.steps;
+  out.non_finite_state = outcome.non_finite_state;
+  // Only multiples of 5 s within the run (it may have ended early).
+  const double duration = outcome.steps * sample_time_;
+  for (auto it = out.error_at.begin(); it != out.error_at.end();) {
+    it = it->first > duration + 1e-9 ? out.error_at.erase(it) : std::next(it);
+  }
+  if (ended_ && !last_missed_) out.settling_time_s = settle_candidate_t_;
+  out.success = ended_ && !outcome.non_finite_state && out.final_error_max <= success_radius_;
+  k_.Get(&out.k_mean, &out.k_std);
+  eta_.Get(&out.eta_mean, &out.eta_std);
+  tau_.Get(&out.tau_mean_s, &out.tau_std_s);
+  return out;
+}
 
 RunMetrics ComputeRunMetrics(const Trajectory& tr, double success_radius,
                              double settle_threshold, int error_at_every_s) {
-  RunMetrics out;
-  const int last = tr.steps;
-  out.final_error_norm = tr.ErrorNorm(last);
-  out.final_error_max = tr.ErrorMax(last);
-  out.success = out.final_error_max <= success_radius;
-  const double duration = tr.steps * tr.sample_time;
-  for (int s = error_at_every_s; s <= duration + 1e-9; s += error_at_every_s) {
-    const int k = static_cast<int>(std::lround(s / tr.sample_time));
-    if (k <= last) out.error_at[s] = tr.ErrorNorm(k);
+  RunMetricsAccumulator accumulator(tr.sample_time, success_radius, settle_threshold,
+                                    error_at_every_s);
+  Eigen::VectorXd x, u, r;
+  for (int k = 0; k <= tr.steps; ++k) {
+    x = tr.evaders.col(k);
+    u = tr.herders.col(k);
+    r = tr.reference.col(k);
+    ClosedLoopSample sample;
+    sample.k = k;
+    sample.t = tr.t[k];
+    sample.x = &x;
+    sample.u = &u;
+    sample.reference = &r;
+    sample.report = k < tr.steps ? &tr.reports[k] : nullptr;
+    accumulator.OnSample(sample);
   }
-  int settled_from = last + 1;
-  for (int k = last; k >= 0 && tr.ErrorNorm(k) < settle_threshold; --k) {
-    settled_from = k;
-  }
-  if (settled_from <= last) out.settling_time_s = tr.t[settled_from];
-
-  const auto& r = tr.reports;
-  const int n = static_cast<int>(r.size());
-  MeanStd(n, [&](int k) { return double(r[k].iterations); }, &out.k_mean,
-          &out.k_std);
-  MeanStd(n, [&](int k) { return r[k].residual_norm; }, &out.eta_mean,
-          &out.eta_std);
-  MeanStd(n, [&](int k) { return r[k].solve_time_s; }, &out.tau_mean_s,
-          &out.tau_std_s);
-  for (const SolveReport& rep : r) {
-    out.k_max_seen = std::max(out.k_max_seen, rep.iterations);
-    if (rep.status != SolveStatus::kConverged) ++out.failures;
-    if (rep.solve_time_s > tr.sample_time) ++out.deadline_misses;
-  }
-  return out;
+  ClosedLoopOutcome outcome;
+  outcome.steps = tr.steps;
+  outcome.non_finite_state = tr.non_finite_state;
+  return accumulator.Finish(outcome);
 }
 
 }  // namespace herdbench

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstdio>
+#include <memory>
 #include <string>
 
+#include "sim/closed_loop_simulator.h"
 #include "sim/experiment.h"
 #include "sim/scenario.h"
 
@@ -10,8 +13,9 @@ namespace herdbench {
 /// trajectory.csv (DESIGN §4): a header row, then one row per sample k with
 /// t, p{j}_x, p{j}_y, h{i}_x, h{i}_y, r{j}_x, r{j}_y, iterations, residual,
 /// solve_time_s, status; numbers with 17 significant digits. A last row
-/// holds the final state after the last update, with status "end",
-/// iterations 0, residual nan and solve_time_s 0.
+/// holds the final state after the last update, with status "end" (or
+/// "non_finite" when the run stopped on a non-finite state), iterations 0,
+/// residual nan and solve_time_s 0.
 std::string FormatTrajectoryCsv(const Trajectory& trajectory);
 
 /// A reduced trajectory.csv (same columns) for figures: every `every`-th
@@ -23,16 +27,77 @@ struct CsvFormat {
 std::string FormatTrajectoryCsv(const Trajectory& trajectory,
                                 const CsvFormat& format);
 
+/// The header row of trajectory.csv (with its line break).
+std::string TrajectoryCsvHeader(int num_evaders, int num_herders);
+/// Appends one row of trajectory.csv (with its line break) for a column.
+void AppendTrajectoryCsvRow(std::string& out, const ClosedLoopSample& sample,
+                            int significant_digits = 17);
+
+/// What summary.json says about the run besides the scenario.
+struct RunIdentity {
+  std::string solver_name, solver_library, integrator;
+};
+
 /// summary.json (DESIGN §4) with every listed key, plus seed, jacobian,
-/// solver_library, status_counts and herdbench_commit.
+/// solver_library, status_counts, run_status and herdbench_commit.
+std::string FormatSummaryJson(const Scenario& scenario, const RunMetrics& metrics,
+                              const RunIdentity& identity);
 std::string FormatSummaryJson(const Scenario& scenario,
                               const ExperimentResult& result);
 
-/// Writes both files into `directory` atomically (see WriteFileAtomically).
+/// Writes both files into `directory` as a pair (see RunOutputWriter).
 void WriteRunOutputs(const std::string& directory, const Scenario& scenario,
                      const ExperimentResult& result);
 
+/// The outputs of one run, written as it goes and replaced as a pair.
+///
+/// The constructor removes stale temporaries of dead processes, creates the
+/// parent of `directory` and a temporary sibling folder
+/// `.<name>.tmp.<pid>`, and starts trajectory.csv there; OnSample appends a
+/// row per column (so the run keeps no trajectory in memory). Commit writes
+/// summary.json beside it, flushes both to disk and swaps the folder in:
+/// when `directory` is absent or holds only a previous run's two files, the
+/// folders are exchanged in one step (renameat2 RENAME_EXCHANGE; elsewhere a
+/// rename of the old folder aside, then the new one in), so readers see the
+/// old pair or the new pair, never a mix; when it holds other files too, the
+/// two files are renamed into it one after the other. Without Commit (an
+/// exception, a failed run) the destructor removes the temporary folder;
+/// SIGINT, SIGTERM and SIGHUP remove it too. Throws OutputError.
+class RunOutputWriter : public ClosedLoopObserver {
+ public:
+  RunOutputWriter(const std::string& directory, int num_evaders, int num_herders);
+  ~RunOutputWriter() override;
+  RunOutputWriter(const RunOutputWriter&) = delete;
+  RunOutputWriter& operator=(const RunOutputWriter&) = delete;
+
+  void OnSample(const ClosedLoopSample& sample) override;
+  void Commit(const std::string& summary_json);
+
+  /// Rough size of trajectory.csv for a run, in bytes (for a free-space
+  /// check before the run).
+  static double EstimatedCsvBytes(int num_evaders, int num_herders, int steps);
+
+ private:
+  void Flush();
+  std::string directory_, temp_;
+  std::FILE* csv_ = nullptr;
+  std::string row_;
+  bool committed_ = false;
+};
+
+/// Removes temporaries left by dead herdbench processes for `directory`:
+/// sibling folders `.<name>.tmp.<pid>` / `.<name>.old.<pid>` and files
+/// `.trajectory.csv.tmp.<pid>`, `.summary.json.tmp.<pid>`,
+/// `.probe.tmp.<pid>` inside it. Returns how many were removed.
+int RemoveStaleTemporaries(const std::string& directory);
+
+/// Free bytes on the file system that holds `directory` (or its nearest
+/// existing parent); negative when unknown.
+double FreeBytesFor(const std::string& directory);
+
 /// The one-line summary `herdbench simulate` prints.
+std::string FormatOneLineSummary(const Scenario& scenario, const RunMetrics& metrics,
+                                 const RunIdentity& identity);
 std::string FormatOneLineSummary(const Scenario& scenario,
                                  const ExperimentResult& result);
 

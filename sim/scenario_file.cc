@@ -5,6 +5,7 @@
 // short Read* function per section of the format (docs/scenarios.md).
 #include "sim/scenario_file.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 #include <system_error>
 #include <utility>
 
+#include "sim/text_safety.h"
 #include "solvers/solver_registry.h"
 
 #ifndef HERDBENCH_SCENARIOS_DIR
@@ -40,11 +42,26 @@ using Names = std::vector<std::string>;
 constexpr double kMinHerderEvaderDistance = 1e-6;  // metres
 constexpr double kPi = 3.14159265358979323846;
 
+// Size limits (docs/scenarios.md, "Limits"): refused at validation rather
+// than found out by running out of memory or time.
+constexpr std::size_t kMaxFileBytes = 4u << 20;     // a scenario file
+constexpr std::size_t kMaxOverrideBytes = 64u << 10;  // one --set value
+constexpr double kMaxSamples = 1e8;                 // duration / T
+constexpr std::size_t kMaxAgents = 256;             // evaders, herders
+constexpr std::size_t kMaxWaypoints = 100000;
+constexpr double kMaxDuration = 1e9;                // seconds
+constexpr double kMinRelativeTolerance = 1e-14;     // adaptive integrator
+// Quoted input is cut to this many bytes in messages.
+constexpr std::size_t kQuoteBytes = 60;
+
 std::string ComposeWhat(const std::string& file, const std::string& field,
                         const std::string& message) {
-  if (field.empty()) return file + ": " + message;
-  return file + ": field '" + field + "': " + message;
+  const std::string where = Excerpt(file, 200);
+  if (field.empty()) return where + ": " + message;
+  return where + ": field '" + Excerpt(field, 120) + "': " + message;
 }
+
+std::string Quote(const std::string& text) { return Excerpt(text, kQuoteBytes); }
 
 std::string JoinNames(const Names& names) {
   std::string out;
@@ -82,6 +99,7 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
 }
 
 std::string Suggestion(const std::string& given, const Names& allowed) {
+  if (given.size() > 64) return "";
   std::string best;
   std::size_t best_distance = 3;  // suggest only close matches (<= 2 edits)
   for (const auto& name : allowed) {
@@ -115,8 +133,18 @@ NumberParse ParseDouble(std::string text, double* value) {
   return std::isfinite(*value) ? NumberParse::kOk : NumberParse::kNonFinite;
 }
 
+// A plain scalar has the non-specific tag "?"; "!!int" and "!!float" say
+// the same as no tag for a number.
+bool IsUntagged(const YAML::Node& node) {
+  const std::string& tag = node.Tag();
+  return tag == "?" || tag.empty() || tag == "tag:yaml.org,2002:int" ||
+         tag == "tag:yaml.org,2002:float";
+}
+
+/// A number-like scalar: not quoted and not tagged as something else
+/// (`!!str 0.01` is text).
 bool IsPlainScalar(const YAML::Node& node) {
-  return node.IsDefined() && node.IsScalar() && node.Tag() != "!";
+  return node.IsDefined() && node.IsScalar() && IsUntagged(node);
 }
 
 // "got ..." part of a wrong-type message.
@@ -126,8 +154,9 @@ std::string Describe(const YAML::Node& node) {
     case YAML::NodeType::Null:
       return "nothing (an empty value)";
     case YAML::NodeType::Scalar:
-      if (node.Tag() == "!") return "the quoted text \"" + node.Scalar() + "\"";
-      return "'" + node.Scalar() + "'";
+      if (node.Tag() == "!") return "the quoted text \"" + Quote(node.Scalar()) + "\"";
+      if (!IsUntagged(node)) return "'" + Quote(node.Scalar()) + "' tagged " + Quote(node.Tag());
+      return "'" + Quote(node.Scalar()) + "'";
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Map:
@@ -230,8 +259,8 @@ class Field {
         !where.empty() ? where : path_.empty() ? "at the top level" : "in '" + path_ + "'";
     ForEachEntry([&](const std::string& key, const Field& child) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) return;
-      child.Fail("unknown field '" + key + "' " + place + "; allowed: " + JoinNames(allowed) +
-                 Suggestion(key, allowed));
+      child.Fail("unknown field '" + Quote(key) + "' " + place + "; allowed: " +
+                 JoinNames(allowed) + Suggestion(key, allowed));
     });
   }
 
@@ -246,11 +275,11 @@ class Field {
       case NumberParse::kNotANumber:
         Fail(expected + Describe(node_));
       case NumberParse::kNonFinite:
-        Fail(expected + "'" + text + "', which is not a finite number");
+        Fail(expected + "'" + Quote(text) + "', which is not a finite number");
       case NumberParse::kOutOfRange:
-        Fail(expected + "'" + text + "', which is outside the range of a double");
+        Fail(expected + "'" + Quote(text) + "', which is outside the range of a double");
     }
-    if (!InBounds(value, bound)) Fail(expected + text);
+    if (!InBounds(value, bound)) Fail(expected + Quote(text));
     return value;
   }
 
@@ -273,20 +302,30 @@ class Field {
       }
       value = static_cast<std::uint64_t>(real);
     }
-    if (value < min || value > max) Fail(expected + node_.Scalar());
+    if (value < min || value > max) Fail(expected + Quote(node_.Scalar()));
     return value;
   }
 
-  /// Any scalar, as text.
+  /// Any scalar, as text: valid UTF-8 without control characters (it
+  /// reaches outputs, folder names and the terminal).
   std::string Text(const std::string& what) const {
     if (!present() || !node_.IsScalar()) Fail("expected " + what + ", got " + Describe(node_));
-    return node_.Scalar();
+    const std::string& text = node_.Scalar();
+    if (!IsValidUtf8(text)) {
+      Fail("expected " + what + " in valid UTF-8, got '" + Quote(text) +
+           "', which is not valid UTF-8");
+    }
+    if (HasUnsafeCharacters(text)) {
+      Fail("expected " + what + " without control characters (line breaks, tabs, escapes), got '" +
+           Quote(text) + "'");
+    }
+    return text;
   }
 
   std::string Choice(const Names& choices) const {
     const std::string value = Text("one of: " + JoinNames(choices));
     if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
-      Fail("expected one of: " + JoinNames(choices) + "; got '" + value + "'" +
+      Fail("expected one of: " + JoinNames(choices) + "; got '" + Quote(value) + "'" +
            Suggestion(value, choices));
     }
     return value;
@@ -405,10 +444,14 @@ void ReadHeader(const Field& top, Scenario& s) {
     duration.Fail("expected a duration >= T (" + FormatNumber(s.T) + " s), got " +
                   FormatNumber(s.duration));
   }
-  if (std::round(s.duration / s.T) > static_cast<double>(INT_MAX)) {
+  if (s.duration > kMaxDuration) {
+    duration.Fail("expected a duration of at most " + FormatNumber(kMaxDuration) + " s, got " +
+                  FormatNumber(s.duration));
+  }
+  if (std::round(s.duration / s.T) > kMaxSamples) {
     duration.Fail("duration / T = " + FormatNumber(s.duration / s.T) +
-                  " samples, more than the simulator counts (at most " +
-                  std::to_string(INT_MAX) + ")");
+                  " samples, more than a run may have (at most " + FormatNumber(kMaxSamples) +
+                  "); raise T or shorten the duration");
   }
   s.v_max = OptionalNumber(top, "v_max", Bound::kPositive, s.v_max);
   s.success_radius = OptionalNumber(top, "success_radius", Bound::kPositive, s.success_radius);
@@ -444,6 +487,10 @@ void ReadEvaders(const Field& top, Scenario& s) {
   const Field list = Required(top, "evaders", "a list of evaders, each a map with a 'position'");
   const std::size_t m = list.ExpectList("a list of evaders, each a map with a 'position'");
   if (m == 0) list.Fail("at least one evader is needed (m >= 1), got an empty list");
+  if (m > kMaxAgents) {
+    list.Fail("at most " + std::to_string(kMaxAgents) + " evaders are supported (each sample "
+              "solves a dense system of 2n unknowns), got " + std::to_string(m));
+  }
   for (std::size_t j = 0; j < m; ++j) {
     const Field entry = list.Element(j);
     entry.ExpectMap("an evader: a map with 'position' and optional model fields");
@@ -465,6 +512,10 @@ void ReadHerders(const Field& top, Scenario& s) {
   const Field list = Required(top, "herders", what);
   const std::size_t n = list.ExpectList(what);
   if (n == 0) list.Fail("at least one herder is needed (n >= 1), got an empty list");
+  if (n > kMaxAgents) {
+    list.Fail("at most " + std::to_string(kMaxAgents) + " herders are supported (each sample "
+              "solves a dense system of 2n unknowns), got " + std::to_string(n));
+  }
   for (std::size_t i = 0; i < n; ++i) s.herders.push_back(list.Element(i).Point());
 }
 
@@ -516,6 +567,10 @@ void ReadWaypoints(const Field& reference, std::size_t m, ScenarioReference& out
   const Field list = Required(reference, "waypoints", what);
   const std::size_t count = list.ExpectList(what);
   if (count == 0) list.Fail("expected at least one waypoint, got an empty list");
+  if (count > kMaxWaypoints) {
+    list.Fail("expected at most " + std::to_string(kMaxWaypoints) + " waypoints, got " +
+              std::to_string(count));
+  }
   for (std::size_t k = 0; k < count; ++k) {
     const Field entry = list.Element(k);
     entry.ExpectMap("a waypoint: {time: SECONDS, targets: [[x, y], ...]}");
@@ -582,6 +637,12 @@ void ReadController(const Field& top, ScenarioController& c) {
       OptionalChoice(section, "integrator", {"euler", "rk4", "adaptive"}, c.integrator);
   c.integrator_abs_tol = OptionalNumber(section, "abs_tol", Bound::kPositive, c.integrator_abs_tol);
   c.integrator_rel_tol = OptionalNumber(section, "rel_tol", Bound::kPositive, c.integrator_rel_tol);
+  if (c.integrator_rel_tol < kMinRelativeTolerance) {
+    section.At("rel_tol").Fail(
+        "expected a relative tolerance >= " + FormatNumber(kMinRelativeTolerance) +
+        " (doubles resolve about 1e-16; a smaller one cannot be met), got " +
+        FormatNumber(c.integrator_rel_tol));
+  }
   const Field jacobian = section.At("jacobian");
   if (jacobian.present()) c.jacobian = ReadJacobian(jacobian);
   c.warm_start = OptionalChoice(section, "warm_start", {"herders", "previous"}, c.warm_start);
@@ -727,24 +788,93 @@ Scenario BuildScenario(const YAML::Node& root, const std::string& source) {
 
 // ---- Text and overrides -------------------------------------------------
 
+[[noreturn]] void ThrowYamlError(const YAML::Exception& e, const std::string& source) {
+  std::string where;
+  if (!e.mark.is_null()) {
+    where = "line " + std::to_string(e.mark.line + 1) + ", column " +
+            std::to_string(e.mark.column + 1) + ": ";
+  }
+  throw ScenarioError(source, "", where + "invalid YAML: " + Quote(e.msg));
+}
+
+/// Counts documents through the event parser, at most two, and notices a
+/// document that consumed nothing: yaml-cpp 0.7.0 hands out empty documents
+/// forever (without reading further) when a document starts with a token
+/// it cannot place, such as a ',' at the top level.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { Event(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Event(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Event(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Event(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Event(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Event(mark);
+  }
+  void OnMapEnd() override {}
+
+  /// Starts a document; the previous one's last event is kept to compare.
+  void NextDocument() {
+    previous_ = last_;
+    last_ = YAML::Mark::null_mark();
+  }
+  /// True when the document just read produced only events at the place the
+  /// previous one ended.
+  bool Stuck() const {
+    return !previous_.is_null() && !last_.is_null() && last_.pos == previous_.pos;
+  }
+  YAML::Mark last() const { return last_; }
+
+ private:
+  void Event(const YAML::Mark& mark) { last_ = mark; }
+  YAML::Mark previous_ = YAML::Mark::null_mark();
+  YAML::Mark last_ = YAML::Mark::null_mark();
+};
+
+/// One YAML document, bounded: the text size is checked first, documents
+/// are counted without building them, and only the first is loaded.
 YAML::Node LoadDocument(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    std::string where;
-    if (!e.mark.is_null()) {
-      where = "line " + std::to_string(e.mark.line + 1) + ", column " +
-              std::to_string(e.mark.column + 1) + ": ";
-    }
-    throw ScenarioError(source, "", where + "invalid YAML: " + e.msg);
-  }
-  if (documents.size() > 1) {
+  if (text.size() > kMaxFileBytes) {
     throw ScenarioError(source, "",
-                        "the file holds " + std::to_string(documents.size()) +
-                            " YAML documents (separated by '---'); a scenario file holds one");
+                        "the file is larger than " + std::to_string(kMaxFileBytes) +
+                            " bytes, the most a scenario file may have");
   }
-  return documents.empty() ? YAML::Node() : documents.front();
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    int documents = 0;
+    while (documents < 2) {
+      counter.NextDocument();
+      if (!parser.HandleNextDocument(counter)) break;
+      if (counter.Stuck()) {
+        const YAML::Mark at = counter.last();
+        throw ScenarioError(source, "",
+                            "line " + std::to_string(at.line + 1) + ", column " +
+                                std::to_string(at.column + 1) +
+                                ": invalid YAML: unexpected text at the top level (such as a "
+                                "stray ','); expected a map of scenario fields");
+      }
+      ++documents;
+    }
+    if (documents > 1) {
+      throw ScenarioError(source, "",
+                          "the file holds more than one YAML document (separated by '---'); "
+                          "a scenario file holds one");
+    }
+    return documents == 0 ? YAML::Node() : YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    ThrowYamlError(e, source);
+  }
 }
 
 std::vector<std::string> SplitPath(const std::string& path) {
@@ -765,15 +895,25 @@ std::optional<std::size_t> ParseIndex(const std::string& text) {
   return value;
 }
 
-YAML::Node LoadOverrideValue(const ScenarioOverride& o) {
-  try {
-    return YAML::Load(o.value);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set", o.path, "the value '" + o.value + "' is not valid YAML: " + e.msg);
-  }
+std::string SetText(const ScenarioOverride& o) {
+  return "--set " + Excerpt(o.path, 80) + "=" + Quote(o.value);
 }
 
-std::string SetText(const ScenarioOverride& o) { return "--set " + o.path + "=" + o.value; }
+YAML::Node LoadOverrideValue(const ScenarioOverride& o) {
+  if (o.value.size() > kMaxOverrideBytes) {
+    throw ScenarioError("--set", o.path,
+                        "the value has " + std::to_string(o.value.size()) +
+                            " bytes; a --set value may have at most " +
+                            std::to_string(kMaxOverrideBytes));
+  }
+  try {
+    // The same guard as for files: one document, no parser loop.
+    return LoadDocument(o.value, "--set");
+  } catch (const ScenarioError& e) {
+    throw ScenarioError("--set", o.path,
+                        "the value '" + Quote(o.value) + "' is not valid YAML: " + e.message());
+  }
+}
 
 /// Writes one override into the tree. List indices must exist; missing map
 /// keys are created (validation then rejects names the format lacks).
@@ -845,8 +985,8 @@ ScenarioOverride ParseOverride(const std::string& text) {
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos) {
     throw ScenarioError("--set", "",
-                        "expected PATH=VALUE (e.g. --set solver.k_max=10), got '" + text +
-                            "' without '='");
+                        "expected PATH=VALUE (e.g. --set solver.k_max=10), got '" +
+                            Quote(text) + "' without '='");
   }
   std::string path = text.substr(0, equals);
   const auto not_space = [](unsigned char c) { return !std::isspace(c); };
@@ -855,7 +995,7 @@ ScenarioOverride ParseOverride(const std::string& text) {
   if (path.empty()) {
     throw ScenarioError("--set", "",
                         "expected PATH=VALUE with a dotted field path before '=' (e.g. "
-                        "solver.k_max=10), got '" + text + "'");
+                        "solver.k_max=10), got '" + Quote(text) + "'");
   }
   for (const auto& part : SplitPath(path)) {
     if (part.empty()) {
@@ -901,10 +1041,13 @@ Scenario LoadScenario(const std::string& path, const std::vector<ScenarioOverrid
   if (fs::is_directory(status)) throw ScenarioError(path, "", "is a folder, not a scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, "", "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte more than a scenario may have (LoadDocument
+  // reports the size), so a huge file or device is not read whole.
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ScenarioError(path, "", "could not read the file");
-  return ParseScenario(text.str(), path, overrides);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return ParseScenario(text, path, overrides);
 }
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source,
@@ -924,7 +1067,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source,
     }
     throw;
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(source, "", "could not read the YAML: " + e.msg);
+    throw ScenarioError(source, "", "could not read the YAML: " + Quote(e.msg));
   }
 }
 

@@ -505,7 +505,7 @@ TEST(ScenarioFileTest, EmptyFileAndWrongTopLevel) {
   ExpectError("", "", {"empty"});
   ExpectError("# only a comment\n", "", {"empty"});
   ExpectError("- 1\n- 2\n", "", {"expected a map of scenario fields", "got a list"});
-  ExpectError(Minimal() + "---\n" + Minimal(), "", {"2 YAML documents"});
+  ExpectError(Minimal() + "---\n" + Minimal(), "", {"more than one YAML document"});
 }
 
 TEST(ScenarioFileTest, ErrorTextFormat) {
