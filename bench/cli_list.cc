@@ -7,6 +7,7 @@
 #include "bench/cli_commands.h"
 #include "models/jacobian_method.h"
 #include "sim/scenario_file.h"
+#include "sim/text_safety.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::cli {
@@ -33,7 +34,7 @@ void ListScenarios() {
     } catch (const ScenarioError& e) {
       description = std::string("INVALID: ") + e.what();
     }
-    std::printf("  %-36s %s\n", name.c_str(), description.c_str());
+    std::printf("  %-36s %s\n", Excerpt(name, 120).c_str(), Excerpt(description, 300).c_str());
   }
 }
 

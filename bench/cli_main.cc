@@ -1,11 +1,26 @@
 // Entry point of the `herdbench` command.
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <new>
+#include <string>
 
 #include "bench/cli_commands.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
 #include "sim/scenario_file.h"
+#include "sim/text_safety.h"
+
+namespace {
+
+// Messages quote user input: print them cut and with control characters
+// escaped, so a huge or hostile input cannot flood or drive the terminal.
+void PrintError(const char* kind, const char* what) {
+  std::fprintf(stderr, "herdbench: %s: %s\n", kind,
+               herdbench::Excerpt(what, 2000).c_str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,6 +33,20 @@ int main(int argc, char** argv) {
   auto report = herdbench::cli::AddReportCommand(app);
   auto compare = herdbench::cli::AddCompareCommand(app);
   auto baseline = herdbench::cli::AddBaselineCommand(app);
+  // CLI11 would report an unknown command as "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "herdbench: error: unknown command '%s'; expected one of: %s\n",
+                   herdbench::Excerpt(argv[1], 60).c_str(), names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,16 +61,19 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("baseline")) return baseline();
   } catch (const herdbench::ScenarioError& e) {
-    std::fprintf(stderr, "herdbench: error: %s\n", e.what());
+    PrintError("error", e.what());
     return 2;
   } catch (const herdbench::results::ResultsError& e) {
-    std::fprintf(stderr, "herdbench: error: %s\n", e.what());
+    PrintError("error", e.what());
     return 2;
   } catch (const herdbench::OutputError& e) {
-    std::fprintf(stderr, "herdbench: error: %s\n", e.what());
+    PrintError("error", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    PrintError("internal error", "out of memory");
+    return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "herdbench: internal error: %s\n", e.what());
+    PrintError("internal error", e.what());
     return 3;
   }
   return 2;

@@ -1,5 +1,6 @@
 // `herdbench simulate SCENARIO ...`: one closed-loop run, written to
 // DIR/trajectory.csv and DIR/summary.json, summarised on one line.
+#include <cctype>
 #include <cstdio>
 #include <memory>
 
@@ -22,8 +23,18 @@ struct SimulateArgs {
 }  // namespace
 
 std::string Slug(const std::string& name) {
+  // One safe path component: letters, digits and -_.+ kept, anything else
+  // (a '/', a space, a control character, non-ASCII) becomes '-'; a result
+  // that is empty or starts with '.' (".", "..", a hidden name) is prefixed
+  // with '_', so the default output folder always stays under out/.
   std::string out;
-  for (char c : name) out += (c == '/' || c == ' ') ? '-' : c;
+  for (char c : name) {
+    const unsigned char b = static_cast<unsigned char>(c);
+    const bool keep = std::isalnum(b) != 0 || c == '-' || c == '_' || c == '.' || c == '+';
+    out += keep && b < 0x80 ? c : '-';
+  }
+  if (out.size() > 100) out.resize(100);
+  if (out.empty() || out[0] == '.') out.insert(out.begin(), '_');
   return out;
 }
 
@@ -50,15 +61,21 @@ Command AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--out", args->out,
                   "output folder (default: out/<scenario>/<design>-<solver or "
                   "integrator>)");
-  return [args]() {
+  CLI::Option* controller = cmd->get_option("--controller");
+  CLI::Option* solver = cmd->get_option("--solver");
+  CLI::Option* integrator = cmd->get_option("--integrator");
+  CLI::Option* jacobian = cmd->get_option("--jacobian");
+  return [args, controller, solver, integrator, jacobian]() {
     std::vector<ScenarioOverride> overrides;
-    auto flag = [&](const std::string& value, const char* path) {
-      if (!value.empty()) overrides.push_back({path, value});
+    // A flag given with an empty value ("--solver ''") is applied too, so
+    // validation reports it rather than silently using the file's value.
+    auto flag = [&](const CLI::Option* option, const std::string& value, const char* path) {
+      if (option->count() > 0) overrides.push_back({path, value.empty() ? "''" : value});
     };
-    flag(args->controller, "controller.design");
-    flag(args->solver, "solver.name");
-    flag(args->integrator, "controller.integrator");
-    flag(args->jacobian, "controller.jacobian");
+    flag(controller, args->controller, "controller.design");
+    flag(solver, args->solver, "solver.name");
+    flag(integrator, args->integrator, "controller.integrator");
+    flag(jacobian, args->jacobian, "controller.jacobian");
     for (const std::string& s : args->sets) overrides.push_back(ParseOverride(s));
     const std::string path = ResolveScenarioPath(args->scenario);
     const Scenario scenario = LoadScenario(path, overrides);
@@ -66,13 +83,30 @@ Command AddSimulateCommand(CLI::App& app) {
     const std::string out =
         !args->out.empty()
             ? args->out
-            : "out/" + Slug(scenario.name) + "/" + scenario.controller.design +
-                  "-" + (is_explicit ? scenario.controller.integrator
-                                     : scenario.solver.name);
-    PrepareOutputDirectory(out);  // fail before the run, not after
-    const ExperimentResult result = RunExperiment(scenario);
-    WriteRunOutputs(out, scenario, result);
-    std::printf("%s -> %s\n", FormatOneLineSummary(scenario, result).c_str(),
+            : "out/" + Slug(scenario.name) + "/" +
+                  Slug(scenario.controller.design + "-" +
+                       (is_explicit ? scenario.controller.integrator : scenario.solver.name));
+    // Everything that can be refused is checked before anything is created:
+    // the solver options (Build), then the room the trajectory needs.
+    Experiment experiment = Experiment::Build(scenario);
+    const double needed =
+        RunOutputWriter::EstimatedCsvBytes(scenario.num_evaders(), scenario.num_herders(),
+                                           scenario.steps());
+    const double available = FreeBytesFor(out);
+    if (available >= 0 && needed > available) {
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "output folder '%s': the trajectory needs up to %.3g MB, only %.3g MB are "
+                    "free there; shorten the run or raise T",
+                    out.c_str(), needed / 1e6, available / 1e6);
+      throw OutputError(message);
+    }
+    RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders());
+    const RunMetrics metrics = RunExperimentStreamed(scenario, experiment, writer);
+    const RunIdentity identity{experiment.solver_name, experiment.solver_library,
+                               experiment.integrator};
+    writer.Commit(FormatSummaryJson(scenario, metrics, identity));
+    std::printf("%s -> %s\n", FormatOneLineSummary(scenario, metrics, identity).c_str(),
                 out.c_str());
     return 0;
   };
