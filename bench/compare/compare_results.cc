@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
 
 namespace herdbench::compare {
@@ -141,9 +142,22 @@ struct Side {
   }
 };
 
-Side MakeSide(const BenchmarkResults& r, const std::string& name) {
+/// The per-repetition entries of a file by base name, in file order: one
+/// pass, so matching stays O(n log n) in the number of entries.
+using RepetitionIndex = std::map<std::string, std::vector<const BenchmarkEntry*>>;
+
+RepetitionIndex IndexRepetitions(const BenchmarkResults& r) {
+  RepetitionIndex index;
+  for (const BenchmarkEntry& e : r.entries) {
+    if (!e.is_aggregate()) index[e.base_name].push_back(&e);
+  }
+  return index;
+}
+
+Side MakeSide(const RepetitionIndex& index, const std::string& name) {
   Side s;
-  s.all = r.Repetitions(name);
+  const auto it = index.find(name);
+  if (it != index.end()) s.all = it->second;
   for (const BenchmarkEntry* e : s.all) {
     if (!e->error_occurred) s.ok.push_back(e);
   }
@@ -158,8 +172,9 @@ std::vector<std::string> RepeatedBenchmarks(const BenchmarkResults& r) {
         "empty; expected the benchmark entries of a Google Benchmark run");
   }
   std::vector<std::string> names;
-  for (const std::string& name : r.BaseNames()) {
-    if (!r.Repetitions(name).empty()) names.push_back(name);
+  std::set<std::string> seen;
+  for (const BenchmarkEntry& e : r.entries) {
+    if (!e.is_aggregate() && seen.insert(e.base_name).second) names.push_back(e.base_name);
   }
   if (names.empty()) {
     throw results::ResultsError(
@@ -463,6 +478,8 @@ ComparisonResult CompareBenchmarkResults(const BenchmarkResults& baseline,
   out.current_source = current.source;
   out.baseline_setup = Setup(baseline);
   out.current_setup = Setup(current);
+  const RepetitionIndex base_index = IndexRepetitions(baseline);
+  const RepetitionIndex cur_index = IndexRepetitions(current);
   const std::vector<std::string> base_names = RepeatedBenchmarks(baseline);
   const std::vector<std::string> cur_names = RepeatedBenchmarks(current);
   const std::set<std::string> base_set(base_names.begin(), base_names.end());
@@ -486,7 +503,7 @@ ComparisonResult CompareBenchmarkResults(const BenchmarkResults& baseline,
   ContextWarning(baseline, current, "iteration_cap", out);
   ContextWarning(baseline, current, "replay_stride", out);
   for (const std::string& name : matched) {
-    const Side base = MakeSide(baseline, name), cur = MakeSide(current, name);
+    const Side base = MakeSide(base_index, name), cur = MakeSide(cur_index, name);
     BenchmarkComparison(name, base, cur, options, out).Run();
   }
   return out;

@@ -20,9 +20,12 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/text_safety.h"
 
 namespace herdbench::results {
 
@@ -45,6 +48,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // "<key>\x01#<occurrence>". Google Benchmark never writes control characters
 // in keys.
 constexpr char kDuplicateMark[] = "\x01#";
+
+// Google Benchmark files nest 3 levels deep; anything deeper than this is
+// refused while parsing (deeper documents would also be printed and freed
+// recursively).
+constexpr std::size_t kMaxDepth = 64;
 
 // ---- Non-finite tokens ------------------------------------------------------
 
@@ -202,6 +210,7 @@ class DomBuilder : public nlohmann::json_sax<Json> {
   }
   bool binary(binary_t&) override { return false; }  // not produced by JSON
   bool start_object(std::size_t) override {
+    if (stack_.size() >= kMaxDepth) return TooDeep();
     stack_.push_back(Put(Json::object()));
     return true;
   }
@@ -218,6 +227,7 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     return true;
   }
   bool start_array(std::size_t) override {
+    if (stack_.size() >= kMaxDepth) return TooDeep();
     stack_.push_back(Put(Json::array()));
     return true;
   }
@@ -235,11 +245,17 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     const auto colon =
         message.find(": ", column == std::string::npos ? 0 : column);
     if (colon != std::string::npos) message = message.substr(colon + 2);
-    error_message_ = message;
+    error_message_ = Excerpt(message, 200);
+    return false;
+  }
+  bool too_deep() const { return too_deep_; }
+
+ private:
+  bool TooDeep() {
+    too_deep_ = true;
     return false;
   }
 
- private:
   // Stores a value in the open container (or as the root) and returns it.
   // Pointers to open containers stay valid: a container only receives
   // values while it is the innermost open one.
@@ -265,6 +281,7 @@ class DomBuilder : public nlohmann::json_sax<Json> {
   std::string key_;
   std::size_t error_position_ = 0;
   std::string error_message_;
+  bool too_deep_ = false;
 };
 
 // ---- Typed field access -----------------------------------------------------
@@ -279,8 +296,8 @@ std::string Describe(const Json& v) {
                           : "-Infinity") +
            ")";
   }
-  std::string text = v.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  std::string text = v.dump(-1, ' ', false, Json::error_handler_t::replace);
+  if (text.size() > 40) text = Excerpt(text, 40);
   const std::string type = v.type_name();
   const bool vowel = type == "object" || type == "array";
   return std::string(vowel ? "an " : "a ") + type + " (" + text + ")";
@@ -316,6 +333,21 @@ class EntryReader {
     if (v == nullptr) return fallback;
     if (!v->is_string()) Fail(key, "expected a string, got " + Describe(*v));
     return v->get<std::string>();
+  }
+  /// A name: printed to the terminal and into Markdown tables, so control
+  /// characters and invalid UTF-8 are refused.
+  std::string Name(const char* key, const std::string& fallback) const {
+    std::string text = String(key, fallback);
+    if (HasUnsafeCharacters(text)) {
+      Fail(key, "expected a name without control characters, in valid UTF-8, got \"" +
+                    Excerpt(text) + "\"");
+    }
+    return text;
+  }
+  /// Free text (a message): control characters and invalid UTF-8 escaped.
+  std::string Message(const char* key) const {
+    const std::string text = String(key, "");
+    return HasUnsafeCharacters(text) ? Excerpt(text, 4096) : text;
   }
   bool Bool(const char* key, bool fallback) const {
     const Json* v = Find(key);
@@ -404,13 +436,13 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
   BenchmarkEntry e;
   const Json* name = r.Find("name");
   if (name == nullptr) r.Fail("name", "missing; every entry needs a name");
-  e.name = r.String("name", "");
-  e.run_type = r.String("run_type", "iteration");
+  e.name = r.Name("name", "");
+  e.run_type = r.Name("run_type", "iteration");
   if (e.run_type != "iteration" && e.run_type != "aggregate") {
     r.Fail("run_type", "expected \"iteration\" or \"aggregate\", got \"" +
-                           e.run_type + "\"");
+                           Excerpt(e.run_type) + "\"");
   }
-  e.aggregate_name = r.String("aggregate_name", "");
+  e.aggregate_name = r.Name("aggregate_name", "");
   r.String("aggregate_unit", "");
   r.String("big_o", "");
   std::string default_run_name = e.name;
@@ -421,7 +453,7 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
           0) {
     default_run_name = e.name.substr(0, e.name.size() - suffix.size());
   }
-  e.run_name = r.String("run_name", default_run_name);
+  e.run_name = r.Name("run_name", default_run_name);
   e.base_name = StripBenchmarkSuffixes(e.run_name);
   r.Integer("family_index", 0);
   r.Integer("per_family_instance_index", 0);
@@ -429,8 +461,8 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
   e.repetitions = static_cast<int>(r.Integer("repetitions", 1));
   e.repetition_index = static_cast<int>(r.Integer("repetition_index", -1));
   e.error_occurred = r.Bool("error_occurred", false);
-  e.error_message = r.String("error_message", "");
-  e.label = r.String("label", "");
+  e.error_message = r.Message("error_message");
+  e.label = r.Message("label");
   e.iterations = r.Number("iterations", 0);
   e.real_time = r.Number("real_time", kNaN);
   e.cpu_time = r.Number("cpu_time", kNaN);
@@ -442,7 +474,7 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
   const double scale = SecondsPerUnit(e.time_unit);
   if (scale == 0) {
     r.Fail("time_unit", "expected \"ns\", \"us\", \"ms\" or \"s\", got \"" +
-                            e.time_unit + "\"");
+                            Excerpt(e.time_unit) + "\"");
   }
   e.real_time_s = e.real_time * scale;
   e.cpu_time_s = e.cpu_time * scale;
@@ -451,6 +483,9 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
     const auto mark = key.find(kDuplicateMark);
     if (mark == std::string::npos) {
       if (KnownFields().count(key) == 0) {
+        if (HasUnsafeCharacters(key)) {
+          r.Fail(Excerpt(key), "expected counter names without control characters");
+        }
         e.counters[key] = r.NumberValue(value, key);
       }
       continue;
@@ -459,7 +494,7 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
     const std::string occurrence =
         key.substr(mark + std::strlen(kDuplicateMark));
     if (KnownFields().count(base) == 0 || occurrence != "2") {
-      r.Fail(base,
+      r.Fail(Excerpt(base),
              "appears more than once (expected every key once; only a user "
              "counter named like a Google Benchmark field may repeat it, "
              "once)");
@@ -515,7 +550,13 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
                                        const std::string& source) {
   const RewrittenText rewritten = RewriteNonFinite(text);
   DomBuilder builder(rewritten.nulls);
-  if (!Json::sax_parse(rewritten.text, &builder)) {
+  const bool parsed = Json::sax_parse(rewritten.text, &builder);
+  if (builder.too_deep()) {
+    throw ResultsError(source, "",
+                       "nested deeper than " + std::to_string(kMaxDepth) +
+                           " levels; expected a Google Benchmark JSON results file");
+  }
+  if (!parsed) {
     const std::size_t at = OriginalOffset(rewritten, builder.error_position());
     // The library reports the byte after the offending one (1-based).
     throw ResultsError(
@@ -543,10 +584,12 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
     for (const auto& [key, value] : context->items()) {
       const auto mark = key.find(kDuplicateMark);
       if (mark != std::string::npos) {
-        throw ResultsError(source, "context." + key.substr(0, mark),
+        throw ResultsError(source, "context." + Excerpt(key.substr(0, mark)),
                            "appears more than once (expected every key once)");
       }
-      results.context[key] = ContextText(value);
+      const std::string text = ContextText(value);
+      results.context[Excerpt(key, 200)] =
+          HasUnsafeCharacters(text) ? Excerpt(text, 4096) : text;
     }
   }
   const auto benchmarks = root.find("benchmarks");
@@ -560,9 +603,32 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
         source, "benchmarks",
         "expected an array of benchmark entries, got " + Describe(*benchmarks));
   }
+  if (benchmarks->empty()) {
+    throw ResultsError(source, "benchmarks",
+                       "empty; expected the benchmark entries of a Google Benchmark run");
+  }
+  // A repeated entry (same name, type and repetition) would be gated only
+  // once, so a regressed copy could pass: refuse it.
+  std::map<std::tuple<std::string, std::string, std::string, int>, std::size_t> first_seen;
   for (std::size_t i = 0; i < benchmarks->size(); ++i) {
-    results.entries.push_back(ReadEntry(
-        (*benchmarks)[i], "benchmarks[" + std::to_string(i) + "]", source));
+    const std::string path = "benchmarks[" + std::to_string(i) + "]";
+    BenchmarkEntry entry = ReadEntry((*benchmarks)[i], path, source);
+    const auto key = std::make_tuple(entry.name, entry.run_type, entry.aggregate_name,
+                                     entry.repetition_index);
+    // Without a repetition_index (hand-made files) entries of one name are
+    // that benchmark's repetitions, in order.
+    const auto [it, inserted] = entry.repetition_index >= 0
+                                    ? first_seen.emplace(key, i)
+                                    : std::make_pair(first_seen.end(), true);
+    if (!inserted) {
+      throw ResultsError(source, path + ".name",
+                         "\"" + Excerpt(entry.name) + "\" (repetition " +
+                             std::to_string(entry.repetition_index) +
+                             ") appears again; it is already benchmarks[" +
+                             std::to_string(it->second) +
+                             "] (expected each benchmark repetition once)");
+    }
+    results.entries.push_back(std::move(entry));
   }
   return results;
 }
