@@ -314,8 +314,11 @@ TEST(FormatReport, FigureLinksOnlyWithFigures) {
 }
 
 TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
-  const results::BenchmarkResults results =
-      Parse(ResultsFile({}, "\"solvers\": \"lm\""));
+  // The reader refuses an empty "benchmarks" array; the formatter still
+  // copes with results that hold none.
+  results::BenchmarkResults results;
+  results.source = "t.json";
+  results.context["solvers"] = "lm";
   const ResultsIndex index(results);
   const std::string text = FormatReport(index, Links(false));
   EXPECT_TRUE(Contains(text, "| paper (MATLAB) | yes | 1800 |"));
