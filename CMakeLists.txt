@@ -10,6 +10,8 @@ option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HERDBENCH_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
 option(HERDBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# libFuzzer targets (tests/fuzz/, tools/fuzz.sh); needs clang.
+option(HERDBENCH_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 # Test only: the regression gate's self-test (tools/gate_selftest.sh) builds
 # with this ON to get a deliberately slowed `lm` backend. Never for real use.
 option(HERDBENCH_TEST_SLOWDOWN "Test only: add deterministic extra work to the lm backend's hot path" OFF)
@@ -40,6 +42,9 @@ if(HERDBENCH_SANITIZE)
                                                    -fno-sanitize-recover=undefined)
   target_link_options(herdbench_flags INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(herdbench_flags INTERFACE HERDBENCH_SANITIZED=1)
+endif()
+if(HERDBENCH_FUZZ)
+  target_compile_options(herdbench_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 target_include_directories(herdbench_flags INTERFACE ${PROJECT_SOURCE_DIR})
 
@@ -97,6 +102,14 @@ add_subdirectory(bench)
 if(HERDBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(HERDBENCH_FUZZ)
+  foreach(_target scenario results compare)
+    add_executable(${_target}_fuzzer tests/fuzz/${_target}_fuzzer.cc tests/fuzz/fuzz_entries.cc)
+    target_link_libraries(${_target}_fuzzer PRIVATE herdbench_tools herdbench_flags)
+    target_link_options(${_target}_fuzzer PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 feature_summary(WHAT ENABLED_FEATURES DISABLED_FEATURES)

@@ -67,7 +67,6 @@ class RunMetricsAccumulator : public ClosedLoopObserver {
   long long next_error_at_k_ = 0;
   double settle_candidate_t_ = 0;  // t of the column after the last miss
   bool last_missed_ = true;        // the previous column missed the threshold
-  bool settled_once_ = false;
   bool ended_ = false;
 };
 

@@ -49,3 +49,8 @@ if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
 endif()
+# The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
+herdbench_add_test_folder(fuzz herdbench_tools)
+if(TARGET herdbench_fuzz_tests)
+  target_sources(herdbench_fuzz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_entries.cc)
+endif()

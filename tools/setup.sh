@@ -10,6 +10,7 @@ packages=(
   libsundials-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
   python3 python3-matplotlib python3-scipy valgrind
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,0 +1,23 @@
+#pragma once
+
+// The fuzzed entry points, shared by the libFuzzer targets (tools/fuzz.sh)
+// and the regression-corpus replay of the normal test suite. Each takes
+// arbitrary bytes, must not crash, hang or leak, and returns 0.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace herdbench::fuzz {
+
+/// The scenario reader: the bytes up to the first NUL are a scenario file;
+/// each further NUL-separated part is a `--set PATH=VALUE` text.
+int FuzzScenario(const std::uint8_t* data, std::size_t size);
+
+/// The results reader (Google Benchmark JSON).
+int FuzzResults(const std::uint8_t* data, std::size_t size);
+
+/// `compare`'s input: baseline and current results separated by the first
+/// NUL (no NUL: the same text on both sides), compared and rendered.
+int FuzzCompare(const std::uint8_t* data, std::size_t size);
+
+}  // namespace herdbench::fuzz
