@@ -72,7 +72,8 @@ double NloptLsqRootSolver::Objective(unsigned n, const double* x, double* grad,
   try {
     ok = !self->evaluation_failed_ &&
          self->problem_->Evaluate(x, self->h_.data(), J) &&
-         self->h_.allFinite() && (J == nullptr || self->J_.allFinite());
+         self->h_.allFinite() && std::isfinite(self->h_.squaredNorm()) &&
+         (J == nullptr || self->J_.allFinite());
   } catch (...) {
     ok = false;
   }

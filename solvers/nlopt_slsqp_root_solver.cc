@@ -193,9 +193,13 @@ void NloptSlsqpRootSolver::Constraints(unsigned m, double* result, unsigned n,
   double* J = grad != nullptr ? self->J_.data() : nullptr;
   bool ok = false;
   try {
+    // A residual whose norm overflows counts as failed too: SLSQP's
+    // subproblem then loops on infinities without calling back.
     ok = !self->evaluation_failed_ &&
          self->problem_->Evaluate(x, result, J) &&
          nlopt_internal::AllFinite(result, m) &&
+         std::isfinite(Eigen::Map<const Eigen::VectorXd>(result, m)
+                           .squaredNorm()) &&
          (J == nullptr || self->J_.allFinite());
   } catch (...) {
     ok = false;
