@@ -283,6 +283,21 @@ class BenchmarkComparison {
     return true;
   }
 
+  /// The current side's value of a deterministic counter: the worst of its
+  /// repetitions, so that a regressed repetition (or a pooled duplicate of
+  /// the same name) cannot hide behind a good first one.
+  double Worst(const Side& side, const DeterministicMetric& m) const {
+    double worst = kNaN;
+    for (double v : side.Values(m.name)) {
+      if (std::isnan(v)) continue;
+      const bool lower_is_worse = m.direction == Direction::kLowerIsWorse;
+      if (std::isnan(worst) || (lower_is_worse ? v < worst : v > worst)) {
+        worst = v;
+      }
+    }
+    return std::isnan(worst) ? side.First(m.name) : worst;
+  }
+
   void Disagreement(const Side& side, const char* which,
                     const DeterministicMetric& m) {
     const std::vector<double> values = side.Values(m.name);
@@ -294,10 +309,12 @@ class BenchmarkComparison {
       list += (i ? ", " : "") + FormatValue(values[i]);
     }
     if (values.size() > kQuotedValues) list += ", ...";
+    const bool current = &side == &cur_;
     Add(m.name, Gate::kDeterministic, Verdict::kWarning, base_.First(m.name),
-        cur_.Has(m.name) ? cur_.First(m.name) : kNaN,
-        std::string(which) + " repetitions disagree (" + list +
-            "); the first successful one is compared");
+        cur_.Has(m.name) ? Worst(cur_, m) : kNaN,
+        std::string(which) + " repetitions disagree (" + list + "); " +
+            (current ? "the worst one is compared"
+                     : "the first successful one is compared"));
   }
 
   /// NaN handling shared by the gated metrics; true when a row was added.
@@ -322,7 +339,7 @@ class BenchmarkComparison {
     }
     Disagreement(base_, "baseline", m);
     Disagreement(cur_, "current", m);
-    const double b = base_.First(m.name), c = cur_.First(m.name);
+    const double b = base_.First(m.name), c = Worst(cur_, m);
     if (NotANumber(m.name, Gate::kDeterministic, b, c)) return;
     Verdict verdict = Verdict::kUnchanged;
     std::string note;

@@ -225,6 +225,24 @@ TEST(Compare, UsesTheFirstSuccessfulRepetitionAndWarnsOnDisagreement) {
   EXPECT_EQ(status.baseline, "error: flaky");
 }
 
+TEST(Compare, ARegressedCurrentRepetitionIsARegression) {
+  // Current repetitions (or pooled entries of one name without a
+  // repetition_index) that disagree: the worst one is gated, so a
+  // regressed copy cannot pass behind a good first one.
+  const Files f = {ResultsFile(Repetitions(kClosed, 3, "\"k_max_seen\": 7")),
+                   ResultsFile({Repetition(kClosed, 0, 10, "\"k_max_seen\": 7"),
+                                Repetition(kClosed, 1, 10, "\"k_max_seen\": 9"),
+                                Repetition(kClosed, 2, 10, "\"k_max_seen\": 7")})};
+  const ComparisonResult r = Compare(f);
+  EXPECT_TRUE(r.failed());
+  bool regression = false;
+  for (const ComparisonRow& row : RowsFor(r, "k_max_seen")) {
+    regression |= row.verdict == Verdict::kRegression &&
+                  row.current_value == 9.0;
+  }
+  EXPECT_TRUE(regression);
+}
+
 TEST(Compare, CounterMissingInCurrentWarnsNewCounterIsIgnored) {
   const ComparisonResult missing =
       Compare(OneBenchmark("\"k_mean\": 3, \"success\": 1", "\"k_mean\": 3"));
