@@ -119,9 +119,9 @@ void AddSuiteContext(const SuiteConfig& config) {
   benchmark::AddCustomContext("iteration_cap",
                               std::to_string(config.iteration_cap));
   char text[64];
-  std::snprintf(text, sizeof text, "%.17g", config.residual_tolerance);
+  std::snprintf(text, sizeof text, "%g", config.residual_tolerance);
   benchmark::AddCustomContext("residual_tolerance", text);
-  std::snprintf(text, sizeof text, "%.17g", config.step_tolerance);
+  std::snprintf(text, sizeof text, "%g", config.step_tolerance);
   benchmark::AddCustomContext("step_tolerance", text);
   benchmark::AddCustomContext("profiles", "warm-start,library-defaults");
   std::string single;
