@@ -109,4 +109,25 @@ Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
   return traj;
 }
 
+void ForEachRecordedSample(const Trajectory& tr, int every,
+                           const std::function<void(const ClosedLoopSample&)>& fn) {
+  if (every < 1) every = 1;
+  Eigen::VectorXd x, u, r;
+  for (int k = 0; k <= tr.steps; ++k) {
+    if (k % every != 0 && k != tr.steps) continue;
+    x = tr.evaders.col(k);
+    u = tr.herders.col(k);
+    r = tr.reference.col(k);
+    ClosedLoopSample sample;
+    sample.k = k;
+    sample.t = tr.t[k];
+    sample.x = &x;
+    sample.u = &u;
+    sample.reference = &r;
+    sample.report = k < tr.steps ? &tr.reports[k] : nullptr;
+    sample.non_finite_end = k == tr.steps && tr.non_finite_state;
+    fn(sample);
+  }
+}
+
 }  // namespace herdbench

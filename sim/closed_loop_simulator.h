@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "control/controller.h"
 #include "models/herd.h"
@@ -46,7 +47,8 @@ struct ClosedLoopOutcome {
   bool non_finite_state = false;
 };
 
-/// The closed loop of DESIGN §2, step for step. At sample k (x_k, u_k, t_k):
+/// The closed loop of the reference protocol (docs/mathematics.md §7), step
+/// for step. At sample k (x_k, u_k, t_k):
 ///   1. v_k = controller.Compute(x_k, u_k, t_k); the sample is handed to
 ///      the observer;
 ///   2. x_{k+1} = x_k + T sat(f_plant(x_k, u_k)) — the plant's own herd,
@@ -70,5 +72,11 @@ Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
                               const Eigen::VectorXd& x0,
                               const Eigen::VectorXd& u0,
                               const SimulationSettings& settings);
+
+/// Feeds the columns of a recorded trajectory to `fn` as the samples a run
+/// gives its observer: every `every`-th column (every >= 1) and the final
+/// one, in order. The pointers in a sample are valid during the call only.
+void ForEachRecordedSample(const Trajectory& trajectory, int every,
+                           const std::function<void(const ClosedLoopSample&)>& fn);
 
 }  // namespace herdbench

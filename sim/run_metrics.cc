@@ -100,20 +100,9 @@ RunMetrics ComputeRunMetrics(const Trajectory& tr, double success_radius,
                              double settle_threshold, int error_at_every_s) {
   RunMetricsAccumulator accumulator(tr.sample_time, success_radius, settle_threshold,
                                     error_at_every_s);
-  Eigen::VectorXd x, u, r;
-  for (int k = 0; k <= tr.steps; ++k) {
-    x = tr.evaders.col(k);
-    u = tr.herders.col(k);
-    r = tr.reference.col(k);
-    ClosedLoopSample sample;
-    sample.k = k;
-    sample.t = tr.t[k];
-    sample.x = &x;
-    sample.u = &u;
-    sample.reference = &r;
-    sample.report = k < tr.steps ? &tr.reports[k] : nullptr;
+  ForEachRecordedSample(tr, 1, [&](const ClosedLoopSample& sample) {
     accumulator.OnSample(sample);
-  }
+  });
   ClosedLoopOutcome outcome;
   outcome.steps = tr.steps;
   outcome.non_finite_state = tr.non_finite_state;

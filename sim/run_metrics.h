@@ -10,7 +10,7 @@
 
 namespace herdbench {
 
-/// The per-run metrics of DESIGN §5 (summary.json).
+/// The per-run metrics of docs/contracts.md (Metrics; summary.json).
 struct RunMetrics {
   int steps = 0;                  ///< samples run
   std::vector<double> final_p;    ///< evader positions at the end

@@ -194,22 +194,9 @@ std::string FormatTrajectoryCsv(const Trajectory& tr, const CsvFormat& format) {
   const int every = format.every < 1 ? 1 : format.every;
   std::string out = TrajectoryCsvHeader(tr.num_evaders, tr.num_herders);
   out.reserve(out.size() * 4 * (tr.steps / every + 2));
-  Eigen::VectorXd x, u, r;
-  for (int k = 0; k <= tr.steps; ++k) {
-    if (k % every != 0 && k != tr.steps) continue;
-    x = tr.evaders.col(k);
-    u = tr.herders.col(k);
-    r = tr.reference.col(k);
-    ClosedLoopSample sample;
-    sample.k = k;
-    sample.t = tr.t[k];
-    sample.x = &x;
-    sample.u = &u;
-    sample.reference = &r;
-    sample.report = k < tr.steps ? &tr.reports[k] : nullptr;
-    sample.non_finite_end = k == tr.steps && tr.non_finite_state;
+  ForEachRecordedSample(tr, every, [&](const ClosedLoopSample& sample) {
     AppendTrajectoryCsvRow(out, sample, format.significant_digits);
-  }
+  });
   return out;
 }
 
@@ -434,21 +421,9 @@ void RunOutputWriter::Commit(const std::string& summary_json) {
 void WriteRunOutputs(const std::string& directory, const Scenario& s, const ExperimentResult& r) {
   const Trajectory& tr = r.trajectory;
   RunOutputWriter writer(directory, tr.num_evaders, tr.num_herders);
-  Eigen::VectorXd x, u, ref;
-  for (int k = 0; k <= tr.steps; ++k) {
-    x = tr.evaders.col(k);
-    u = tr.herders.col(k);
-    ref = tr.reference.col(k);
-    ClosedLoopSample sample;
-    sample.k = k;
-    sample.t = tr.t[k];
-    sample.x = &x;
-    sample.u = &u;
-    sample.reference = &ref;
-    sample.report = k < tr.steps ? &tr.reports[k] : nullptr;
-    sample.non_finite_end = k == tr.steps && tr.non_finite_state;
+  ForEachRecordedSample(tr, 1, [&](const ClosedLoopSample& sample) {
     writer.OnSample(sample);
-  }
+  });
   writer.Commit(FormatSummaryJson(s, r));
 }
 

@@ -10,7 +10,7 @@
 
 namespace herdbench {
 
-/// trajectory.csv (DESIGN §4): a header row, then one row per sample k with
+/// trajectory.csv (docs/contracts.md): a header row, then one row per sample k with
 /// t, p{j}_x, p{j}_y, h{i}_x, h{i}_y, r{j}_x, r{j}_y, iterations, residual,
 /// solve_time_s, status; numbers with 17 significant digits. A last row
 /// holds the final state after the last update, with status "end" (or
@@ -38,7 +38,7 @@ struct RunIdentity {
   std::string solver_name, solver_library, integrator;
 };
 
-/// summary.json (DESIGN §4) with every listed key, plus seed, jacobian,
+/// summary.json (docs/contracts.md) with every listed key, plus seed, jacobian,
 /// solver_library, status_counts, run_status and herdbench_commit.
 std::string FormatSummaryJson(const Scenario& scenario, const RunMetrics& metrics,
                               const RunIdentity& identity);

@@ -34,7 +34,7 @@ struct ScenarioReference {
   std::vector<WaypointReference::Waypoint> waypoints;  ///< waypoints
 };
 
-/// Controller settings (DESIGN §1, §3).
+/// Controller settings (docs/mathematics.md §4-§5; fields in docs/scenarios.md).
 struct ScenarioController {
   std::string design = "implicit";  ///< implicit | explicit
   double k_f = 0.25;                ///< K_f (times I)
