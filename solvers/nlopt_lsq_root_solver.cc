@@ -101,14 +101,7 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
   tests_.Begin();
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
-  if (box_half_width_ > 0) {
-    for (int j = 0; j < u.size(); ++j) {
-      lower_[j] = u[j] - box_half_width_;
-      upper_[j] = u[j] + box_half_width_;
-    }
-    opt_->set_lower_bounds(lower_);
-    opt_->set_upper_bounds(upper_);
-  }
+  nlopt_internal::SetBoxAround(*opt_, u, box_half_width_, lower_, upper_);
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
   nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_,

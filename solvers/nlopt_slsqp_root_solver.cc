@@ -77,6 +77,18 @@ bool AllFinite(const double* values, long count) {
   return true;
 }
 
+void SetBoxAround(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
+                  double half_width,
+                  std::vector<double>& lower, std::vector<double>& upper) {
+  if (!(half_width > 0)) return;
+  for (int j = 0; j < u.size(); ++j) {
+    lower[j] = u[j] - half_width;
+    upper[j] = u[j] + half_width;
+  }
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+}
+
 void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
                  const std::vector<double>& x_out,
                  const Eigen::VectorXd& last_good,
@@ -232,14 +244,7 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
   anchor_ = u;
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
-  if (box_half_width_ > 0) {
-    for (int j = 0; j < u.size(); ++j) {
-      lower_[j] = u[j] - box_half_width_;
-      upper_[j] = u[j] + box_half_width_;
-    }
-    opt_->set_lower_bounds(lower_);
-    opt_->set_upper_bounds(upper_);
-  }
+  nlopt_internal::SetBoxAround(*opt_, u, box_half_width_, lower_, upper_);
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
   nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_,

@@ -99,6 +99,12 @@ class CallbackTests {
   Eigen::VectorXd stop_point_;
 };
 
+/// Bounds u +- half_width on every component (nothing when half_width is
+/// 0); lower and upper are the caller's n-sized buffers.
+void SetBoxAround(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
+                  double half_width,
+                  std::vector<double>& lower, std::vector<double>& upper);
+
 /// Fills report and u after an NLopt solve that used CallbackTests.
 void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
                  const std::vector<double>& x, const Eigen::VectorXd& last_good,
