@@ -60,6 +60,8 @@ add_executable(herdbench
   cli_report.cc
   cli_compare.cc
   cli_baseline.cc
+  cli_montecarlo.cc
+  cli_scenario_flags.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
 

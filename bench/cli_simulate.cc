@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "bench/cli_commands.h"
+#include "bench/cli_scenario_flags.h"
 #include "sim/atomic_file.h"
 #include "sim/experiment.h"
 #include "sim/run_outputs.h"
@@ -15,8 +16,7 @@ namespace {
 
 struct SimulateArgs {
   std::string scenario;
-  std::string controller, solver, integrator, jacobian;
-  std::vector<std::string> sets;
+  ScenarioFlags flags;
   std::string out;
 };
 
@@ -47,36 +47,12 @@ Command AddSimulateCommand(CLI::App& app) {
                   "scenario file, or a name under scenarios/ such as "
                   "paper/table1-inverse")
       ->required();
-  cmd->add_option("--controller", args->controller,
-                  "design: implicit or explicit (default: the scenario's)");
-  cmd->add_option("--solver", args->solver,
-                  "root solver of the implicit design (see `herdbench list`)");
-  cmd->add_option("--integrator", args->integrator,
-                  "explicit design integrator: euler, rk4 or adaptive");
-  cmd->add_option("--jacobian", args->jacobian,
-                  "Jacobians: analytic, numeric or autodiff");
-  cmd->add_option("--set", args->sets,
-                  "override a scenario field by dotted path, e.g. --set T=0.1 "
-                  "--set solver.k_max=10000 (repeatable)");
+  args->flags.AddTo(cmd);
   cmd->add_option("--out", args->out,
                   "output folder (default: out/<scenario>/<design>-<solver or "
                   "integrator>)");
-  CLI::Option* controller = cmd->get_option("--controller");
-  CLI::Option* solver = cmd->get_option("--solver");
-  CLI::Option* integrator = cmd->get_option("--integrator");
-  CLI::Option* jacobian = cmd->get_option("--jacobian");
-  return [args, controller, solver, integrator, jacobian]() {
-    std::vector<ScenarioOverride> overrides;
-    // A flag given with an empty value ("--solver ''") is applied too, so
-    // validation reports it rather than silently using the file's value.
-    auto flag = [&](const CLI::Option* option, const std::string& value, const char* path) {
-      if (option->count() > 0) overrides.push_back({path, value.empty() ? "''" : value});
-    };
-    flag(controller, args->controller, "controller.design");
-    flag(solver, args->solver, "solver.name");
-    flag(integrator, args->integrator, "controller.integrator");
-    flag(jacobian, args->jacobian, "controller.jacobian");
-    for (const std::string& s : args->sets) overrides.push_back(ParseOverride(s));
+  return [args]() {
+    const std::vector<ScenarioOverride> overrides = args->flags.Overrides();
     const std::string path = ResolveScenarioPath(args->scenario);
     const Scenario scenario = LoadScenario(path, overrides);
     const bool is_explicit = scenario.controller.design == "explicit";

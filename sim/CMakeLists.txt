@@ -3,12 +3,16 @@ add_library(herdbench_sim
   atomic_file.cc
   closed_loop_simulator.cc
   experiment.cc
+  monte_carlo.cc
+  monte_carlo_aggregate.cc
+  monte_carlo_file.cc
   run_metrics.cc
   run_outputs.cc
   scenario.cc
   scenario_file.cc
   text_safety.cc
   trajectory.cc
+  worker_processes.cc
 )
 target_link_libraries(herdbench_sim PUBLIC herdbench_control
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
