@@ -26,6 +26,23 @@ inline std::string Replay(const std::string& scenario,
   return "replay/" + scenario + "/" + solver + "/" + profile;
 }
 
+/// montecarlo/<scenario>/implicit/<solver>/<profile>: Monte Carlo closed
+/// loops with the comparison's protocol at T = 10 ms.
+inline std::string MonteCarloImplicit(const std::string& scenario,
+                                      const std::string& solver,
+                                      const std::string& profile) {
+  return "montecarlo/" + scenario + "/implicit/" + solver + "/" + profile;
+}
+
+/// montecarlo/<scenario>/explicit/<integrator>.
+inline std::string MonteCarloExplicit(const std::string& scenario,
+                                      const std::string& integrator) {
+  return "montecarlo/" + scenario + "/explicit/" + integrator;
+}
+
+/// The explicit design's integrators in report order.
+inline const char* const kIntegrators[] = {"euler", "rk4", "adaptive"};
+
 /// Counter prefix of the share of solves each stopping test ended
 /// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).
 inline const char kStoppedByPrefix[] = "stopped_by:";

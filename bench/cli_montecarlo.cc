@@ -98,8 +98,9 @@ int Run(const MonteCarloArgs& args) {
   WriteFileAtomically(
       path, FormatMonteCarloJson(scenario, overrides, settings, result));
   const MonteCarloAggregate a = AggregateMonteCarlo(result.rows);
-  std::fprintf(stderr, "herdbench montecarlo: %d runs in %.0f s\n", a.runs,
-               elapsed());
+  std::fprintf(stderr,
+               "herdbench montecarlo: %d runs in %.0f s (%.3g CPU s per run)\n",
+               a.runs, elapsed(), result.cpu_seconds / a.runs);
   std::printf(
       "%s: %s success %d/%d = %s (95 %% Wilson interval %s-%s) median "
       "final_error_max=%s settling=%s k_mean=%s -> %s\n",

@@ -1,5 +1,7 @@
 #include "sim/monte_carlo.h"
 
+#include <sys/resource.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -92,6 +94,19 @@ MonteCarloRow DecodeRow(const std::string& text) {
     throw WorkerError("malformed result from a worker: '" + text + "'");
   }
   return r;
+}
+
+/// CPU seconds used so far by this process and its reaped children.
+double CpuSeconds() {
+  double total = 0.0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage usage{};
+    if (::getrusage(who, &usage) != 0) continue;
+    for (const timeval& tv : {usage.ru_utime, usage.ru_stime}) {
+      total += static_cast<double>(tv.tv_sec) + 1e-6 * tv.tv_usec;
+    }
+  }
+  return total;
 }
 
 }  // namespace
@@ -205,6 +220,7 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
   const MonteCarloRunRange range = ShardRunRange(settings.runs, settings.shard);
   result.rows.resize(static_cast<std::size_t>(range.size()));
   int done = 0;
+  const double cpu_start = CpuSeconds();
   RunTasksInWorkerProcesses(
       range.size(), jobs,
       [&](int task) {
@@ -221,6 +237,7 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
         ++done;
         if (progress) progress(row, done, range.size());
       });
+  result.cpu_seconds = CpuSeconds() - cpu_start;
   return result;
 }
 

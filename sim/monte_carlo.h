@@ -89,6 +89,10 @@ MonteCarloRow RunMonteCarloRun(const Scenario& scenario, double perturb,
 struct MonteCarloResult {
   std::vector<MonteCarloRow> rows;  ///< the shard's runs, in run order
   std::string solver_name, solver_library, integrator;  ///< as Experiment
+  /// CPU time (user + system, s) of the runs: this process and its worker
+  /// processes. A timing, unlike the rows it does not depend on the load of
+  /// the machine much, so it measures a run's cost.
+  double cpu_seconds = 0.0;
 };
 
 /// Called in the calling process after each finished run: the row, how many

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,12 +132,17 @@ class WorkerSet {
         ::close(to[1]);
         throw WorkerError(Reason("pipe"));
       }
+      const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) {
         for (int fd : {to[0], to[1], from[0], from[1]}) ::close(fd);
         throw WorkerError(Reason("fork"));
       }
       if (pid == 0) {
+        // A worker never outlives the process that started it (killed,
+        // interrupted): the kernel ends it with SIGKILL then.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(1);
         ::close(to[1]);
         ::close(from[0]);
         // Only its own pipes: the others' ends would hide their EOFs.

@@ -36,6 +36,7 @@ SuiteConfig DefaultSuiteConfig(bool quick) {
   c.min_time = quick ? 0.05 : 0.2;
   c.iteration_cap = 1000;
   c.solvers = RegisteredSolverNames();
+  c.montecarlo_runs = quick ? 10 : 100;
   return c;
 }
 
@@ -46,6 +47,7 @@ int RegisterSuite(const SuiteConfig& config) {
   count += RegisterJacobianBenchmarks(config);
   count += RegisterScalingBenchmarks(config);
   count += RegisterDirectCallBenchmarks(config);
+  count += RegisterMonteCarloBenchmarks(config);
   return count;
 }
 
@@ -140,6 +142,20 @@ void AddSuiteContext(const SuiteConfig& config) {
     }
   }
   benchmark::AddCustomContext("solvers", solvers);
+  benchmark::AddCustomContext("montecarlo_runs",
+                              std::to_string(config.montecarlo_runs));
+  std::snprintf(text, sizeof text, "%g", config.montecarlo_perturb);
+  benchmark::AddCustomContext("montecarlo_perturb", text);
+  benchmark::AddCustomContext("montecarlo_seed",
+                              std::to_string(config.montecarlo_seed));
+  std::string reduced;
+  for (const SuiteConfig::MonteCarloRunCount& c :
+       config.montecarlo_reduced_runs) {
+    reduced += (reduced.empty() ? "" : ",") + std::string(c.scenario) + "/" +
+               c.solver + "/" + c.profile + ":" +
+               std::to_string(config.quick ? c.quick_runs : c.full_runs);
+  }
+  benchmark::AddCustomContext("montecarlo_reduced_runs", reduced);
 }
 
 }  // namespace herdbench::bench

@@ -25,6 +25,11 @@
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
+//   montecarlo/<scenario>/implicit/<solver>/<profile>,
+//   montecarlo/<scenario>/explicit/<integrator>
+//       N closed-loop runs from perturbed initial positions (Table II's
+//       protocol at T = 10 ms; explicit runs as the scenario file says):
+//       success rate with its Wilson interval, medians.
 //
 // <scenario> is the scenario's file stem (e.g. table1-inverse). Counters are
 // in SI units (seconds, metres); every benchmark of a family reports the same
@@ -64,6 +69,45 @@ struct SuiteConfig {
   /// deterministic counters are the same in every repetition.
   std::vector<std::string> single_repetition_solvers = {"ipopt"};
 
+  /// montecarlo/: runs per benchmark (100 full, 10 quick), the radius of
+  /// the initial-position perturbation (m), the experiment's seed and the
+  /// worker processes (0: one per CPU).
+  int montecarlo_runs = 100;
+  double montecarlo_perturb = 0.3;
+  unsigned long long montecarlo_seed = 1;
+  int montecarlo_jobs = 0;
+  /// Fewer Monte Carlo runs where one closed-loop run takes over a second
+  /// (the comparison's protocol, T = 10 ms, committed full run): a fixed
+  /// table, so the run count never depends on timing. quick_runs = 0: not
+  /// run in --quick (reported as skipped).
+  struct MonteCarloRunCount {
+    const char* scenario;  ///< file stem
+    const char* solver;
+    const char* profile;
+    int full_runs, quick_runs;
+  };
+  std::vector<MonteCarloRunCount> montecarlo_reduced_runs = {
+      {"table1-inverse", "ipopt", "warm-start", 10, 2},        // 7 s a run
+      {"table1-inverse", "ipopt", "library-defaults", 2, 0},   // 190 s
+      {"table1-exponential", "ipopt", "warm-start", 4, 0},     // 50 s
+      {"table1-exponential", "ipopt", "library-defaults", 2, 0},  // 90 s
+      {"table1-exponential", "nlopt-slsqp", "warm-start", 20, 4},  // 3 s
+      {"table1-exponential", "nlopt-lsq", "library-defaults", 20, 4},
+      {"table1-exponential", "kinsol", "warm-start", 20, 4},
+      {"table1-exponential", "kinsol", "library-defaults", 20, 4},
+  };
+  /// Runs of montecarlo/<scenario>/implicit/<solver>/<profile> (explicit
+  /// runs: solver = the integrator, profile "").
+  int MonteCarloRunsOf(const std::string& scenario, const std::string& solver,
+                       const std::string& profile) const {
+    for (const MonteCarloRunCount& c : montecarlo_reduced_runs) {
+      if (scenario == c.scenario && solver == c.solver && profile == c.profile) {
+        return quick ? c.quick_runs : c.full_runs;
+      }
+    }
+    return montecarlo_runs;
+  }
+
   /// Repetitions of a closed-loop or replay benchmark of `solver`.
   int RepetitionsOf(const std::string& solver, int repetitions) const {
     for (const std::string& slow : single_repetition_solvers) {
@@ -85,6 +129,7 @@ int RegisterReplayBenchmarks(const SuiteConfig& config);
 int RegisterJacobianBenchmarks(const SuiteConfig& config);
 int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+int RegisterMonteCarloBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,

@@ -19,6 +19,7 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
+#include "bench/suite/comparison_overrides.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "sim/experiment.h"
@@ -98,13 +99,6 @@ void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
   state.SetLabel(result.solver_library);
 }
 
-/// Shortest text that parses back to the same double ("0.01").
-std::string FormatSeconds(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.15g", seconds);
-  return text;
-}
-
 int Register(const std::string& name, ClosedLoopCase c, int repetitions) {
   benchmark::RegisterBenchmark(name.c_str(), RunClosedLoop, std::move(c))
       ->Iterations(1)
@@ -120,25 +114,13 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
   const std::string cap = std::to_string(config.iteration_cap);
   // Table II: both Table I scenarios, implicit, T in {10, 100, 500} ms,
   // every backend under each settings profile.
-  char tol[32], eps[32];
-  std::snprintf(tol, sizeof tol, "%.17g", config.residual_tolerance);
-  std::snprintf(eps, sizeof eps, "%.17g", config.step_tolerance);
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     for (const std::string& solver : config.solvers) {
       for (const char* profile : bench_names::kProfiles) {
         for (double T : {0.01, 0.1, 0.5}) {
           const int T_ms = static_cast<int>(std::lround(T * 1000));
-          std::vector<ScenarioOverride> overrides = {
-              {"controller.design", "implicit"},
-              {"solver.name", solver},
-              {"solver.profile", profile},
-              {"solver.k_max", cap},
-              {"solver.residual_tolerance", tol},
-              {"solver.step_tolerance", eps},
-              {"T", FormatSeconds(T)}};
-          if (solver == "lm") {
-            overrides.push_back({"solver.options.lm.stop_on_residual", "true"});
-          }
+          const std::vector<ScenarioOverride> overrides =
+              ComparisonOverrides(config, solver, profile, T);
           count += Register(
               bench_names::TableII(stem, solver, profile, T_ms),
               {std::string("paper/") + stem, overrides},

@@ -1,0 +1,158 @@
+// montecarlo/...: one iteration = a whole Monte Carlo experiment, N
+// closed-loop runs of a Table I scenario from initial positions perturbed
+// uniformly in a disc of SuiteConfig::montecarlo_perturb metres, seeded per
+// run (sim/monte_carlo.h), in worker processes.
+//
+// montecarlo/<scenario>/implicit/<solver>/<profile>: Table II's protocol at
+// T = 10 ms (ComparisonOverrides). montecarlo/<scenario>/explicit/
+// <integrator>: the scenario file as written, as closed_loop/'s explicit
+// runs. N = SuiteConfig::MonteCarloRunsOf (a fixed table: 100 full, 10
+// quick, fewer for the slow backends; 0 = skipped in this mode).
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench/benchmark_names.h"
+#include "bench/suite/benchmark_suite.h"
+#include "bench/suite/comparison_overrides.h"
+#include "bench/suite/problem_sets.h"
+#include "sim/monte_carlo.h"
+#include "sim/monte_carlo_aggregate.h"
+#include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
+
+namespace herdbench::bench {
+namespace {
+
+struct MonteCarloCase {
+  std::string scenario_path;  // e.g. paper/table1-inverse
+  std::vector<ScenarioOverride> overrides;
+  MonteCarloSettings settings;
+  int jobs = 1;
+  std::string skip_reason;  // non-empty: not run in this mode
+};
+
+/// A median, or -1 when there is none (a NaN would not be JSON).
+double OrMinusOne(const std::optional<double>& v) {
+  return v ? *v : -1.0;
+}
+
+void SetCounters(benchmark::State& state, const Scenario& s,
+                 const MonteCarloCase& c, const MonteCarloAggregate& a,
+                 double cpu_seconds) {
+  auto& k = state.counters;
+  k["runs"] = a.runs;
+  k["successes"] = a.successes;
+  k["success_rate"] = a.success_rate;
+  k["success_ci_low"] = a.success_ci95.low;
+  k["success_ci_high"] = a.success_ci95.high;
+  k["settled_runs"] = a.settled_runs;
+  k["median_final_error_max"] = OrMinusOne(a.median_final_error_max);
+  k["median_settling_time"] = OrMinusOne(a.median_settling_time_s);
+  k["median_k_mean"] = OrMinusOne(a.median_k_mean);
+  k["median_eta_mean"] = OrMinusOne(a.median_eta_mean);
+  k["median_tau_mean"] = OrMinusOne(a.median_tau_mean_s);
+  k["perturb"] = c.settings.perturb;
+  // CPU seconds of one run (mean; all worker processes): the cost of a run,
+  // little affected by other load on the machine.
+  k["cpu_time_per_run"] = a.runs > 0 ? cpu_seconds / a.runs : 0.0;
+  k["T"] = s.T;
+}
+
+void RunMonteCarloBenchmark(benchmark::State& state, const MonteCarloCase& c) {
+  if (!c.skip_reason.empty()) {
+    state.SkipWithError(c.skip_reason.c_str());
+    return;
+  }
+  Scenario scenario;
+  try {
+    scenario = LoadScenario(ResolveScenarioPath(c.scenario_path), c.overrides);
+    if (scenario.controller.design == "implicit") {
+      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
+      const std::string reason = CannotRunReason(
+          *solver, scenario.num_evaders(), scenario.num_herders());
+      if (!reason.empty()) {
+        state.SkipWithError(reason.c_str());
+        return;
+      }
+    }
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  MonteCarloResult result;
+  for (auto _ : state) {
+    try {
+      result = RunMonteCarlo(scenario, c.settings, c.jobs);
+    } catch (const std::exception& e) {
+      // A worker that crashed or a scenario that does not build: an
+      // infrastructure failure, not a solver result.
+      state.SkipWithError(e.what());
+      break;
+    }
+  }
+  if (state.error_occurred()) return;
+  SetCounters(state, scenario, c, AggregateMonteCarlo(result.rows),
+              result.cpu_seconds);
+  state.SetLabel(result.solver_library);
+}
+
+int Register(const std::string& name, MonteCarloCase c) {
+  benchmark::RegisterBenchmark(name.c_str(), RunMonteCarloBenchmark,
+                               std::move(c))
+      ->Iterations(1)
+      ->Repetitions(1)
+      ->Unit(benchmark::kMillisecond);
+  return 1;
+}
+
+MonteCarloCase MakeCase(const SuiteConfig& config, const std::string& stem,
+                        std::vector<ScenarioOverride> overrides, int runs) {
+  MonteCarloCase c;
+  c.scenario_path = "paper/" + stem;
+  c.overrides = std::move(overrides);
+  c.settings.runs = runs;
+  c.settings.seed = config.montecarlo_seed;
+  c.settings.perturb = config.montecarlo_perturb;
+  c.jobs = config.montecarlo_jobs > 0 ? config.montecarlo_jobs
+                                      : DefaultMonteCarloJobs();
+  if (runs <= 0) {
+    c.settings.runs = 1;  // never run; keeps the settings valid
+    c.skip_reason =
+        std::string("not run in --") + (config.quick ? "quick" : "full") +
+        " mode: one closed-loop run of this backend takes tens of seconds "
+        "or more (SuiteConfig::montecarlo_reduced_runs)";
+  }
+  return c;
+}
+
+}  // namespace
+
+int RegisterMonteCarloBenchmarks(const SuiteConfig& config) {
+  int count = 0;
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    for (const std::string& solver : config.solvers) {
+      for (const char* profile : bench_names::kProfiles) {
+        count += Register(
+            bench_names::MonteCarloImplicit(stem, solver, profile),
+            MakeCase(config, stem,
+                     ComparisonOverrides(config, solver, profile, 0.01),
+                     config.MonteCarloRunsOf(stem, solver, profile)));
+      }
+    }
+    for (const char* integrator : bench_names::kIntegrators) {
+      count +=
+          Register(bench_names::MonteCarloExplicit(stem, integrator),
+                   MakeCase(config, stem,
+                            {{"controller.design", "explicit"},
+                             {"controller.integrator", integrator}},
+                            config.MonteCarloRunsOf(stem, integrator, "")));
+    }
+  }
+  return count;
+}
+
+}  // namespace herdbench::bench
