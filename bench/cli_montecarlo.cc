@@ -1,14 +1,17 @@
 // `herdbench montecarlo SCENARIO --runs N --seed S ... --out DIR`: N
 // closed-loop runs of a scenario from perturbed initial positions, in worker
 // processes, written to DIR/montecarlo.json (docs/contracts.md).
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "bench/cli_commands.h"
 #include "bench/cli_scenario_flags.h"
 #include "sim/atomic_file.h"
+#include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 #include "sim/monte_carlo_file.h"
 #include "sim/scenario_file.h"
@@ -20,7 +23,7 @@ namespace {
 struct MonteCarloArgs {
   std::string scenario;
   int runs = 0;
-  std::uint64_t seed = 0;
+  std::string seed;
   double perturb = 0.3;
   std::string shard = "1/1";
   int jobs = DefaultMonteCarloJobs();
@@ -41,10 +44,26 @@ std::string OptionalNumber(const std::optional<double>& v, const char* unit,
   return *unit != '\0' ? Number(*v) + " " + unit : Number(*v);
 }
 
+/// A whole number 0 <= seed < 2^64, digits only (CLI11 would wrap "-1").
+std::uint64_t ParseSeed(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long value =
+      digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE) {
+    throw MonteCarloError(
+        "--seed: expected a whole number from 0 to 18446744073709551615, got "
+        "'" +
+        Excerpt(text, 40) + "'");
+  }
+  return value;
+}
+
 int Run(const MonteCarloArgs& args) {
   MonteCarloSettings settings;
   settings.runs = args.runs;
-  settings.seed = args.seed;
+  settings.seed = ParseSeed(args.seed);
   settings.perturb = args.perturb;
   settings.shard = ParseMonteCarloShard(args.shard);
   ValidateMonteCarloSettings(settings);
@@ -60,8 +79,8 @@ int Run(const MonteCarloArgs& args) {
       scenario.controller.design + "/" +
       (is_explicit ? scenario.controller.integrator : scenario.solver.name);
   // Everything that can be refused is refused before the runs: the settings
-  // above, the scenario and solver options (RunMonteCarlo builds it first),
-  // the output folder here.
+  // above, the scenario and its solver options (Build), the output folder.
+  Experiment::Build(scenario);
   PrepareOutputDirectory(args.out);
   const std::string path = args.out + "/montecarlo.json";
 

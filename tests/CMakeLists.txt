@@ -27,7 +27,7 @@ endfunction()
 herdbench_add_test_folder(models)
 herdbench_add_test_folder(solvers)
 herdbench_add_test_folder(control)
-herdbench_add_test_folder(sim)
+herdbench_add_test_folder(sim nlohmann_json::nlohmann_json)
 herdbench_add_test_folder(cli nlohmann_json::nlohmann_json)
 if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.

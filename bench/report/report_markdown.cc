@@ -271,6 +271,83 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
   return out + "\n";
 }
 
+/// "0.62 [0.52, 0.71]": a success rate with its 95 % Wilson interval.
+std::string RateWithInterval(const BenchmarkSummary& s) {
+  return Num(s.Get("success_rate")) + " [" + Num(s.Get("success_ci_low")) +
+         ", " + Num(s.Get("success_ci_high")) + "]";
+}
+
+/// A median counter (-1 = none: never settled, or no finite value).
+std::string Median(double v, double scale = 1.0) {
+  if (std::isnan(v)) return "n/a";
+  if (v < 0) return "—";
+  return Num(v * scale);
+}
+
+std::string MonteCarloSuccess(const ResultsIndex& index) {
+  std::string out = "## Closed-loop success rate\n\n";
+  if (index.WithPrefix("montecarlo/").empty()) {
+    return out + "No Monte Carlo benchmarks in this file.\n\n";
+  }
+  const auto& r = index.results();
+  out +=
+      "One closed-loop run is chaotic, so the verdict is a rate: each row is "
+      "N closed-loop runs of the scenario from initial positions moved "
+      "uniformly within a disc of " +
+      r.Context("montecarlo_perturb", "?") +
+      " m (every evader and herder independently, run i seeded from (" +
+      r.Context("montecarlo_seed", "?") +
+      ", i)). Implicit rows use Table II's protocol at T = 10 ms (same "
+      "tolerances, k_max removed, same cap), explicit rows the scenario file "
+      "as written. Success = every evader within 5 cm of its target at the "
+      "end of the run; the interval is the 95 % Wilson score interval, which "
+      "stays honest for small N and for rates of 0 or 1. Medians are over "
+      "the N runs: settling counts a run that never settles as later than "
+      "any that does (— when at least half never settle); τ̄ is each run's "
+      "mean solve time. N = " +
+      r.Context("montecarlo_runs", "?") +
+      " per row, fewer for the backends whose one run costs seconds (a fixed "
+      "table: " +
+      r.Context("montecarlo_reduced_runs", "none") +
+      "). CPU per run: user + system time of one run, which measures its "
+      "cost even on a loaded machine.\n\n";
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    out += "### " + ScenarioTitle(stem) + "\n\n";
+    out += Header({"design", "method", "profile", "N", "successes",
+                   "success rate [95 % interval]", "median final error max (m)",
+                   "median settling (s)", "median k̄", "median τ̄ (µs)",
+                   "CPU per run (s)"});
+    auto row = [&](const std::string& design, const std::string& method,
+                   const std::string& profile, const std::string& name) {
+      const BenchmarkSummary& s = index.Get(name);
+      if (!s.ok) {
+        out += Row({design, "`" + method + "`", profile, NotRun(s), "", "", "",
+                    "", "", "", ""});
+        return;
+      }
+      out += Row({design, "`" + method + "`", profile, Int(s.Get("runs")),
+                  Int(s.Get("successes")), RateWithInterval(s),
+                  Median(s.Get("median_final_error_max")),
+                  Median(s.Get("median_settling_time")),
+                  Median(s.Get("median_k_mean")),
+                  Median(s.Get("median_tau_mean"), 1e6),
+                  Num(s.Get("cpu_time_per_run"))});
+    };
+    for (const std::string& solver : index.solvers()) {
+      for (const std::string& profile : Profiles()) {
+        row("implicit", solver, profile,
+            bench_names::MonteCarloImplicit(stem, solver, profile));
+      }
+    }
+    for (const char* integrator : bench_names::kIntegrators) {
+      row("explicit", integrator, "—",
+          bench_names::MonteCarloExplicit(stem, integrator));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::string Replay(const ResultsIndex& index) {
   std::string out = "## Replay: solve speed and reliability on identical inputs\n\n";
   out +=
@@ -481,24 +558,62 @@ std::string Goals(const ResultsIndex& index) {
     if (value <= goal) return std::string("met");
     return "missed by " + Ratio(value / goal);
   };
-  // Best backend on table1-inverse, T = 10 ms.
-  double best = kNaN;
-  std::string best_name;
+  // Best backend on table1-inverse, T = 10 ms, among those that herd
+  // reliably: a Monte Carlo success rate of at least 90 % when the file has
+  // the Monte Carlo family, else (older files) the one Table II run.
+  const bool rates = !index.WithPrefix("montecarlo/").empty();
+  constexpr double kReliable = 0.9;
+  double best = kNaN, best_rate = kNaN;
+  std::string best_name, best_rate_name;
   for (const std::string& solver : index.solvers()) {
     for (const std::string& profile : Profiles()) {
       const BenchmarkSummary& s =
           index.Get(TableIIName("table1-inverse", solver, profile, 10));
-      if (!s.ok || s.Get("success") != 1) continue;
+      const std::string name = "`" + solver + "`, " + profile;
+      bool reliable = s.ok && s.Get("success") == 1;
+      if (rates) {
+        const BenchmarkSummary& mc = index.Get(
+            bench_names::MonteCarloImplicit("table1-inverse", solver, profile));
+        const double rate = mc.ok ? mc.Get("success_rate") : kNaN;
+        if (!std::isnan(rate) && (std::isnan(best_rate) || rate > best_rate)) {
+          best_rate = rate;
+          best_rate_name = name + ": " + RateWithInterval(mc) +
+                           ", N = " + Int(mc.Get("runs"));
+        }
+        reliable = s.ok && rate >= kReliable;
+      }
+      if (!reliable) continue;
       const double tau = s.Get("tau_mean");
       if (std::isnan(best) || tau < best) {
         best = tau;
-        best_name = "`" + solver + "`, " + profile;
+        best_name = name;
       }
     }
   }
-  out += Row({"best backend τ̄ ≤ 5 µs (table1-inverse, T = 10 ms, successful runs)",
-              std::isnan(best) ? "n/a" : Us(best) + " µs (" + best_name + ")",
-              verdict(best, 5e-6)});
+  if (rates) {
+    std::string measured, verdict_text;
+    if (!std::isnan(best)) {
+      measured = Us(best) + " µs (" + best_name + ")";
+      verdict_text = verdict(best, 5e-6);
+    } else {
+      measured =
+          "no backend herds reliably (best rate " +
+          (best_rate_name.empty() ? std::string("n/a") : best_rate_name) + ")";
+      verdict_text = std::isnan(best_rate) ? "not measured"
+                                           : "missed: no reliable backend";
+    }
+    out +=
+        Row({"best backend τ̄ ≤ 5 µs (table1-inverse, T = 10 ms, among "
+             "backends with a Monte Carlo success rate ≥ 90 %)",
+             measured, verdict_text});
+  } else {
+    out +=
+        Row({"best backend τ̄ ≤ 5 µs (table1-inverse, T = 10 ms, "
+             "successful runs; one run each: no Monte Carlo results in "
+             "this file)",
+             std::isnan(best) ? "n/a" : Us(best) + " µs (" + best_name + ")",
+             verdict(best, 5e-6)});
+  }
   const BenchmarkSummary& lm =
       index.Get(TableIIName("table1-inverse", "lm", Profiles().front(), 10));
   const double per_it = lm.ok && lm.Get("k_mean") > 0
@@ -587,11 +702,12 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          r.Context("date", "date unknown") +
          "). Regenerating from the same file gives this same text.\n\n";
   out += "Contents: environment · Table II for every backend and profile · closed-loop "
-         "summary · replay speed · performance profile · Jacobian methods · "
+         "summary · closed-loop success rate · replay speed · performance profile · Jacobian methods · "
          "scaling · wrapper overhead · performance goals · figures.\n\n";
   out += Environment(index, links);
   out += TableII(index);
   out += ClosedLoopSummary(index);
+  out += MonteCarloSuccess(index);
   out += Replay(index);
   out += Profile(index, links);
   out += Jacobians(index);

@@ -3,6 +3,8 @@
 // medians with runs that never settle, per-run seeds that depend on (seed,
 // run) only, shards that partition the runs, the perturbation, and rows that
 // are the same whatever the number of worker processes or the shard.
+#include "sim/monte_carlo.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <random>
 #include <set>
 
-#include "sim/monte_carlo.h"
 #include "sim/monte_carlo_aggregate.h"
 #include "sim/scenario_file.h"
 #include "sim/worker_processes.h"
@@ -200,7 +201,8 @@ TEST(MonteCarloSettings, BadShardsRunsAndPerturbationsAreRefused) {
 
 Scenario Exponential(const std::vector<ScenarioOverride>& overrides = {}) {
   return LoadScenario(
-      testing::SourcePath("scenarios/paper/table1-exponential.yaml"), overrides);
+      testing::SourcePath("scenarios/paper/table1-exponential.yaml"),
+      overrides);
 }
 
 TEST(PerturbScenario, MovesEveryAgentWithinTheDiscAsDocumented) {
@@ -289,7 +291,8 @@ TEST(WorkerProcesses, AFailingOrCrashingTaskStopsTheRunWithItsReason) {
         [](int, const std::string&) {});
     ADD_FAILURE() << "no error";
   } catch (const WorkerError& e) {
-    EXPECT_NE(std::string(e.what()).find("task 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("task 3"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("no root here"), std::string::npos);
   }
   try {
@@ -302,15 +305,17 @@ TEST(WorkerProcesses, AFailingOrCrashingTaskStopsTheRunWithItsReason) {
         [](int, const std::string&) {});
     ADD_FAILURE() << "no error";
   } catch (const WorkerError& e) {
-    EXPECT_NE(std::string(e.what()).find("task 2"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("signal"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("task 2"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("signal"), std::string::npos)
+        << e.what();
   }
   // In this process the task's own exception comes through.
-  EXPECT_THROW(RunTasksInWorkerProcesses(
-                   3, 1,
-                   [](int) -> std::string { throw std::invalid_argument("x"); },
-                   [](int, const std::string&) {}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      RunTasksInWorkerProcesses(
+          3, 1, [](int) -> std::string { throw std::invalid_argument("x"); },
+          [](int, const std::string&) {}),
+      std::invalid_argument);
 }
 
 // ---- Runs --------------------------------------------------------------
