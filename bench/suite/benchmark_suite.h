@@ -76,10 +76,12 @@ struct SuiteConfig {
   double montecarlo_perturb = 0.3;
   unsigned long long montecarlo_seed = 1;
   int montecarlo_jobs = 0;
-  /// Fewer Monte Carlo runs where one closed-loop run takes over a second
-  /// (the comparison's protocol, T = 10 ms, committed full run): a fixed
-  /// table, so the run count never depends on timing. quick_runs = 0: not
-  /// run in --quick (reported as skipped).
+  /// Fewer Monte Carlo runs where one perturbed closed-loop run costs over
+  /// a second of CPU (measured with this family's quick run on the
+  /// reference machine: cpu_time_per_run). A fixed table, so the run count
+  /// never depends on timing: 1-2 s a run: 50 (quick 4); 2-5 s: 20 (quick
+  /// 4); over 10 s: 10 or fewer (quick 2); Ipopt (30-200 s a run): 2-4,
+  /// none in --quick (quick_runs = 0: reported as not run).
   struct MonteCarloRunCount {
     const char* scenario;  ///< file stem
     const char* solver;
@@ -87,14 +89,23 @@ struct SuiteConfig {
     int full_runs, quick_runs;
   };
   std::vector<MonteCarloRunCount> montecarlo_reduced_runs = {
-      {"table1-inverse", "ipopt", "warm-start", 10, 2},        // 7 s a run
-      {"table1-inverse", "ipopt", "library-defaults", 2, 0},   // 190 s
-      {"table1-exponential", "ipopt", "warm-start", 4, 0},     // 50 s
-      {"table1-exponential", "ipopt", "library-defaults", 2, 0},  // 90 s
-      {"table1-exponential", "nlopt-slsqp", "warm-start", 20, 4},  // 3 s
+      {"table1-inverse", "lm", "warm-start", 50, 4},             // 1.5 s
+      {"table1-inverse", "lm", "library-defaults", 50, 4},       // 1.4 s
+      {"table1-inverse", "nlopt-slsqp", "warm-start", 20, 4},    // 3.0 s
+      {"table1-inverse", "nlopt-lsq", "library-defaults", 50, 4},  // 1.5 s
+      {"table1-inverse", "kinsol", "library-defaults", 20, 4},   // 2.1 s
+      {"table1-inverse", "ipopt", "warm-start", 4, 0},           // 33 s
+      {"table1-inverse", "ipopt", "library-defaults", 2, 0},     // ~200 s
+      {"table1-exponential", "lm", "warm-start", 50, 4},         // 1.3 s
+      {"table1-exponential", "lm", "library-defaults", 50, 4},   // 1.1 s
+      {"table1-exponential", "nlopt-slsqp", "warm-start", 20, 4},  // 2.0 s
+      {"table1-exponential", "nlopt-slsqp", "library-defaults", 10, 2},  // >10 s
+      // 2.6-3.2 s for the unperturbed Table II run:
       {"table1-exponential", "nlopt-lsq", "library-defaults", 20, 4},
       {"table1-exponential", "kinsol", "warm-start", 20, 4},
       {"table1-exponential", "kinsol", "library-defaults", 20, 4},
+      {"table1-exponential", "ipopt", "warm-start", 2, 0},       // ~50 s
+      {"table1-exponential", "ipopt", "library-defaults", 2, 0},  // ~90 s
   };
   /// Runs of montecarlo/<scenario>/implicit/<solver>/<profile> (explicit
   /// runs: solver = the integrator, profile "").
