@@ -80,7 +80,7 @@ struct SuiteConfig {
   /// a second of CPU (measured with this family's quick run on the
   /// reference machine: cpu_time_per_run). A fixed table, so the run count
   /// never depends on timing: 1-2 s a run: 50 (quick 4); 2-5 s: 20 (quick
-  /// 4); over 10 s: 10 or fewer (quick 2); Ipopt (30-200 s a run): 2-4,
+  /// 4); over 30 s (Ipopt, SLSQP's defaults on the Exponential herd): 2-4,
   /// none in --quick (quick_runs = 0: reported as not run).
   struct MonteCarloRunCount {
     const char* scenario;  ///< file stem
@@ -99,7 +99,7 @@ struct SuiteConfig {
       {"table1-exponential", "lm", "warm-start", 50, 4},         // 1.3 s
       {"table1-exponential", "lm", "library-defaults", 50, 4},   // 1.1 s
       {"table1-exponential", "nlopt-slsqp", "warm-start", 20, 4},  // 2.0 s
-      {"table1-exponential", "nlopt-slsqp", "library-defaults", 10, 2},  // >10 s
+      {"table1-exponential", "nlopt-slsqp", "library-defaults", 4, 0},  // >35 s
       // 2.6-3.2 s for the unperturbed Table II run:
       {"table1-exponential", "nlopt-lsq", "library-defaults", 20, 4},
       {"table1-exponential", "kinsol", "warm-start", 20, 4},
