@@ -21,11 +21,9 @@ std::unique_ptr<HerdingProblem> MakeProblem(const Scenario& s) {
 }
 
 /// Maps a solver's setup error onto the scenario field that caused it.
-std::string SolverField(const std::string& solver, const std::string& message) {
-  const std::string prefix = "option '";
-  if (message.rfind(prefix, 0) != 0) return "solver.name";
-  const auto end = message.find('\'', prefix.size());
-  const std::string option = message.substr(prefix.size(), end - prefix.size());
+/// The scenario field an option error of `solver`'s Setup belongs to.
+std::string SolverField(const std::string& solver, const OptionError& error) {
+  const std::string& option = error.option();
   if (option == "residual_tolerance" || option == "step_tolerance") {
     return "solver." + option;
   }
@@ -46,8 +44,13 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   try {
     solver->Setup({problem->action_size(), problem->state_size()}, common,
                   BackendOptions(s.solver.SelectedOptions()));
+  } catch (const OptionError& error) {
+    throw ScenarioError(s.source_file, SolverField(s.solver.name, error), error.what());
+  } catch (const CannotSolveError& error) {
+    throw ScenarioError(s.source_file, "solver.name", error.what());
   } catch (const std::invalid_argument& error) {
-    throw ScenarioError(s.source_file, SolverField(s.solver.name, error.what()), error.what());
+    // The library refused a combination of otherwise valid options.
+    throw ScenarioError(s.source_file, "solver.options." + s.solver.name, error.what());
   }
   e.solver_name = s.solver.name;
   e.solver_library = solver->library_version();

@@ -657,18 +657,6 @@ Names BuiltInSolvers() {
   return built;
 }
 
-/// Why an unavailable backend cannot run: its stub's Setup message names the
-/// CMake option that enables it.
-std::string UnavailableReason(RootSolver& solver) {
-  try {
-    solver.Setup(ProblemSize{1, 1}, CommonOptions{});
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "solver '" + std::string(solver.name()) + "' is not available (" +
-         solver.library_version() + ")";
-}
-
 std::string ReadSolverName(const Field& field) {
   const Names& registered = RegisteredSolverNames();
   const std::string name = field.Text("a solver name, one of: " + JoinNames(registered));
@@ -685,14 +673,14 @@ void CheckSolverFitsHerd(const Field& top, const Scenario& s) {
   if (s.controller.design != "implicit") return;
   const Field field(YAML::Node(), "solver.name", top.file());
   const auto solver = MakeRootSolver(s.solver.name);
+  const std::string reason =
+      solver->CannotSolve({kDim * s.num_herders(), kDim * s.num_evaders()});
+  if (reason.empty()) return;
   if (!solver->available()) {
-    field.Fail(UnavailableReason(*solver) + "; built-in solvers: " + JoinNames(BuiltInSolvers()));
+    field.Fail(reason + "; built-in solvers: " + JoinNames(BuiltInSolvers()));
   }
-  if (s.num_herders() > s.num_evaders() && !solver->capabilities().wide_systems) {
-    field.Fail("solver '" + s.solver.name + "' solves square systems only (n = m), but the herd has " +
-               std::to_string(s.num_herders()) + " herders for " + std::to_string(s.num_evaders()) +
-               " evaders; choose a solver that accepts wide systems, or the explicit design");
-  }
+  field.Fail(reason + ": the herd has " + std::to_string(s.num_herders()) + " herders for " +
+             std::to_string(s.num_evaders()) + " evaders; or use the explicit design");
 }
 
 void ReadBackendOptions(const Field& field, std::map<std::string, std::string>& options) {

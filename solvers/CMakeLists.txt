@@ -4,6 +4,7 @@
 add_library(herdbench_solvers
   root_solver.cc
   solve_report.cc
+  solver_errors.cc
   solver_options.cc
   solver_registry.cc
   unavailable_root_solver.cc

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -67,10 +68,9 @@ class CeresRootSolver final : public RootSolver {
   CeresRootSolver();
   ~CeresRootSolver() override;
 
-  std::string_view name() const override { return "ceres"; }
+  std::string_view name() const override { return kCeresBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/false};
+    return kCeresBackend.capabilities;
   }
   std::string library_version() const override;
 

@@ -209,8 +209,9 @@ CeresTinyRootSolver::CeresTinyRootSolver() = default;
 CeresTinyRootSolver::~CeresTinyRootSolver() = default;
 
 SolverCapabilities CeresTinyRootSolver::capabilities() const {
-  return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-          /*thread_safe=*/true, /*allocation_free=*/!engine_ || fixed_size()};
+  SolverCapabilities capabilities = kCeresTinyBackend.capabilities;
+  capabilities.allocation_free = !engine_ || fixed_size();
+  return capabilities;
 }
 
 bool CeresTinyRootSolver::fixed_size() const {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -74,7 +75,7 @@ class CeresTinyRootSolver final : public RootSolver {
   CeresTinyRootSolver();
   ~CeresTinyRootSolver() override;
 
-  std::string_view name() const override { return "ceres-tiny"; }
+  std::string_view name() const override { return kCeresTinyBackend.name; }
   SolverCapabilities capabilities() const override;
   std::string library_version() const override;
 

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -67,10 +68,9 @@ class EigenHybridRootSolver final : public RootSolver {
   EigenHybridRootSolver();
   ~EigenHybridRootSolver() override;
 
-  std::string_view name() const override { return "eigen-hybrid"; }
+  std::string_view name() const override { return kEigenHybridBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/false, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/false};
+    return kEigenHybridBackend.capabilities;
   }
   /// "Eigen 3.4.0 unsupported/NonLinearOptimization (MINPACK hybrj port)".
   std::string library_version() const override;

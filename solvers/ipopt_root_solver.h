@@ -4,6 +4,7 @@
 #include <memory>
 #include <string_view>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -91,10 +92,9 @@ class IpoptRootSolver final : public RootSolver {
   IpoptRootSolver();
   ~IpoptRootSolver() override;
 
-  std::string_view name() const override { return "ipopt"; }
+  std::string_view name() const override { return kIpoptBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-            /*thread_safe=*/false, /*allocation_free=*/false};
+    return kIpoptBackend.capabilities;
   }
   std::string library_version() const override;
 

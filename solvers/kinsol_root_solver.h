@@ -5,6 +5,7 @@
 #include <memory>
 #include <string_view>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -65,10 +66,9 @@ class KinsolRootSolver final : public RootSolver {
   KinsolRootSolver();
   ~KinsolRootSolver() override;
 
-  std::string_view name() const override { return "kinsol"; }
+  std::string_view name() const override { return kKinsolBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/false, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/false};
+    return kKinsolBackend.capabilities;
   }
   std::string library_version() const override;
 

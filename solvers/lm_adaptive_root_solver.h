@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -60,10 +61,9 @@ class LmAdaptiveRootSolver final : public RootSolver {
  public:
   enum class Rule { kMarquardt, kNielsen };
 
-  std::string_view name() const override { return "lm-adaptive"; }
+  std::string_view name() const override { return kLmAdaptiveBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/true};
+    return kLmAdaptiveBackend.capabilities;
   }
   std::string library_version() const override;
 

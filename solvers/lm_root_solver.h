@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -40,10 +41,9 @@ namespace herdbench {
 /// Allocation-free after Setup.
 class LmRootSolver final : public RootSolver {
  public:
-  std::string_view name() const override { return "lm"; }
+  std::string_view name() const override { return kLmBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/true};
+    return kLmBackend.capabilities;
   }
   std::string library_version() const override;
 

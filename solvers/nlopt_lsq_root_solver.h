@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -69,10 +70,9 @@ class NloptLsqRootSolver final : public RootSolver {
   NloptLsqRootSolver();
   ~NloptLsqRootSolver() override;
 
-  std::string_view name() const override { return "nlopt-lsq"; }
+  std::string_view name() const override { return kNloptLsqBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/false};
+    return kNloptLsqBackend.capabilities;
   }
   std::string library_version() const override;
 

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -162,10 +163,9 @@ class NloptSlsqpRootSolver final : public RootSolver {
   NloptSlsqpRootSolver();
   ~NloptSlsqpRootSolver() override;
 
-  std::string_view name() const override { return "nlopt-slsqp"; }
+  std::string_view name() const override { return kNloptSlsqpBackend.name; }
   SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/true, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/false};
+    return kNloptSlsqpBackend.capabilities;
   }
   std::string library_version() const override;
 

@@ -6,15 +6,11 @@
 namespace herdbench {
 
 std::unique_ptr<RootSolver> MakeCeresTinyRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(
-      "ceres-tiny", "HERDBENCH_WITH_CERES",
-      SolverCapabilities{true, true, true, true});
+  return std::make_unique<UnavailableRootSolver>(kCeresTinyBackend);
 }
 
 std::unique_ptr<RootSolver> MakeCeresRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(
-      "ceres", "HERDBENCH_WITH_CERES",
-      SolverCapabilities{true, true, true, false});
+  return std::make_unique<UnavailableRootSolver>(kCeresBackend);
 }
 
 }  // namespace herdbench

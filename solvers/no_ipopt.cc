@@ -5,9 +5,7 @@
 namespace herdbench {
 
 std::unique_ptr<RootSolver> MakeIpoptRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(
-      "ipopt", "HERDBENCH_WITH_IPOPT",
-      SolverCapabilities{true, true, false, false});
+  return std::make_unique<UnavailableRootSolver>(kIpoptBackend);
 }
 
 }  // namespace herdbench

@@ -5,9 +5,7 @@
 namespace herdbench {
 
 std::unique_ptr<RootSolver> MakeKinsolRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(
-      "kinsol", "HERDBENCH_WITH_KINSOL",
-      SolverCapabilities{false, true, true, false});
+  return std::make_unique<UnavailableRootSolver>(kKinsolBackend);
 }
 
 }  // namespace herdbench

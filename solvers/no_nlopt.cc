@@ -5,15 +5,11 @@
 namespace herdbench {
 
 std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(
-      "nlopt-slsqp", "HERDBENCH_WITH_NLOPT",
-      SolverCapabilities{true, true, true, false});
+  return std::make_unique<UnavailableRootSolver>(kNloptSlsqpBackend);
 }
 
 std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(
-      "nlopt-lsq", "HERDBENCH_WITH_NLOPT",
-      SolverCapabilities{true, true, true, false});
+  return std::make_unique<UnavailableRootSolver>(kNloptLsqBackend);
 }
 
 }  // namespace herdbench

@@ -48,29 +48,34 @@ StopTest DefaultStopTest(SolveStatus status) {
 
 }  // namespace
 
+std::string RootSolver::CannotSolve(const ProblemSize& size) const {
+  const std::string who = "solver '" + std::string(name()) + "'";
+  if (!available()) {
+    return who + " is not built into this binary; " + how_to_enable();
+  }
+  if (size.num_equations < 1 || size.num_unknowns < 1) {
+    return who + ": problem sizes must be positive";
+  }
+  if (size.num_equations > size.num_unknowns) {
+    return who + ": " + std::to_string(size.num_equations) +
+           " equations in " + std::to_string(size.num_unknowns) +
+           " unknowns is overdetermined; root solvers need m <= n";
+  }
+  if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
+    return who + " solves square systems only, but the problem has " +
+           std::to_string(size.num_equations) + " equations in " +
+           std::to_string(size.num_unknowns) +
+           " unknowns (more herders than evaders); choose a solver that "
+           "accepts wide systems";
+  }
+  return "";
+}
+
 void RootSolver::Setup(const ProblemSize& size, const CommonOptions& common,
                        BackendOptions backend_options) {
   set_up_ = false;
-  if (size.num_equations < 1 || size.num_unknowns < 1) {
-    throw std::invalid_argument("solver '" + std::string(name()) +
-                                "': problem sizes must be positive");
-  }
-  if (size.num_equations > size.num_unknowns) {
-    throw std::invalid_argument(
-        "solver '" + std::string(name()) + "': " +
-        std::to_string(size.num_equations) + " equations in " +
-        std::to_string(size.num_unknowns) +
-        " unknowns is overdetermined; root solvers need m <= n");
-  }
-  if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
-    throw std::invalid_argument(
-        "solver '" + std::string(name()) +
-        "' solves square systems only, but the problem has " +
-        std::to_string(size.num_equations) + " equations in " +
-        std::to_string(size.num_unknowns) +
-        " unknowns (more herders than evaders); choose a solver that accepts "
-        "wide systems");
-  }
+  const std::string reason = CannotSolve(size);
+  if (!reason.empty()) throw CannotSolveError(reason);
   ValidateCommonOptions(common);
   DoSetup(size, common, backend_options);
   backend_options.RejectUnknown(std::string(name()));

@@ -6,17 +6,11 @@
 
 #include "solvers/residual_function.h"
 #include "solvers/solve_report.h"
+#include "solvers/solver_capabilities.h"
+#include "solvers/solver_errors.h"
 #include "solvers/solver_options.h"
 
 namespace herdbench {
-
-/// What a backend can do; reported by `herdbench list` and checked at setup.
-struct SolverCapabilities {
-  bool wide_systems = false;      ///< Accepts m < n (more unknowns).
-  bool needs_jacobian = true;     ///< Calls Evaluate with J requested.
-  bool thread_safe = true;        ///< Distinct instances may run concurrently.
-  bool allocation_free = false;   ///< Solve() does not touch the heap.
-};
 
 /// Sizes of the systems a solver instance will be given.
 struct ProblemSize {
@@ -45,14 +39,23 @@ class RootSolver {
   virtual SolverCapabilities capabilities() const = 0;
   /// False for a stub whose library was not built in.
   virtual bool available() const { return true; }
+  /// For a stub: how to build the library in (e.g. "reconfigure with
+  /// -DHERDBENCH_WITH_CERES=ON"); "" for an available backend.
+  virtual std::string how_to_enable() const { return ""; }
   /// The library and its version, e.g. "Ceres Solver 2.1.0"; "built-in" for
   /// backends written here.
   virtual std::string library_version() const = 0;
 
+  /// Why this backend cannot take a problem of `size`, or "" when it can:
+  /// the backend is not built in, a size is not positive, m > n, or m < n
+  /// for a square-only backend. The one such check: Setup throws it, and the
+  /// scenario loader and the suite ask it before building anything.
+  std::string CannotSolve(const ProblemSize& size) const;
+
   /// Validates and stores the options and allocates everything Solve needs.
-  /// Throws std::invalid_argument naming the offending option or size (an
-  /// unknown backend option, an out-of-range value, a wide problem for a
-  /// square-only backend, an unavailable backend).
+  /// Throws CannotSolveError (the CannotSolve reason) or OptionError naming
+  /// the offending option (unknown, unparsable or out of range); both are
+  /// std::invalid_argument.
   void Setup(const ProblemSize& size, const CommonOptions& common,
              BackendOptions backend_options = {});
 

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solvers/solver_errors.h"
+
 namespace herdbench {
 namespace {
 
@@ -13,8 +15,8 @@ std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 [[noreturn]] void Fail(const std::string& name, const std::string& value,
                        const std::string& expected) {
-  throw std::invalid_argument("option " + Quote(name) + ": expected " +
-                              expected + ", got " + Quote(value));
+  throw OptionError(name, "option " + Quote(name) + ": expected " + expected +
+                              ", got " + Quote(value));
 }
 
 std::string Range(double lo, double hi) {
@@ -45,8 +47,8 @@ bool ParseSettingsProfile(const std::string& name, SettingsProfile* profile) {
 void ValidateCommonOptions(const CommonOptions& o) {
   auto check = [](bool ok, const char* field, const char* expected) {
     if (!ok) {
-      throw std::invalid_argument(std::string("option '") + field +
-                                  "': expected " + expected);
+      throw OptionError(field, std::string("option '") + field +
+                                   "': expected " + expected);
     }
   };
   check(std::isfinite(o.residual_tolerance) && o.residual_tolerance > 0,
@@ -135,7 +137,7 @@ void BackendOptions::RejectUnknown(const std::string& backend_name) const {
     if (known_.count(name) != 0) continue;
     std::string list;
     for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-    throw std::invalid_argument("option '" + name +
+    throw OptionError(name, "option '" + name +
                                 "': unknown option for solver '" +
                                 backend_name + "' (known: " +
                                 (list.empty() ? "none" : list) + ")");

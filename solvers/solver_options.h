@@ -39,8 +39,8 @@ struct CommonOptions {
   SettingsProfile profile = SettingsProfile::kWarmStart;
 };
 
-/// Throws std::invalid_argument naming the offending field when a common
-/// option is out of range.
+/// Throws OptionError (solvers/solver_errors.h) naming the offending field
+/// when a common option is out of range.
 void ValidateCommonOptions(const CommonOptions& options);
 
 /// Backend-specific options as text (from a scenario file or the command
@@ -48,7 +48,7 @@ void ValidateCommonOptions(const CommonOptions& options);
 ///
 /// Usage inside a backend's setup: read every option it knows with the typed
 /// getters (each returns the default when absent and throws
-/// std::invalid_argument naming the option when the text does not parse or is
+/// OptionError naming the option when the text does not parse or is
 /// out of range), then call RejectUnknown(), which throws naming the first
 /// option nobody read and listing the known ones.
 class BackendOptions {
@@ -70,7 +70,7 @@ class BackendOptions {
                         const std::string& default_value,
                         const std::vector<std::string>& choices);
 
-  /// Throws std::invalid_argument for any option not read by a getter.
+  /// Throws OptionError for the first option not read by a getter.
   void RejectUnknown(const std::string& backend_name) const;
 
  private:

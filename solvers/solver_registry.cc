@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/backend_factories.h"
 
 namespace herdbench {
@@ -10,17 +11,17 @@ namespace {
 
 using Factory = std::unique_ptr<RootSolver> (*)();
 
-const std::vector<std::pair<std::string, Factory>>& Entries() {
-  static const std::vector<std::pair<std::string, Factory>> entries = {
-      {"lm", &MakeLmRootSolver},
-      {"lm-adaptive", &MakeLmAdaptiveRootSolver},
-      {"ceres-tiny", &MakeCeresTinyRootSolver},
-      {"ceres", &MakeCeresRootSolver},
-      {"nlopt-slsqp", &MakeNloptSlsqpRootSolver},
-      {"nlopt-lsq", &MakeNloptLsqRootSolver},
-      {"ipopt", &MakeIpoptRootSolver},
-      {"kinsol", &MakeKinsolRootSolver},
-      {"eigen-hybrid", &MakeEigenHybridRootSolver},
+const std::vector<std::pair<std::string_view, Factory>>& Entries() {
+  static const std::vector<std::pair<std::string_view, Factory>> entries = {
+      {kLmBackend.name, &MakeLmRootSolver},
+      {kLmAdaptiveBackend.name, &MakeLmAdaptiveRootSolver},
+      {kCeresTinyBackend.name, &MakeCeresTinyRootSolver},
+      {kCeresBackend.name, &MakeCeresRootSolver},
+      {kNloptSlsqpBackend.name, &MakeNloptSlsqpRootSolver},
+      {kNloptLsqBackend.name, &MakeNloptLsqRootSolver},
+      {kIpoptBackend.name, &MakeIpoptRootSolver},
+      {kKinsolBackend.name, &MakeKinsolRootSolver},
+      {kEigenHybridBackend.name, &MakeEigenHybridRootSolver},
   };
   return entries;
 }
@@ -30,7 +31,7 @@ const std::vector<std::pair<std::string, Factory>>& Entries() {
 const std::vector<std::string>& RegisteredSolverNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (const auto& entry : Entries()) out.push_back(entry.first);
+    for (const auto& entry : Entries()) out.emplace_back(entry.first);
     return out;
   }();
   return names;

@@ -3,29 +3,35 @@
 #include <string>
 #include <string_view>
 
+#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
 
 /// Stand-in for a backend whose library was not built in. It has the real
-/// backend's name and capabilities, reports available() == false, and its
-/// Setup throws std::invalid_argument saying how to enable it.
+/// backend's name and capabilities (the same BackendDescription the real
+/// class reads), reports available() == false, and its Setup throws
+/// CannotSolveError saying how to enable it.
 class UnavailableRootSolver final : public RootSolver {
  public:
-  UnavailableRootSolver(std::string name, std::string cmake_option,
-                        SolverCapabilities capabilities)
-      : name_(std::move(name)),
-        cmake_option_(std::move(cmake_option)),
-        capabilities_(capabilities) {}
+  explicit UnavailableRootSolver(const BackendDescription& description)
+      : description_(description) {}
 
-  std::string_view name() const override { return name_; }
-  SolverCapabilities capabilities() const override { return capabilities_; }
+  std::string_view name() const override { return description_.name; }
+  SolverCapabilities capabilities() const override {
+    return description_.capabilities;
+  }
   bool available() const override { return false; }
+  std::string how_to_enable() const override {
+    return "reconfigure with -D" + std::string(description_.cmake_option) +
+           "=ON";
+  }
   std::string library_version() const override {
-    return "not built (" + cmake_option_ + "=OFF)";
+    return "not built (" + std::string(description_.cmake_option) + "=OFF)";
   }
 
  private:
+  /// Never reached: CannotSolve() refuses every size first.
   void DoSetup(const ProblemSize&, const CommonOptions&,
                BackendOptions&) override;
   void DoSolve(ResidualFunction&, Eigen::Ref<Eigen::VectorXd>,
@@ -33,9 +39,7 @@ class UnavailableRootSolver final : public RootSolver {
     report.status = SolveStatus::kNotRun;
   }
 
-  std::string name_;
-  std::string cmake_option_;
-  SolverCapabilities capabilities_;
+  BackendDescription description_;
 };
 
 }  // namespace herdbench

@@ -45,12 +45,7 @@ CommonOptions PerSolveOptions(const Scenario& s, int iteration_cap) {
 }
 
 std::string CannotRunReason(const RootSolver& solver, int m, int n) {
-  const std::string name(solver.name());
-  if (!solver.available()) return name + ": not built in";
-  if (m != n && !solver.capabilities().wide_systems) {
-    return name + ": square systems only";
-  }
-  return "";
+  return solver.CannotSolve({kDim * n, kDim * m});
 }
 
 RandomHerdProblem MakeRandomHerdProblem(int m, int n, std::uint32_t seed) {

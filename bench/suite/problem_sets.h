@@ -44,8 +44,8 @@ std::unique_ptr<HerdingProblem> MakeScenarioProblem(const Scenario& scenario);
 /// epsilon, the iteration budget replaced by `iteration_cap` (k_max removed).
 CommonOptions PerSolveOptions(const Scenario& scenario, int iteration_cap);
 
-/// Why `solver` cannot run a herd of m evaders and n herders ("<name>: not
-/// built in", "<name>: square systems only"), or "" when it can. The
+/// Why `solver` cannot run a herd of m evaders and n herders
+/// (RootSolver::CannotSolve for that herd's system), or "" when it can. The
 /// families report a non-empty reason with SkipWithError.
 std::string CannotRunReason(const RootSolver& solver, int num_evaders,
                             int num_herders);

@@ -710,7 +710,9 @@ TEST_P(Conformance, UnknownBackendOptionIsNamed) {
   try {
     solver_->Setup({4, 4}, CommonOptions{}, options);
     ADD_FAILURE() << "unknown option accepted";
-  } catch (const std::invalid_argument& e) {
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.option(), "no_such_option_xyz");
+    EXPECT_FALSE(e.is_common());
     EXPECT_TRUE(Contains(e.what(), "no_such_option_xyz")) << e.what();
   }
   EXPECT_FALSE(solver_->is_set_up());
@@ -722,16 +724,17 @@ TEST_P(Conformance, CommonOptionsOutOfRangeThrow) {
   try {
     solver_->Setup({4, 4}, zero_tolerance);
     ADD_FAILURE() << "residual_tolerance = 0 accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_TRUE(Contains(e.what(), "residual_tolerance")) << e.what();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.option(), "residual_tolerance");
+    EXPECT_TRUE(e.is_common());
   }
   CommonOptions zero_iterations;
   zero_iterations.max_iterations = 0;
   try {
     solver_->Setup({4, 4}, zero_iterations);
     ADD_FAILURE() << "max_iterations = 0 accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_TRUE(Contains(e.what(), "max_iterations")) << e.what();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.option(), "max_iterations");
   }
 }
 
@@ -749,10 +752,15 @@ TEST_P(Conformance, CapabilitiesAreHonest) {
     EXPECT_TRUE(caps.allocation_free);
   }
   if (caps.wide_systems) {
+    EXPECT_EQ(solver_->CannotSolve({8, 4}), "");
     EXPECT_NO_THROW(solver_->Setup({8, 4}, CommonOptions{}, Generous(100)));
   } else {
+    EXPECT_TRUE(Contains(solver_->CannotSolve({8, 4}), "square systems only"));
     ExpectSetupRejectsWide({8, 4});
   }
+  EXPECT_EQ(solver_->CannotSolve({4, 4}), "");
+  EXPECT_TRUE(Contains(solver_->CannotSolve({4, 8}), "overdetermined"));
+  EXPECT_TRUE(Contains(solver_->CannotSolve({0, 0}), "positive"));
 }
 
 std::string TestName(const ::testing::TestParamInfo<std::string>& info) {

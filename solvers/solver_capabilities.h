@@ -1,0 +1,14 @@
+#pragma once
+
+namespace herdbench {
+
+/// What a backend can do; reported by `herdbench list` and checked at setup
+/// (RootSolver::CannotSolve).
+struct SolverCapabilities {
+  bool wide_systems = false;     ///< Accepts m < n (more unknowns).
+  bool needs_jacobian = true;    ///< Calls Evaluate with J requested.
+  bool thread_safe = true;       ///< Distinct instances may run concurrently.
+  bool allocation_free = false;  ///< Solve() does not touch the heap.
+};
+
+}  // namespace herdbench
