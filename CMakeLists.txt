@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(herdbench VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 # ---- Options ---------------------------------------------------------------
 option(HERDBENCH_WITH_CERES "Build the Ceres backends (ceres-tiny, ceres) and autodiff Jacobians" ON)
@@ -31,10 +32,12 @@ endif()
 
 # Flags shared by every herdbench target (third-party headers come in as
 # SYSTEM includes through imported targets, so they do not trip -Werror).
+# Warnings apply to this build only, never to projects using the installed
+# package.
 add_library(herdbench_flags INTERFACE)
-target_compile_options(herdbench_flags INTERFACE -Wall -Wextra)
+target_compile_options(herdbench_flags INTERFACE "$<BUILD_INTERFACE:-Wall;-Wextra>")
 if(HERDBENCH_WERROR)
-  target_compile_options(herdbench_flags INTERFACE -Werror)
+  target_compile_options(herdbench_flags INTERFACE "$<BUILD_INTERFACE:-Werror>")
 endif()
 if(HERDBENCH_SANITIZE)
   target_compile_options(herdbench_flags INTERFACE -fsanitize=address,undefined
@@ -46,7 +49,11 @@ endif()
 if(HERDBENCH_FUZZ)
   target_compile_options(herdbench_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
-target_include_directories(herdbench_flags INTERFACE ${PROJECT_SOURCE_DIR})
+# Headers are included as "models/herd.h", "solvers/root_solver.h", ...: from
+# the source tree here, from <prefix>/include/herdbench when installed.
+target_include_directories(herdbench_flags INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/herdbench>)
 
 # ---- Dependencies (Debian 12 packages) -------------------------------------
 include(FeatureSummary)
@@ -92,12 +99,42 @@ else()
     string(APPEND HERDBENCH_GIT_COMMIT "-dirty")
   endif()
 endif()
+# One generated source holds it (sim/build_info.h), rewritten only when it
+# changes, so a new commit recompiles one file.
+configure_file(${PROJECT_SOURCE_DIR}/sim/build_info.cc.in
+               ${PROJECT_BINARY_DIR}/generated/build_info.cc @ONLY)
 
 add_subdirectory(models)
 add_subdirectory(solvers)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(bench)
+
+# ---- Install: the libraries as the CMake package `herdbench` ----------------
+# find_package(herdbench CONFIG REQUIRED) gives herdbench::models,
+# herdbench::solvers, herdbench::control and herdbench::sim (docs/architecture.md).
+include(CMakePackageConfigHelpers)
+set(_herdbench_libraries herdbench_flags herdbench_models herdbench_solvers
+                         herdbench_control herdbench_sim)
+foreach(_target IN LISTS _herdbench_libraries)
+  string(REPLACE "herdbench_" "" _export_name "${_target}")
+  set_target_properties(${_target} PROPERTIES EXPORT_NAME ${_export_name})
+endforeach()
+install(TARGETS ${_herdbench_libraries} EXPORT herdbenchTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY models solvers control sim
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/herdbench
+        FILES_MATCHING PATTERN "*.h")
+set(_herdbench_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/herdbench)
+install(EXPORT herdbenchTargets NAMESPACE herdbench:: DESTINATION ${_herdbench_cmake_dir})
+configure_package_config_file(cmake/herdbenchConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/herdbenchConfig.cmake INSTALL_DESTINATION ${_herdbench_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/herdbenchConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/herdbenchConfig.cmake
+              ${PROJECT_BINARY_DIR}/herdbenchConfigVersion.cmake
+        DESTINATION ${_herdbench_cmake_dir})
 
 if(HERDBENCH_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,6 @@ add_library(herdbench_suite STATIC ${HERDBENCH_SUITE_SOURCES})
 target_link_libraries(herdbench_suite PUBLIC herdbench_sim benchmark::benchmark)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _herdbench_build_type)
 target_compile_definitions(herdbench_suite PRIVATE
-  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
   HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   HERDBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_herdbench_build_type}}"
   HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
@@ -70,7 +69,6 @@ find_path(HERDBENCH_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)
 add_executable(herdbench-workload gate/workload/workload_main.cc)
 target_link_libraries(herdbench-workload PRIVATE herdbench_tools)
 target_compile_definitions(herdbench-workload PRIVATE
-  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
   HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 if(HERDBENCH_VALGRIND_INCLUDE_DIR)

@@ -9,9 +9,9 @@ add_library(herdbench_sim
   scenario_file.cc
   text_safety.cc
   trajectory.cc
+  ${PROJECT_BINARY_DIR}/generated/build_info.cc
 )
 target_link_libraries(herdbench_sim PUBLIC herdbench_control
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(herdbench_sim PRIVATE
-  HERDBENCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}")
+  HERDBENCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

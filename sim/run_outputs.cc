@@ -20,10 +20,7 @@
 #include "models/dimension.h"
 #include "models/jacobian_method.h"
 #include "sim/atomic_file.h"
-
-#ifndef HERDBENCH_GIT_COMMIT
-#define HERDBENCH_GIT_COMMIT "unknown"
-#endif
+#include "sim/build_info.h"
 
 namespace herdbench {
 namespace {
@@ -242,7 +239,7 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunI
   j["seed"] = s.seed;
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["solver_library"] = id.solver_library;
-  j["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
+  j["herdbench_commit"] = BuildCommit();
   // Text fields are validated as UTF-8 when read; replace rather than throw
   // should anything else slip through.
   return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";

@@ -8,10 +8,8 @@
 #include <thread>
 
 #include "solvers/solver_registry.h"
+#include "sim/build_info.h"
 
-#ifndef HERDBENCH_GIT_COMMIT
-#define HERDBENCH_GIT_COMMIT "unknown"
-#endif
 #ifndef HERDBENCH_COMPILER
 #define HERDBENCH_COMPILER "unknown"
 #endif
@@ -90,7 +88,7 @@ std::string MachineSlug() {
   return slug + "-" + std::to_string(cores == 0 ? 1 : cores) + "c";
 }
 
-std::string GitCommit() { return HERDBENCH_GIT_COMMIT; }
+std::string GitCommit() { return BuildCommit(); }
 
 std::string FormatMilliseconds(double seconds) {
   char text[32];
@@ -99,7 +97,7 @@ std::string FormatMilliseconds(double seconds) {
 }
 
 void AddSuiteContext(const SuiteConfig& config) {
-  benchmark::AddCustomContext("herdbench_commit", HERDBENCH_GIT_COMMIT);
+  benchmark::AddCustomContext("herdbench_commit", BuildCommit());
   benchmark::AddCustomContext("compiler", HERDBENCH_COMPILER);
   benchmark::AddCustomContext("cxx_flags", HERDBENCH_CXX_FLAGS);
   benchmark::AddCustomContext("build_type", HERDBENCH_BUILD_TYPE);

@@ -16,14 +16,12 @@
 
 #include "bench/gate/instruction_workload.h"
 #include "sim/scenario_file.h"
+#include "sim/build_info.h"
 
 #if HERDBENCH_HAVE_CALLGRIND
 #include <valgrind/callgrind.h>
 #endif
 
-#ifndef HERDBENCH_GIT_COMMIT
-#define HERDBENCH_GIT_COMMIT "unknown"
-#endif
 #ifndef HERDBENCH_COMPILER
 #define HERDBENCH_COMPILER "unknown"
 #endif
@@ -75,7 +73,7 @@ int main(int argc, char** argv) {
     herdbench::gate::WorkloadSummary summary =
         herdbench::gate::RunInstructionWorkload(argv[1], window);
     window.Finish();
-    summary.herdbench_commit = HERDBENCH_GIT_COMMIT;
+    summary.herdbench_commit = herdbench::BuildCommit();
     summary.compiler = HERDBENCH_COMPILER;
     summary.build_type = HERDBENCH_BUILD_TYPE;
     std::printf("%s\n", herdbench::gate::WorkloadSummaryJson(summary).c_str());
