@@ -21,7 +21,9 @@ Command AddReportCommand(CLI::App& app);
 Command AddCompareCommand(CLI::App& app);
 Command AddBaselineCommand(CLI::App& app);
 
-/// Lowercase, '/'-free form of a scenario name for folder names.
+/// One safe path component for folder names (out/<scenario>/...): letters,
+/// digits and -_.+ kept with their case, anything else becomes '-'; never
+/// empty, never starting with '.', at most 100 characters.
 std::string Slug(const std::string& name);
 
 }  // namespace herdbench::cli
