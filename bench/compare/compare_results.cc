@@ -30,8 +30,6 @@ struct DeterministicMetric {
 
 constexpr DeterministicMetric kDeterministicMetrics[] = {
     {"solver_iterations", Direction::kHigherIsWorse, true},
-    // Files whose counter shares Google Benchmark's "iterations" field name.
-    {"iterations", Direction::kHigherIsWorse, true},
     {"residual_evals", Direction::kHigherIsWorse, true},
     {"jacobian_evals", Direction::kHigherIsWorse, true},
     {"k_mean", Direction::kHigherIsWorse, true},

@@ -6,10 +6,9 @@
 //    over the text (outside strings) rewrites each to `null` and records, per
 //    null token in order, which value it stood for; a SAX builder turns those
 //    nulls back into the doubles;
-//  - a user counter named like a fixed field (the suite's per-solve
-//    "iterations" counter) makes a key appear twice in one entry: the builder
-//    keeps both, and the second occurrence (1.7.1 writes counters after the
-//    fixed fields) is read as the counter.
+//  - JSON leaves repeated keys undefined and 1.7.1 writes one when a user
+//    counter is named like a fixed field: the builder keeps every occurrence
+//    so that any repeated key is refused by name.
 #include "bench/results/benchmark_results.h"
 
 #include <cerrno>
@@ -490,16 +489,9 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
       }
       continue;
     }
-    const std::string base = key.substr(0, mark);
-    const std::string occurrence =
-        key.substr(mark + std::strlen(kDuplicateMark));
-    if (KnownFields().count(base) == 0 || occurrence != "2") {
-      r.Fail(Excerpt(base),
-             "appears more than once (expected every key once; only a user "
-             "counter named like a Google Benchmark field may repeat it, "
-             "once)");
-    }
-    e.counters[base] = r.NumberValue(value, base);
+    r.Fail(Excerpt(key.substr(0, mark)),
+           "appears more than once (expected every key once; a counter must "
+           "not be named like a Google Benchmark field)");
   }
   return e;
 }

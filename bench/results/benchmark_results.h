@@ -9,10 +9,8 @@
 // parser accepts those tokens outside strings and reads them as the
 // corresponding doubles; JSON null in a numeric field reads as NaN.
 //
-// A user counter may carry the name of a fixed field (the suite's per-solve
-// "iterations" counter does), so 1.7.1 writes that key twice in one entry:
-// the first occurrence is the fixed field, the second (counters are written
-// after the fixed fields) is the counter. Any other repeated key is an error.
+// A repeated key in an object is an error (1.7.1 writes one when a user
+// counter is named like a fixed field; the suite's counters never are).
 
 #include <map>
 #include <stdexcept>

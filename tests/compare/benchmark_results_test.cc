@@ -83,16 +83,15 @@ TEST(BenchmarkResults, ReadsTheSuiteFixture) {
   EXPECT_EQ(errored[0]->error_message, "ipopt: not built in");
 }
 
-TEST(BenchmarkResults, CounterNamedLikeAFixedFieldIsTheSecondKey) {
-  // 1.7.1 writes the suite's per-solve "iterations" counter after the fixed
-  // "iterations" field, in the same object.
-  const BenchmarkResults r = Parse(
+TEST(BenchmarkResults, CounterNamedLikeAFixedFieldIsRefused) {
+  // Google Benchmark 1.7.1 writes a user counter named like a fixed field
+  // after that field, in the same object; the suite never names one so, and
+  // such a file is refused rather than read one way or the other.
+  const std::string what = ErrorOf(
       OneEntry("\"iterations\": 7970, \"real_time\": 1, \"time_unit\": \"us\", "
-               "\"iterations\": 2.2067e+02, \"residual_evals\": 221"));
-  ASSERT_EQ(r.entries.size(), 1u);
-  EXPECT_EQ(r.entries[0].iterations, 7970);
-  EXPECT_DOUBLE_EQ(r.entries[0].Counter("iterations", 0), 220.67);
-  EXPECT_EQ(r.entries[0].Counter("residual_evals", 0), 221);
+               "\"iterations\": 2.2067e+02, \"residual_evals\": 221"),
+      "benchmarks[0].iterations");
+  EXPECT_NE(what.find("appears more than once"), std::string::npos) << what;
 }
 
 TEST(BenchmarkResults, FixtureReplayHasItsIterationsCounter) {
@@ -101,7 +100,7 @@ TEST(BenchmarkResults, FixtureReplayHasItsIterationsCounter) {
   const auto replay = r.Repetitions("replay/table1-inverse/lm");
   ASSERT_FALSE(replay.empty());
   EXPECT_EQ(replay[0]->iterations, 1);
-  EXPECT_DOUBLE_EQ(replay[0]->Counter("iterations", 0), 220.671);
+  EXPECT_DOUBLE_EQ(replay[0]->Counter("solver_iterations", 0), 220.671);
 }
 
 TEST(BenchmarkResults, BareNonFiniteTokensStayDistinct) {

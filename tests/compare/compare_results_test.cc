@@ -74,7 +74,7 @@ TEST(Compare, IdenticalInputsPass) {
   const std::string text =
       ResultsFile(Concat({Repetitions(kClosed, 3, ClosedLoopCounters()),
                           Repetitions(kReplay, 3,
-                                      "\"iterations\": 4.5, \"success_rate\": "
+                                      "\"solver_iterations\": 4.5, \"success_rate\": "
                                       "1, \"residual_evals\": 5.5")}));
   const ComparisonResult r = Compare({text, text});
   EXPECT_FALSE(r.failed());
@@ -127,7 +127,7 @@ TEST_P(HigherIsWorse, MoreRegressesLessImproves) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Counters, HigherIsWorse,
-                         ::testing::Values("iterations", "residual_evals",
+                         ::testing::Values("solver_iterations", "residual_evals",
                                            "jacobian_evals", "k_mean",
                                            "k_max_seen", "failures"));
 
@@ -334,8 +334,8 @@ TEST(Compare, NewAndRemovedBenchmarksAreListedNotFailed) {
   const Files f = {
       ResultsFile(
           Concat({Repetitions(kClosed, 3, ClosedLoopCounters()),
-                  Repetitions("replay/s/gone", 3, "\"iterations\": 3")})),
-      ResultsFile(Concat({Repetitions("replay/s/fresh", 3, "\"iterations\": 9"),
+                  Repetitions("replay/s/gone", 3, "\"solver_iterations\": 3")})),
+      ResultsFile(Concat({Repetitions("replay/s/fresh", 3, "\"solver_iterations\": 9"),
                           Repetitions(kClosed, 3, ClosedLoopCounters())}))};
   const ComparisonResult r = Compare(f);
   EXPECT_FALSE(r.failed());
@@ -369,11 +369,12 @@ TEST(Compare, BareNaNIsNotARegression) {
       << VerdictLine(r);
 
   const ComparisonResult nan_base =
-      Compare(OneBenchmark("\"iterations\": NaN, \"instructions\": NaN",
-                           "\"iterations\": 4, "
+      Compare(OneBenchmark("\"solver_iterations\": NaN, \"instructions\": NaN",
+                           "\"solver_iterations\": 4, "
                            "\"instructions\": 5"));
   EXPECT_FALSE(nan_base.failed());
-  EXPECT_EQ(OnlyRow(nan_base, "iterations").verdict, Verdict::kNotAvailable);
+  EXPECT_EQ(OnlyRow(nan_base, "solver_iterations").verdict,
+            Verdict::kNotAvailable);
   EXPECT_EQ(OnlyRow(nan_base, "instructions").verdict, Verdict::kNotAvailable);
 
   const ComparisonResult both =
@@ -534,11 +535,11 @@ TEST(CompareMarkdown, TableAndVerdictLine) {
       ResultsFile(
           Concat({Repetitions(kClosed, 5, ClosedLoopCounters("3")),
                   Repetitions("instructions/lm", 1, "\"instructions\": 1000"),
-                  Repetitions(kReplay, 5, "\"iterations\": 4", 10)})),
+                  Repetitions(kReplay, 5, "\"solver_iterations\": 4", 10)})),
       ResultsFile(
           Concat({Repetitions(kClosed, 5, ClosedLoopCounters("2")),
                   Repetitions("instructions/lm", 1, "\"instructions\": 1100"),
-                  Repetitions(kReplay, 5, "\"iterations\": 5", 10)}))};
+                  Repetitions(kReplay, 5, "\"solver_iterations\": 5", 10)}))};
   const ComparisonResult r = Compare(f);
   const std::string md = RenderComparisonMarkdown(r, {});
   EXPECT_EQ(md.rfind("## herdbench compare\n", 0), 0u);
@@ -555,7 +556,7 @@ TEST(CompareMarkdown, TableAndVerdictLine) {
       "1100 | +10 % | **regression**: threshold "
       "2 % |");
   const auto iterations = md.find(
-      "| replay/s/lm | iterations | 4 | 5 | +25 % "
+      "| replay/s/lm | solver_iterations | 4 | 5 | +25 % "
       "| **regression**: higher is worse |");
   const auto k_mean = md.find("| " + std::string(kClosed) +
                               " | k_mean | 3 | 2 | -33.3 % | improvement: "
