@@ -42,7 +42,8 @@ file(GLOB HERDBENCH_TOOLS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
 add_library(herdbench_tools STATIC ${HERDBENCH_TOOLS_SOURCES})
 target_link_libraries(herdbench_tools PUBLIC herdbench_suite
                       PRIVATE nlohmann_json::nlohmann_json)

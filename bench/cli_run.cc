@@ -1,11 +1,14 @@
 // `herdbench run`: the main job. Runs the Google Benchmark suite in-process
 // with a progress display, writes the raw JSON to
 // results/<machine>/<date>-<commit>.json, the figure trajectories beside it
-// and regenerates results/REPORT.md with its figures.
+// and regenerates results/REPORT.md with its figures. With --shard K/N it
+// runs the K-th part of the suite only (bench/shard/suite_shard.h) and
+// writes <date>-<commit>[-quick]-shard-K-of-N.json, no report; shard 1 also
+// writes the figure trajectories. `herdbench merge` joins the parts.
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,6 +19,8 @@
 #include "bench/report/progress_reporter.h"
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
+#include "bench/shard/shard_costs.h"
+#include "bench/shard/suite_shard.h"
 #include "bench/suite/benchmark_suite.h"
 #include "sim/atomic_file.h"
 
@@ -30,6 +35,10 @@ struct RunArgs {
   std::string filter;
   bool no_report = false;
   bool no_figures = false;
+  std::string shard;        // "K/N", "" = whole suite
+  std::string shard_costs;  // cost file, "" = FindCostFile's pick
+  int shard_plan = 0;       // > 0: print the plan for this many shards
+  std::string out;          // results path, "" = the default name
 };
 
 std::string TodayUtc() {
@@ -52,40 +61,103 @@ Command AddRunCommand(CLI::App& app) {
       "<date>-<commit>.json and results/REPORT.md with figures");
   cmd->add_flag("--quick", args->quick,
                 "same tables with fewer repetitions and sizes (a few minutes)");
-  cmd->add_option("--results-dir", args->results_dir,
-                  "where results/<machine>/ and REPORT.md go (default results)");
+  cmd->add_option(
+      "--results-dir", args->results_dir,
+      "where results/<machine>/ and REPORT.md go (default results)");
   cmd->add_option("--filter", args->filter,
                   "only benchmarks whose name matches this regex (the report "
                   "then shows the rest as missing)");
   cmd->add_flag("--no-report", args->no_report, "write the JSON only");
   cmd->add_flag("--no-figures", args->no_figures,
                 "report without figures (no matplotlib needed)");
+  cmd->add_option("--shard", args->shard,
+                  "K/N: run only the K-th of N parts of the suite (balanced "
+                  "by expected cost; JSON only, no report; shard 1 also "
+                  "writes the figure trajectories); join with herdbench merge");
+  cmd->add_option("--shard-costs", args->shard_costs,
+                  "results file whose times weigh the shards (default: the "
+                  "newest of the same mode in results/<machine>/)");
+  cmd->add_option("--shard-plan", args->shard_plan,
+                  "print how the suite splits into this many shards and "
+                  "exit without running")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", args->out,
+                  "results JSON to write (default results/<machine>/<date>-"
+                  "<commit>[-quick][-shard-K-of-N].json)");
   return [args]() {
+    bench::ShardSpec spec;
+    try {
+      if (!args->shard.empty()) spec = bench::ParseShardSpec(args->shard);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "herdbench run: error: %s\n", e.what());
+      return 2;
+    }
+    const bool sharded = !args->shard.empty() || args->shard_plan > 0;
+    if (sharded) args->no_report = true;
     const bool figures = !args->no_report && !args->no_figures;
     if (figures) report::FindPlotInterpreter();  // fail before the long run
     const bench::SuiteConfig config = bench::DefaultSuiteConfig(args->quick);
     const std::string machine_dir =
         args->results_dir + "/" + bench::MachineSlug();
-    PrepareOutputDirectory(machine_dir);
-    const std::string stem = TodayUtc() + "-" + bench::GitCommit() +
-                             (args->quick ? "-quick" : "");
-    const std::string results_path = machine_dir + "/" + stem + ".json";
+    const std::string stem =
+        TodayUtc() + "-" + bench::GitCommit() + (args->quick ? "-quick" : "");
+    const std::string results_path =
+        args->out.empty()
+            ? machine_dir + "/" + stem +
+                  (args->shard.empty()
+                       ? ""
+                       : "-shard-" + std::to_string(spec.index) + "-of-" +
+                             std::to_string(spec.count)) +
+                  ".json"
+            : args->out;
+    if (args->shard_plan == 0) {
+      const fs::path folder = fs::path(results_path).parent_path();
+      PrepareOutputDirectory(folder.empty() ? "." : folder.string());
+    }
     const std::string partial = results_path + ".partial";
 
     const int total = bench::RegisterSuite(config);
     bench::AddSuiteContext(config);
+    benchmark::AddCustomContext(
+        "suite_version",
+        bench::SuiteVersion(bench::ListRegisteredBenchmarks("")));
+    std::string filter = args->filter;
+    int expected = args->filter.empty() ? total : -1;
+    if (sharded) {
+      if (args->shard_plan > 0) spec = {1, args->shard_plan};
+      bench::ShardSelection selection;
+      try {
+        selection = bench::SelectShard(
+            spec, args->filter,
+            args->shard_costs.empty()
+                ? bench::FindCostFile(machine_dir, args->quick)
+                : args->shard_costs,
+            config.replay_stride);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "herdbench run: error: %s\n", e.what());
+        return 2;
+      }
+      if (args->shard_plan > 0) {
+        std::fputs(bench::DescribePlan(selection).c_str(), stdout);
+        return 0;
+      }
+      bench::AddShardContext(selection, args->filter);
+      filter = bench::ExactNameFilter(selection.member_names);
+      expected = static_cast<int>(selection.member_names.size());
+      std::printf(
+          "shard %d/%d: %d of %zu benchmarks, expected %.1f s\n", spec.index,
+          spec.count, expected, selection.names.size(),
+          selection.plan.load[static_cast<std::size_t>(spec.index - 1)]);
+    }
     std::vector<std::string> flags = {
         "herdbench run", "--benchmark_out=" + partial,
-        "--benchmark_out_format=json"};
-    if (!args->filter.empty()) {
-      flags.push_back("--benchmark_filter=" + args->filter);
-    }
+        "--benchmark_out_format=json", "--benchmark_list_tests=false"};
+    if (!filter.empty()) flags.push_back("--benchmark_filter=" + filter);
     std::vector<char*> argv;
     for (std::string& f : flags) argv.push_back(f.data());
     int argc = static_cast<int>(argv.size());
     benchmark::Initialize(&argc, argv.data());
-    report::ProgressReporter progress(args->filter.empty() ? total : -1,
-                                      stdout);
+    report::ProgressReporter progress(expected, stdout);
     const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&progress);
     benchmark::Shutdown();
     std::error_code ec;
@@ -95,7 +167,15 @@ Command AddRunCommand(CLI::App& app) {
       return 2;
     }
     try {
-      results::LoadBenchmarkResults(partial);  // complete and readable
+      const results::BenchmarkResults written =
+          results::LoadBenchmarkResults(partial);  // complete and readable
+      if (!args->shard.empty() &&
+          static_cast<int>(written.BaseNames().size()) != expected) {
+        throw results::ResultsError(
+            partial, "benchmarks",
+            "shard ran " + std::to_string(written.BaseNames().size()) +
+                " benchmarks, its plan has " + std::to_string(expected));
+      }
     } catch (const results::ResultsError& e) {
       fs::remove(partial, ec);
       std::fprintf(stderr, "herdbench run: internal error: %s\n", e.what());
@@ -106,6 +186,7 @@ Command AddRunCommand(CLI::App& app) {
       throw OutputError(results_path + ": cannot write (" + ec.message() + ")");
     }
     std::printf("results: %s\n", results_path.c_str());
+    if (!args->shard.empty() && spec.index != 1) return 0;  // shard 1 draws
     const std::string trajectories = report::TrajectoriesDirFor(results_path);
     report::WriteFigureTrajectories(trajectories);
     std::printf("figure trajectories: %s/\n", trajectories.c_str());
