@@ -61,6 +61,7 @@ add_executable(herdbench
   cli_report.cc
   cli_compare.cc
   cli_baseline.cc
+  cli_merge.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
 

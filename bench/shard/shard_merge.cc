@@ -1,0 +1,440 @@
+#include "bench/shard/shard_merge.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/report/report_writer.h"
+#include "bench/results/benchmark_results.h"
+#include "sim/atomic_file.h"
+
+namespace herdbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- A minimal scanner of JSON value boundaries -----------------------------
+// The entries are copied as written, so the merge finds where each value
+// begins and ends instead of parsing and re-printing it (Google Benchmark's
+// NaN tokens and repeated keys are not JSON a library would keep). The files
+// were validated by LoadBenchmarkResults first.
+
+struct Span {
+  std::size_t begin = 0, end = 0;  // [begin, end)
+};
+
+class Scanner {
+ public:
+  Scanner(const std::string& text, const std::string& file)
+      : text_(text), file_(file) {}
+
+  std::size_t SkipSpace(std::size_t i) const {
+    while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\n' ||
+                                text_[i] == '\r' || text_[i] == '\t')) {
+      ++i;
+    }
+    return i;
+  }
+
+  /// End (one past) of the value starting at `i`.
+  std::size_t ValueEnd(std::size_t i) const {
+    if (i >= text_.size()) Fail("unexpected end of file");
+    if (text_[i] == '"') return StringEnd(i);
+    if (text_[i] != '{' && text_[i] != '[') {
+      while (i < text_.size() &&
+             std::string(",}] \t\r\n").find(text_[i]) == std::string::npos) {
+        ++i;
+      }
+      return i;
+    }
+    int depth = 0;
+    for (; i < text_.size(); ++i) {
+      const char c = text_[i];
+      if (c == '"') {
+        i = StringEnd(i) - 1;
+      } else if (c == '{' || c == '[') {
+        ++depth;
+      } else if (c == '}' || c == ']') {
+        if (--depth == 0) return i + 1;
+      }
+    }
+    Fail("unbalanced brackets");
+  }
+
+  /// The members of the object at `i`: raw key -> value span.
+  std::map<std::string, Span> ObjectMembers(std::size_t i) const {
+    std::map<std::string, Span> members;
+    i = SkipSpace(i);
+    if (i >= text_.size() || text_[i] != '{') Fail("expected a JSON object");
+    i = SkipSpace(i + 1);
+    if (i < text_.size() && text_[i] == '}') return members;
+    while (true) {
+      if (i >= text_.size() || text_[i] != '"') Fail("expected a key");
+      const std::size_t key_end = StringEnd(i);
+      const std::string key = text_.substr(i + 1, key_end - i - 2);
+      i = SkipSpace(key_end);
+      if (i >= text_.size() || text_[i] != ':') Fail("expected ':'");
+      i = SkipSpace(i + 1);
+      const std::size_t end = ValueEnd(i);
+      members.emplace(key, Span{i, end});
+      i = SkipSpace(end);
+      if (i < text_.size() && text_[i] == ',') {
+        i = SkipSpace(i + 1);
+        continue;
+      }
+      if (i < text_.size() && text_[i] == '}') return members;
+      Fail("expected ',' or '}'");
+    }
+  }
+
+  /// The element spans of the array `span`.
+  std::vector<Span> ArrayElements(const Span& span) const {
+    std::vector<Span> elements;
+    std::size_t i = SkipSpace(span.begin + 1);
+    if (text_[span.begin] != '[') Fail("expected an array");
+    if (i < span.end && text_[i] == ']') return elements;
+    while (i < span.end) {
+      const std::size_t end = ValueEnd(i);
+      elements.push_back({i, end});
+      i = SkipSpace(end);
+      if (i < span.end && text_[i] == ',') {
+        i = SkipSpace(i + 1);
+        continue;
+      }
+      break;
+    }
+    return elements;
+  }
+
+ private:
+  std::size_t StringEnd(std::size_t i) const {
+    for (++i; i < text_.size(); ++i) {
+      if (text_[i] == '\\') {
+        ++i;
+      } else if (text_[i] == '"') {
+        return i + 1;
+      }
+    }
+    Fail("unterminated string");
+  }
+
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw results::ResultsError(file_, "", what);
+  }
+
+  const std::string& text_;
+  const std::string& file_;
+};
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw results::ResultsError(path, "", "cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// ---- Shards -----------------------------------------------------------------
+
+struct Shard {
+  std::string path;
+  std::string text;
+  results::BenchmarkResults results;
+  std::vector<Span> entries;  // parallel to results.entries
+  Span context;
+  int index = 0, count = 0, total = 0;
+  std::vector<int> members;
+};
+
+int ContextInt(const Shard& s, const std::string& key) {
+  const std::string value = s.results.Context(key, "");
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(value, &used);
+    if (used == value.size() && v >= 0) return v;
+  } catch (const std::exception&) {
+  }
+  throw MergeError(s.path + ": context '" + key +
+                   "' is not a non-negative integer ('" + value + "')");
+}
+
+Shard LoadShard(const std::string& path) {
+  Shard s;
+  s.path = path;
+  s.results = results::LoadBenchmarkResults(path);
+  if (s.results.context.count("shard_index") == 0) {
+    throw MergeError(path +
+                     ": not a shard (its context has no shard_index); merge "
+                     "joins the files of `herdbench run --shard K/N`");
+  }
+  s.index = ContextInt(s, "shard_index");
+  s.count = ContextInt(s, "shard_count");
+  s.total = ContextInt(s, "shard_total");
+  std::stringstream members(s.results.Context("shard_members", ""));
+  for (std::string item; std::getline(members, item, ',');) {
+    try {
+      s.members.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      throw MergeError(path +
+                       ": context 'shard_members' is not a list of "
+                       "integers");
+    }
+  }
+  s.text = ReadText(path);
+  const Scanner scan(s.text, path);
+  const auto top = scan.ObjectMembers(0);
+  const auto benchmarks = top.find("benchmarks");
+  const auto context = top.find("context");
+  if (benchmarks == top.end() || context == top.end()) {
+    throw results::ResultsError(path, "",
+                                "expected 'context' and 'benchmarks'");
+  }
+  s.context = context->second;
+  s.entries = scan.ArrayElements(benchmarks->second);
+  if (s.entries.size() != s.results.entries.size()) {
+    throw results::ResultsError(path, "benchmarks",
+                                "entries could not be delimited");
+  }
+  return s;
+}
+
+// Context keys that differ between the processes of one run.
+const std::set<std::string> kPerProcessKeys = {"date",
+                                               "host_name",
+                                               "executable",
+                                               "num_cpus",
+                                               "mhz_per_cpu",
+                                               "cpu_scaling_enabled",
+                                               "caches",
+                                               "load_avg",
+                                               "shard_index",
+                                               "shard_members",
+                                               "shard_expected_cost_s",
+                                               "shard_cost_source"};
+
+void CheckSameRun(const Shard& a, const Shard& b) {
+  static const std::pair<const char*, const char*> kNamed[] = {
+      {"herdbench_commit", "commits"},     {"suite_mode", "modes (quick/full)"},
+      {"suite_version", "suite versions"}, {"shard_count", "shard counts"},
+      {"shard_filter", "filters"},         {"shard_plan", "shard plans"},
+  };
+  for (const auto& [key, what] : kNamed) {
+    const std::string va = a.results.Context(key, "(none)");
+    const std::string vb = b.results.Context(key, "(none)");
+    if (va != vb) {
+      throw MergeError(std::string("cannot merge shards of different ") + what +
+                       ": " + a.path + " has " + key + " '" + va + "', " +
+                       b.path + " has '" + vb + "'" +
+                       (std::string(key) == "shard_plan"
+                            ? " (planned from different cost files; pass the "
+                              "same --shard-costs to every shard)"
+                            : ""));
+    }
+  }
+  std::set<std::string> keys;
+  for (const auto& [k, v] : a.results.context) keys.insert(k);
+  for (const auto& [k, v] : b.results.context) keys.insert(k);
+  for (const std::string& key : keys) {
+    if (kPerProcessKeys.count(key)) continue;
+    const std::string va = a.results.Context(key, "(none)");
+    const std::string vb = b.results.Context(key, "(none)");
+    if (va != vb) {
+      throw MergeError("cannot merge shards of different runs: context '" +
+                       key + "' is '" + va + "' in " + a.path + " and '" + vb +
+                       "' in " + b.path);
+    }
+  }
+}
+
+std::string Indent(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    out += c;
+    if (c == '\n') out += "  ";
+  }
+  return out;
+}
+
+void CopyTrajectories(const std::string& from, const std::string& to) {
+  const std::string partial = to + ".partial";
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  fs::copy(from, partial, fs::copy_options::recursive, ec);
+  if (!ec) fs::remove_all(to, ec);
+  if (!ec) fs::rename(partial, to, ec);
+  if (ec) {
+    fs::remove_all(partial);
+    throw OutputError(to + ": cannot copy the figure trajectories from " +
+                      from + " (" + ec.message() + ")");
+  }
+}
+
+}  // namespace
+
+ResultsKind DetectResultsKind(const std::string& path) {
+  const std::string text = ReadText(path);
+  const Scanner scan(text, path);
+  const auto top = scan.ObjectMembers(0);
+  const auto format = top.find("format");
+  if (format != top.end() &&
+      text.compare(format->second.begin,
+                   format->second.end - format->second.begin,
+                   "\"herdbench-montecarlo\"") == 0) {
+    return ResultsKind::kMonteCarlo;
+  }
+  return ResultsKind::kSuite;
+}
+
+MergeSummary MergeSuiteShards(const std::vector<std::string>& inputs,
+                              const std::string& output) {
+  if (inputs.empty()) throw MergeError("no shard files given");
+  std::vector<Shard> shards;
+  for (const std::string& path : inputs) shards.push_back(LoadShard(path));
+  const Shard& first = shards.front();
+  for (std::size_t i = 1; i < shards.size(); ++i) {
+    CheckSameRun(first, shards[i]);
+  }
+  // Every shard index exactly once.
+  const int count = first.count;
+  std::map<int, const Shard*> by_index;
+  for (const Shard& s : shards) {
+    if (s.index < 1 || s.index > count) {
+      throw MergeError(s.path + ": shard_index " + std::to_string(s.index) +
+                       " is not in 1.." + std::to_string(count));
+    }
+    const auto [it, fresh] = by_index.emplace(s.index, &s);
+    if (!fresh) {
+      throw MergeError("overlap: " + it->second->path + " and " + s.path +
+                       " are both shard " + std::to_string(s.index) + "/" +
+                       std::to_string(count));
+    }
+  }
+  std::string missing;
+  for (int k = 1; k <= count; ++k) {
+    if (by_index.count(k) == 0) {
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    }
+  }
+  if (!missing.empty()) {
+    std::string got;
+    for (const auto& [k, s] : by_index) {
+      got += "\n  " + s->path + " (shard " + std::to_string(k) + "/" +
+             std::to_string(count) + ")";
+    }
+    throw MergeError("missing shard(s) " + missing + " of " +
+                     std::to_string(count) + "; got:" + got);
+  }
+  // Each shard's benchmarks (entries sharing a run_name), placed at its
+  // suite index.
+  std::vector<std::vector<Span>> placed(first.total);
+  std::vector<const Shard*> owner(first.total, nullptr);
+  std::map<std::string, const Shard*> seen;
+  for (const Shard& s : shards) {
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<Span>> groups;
+    for (std::size_t e = 0; e < s.entries.size(); ++e) {
+      const std::string& name = s.results.entries[e].run_name;
+      if (groups.count(name) == 0) order.push_back(name);
+      groups[name].push_back(s.entries[e]);
+    }
+    if (order.size() != s.members.size()) {
+      throw MergeError(s.path + ": has " + std::to_string(order.size()) +
+                       " benchmarks but its plan lists " +
+                       std::to_string(s.members.size()) +
+                       " (an interrupted or edited shard?)");
+    }
+    for (std::size_t g = 0; g < order.size(); ++g) {
+      const auto [it, fresh] = seen.emplace(order[g], &s);
+      if (!fresh) {
+        throw MergeError("overlap: benchmark '" + order[g] + "' is in " +
+                         it->second->path + " and " + s.path);
+      }
+      const int at = s.members[g];
+      if (at < 0 || at >= first.total || owner[at] != nullptr) {
+        throw MergeError(
+            s.path + ": shard_members lists suite index " + std::to_string(at) +
+            (at >= 0 && at < first.total ? " also listed by " + owner[at]->path
+                                         : " out of range"));
+      }
+      owner[at] = &s;
+      placed[at] = groups[order[g]];
+    }
+  }
+  for (int i = 0; i < first.total; ++i) {
+    if (owner[i] == nullptr) {
+      throw MergeError("benchmark " + std::to_string(i) + " of " +
+                       std::to_string(first.total) + " is in no shard");
+    }
+  }
+  // The context of shard 1, without the shard keys.
+  const Shard& one = *by_index.at(1);
+  nlohmann::ordered_json context;
+  try {
+    context = nlohmann::ordered_json::parse(one.text.substr(
+        one.context.begin, one.context.end - one.context.begin));
+  } catch (const nlohmann::json::exception& e) {
+    throw results::ResultsError(one.path, "context",
+                                std::string("not plain JSON: ") + e.what());
+  }
+  for (auto it = context.begin(); it != context.end();) {
+    it = it.key().rfind("shard_", 0) == 0 ? context.erase(it) : std::next(it);
+  }
+  context["merged_from_shards"] = std::to_string(count);
+
+  std::string text =
+      "{\n  \"context\": " + Indent(context.dump(2)) + ",\n  \"benchmarks\": [";
+  bool comma = false;
+  for (int i = 0; i < first.total; ++i) {
+    for (const Span& span : placed[i]) {
+      text += comma ? ",\n    " : "\n    ";
+      text += owner[i]->text.substr(span.begin, span.end - span.begin);
+      comma = true;
+    }
+  }
+  text += "\n  ]\n}\n";
+  const results::BenchmarkResults merged =
+      results::ParseBenchmarkResults(text, output);  // reads back
+  const fs::path folder = fs::path(output).parent_path();
+  PrepareOutputDirectory(folder.empty() ? "." : folder.string());
+  WriteFileAtomically(output, text);
+
+  MergeSummary summary;
+  summary.shards = count;
+  summary.benchmarks = static_cast<int>(merged.BaseNames().size());
+  summary.output = output;
+  const std::string trajectories = report::TrajectoriesDirFor(one.path);
+  if (fs::is_directory(trajectories)) {
+    summary.trajectories = report::TrajectoriesDirFor(output);
+    CopyTrajectories(trajectories, summary.trajectories);
+  }
+  return summary;
+}
+
+std::string DefaultMergedPath(const std::string& first_input,
+                              const std::string& results_dir) {
+  const results::BenchmarkResults r =
+      results::LoadBenchmarkResults(first_input);
+  static const std::regex kSlug("[0-9A-Za-z][0-9A-Za-z._-]*");
+  static const std::regex kDate(R"(\d{4}-\d{2}-\d{2})");
+  const std::string machine = r.Context("machine", "");
+  const std::string commit = r.Context("herdbench_commit", "");
+  const std::string date = r.Context("date", "").substr(0, 10);
+  if (!std::regex_match(machine, kSlug) || !std::regex_match(commit, kSlug) ||
+      !std::regex_match(date, kDate)) {
+    throw MergeError(first_input +
+                     ": context lacks a usable machine, herdbench_commit or "
+                     "date to name the merged file; pass --out FILE");
+  }
+  const bool quick = r.Context("suite_mode", "") == "quick";
+  return results_dir + "/" + machine + "/" + date + "-" + commit +
+         (quick ? "-quick" : "") + ".json";
+}
+
+}  // namespace herdbench::bench
