@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
   python3 python3-matplotlib python3-scipy valgrind
   clang libclang-rt-14-dev
+  parallel slurm-wlm
 )
 
 missing=()
