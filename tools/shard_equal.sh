@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Checks that a merged sharded run equals an unsharded run of the same suite
+# on everything that does not depend on timing:
+#  - the same benchmarks, entries in the same order, the same errors
+#    (error_occurred and error_message of every entry);
+#  - every deterministic counter the regression gate knows (iterations,
+#    residual/Jacobian evaluations, k_mean, k_max_seen, failures, success,
+#    success_rate, final_error_max; bench/compare/compare_results.h) equal:
+#    `herdbench compare` passes in both directions, with a zero final-error
+#    tolerance, so no counter is worse either way.
+# Usage: tools/shard_equal.sh UNSHARDED.json MERGED.json
+# Environment: HERDBENCH (default build/release/bench/herdbench).
+# Exit 0 equal, 1 different, 2 bad usage.
+set -euo pipefail
+[ $# -eq 2 ] || { echo "usage: shard_equal.sh UNSHARDED.json MERGED.json" >&2; exit 2; }
+herdbench=${HERDBENCH:-$(cd "$(dirname "$0")/.." && pwd)/build/release/bench/herdbench}
+python3 - "$1" "$2" <<'PY' || exit 1
+import json, sys
+def entries(path):
+    with open(path) as f:  # Python's json reads Google Benchmark's NaN tokens
+        return [(e["name"], e.get("run_type"), e.get("error_occurred", False),
+                 e.get("error_message", "")) for e in json.load(f)["benchmarks"]]
+a, b = entries(sys.argv[1]), entries(sys.argv[2])
+if a != b:
+    for i, (x, y) in enumerate(zip(a + [None] * len(b), b + [None] * len(a))):
+        if x != y:
+            print(f"shard_equal: entry {i} differs: {x} vs {y}", file=sys.stderr)
+            break
+    sys.exit(1)
+print(f"shard_equal: {len(a)} entries, same names, order and errors")
+PY
+for pair in "$1 $2" "$2 $1"; do
+  # shellcheck disable=SC2086
+  if ! out=$("$herdbench" compare $pair --final-error-tolerance 0); then
+    echo "$out" >&2
+    echo "shard_equal: deterministic counters differ (herdbench compare $pair)" >&2
+    exit 1
+  fi
+  tail -1 <<<"$out"
+done
