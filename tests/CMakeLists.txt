@@ -49,6 +49,11 @@ if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
 endif()
+herdbench_add_test_folder(shards herdbench_tools)
+if(TARGET herdbench_shards_tests)
+  # The merge tests run the real command.
+  add_dependencies(herdbench_shards_tests herdbench)
+endif()
 # The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
 herdbench_add_test_folder(fuzz herdbench_tools)
 if(TARGET herdbench_fuzz_tests)

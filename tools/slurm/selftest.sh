@@ -36,7 +36,7 @@ cleanup() {
   done
   if [ "$status" -ne 0 ]; then
     echo "selftest: FAIL; daemon logs:" >&2
-    tail -n 15 "$tmp"/log/*.log >&2 2>/dev/null || true
+    tail -n 15 "$tmp"/log/* >&2 2>/dev/null || true
   fi
   if [ "${HERDBENCH_SLURM_KEEP:-0}" = 1 ]; then
     echo "selftest: files kept in $tmp" >&2
@@ -56,7 +56,7 @@ chmod 600 "$tmp/munge/munge.key"
 munged --foreground --force --key-file="$tmp/munge/munge.key" \
   --socket="$tmp/munge/munge.socket" --pid-file="$tmp/munge/munged.pid" \
   --seed-file="$tmp/munge/munged.seed" --log-file="$tmp/log/munged.log" \
-  >>"$tmp/log/munged.log" 2>&1 &
+  >"$tmp/log/munged.out" 2>&1 &
 pids+=($!)
 
 host=$(hostname -s)
@@ -96,9 +96,9 @@ CONF
 : >"$tmp/plugstack.conf"
 export SLURM_CONF=$tmp/slurm.conf
 for _ in $(seq 50); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
-slurmctld -D -i -f "$SLURM_CONF" >>"$tmp/log/slurmctld.log" 2>&1 &
+slurmctld -D -i -f "$SLURM_CONF" >"$tmp/log/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D -f "$SLURM_CONF" -N "$host" >>"$tmp/log/slurmd.log" 2>&1 &
+slurmd -D -f "$SLURM_CONF" -N "$host" >"$tmp/log/slurmd.out" 2>&1 &
 pids+=($!)
 ready=0
 for _ in $(seq 60); do
