@@ -5,7 +5,8 @@
 # system's /etc/slurm and /etc/munge are not touched — submits a small quick
 # suite with tools/slurm/submit.sh (array of 2 shards + dependent merge and
 # report job), waits for it and checks the merged file against an unsharded
-# run (tools/shard_equal.sh). Everything it started is stopped on exit, also
+# run (tools/shard_equal.sh); then a suite whose shards fail must not be
+# merged (the dependent job is cancelled). Everything it started is stopped on exit, also
 # on failure (trap). Needs root (the daemons run as root here) and the
 # Debian packages slurm-wlm and munge; no systemd (daemons start directly,
 # process tracking by /proc and no task plugin, so no cgroups are needed).
@@ -123,4 +124,16 @@ merged=$(sed -n 's/^merged: \(.*\) ([0-9]* benchmarks from .*/\1/p' "$work/merge
 [ -f "$merged" ] && [ -f "$tmp/results/REPORT.md" ] ||
   { echo "selftest: no merged file or report" >&2; exit 1; }
 tools/shard_equal.sh "$tmp/unsharded.json" "$merged"
+
+# A failing shard: the merge job must never run and --wait must fail.
+if tools/slurm/submit.sh --shards 2 --wait -- --quick --filter '^no-such-benchmark/' \
+  --results-dir "$tmp/failing" --no-figures; then
+  echo "selftest: a failing array was merged" >&2
+  exit 1
+fi
+failed=$(find "$tmp/failing" -maxdepth 1 -name '.shards.*' -type d)
+grep -h 'error' "$failed"/shard-*.log
+[ ! -e "$failed/merge.log" ] || ! grep -q '^merged:' "$failed/merge.log" ||
+  { echo "selftest: the merge job ran after a failed shard" >&2; exit 1; }
+echo "selftest: a failing shard stops the merge job (as expected)"
 echo "selftest: PASS"

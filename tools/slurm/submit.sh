@@ -49,5 +49,15 @@ status=0
 merge=$(sbatch --parsable "${wait_flag[@]}" --dependency=afterok:"$array" \
   --output="$work/merge.log" tools/slurm/herdbench-merge.sbatch "$work" "$shards" \
   --results-dir "$results_dir" "${merge_args[@]}") || status=$?
-echo "submit: merge job ${merge%%;*} (after array job $array succeeds)"
+merge=${merge%%;*}
+echo "submit: merge job $merge (after array job $array succeeds)"
+if [ "$wait" -eq 1 ] && [ "$status" -eq 0 ]; then
+  # sbatch --wait exits 0 also for a job cancelled before it started (its
+  # dependency failed): ask for the final state while Slurm still has it.
+  state=$(scontrol show job -o "$merge" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+  if [ -n "$state" ] && [ "$state" != COMPLETED ]; then
+    echo "submit: error: merge job $merge ended $state (a shard failed? logs in $work)" >&2
+    status=1
+  fi
+fi
 exit "$status"
