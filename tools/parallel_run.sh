@@ -27,7 +27,7 @@ cd "$(dirname "$0")/.."
 repo=$PWD
 herdbench=${HERDBENCH:-$repo/build/release/bench/herdbench}
 die() { echo "parallel_run: error: $*" >&2; exit "${2:-1}"; }
-usage() { sed -n '5,23p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '5,24p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
 shards="" jobs=1 hosts="" keep=0
 while [ $# -gt 0 ]; do
@@ -54,7 +54,7 @@ for ((i = 0; i < ${#run_args[@]}; i++)); do
 done
 command -v parallel >/dev/null || die "GNU parallel not found (tools/setup.sh installs it)"
 [ -x "$herdbench" ] || die "$herdbench not built (cmake --build --preset release --target herdbench)"
-parallel_args=(--will-cite --halt soon,fail=1 -j "$jobs" --line-buffer)
+parallel_args=(--will-cite --halt "soon,fail=1" -j "$jobs" --line-buffer)
 if [ -n "$hosts" ]; then
   [ -r "$hosts" ] || die "--hosts: cannot read '$hosts'" 2
   parallel_args+=(--sshloginfile "$hosts" --workdir "$repo")
