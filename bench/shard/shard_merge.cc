@@ -331,6 +331,27 @@ MergeSummary MergeSuiteShards(const std::vector<std::string>& inputs,
     throw MergeError("missing shard(s) " + missing + " of " +
                      std::to_string(count) + "; got:" + got);
   }
+  std::size_t listed = 0;
+  for (const Shard& s : shards) {
+    std::set<std::string> names;
+    for (const results::BenchmarkEntry& e : s.results.entries) {
+      names.insert(e.run_name);
+    }
+    if (names.size() != s.members.size()) {
+      throw MergeError(s.path + ": has " + std::to_string(names.size()) +
+                       " benchmarks but its plan lists " +
+                       std::to_string(s.members.size()) +
+                       " (an interrupted or edited shard?)");
+    }
+    listed += s.members.size();
+  }
+  if (listed != static_cast<std::size_t>(first.total)) {
+    throw MergeError("the shards list " + std::to_string(listed) +
+                     " benchmarks but their suite has " +
+                     std::to_string(first.total) +
+                     " (shard_total): some benchmark is in no shard or in "
+                     "two");
+  }
   // Each shard's benchmarks (entries sharing a run_name), placed at its
   // suite index.
   std::vector<std::vector<Span>> placed(first.total);
@@ -343,12 +364,6 @@ MergeSummary MergeSuiteShards(const std::vector<std::string>& inputs,
       const std::string& name = s.results.entries[e].run_name;
       if (groups.count(name) == 0) order.push_back(name);
       groups[name].push_back(s.entries[e]);
-    }
-    if (order.size() != s.members.size()) {
-      throw MergeError(s.path + ": has " + std::to_string(order.size()) +
-                       " benchmarks but its plan lists " +
-                       std::to_string(s.members.size()) +
-                       " (an interrupted or edited shard?)");
     }
     for (std::size_t g = 0; g < order.size(); ++g) {
       const auto [it, fresh] = seen.emplace(order[g], &s);

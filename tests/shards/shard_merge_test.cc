@@ -188,9 +188,10 @@ TEST_F(MergeTest, RefusesOverlapsAndMissingParts) {
   short_file.context_changes["shard_members"] = "1,2,5";
   ExpectRefused({a, Shard2(short_file)}, {dir_ + "/s2.json"},
                 "has 2 benchmarks but its plan lists 3");
-  // Benchmarks of the suite that no shard ran.
+  // Benchmarks of the suite that no shard ran (also guards the allocation
+  // of shard_total slots).
   ExpectRefused({a, Shard2({2, 2, {1}, 4, {}})}, {},
-                "benchmark 2 of 4 is in no shard");
+                "the shards list 3 benchmarks but their suite has 4");
 }
 
 TEST_F(MergeTest, RefusesFilesThatAreNotShards) {
