@@ -20,6 +20,7 @@ Command AddRunCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 Command AddCompareCommand(CLI::App& app);
 Command AddBaselineCommand(CLI::App& app);
+Command AddMergeCommand(CLI::App& app);
 
 /// One safe path component for folder names (out/<scenario>/...): letters,
 /// digits and -_.+ kept with their case, anything else becomes '-'; never
