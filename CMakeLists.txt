@@ -6,6 +6,7 @@ option(HERDBENCH_WITH_CERES "Build the Ceres backends (ceres-tiny, ceres) and au
 option(HERDBENCH_WITH_NLOPT "Build the NLopt backends (nlopt-slsqp, nlopt-lsq)" ON)
 option(HERDBENCH_WITH_IPOPT "Build the Ipopt backend" ON)
 option(HERDBENCH_WITH_KINSOL "Build the SUNDIALS KINSOL backend" ON)
+option(HERDBENCH_WITH_DLIB "Build the dlib QP backend and the Hungarian target assignment" ON)
 option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HERDBENCH_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
@@ -69,10 +70,14 @@ endif()
 if(HERDBENCH_WITH_KINSOL)
   find_package(SUNDIALS REQUIRED)
 endif()
+if(HERDBENCH_WITH_DLIB)
+  find_package(dlib REQUIRED)
+endif()
 add_feature_info(ceres HERDBENCH_WITH_CERES "ceres-tiny and ceres backends, autodiff Jacobians")
 add_feature_info(nlopt HERDBENCH_WITH_NLOPT "nlopt-slsqp and nlopt-lsq backends")
 add_feature_info(ipopt HERDBENCH_WITH_IPOPT "ipopt backend")
 add_feature_info(kinsol HERDBENCH_WITH_KINSOL "kinsol backend")
+add_feature_info(dlib HERDBENCH_WITH_DLIB "dlib QP backend, Hungarian target assignment")
 
 # Git commit recorded in outputs.
 execute_process(COMMAND git rev-parse --short=12 HEAD

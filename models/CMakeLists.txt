@@ -1,6 +1,7 @@
 # Evader models, herds, references and the herding problem h, J_u, J_x.
 add_library(herdbench_models
   evader_parameters.cc
+  gritsbot.cc
   herd.cc
   herd_evaluator.cc
   herding_problem.cc

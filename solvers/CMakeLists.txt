@@ -10,6 +10,8 @@ add_library(herdbench_solvers
   lm_root_solver.cc
   lm_adaptive_root_solver.cc
   eigen_hybrid_root_solver.cc
+  qp/dense_qp.cc
+  qp/goldfarb_idnani_qp.cc
 )
 target_link_libraries(herdbench_solvers PUBLIC herdbench_flags Eigen3::Eigen)
 
@@ -31,10 +33,11 @@ else()
 endif()
 
 if(HERDBENCH_WITH_NLOPT)
-  target_sources(herdbench_solvers PRIVATE nlopt_slsqp_root_solver.cc nlopt_lsq_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE nlopt_slsqp_root_solver.cc nlopt_lsq_root_solver.cc
+                                           qp/nlopt_slsqp_qp.cc)
   target_link_libraries(herdbench_solvers PRIVATE NLopt::nlopt)
 else()
-  target_sources(herdbench_solvers PRIVATE no_nlopt.cc)
+  target_sources(herdbench_solvers PRIVATE no_nlopt.cc qp/no_nlopt_qp.cc)
 endif()
 
 if(HERDBENCH_WITH_IPOPT)
@@ -52,4 +55,13 @@ if(HERDBENCH_WITH_KINSOL)
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 else()
   target_sources(herdbench_solvers PRIVATE no_kinsol.cc)
+endif()
+
+# Dense QP backends (solvers/qp/): the built-in active-set method always;
+# dlib's box-constrained QP on the dual when HERDBENCH_WITH_DLIB=ON.
+if(HERDBENCH_WITH_DLIB)
+  target_sources(herdbench_solvers PRIVATE qp/dlib_qp.cc)
+  target_link_libraries(herdbench_solvers PRIVATE dlib::dlib)
+else()
+  target_sources(herdbench_solvers PRIVATE qp/no_dlib_qp.cc)
 endif()

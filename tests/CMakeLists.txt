@@ -28,6 +28,8 @@ herdbench_add_test_folder(models)
 herdbench_add_test_folder(solvers)
 herdbench_add_test_folder(control)
 herdbench_add_test_folder(sim)
+# The Robotarium components: robot model, mappings, certificates, QP solvers.
+herdbench_add_test_folder(robotarium)
 herdbench_add_test_folder(cli nlohmann_json::nlohmann_json)
 if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.

@@ -8,8 +8,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libceres-dev libnlopt-cxx-dev coinor-libipopt-dev
   libsundials-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
-  python3 python3-matplotlib python3-scipy valgrind
+  libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools libdlib-dev
+  python3 python3-matplotlib python3-scipy python3-cvxopt valgrind
   clang libclang-rt-14-dev
 )
 

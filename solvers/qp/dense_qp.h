@@ -69,6 +69,10 @@ class DenseQpSolver {
   virtual void Solve(const DenseQp& qp, QpSolution* solution) noexcept = 0;
 };
 
+/// Rows with |A_i x - b_i| <= 1e-9 (1 + |b_i|): the active-set size for
+/// backends without multipliers.
+int CountActiveRows(const DenseQp& qp, const Eigen::VectorXd& x);
+
 /// Every QP backend name in a stable order, whether built in or not.
 const std::vector<std::string>& RegisteredQpSolverNames();
 

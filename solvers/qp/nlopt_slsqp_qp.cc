@@ -1,0 +1,160 @@
+// The "nlopt-slsqp" QP backend: NLopt's SLSQP on the QP as a smooth
+// nonlinear program (built when HERDBENCH_WITH_NLOPT=ON).
+#include <nlopt.h>
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "solvers/qp/qp_backend_factories.h"
+
+namespace herdbench {
+
+namespace {
+
+class NloptSlsqpQpSolver final : public DenseQpSolver {
+ public:
+  NloptSlsqpQpSolver() = default;
+  ~NloptSlsqpQpSolver() override {
+    if (opt_ != nullptr) nlopt_destroy(opt_);
+  }
+  NloptSlsqpQpSolver(const NloptSlsqpQpSolver&) = delete;
+  NloptSlsqpQpSolver& operator=(const NloptSlsqpQpSolver&) = delete;
+
+  std::string_view name() const override { return "nlopt-slsqp"; }
+
+  void Solve(const DenseQp& qp, QpSolution* solution) noexcept override {
+    QpSolution& out = *solution;
+    const int n = qp.num_variables();
+    const int m = qp.num_constraints();
+    out.iterations = 0;
+    out.active_constraints = 0;
+    out.lambda.resize(0);
+    out.x.resize(n);
+    if (n == 0 || qp.H.rows() != n || qp.H.cols() != n || qp.A.rows() != m ||
+        (m > 0 && qp.A.cols() != n) || !qp.H.allFinite() || !qp.g.allFinite() ||
+        !qp.A.allFinite() || !qp.b.allFinite()) {
+      Fail(&out);
+      return;
+    }
+    if (!Prepare(n, m)) {
+      Fail(&out);
+      return;
+    }
+    qp_ = &qp;
+    a_row_major_ = qp.A;
+    evaluations_ = 0;
+    if (nlopt_set_min_objective(opt_, &Objective, this) != NLOPT_SUCCESS ||
+        nlopt_remove_inequality_constraints(opt_) != NLOPT_SUCCESS ||
+        (m > 0 && nlopt_add_inequality_mconstraint(
+                      opt_, static_cast<unsigned>(m), &Constraints, this,
+                      constraint_tol_.data()) != NLOPT_SUCCESS)) {
+      Fail(&out);
+      return;
+    }
+    // Start at the unconstrained minimum -H^{-1} g.
+    llt_.compute(qp.H);
+    if (llt_.info() != Eigen::Success) {
+      Fail(&out);
+      return;
+    }
+    x_ = -qp.g;
+    llt_.solveInPlace(x_);
+    double f = 0.0;
+    const nlopt_result result = nlopt_optimize(opt_, x_.data(), &f);
+    out.iterations = evaluations_;
+    out.x = x_;
+    if (result == NLOPT_MAXEVAL_REACHED) {
+      out.status = QpStatus::kIterationLimit;
+    } else if (result < 0 || !x_.allFinite()) {
+      out.status = QpStatus::kNumericalFailure;
+      return;
+    } else {
+      out.status = QpStatus::kOptimal;
+    }
+    // SLSQP stops within its tolerances of the boundary; a point that
+    // still violates a row by more than the feasibility tolerance is not
+    // accepted as optimal.
+    if (m > 0) {
+      const double worst = ((qp.A * x_) - qp.b).maxCoeff();
+      if (worst > 1e-8 * (1.0 + qp.b.cwiseAbs().maxCoeff())) {
+        out.status = out.status == QpStatus::kOptimal ? QpStatus::kInfeasible
+                                                      : out.status;
+      }
+    }
+    out.active_constraints = CountActiveRows(qp, out.x);
+  }
+
+ private:
+  static void Fail(QpSolution* out) {
+    out->status = QpStatus::kNumericalFailure;
+    out->x.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+
+  bool Prepare(int n, int m) {
+    if (opt_ != nullptr && n == n_) {
+      if (m != m_) {
+        constraint_tol_.setZero(m);
+        m_ = m;
+      }
+      return true;
+    }
+    if (opt_ != nullptr) nlopt_destroy(opt_);
+    opt_ = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
+    if (opt_ == nullptr) return false;
+    n_ = n;
+    m_ = m;
+    constraint_tol_.setZero(m);
+    grad_.resize(n);
+    return nlopt_set_ftol_rel(opt_, 1e-15) == NLOPT_SUCCESS &&
+           nlopt_set_xtol_rel(opt_, 1e-12) == NLOPT_SUCCESS &&
+           nlopt_set_maxeval(opt_, 1000) == NLOPT_SUCCESS;
+  }
+
+  static double Objective(unsigned n, const double* x, double* grad,
+                          void* data) {
+    auto* self = static_cast<NloptSlsqpQpSolver*>(data);
+    ++self->evaluations_;
+    const DenseQp& qp = *self->qp_;
+    Eigen::Map<const Eigen::VectorXd> xv(x, n);
+    self->grad_.noalias() = qp.H * xv;
+    const double f = 0.5 * xv.dot(self->grad_) + qp.g.dot(xv);
+    if (grad != nullptr)
+      Eigen::Map<Eigen::VectorXd>(grad, n) = self->grad_ + qp.g;
+    return f;
+  }
+
+  static void Constraints(unsigned m, double* result, unsigned n,
+                          const double* x, double* grad, void* data) {
+    auto* self = static_cast<NloptSlsqpQpSolver*>(data);
+    const DenseQp& qp = *self->qp_;
+    Eigen::Map<const Eigen::VectorXd> xv(x, n);
+    Eigen::Map<Eigen::VectorXd>(result, m).noalias() = qp.A * xv - qp.b;
+    if (grad != nullptr) {
+      // NLopt wants the m x n Jacobian row-major.
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                               Eigen::RowMajor>>(grad, m, n) =
+          self->a_row_major_;
+    }
+  }
+
+  nlopt_opt opt_ = nullptr;
+  int n_ = -1;
+  int m_ = -1;
+  const DenseQp* qp_ = nullptr;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+      a_row_major_;
+  Eigen::VectorXd constraint_tol_, x_, grad_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  int evaluations_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<DenseQpSolver> MakeNloptSlsqpQpSolver() {
+  return std::make_unique<NloptSlsqpQpSolver>();
+}
+
+}  // namespace herdbench

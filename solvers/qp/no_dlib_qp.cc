@@ -1,0 +1,11 @@
+// Built when HERDBENCH_WITH_DLIB=OFF.
+#include "solvers/qp/qp_backend_factories.h"
+#include "solvers/qp/unavailable_qp_solver.h"
+
+namespace herdbench {
+
+std::unique_ptr<DenseQpSolver> MakeDlibQpSolver() {
+  return std::make_unique<UnavailableQpSolver>("dlib");
+}
+
+}  // namespace herdbench
