@@ -68,9 +68,13 @@ class DlibQpSolver final : public DenseQpSolver {
         lower_(i) = 0.0;
         upper_(i) = 1e100;
       }
-      const unsigned long max_iter = 100000;
+      // The dual is degenerate whenever m > n (Q = A H^{-1} A^T singular),
+      // where this first-order method can need ~1e6 iterations to reach
+      // 1e-6 in x (docs/robotarium.md); eps 1e-15 is what every fixture
+      // case needs.
+      const unsigned long max_iter = 2000000;
       const unsigned long iterations = dlib::solve_qp_box_constrained(
-          q_, c_, alpha_, lower_, upper_, 1e-14, max_iter);
+          q_, c_, alpha_, lower_, upper_, 1e-15, max_iter);
       out.iterations = static_cast<int>(iterations);
       for (int i = 0; i < m; ++i) out.lambda(i) = alpha_(i);
       out.x = -(hinv_g_ + hinv_at_ * out.lambda);

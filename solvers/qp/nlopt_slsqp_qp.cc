@@ -43,8 +43,19 @@ class NloptSlsqpQpSolver final : public DenseQpSolver {
       Fail(&out);
       return;
     }
+    // Solve in y = L^T x (H = L L^T): the objective becomes 1/2 |y|^2 + c^T y
+    // with c = L^{-1} g, whose Hessian is the identity SLSQP's quasi-Newton
+    // model starts from, so its first subproblem is the QP itself.
+    llt_.compute(qp.H);
+    if (llt_.info() != Eigen::Success) {
+      Fail(&out);
+      return;
+    }
+    w_.setIdentity(n, n);
+    llt_.matrixU().solveInPlace(w_);  // W = L^{-T}
+    c_.noalias() = w_.transpose() * qp.g;
+    aw_.noalias() = qp.A * w_;
     qp_ = &qp;
-    a_row_major_ = qp.A;
     evaluations_ = 0;
     if (nlopt_set_min_objective(opt_, &Objective, this) != NLOPT_SUCCESS ||
         nlopt_remove_inequality_constraints(opt_) != NLOPT_SUCCESS ||
@@ -54,21 +65,17 @@ class NloptSlsqpQpSolver final : public DenseQpSolver {
       Fail(&out);
       return;
     }
-    // Start at the unconstrained minimum -H^{-1} g.
-    llt_.compute(qp.H);
-    if (llt_.info() != Eigen::Success) {
-      Fail(&out);
-      return;
-    }
-    x_ = -qp.g;
-    llt_.solveInPlace(x_);
+    // Start at the unconstrained minimum y = -c.
+    y_ = -c_;
     double f = 0.0;
-    const nlopt_result result = nlopt_optimize(opt_, x_.data(), &f);
+    const nlopt_result result = nlopt_optimize(opt_, y_.data(), &f);
+    x_.noalias() = w_ * y_;
     out.iterations = evaluations_;
     out.x = x_;
     if (result == NLOPT_MAXEVAL_REACHED) {
       out.status = QpStatus::kIterationLimit;
-    } else if (result < 0 || !x_.allFinite()) {
+    } else if ((result < 0 && result != NLOPT_ROUNDOFF_LIMITED) ||
+               !x_.allFinite()) {
       out.status = QpStatus::kNumericalFailure;
       return;
     } else {
@@ -107,9 +114,7 @@ class NloptSlsqpQpSolver final : public DenseQpSolver {
     n_ = n;
     m_ = m;
     constraint_tol_.setZero(m);
-    grad_.resize(n);
-    return nlopt_set_ftol_rel(opt_, 1e-15) == NLOPT_SUCCESS &&
-           nlopt_set_xtol_rel(opt_, 1e-12) == NLOPT_SUCCESS &&
+    return nlopt_set_xtol_rel(opt_, 1e-13) == NLOPT_SUCCESS &&
            nlopt_set_maxeval(opt_, 1000) == NLOPT_SUCCESS;
   }
 
@@ -117,26 +122,21 @@ class NloptSlsqpQpSolver final : public DenseQpSolver {
                           void* data) {
     auto* self = static_cast<NloptSlsqpQpSolver*>(data);
     ++self->evaluations_;
-    const DenseQp& qp = *self->qp_;
-    Eigen::Map<const Eigen::VectorXd> xv(x, n);
-    self->grad_.noalias() = qp.H * xv;
-    const double f = 0.5 * xv.dot(self->grad_) + qp.g.dot(xv);
-    if (grad != nullptr)
-      Eigen::Map<Eigen::VectorXd>(grad, n) = self->grad_ + qp.g;
-    return f;
+    Eigen::Map<const Eigen::VectorXd> y(x, n);
+    if (grad != nullptr) Eigen::Map<Eigen::VectorXd>(grad, n) = y + self->c_;
+    return 0.5 * y.squaredNorm() + self->c_.dot(y);
   }
 
   static void Constraints(unsigned m, double* result, unsigned n,
                           const double* x, double* grad, void* data) {
     auto* self = static_cast<NloptSlsqpQpSolver*>(data);
-    const DenseQp& qp = *self->qp_;
-    Eigen::Map<const Eigen::VectorXd> xv(x, n);
-    Eigen::Map<Eigen::VectorXd>(result, m).noalias() = qp.A * xv - qp.b;
+    Eigen::Map<const Eigen::VectorXd> y(x, n);
+    Eigen::Map<Eigen::VectorXd>(result, m).noalias() =
+        self->aw_ * y - self->qp_->b;
     if (grad != nullptr) {
       // NLopt wants the m x n Jacobian row-major.
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
-                               Eigen::RowMajor>>(grad, m, n) =
-          self->a_row_major_;
+                               Eigen::RowMajor>>(grad, m, n) = self->aw_;
     }
   }
 
@@ -144,9 +144,9 @@ class NloptSlsqpQpSolver final : public DenseQpSolver {
   int n_ = -1;
   int m_ = -1;
   const DenseQp* qp_ = nullptr;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
-      a_row_major_;
-  Eigen::VectorXd constraint_tol_, x_, grad_;
+  Eigen::MatrixXd w_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> aw_;
+  Eigen::VectorXd constraint_tol_, x_, y_, c_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   int evaluations_ = 0;
 };
