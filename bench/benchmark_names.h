@@ -26,6 +26,11 @@ inline std::string Replay(const std::string& scenario,
   return "replay/" + scenario + "/" + solver + "/" + profile;
 }
 
+/// qp/barrier/<qp-solver>/N:<n>: one barrier certificate per iteration.
+inline std::string QpBarrier(const std::string& qp_solver, int robots) {
+  return "qp/barrier/" + qp_solver + "/N:" + std::to_string(robots);
+}
+
 /// Counter prefix of the share of solves each stopping test ended
 /// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).
 inline const char kStoppedByPrefix[] = "stopped_by:";

@@ -22,6 +22,9 @@
 //       one f, df/du, df/dx evaluation per iteration.
 //   scaling/<solver>/m:<m>,n:<n>
 //       seeded random herds with a root near the start; manual time.
+//   qp/barrier/<qp-solver>/N:<n>
+//       one single-integrator barrier certificate (QP set-up and solve) per
+//       iteration on seeded random clustered configurations of N robots.
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
@@ -85,6 +88,8 @@ int RegisterReplayBenchmarks(const SuiteConfig& config);
 int RegisterJacobianBenchmarks(const SuiteConfig& config);
 int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+/// qp/barrier/<qp-solver>/N:<n> (qp_barrier_benchmarks.cc).
+int RegisterQpBarrierBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,
