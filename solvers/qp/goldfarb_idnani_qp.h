@@ -22,8 +22,8 @@ namespace herdbench {
 /// after the first solve of a given size. Returns multipliers. Proves
 /// infeasibility (kInfeasible) when a violated constraint cannot be added;
 /// stops with kIterationLimit after 10 (n + m) + 10 additions and drops.
-/// A constraint counts as satisfied when A_i x - b_i <= 1e-12 (1 + |b_i| +
-/// |A_i|_1 |x|_inf).
+/// A constraint counts as satisfied when
+/// A_i x - b_i <= 1e-12 (1 + |b_i| + |A_i|_1) (1 + |x|_inf).
 class GoldfarbIdnaniQpSolver final : public DenseQpSolver {
  public:
   GoldfarbIdnaniQpSolver() = default;

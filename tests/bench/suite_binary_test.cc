@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
+#include "solvers/qp/dense_qp.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
@@ -42,14 +43,15 @@ TEST(SuiteBinary, JacobianRunWritesContextAndCounters) {
   EXPECT_EQ(reps[0]->Counter("max_error", -1), 0.0);
   EXPECT_GT(reps[0]->iterations, 0);
   EXPECT_EQ(r.BaseNames(), std::vector<std::string>{name});
-  for (const char* key : {"herdbench_commit", "compiler", "build_type",
-                          "machine", "suite_mode", "iteration_cap",
-                          "library:lm", "solvers"}) {
+  for (const char* key :
+       {"herdbench_commit", "compiler", "build_type", "machine", "suite_mode",
+        "iteration_cap", "library:lm", "solvers"}) {
     EXPECT_FALSE(r.Context(key).empty()) << key;
   }
   EXPECT_EQ(r.Context("suite_mode"), "quick");
   EXPECT_EQ(r.Context("iteration_cap"), "1000");
-  EXPECT_EQ(r.Context("library:lm"), MakeRootSolverOrThrow("lm")->library_version());
+  EXPECT_EQ(r.Context("library:lm"),
+            MakeRootSolverOrThrow("lm")->library_version());
   std::string all;
   for (const std::string& s : RegisteredSolverNames()) {
     all += (all.empty() ? "" : ",") + s;
@@ -95,12 +97,20 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
       }
     }
     for (const char* profile : {"warm-start", "library-defaults"}) {
-      EXPECT_TRUE(Contains(r.out, "replay/table1-inverse/" + solver + "/" +
-                                      profile + "/"))
+      EXPECT_TRUE(Contains(
+          r.out, "replay/table1-inverse/" + solver + "/" + profile + "/"))
           << solver << " " << profile;
     }
     EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
   }
+  // The barrier-certificate QPs, for every QP backend at N = 4, 8.
+  for (const std::string& qp : RegisteredQpSolverNames()) {
+    for (const char* n : {"4", "8"}) {
+      const std::string name = "qp/barrier/" + qp + "/N:" + n + "/";
+      EXPECT_TRUE(Contains(r.out, name)) << name;
+    }
+  }
+  EXPECT_TRUE(Contains(r.out, "qp/barrier/active-set/N:16/"));
   // --quick drops the large sizes.
   EXPECT_FALSE(Contains(r.out, "m:100,n:100")) << r.out;
 }

@@ -8,6 +8,8 @@
 #include <Eigen/Cholesky>
 
 #include "control/barrier_certificate.h"
+#include "solvers/qp/goldfarb_idnani_qp.h"
+#include "tests/support/allocation_counter.h"
 
 namespace herdbench {
 namespace {
@@ -184,6 +186,33 @@ TEST(QpRegistryTest, NamesAndErrors) {
 TEST(QpStatusTest, Names) {
   EXPECT_EQ(QpStatusName(QpStatus::kOptimal), "optimal");
   EXPECT_EQ(QpStatusName(QpStatus::kInfeasible), "infeasible");
+}
+
+}  // namespace
+}  // namespace herdbench
+
+namespace herdbench {
+namespace {
+
+TEST(ActiveSetQpTest, SecondSolveOfASizeDoesNotAllocate) {
+  if (!testing::AllocationCountingAvailable())
+    GTEST_SKIP() << "sanitized build";
+  // Four robots closing on each other: several constraints bind.
+  Eigen::VectorXd x(8), v(8);
+  x << -0.1, 0.0, 0.1, 0.0, 0.0, 0.12, 0.0, -0.12;
+  v << 0.2, 0.0, -0.2, 0.0, 0.0, -0.2, 0.0, 0.2;
+  DenseQp qp;
+  BuildPairwiseBarrierQp(x, v, 0.14, 30.0, &qp);
+  GoldfarbIdnaniQpSolver solver;
+  QpSolution s;
+  solver.Solve(qp, &s);
+  ASSERT_EQ(s.status, QpStatus::kOptimal);
+  ASSERT_GT(s.active_constraints, 1);
+  testing::AllocationCounter counter;
+  solver.Solve(qp, &s);
+  counter.Stop();
+  EXPECT_EQ(s.status, QpStatus::kOptimal);
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace
