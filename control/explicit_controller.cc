@@ -1,13 +1,12 @@
 #include "control/explicit_controller.h"
 
+#include <boost/numeric/odeint.hpp>
+#include <limits>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
-
-#include <boost/numeric/odeint.hpp>
 
 #include "models/saturation.h"
 
@@ -127,8 +126,7 @@ bool ExplicitController::IntegrateRk4(const Eigen::VectorXd& x,
 bool ExplicitController::IntegrateAdaptive(const Eigen::VectorXd& x,
                                            const Eigen::VectorXd& u, double t,
                                            Eigen::Ref<Eigen::VectorXd> velocity,
-                                           int* evaluations,
-                                           bool* budget_spent) {
+                                           int* evaluations, bool* budget_spent) {
   namespace odeint = boost::numeric::odeint;
   using State = std::vector<double>;
   const int s = problem_->state_size();
@@ -203,14 +201,12 @@ SolveReport ExplicitController::Compute(const Eigen::VectorXd& x,
   } else if (budget_spent) {
     velocity = last_velocity_;  // hold the last command
     report.status = SolveStatus::kMaxIterations;
-    report.native_message =
-        "adaptive integrator: step budget of the sample spent "
-        "(tolerances too tight?)";
+    report.native_message = "adaptive integrator: step budget of the sample spent "
+                            "(tolerances too tight?)";
   } else {
     velocity = last_velocity_;  // hold the last command
     report.status = SolveStatus::kNumericalFailure;
-    report.native_message =
-        "action law not finite or J_u J_u^T + mu I singular";
+    report.native_message = "action law not finite or J_u J_u^T + mu I singular";
   }
   last_velocity_ = velocity;
   report.step_norm = velocity.norm() * options_.sample_time;

@@ -1,10 +1,9 @@
 #pragma once
 
-#include <memory>
-#include <string_view>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <memory>
+#include <string_view>
 
 #include "control/controller.h"
 #include "models/herding_problem.h"
@@ -21,12 +20,12 @@ enum class ExplicitIntegrator {
 std::string_view ToString(ExplicitIntegrator integrator);
 
 struct ExplicitControllerOptions {
-  double k_h = 50.0;  ///< K_h (times I)
-  double mu = 1e-3;   ///< damping of the right pseudo-inverse, >= 0
+  double k_h = 50.0;        ///< K_h (times I)
+  double mu = 1e-3;         ///< damping of the right pseudo-inverse, >= 0
   ExplicitIntegrator integrator = ExplicitIntegrator::kEuler;
   double sample_time = 0.01;
-  double v_max = 0.4;     ///< saturation used in the controller's model
-  double abs_tol = 1e-8;  ///< adaptive integrator
+  double v_max = 0.4;       ///< saturation used in the controller's model
+  double abs_tol = 1e-8;    ///< adaptive integrator
   double rel_tol = 1e-6;
   /// Steps (accepted or rejected) the adaptive integrator may take per
   /// sample; beyond, the sample ends with status max_iterations.
@@ -62,8 +61,8 @@ class ExplicitController final : public Controller {
 
   /// du/dt and the model's dx/dt = f(x, u) at (x, u, t); ||h|| into
   /// residual_norm when non-null. Returns false when not finite or singular.
-  bool ActionRate(const Eigen::VectorXd& x, const Eigen::VectorXd& u, double t,
-                  Eigen::VectorXd& udot, Eigen::VectorXd& xdot,
+  bool ActionRate(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                  double t, Eigen::VectorXd& udot, Eigen::VectorXd& xdot,
                   double* residual_norm = nullptr);
 
   HerdingProblem& problem() { return *problem_; }

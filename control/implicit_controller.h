@@ -11,7 +11,7 @@ namespace herdbench {
 
 /// Where each implicit solve starts.
 enum class WarmStart {
-  kHerderPositions,  ///< u_k, the current herder positions (reference protocol)
+  kHerderPositions,   ///< u_k, the current herder positions (reference protocol)
   kPreviousSolution,  ///< the last root found (differs when saturation bites)
 };
 

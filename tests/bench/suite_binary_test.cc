@@ -43,15 +43,14 @@ TEST(SuiteBinary, JacobianRunWritesContextAndCounters) {
   EXPECT_EQ(reps[0]->Counter("max_error", -1), 0.0);
   EXPECT_GT(reps[0]->iterations, 0);
   EXPECT_EQ(r.BaseNames(), std::vector<std::string>{name});
-  for (const char* key :
-       {"herdbench_commit", "compiler", "build_type", "machine", "suite_mode",
-        "iteration_cap", "library:lm", "solvers"}) {
+  for (const char* key : {"herdbench_commit", "compiler", "build_type",
+                          "machine", "suite_mode", "iteration_cap",
+                          "library:lm", "solvers"}) {
     EXPECT_FALSE(r.Context(key).empty()) << key;
   }
   EXPECT_EQ(r.Context("suite_mode"), "quick");
   EXPECT_EQ(r.Context("iteration_cap"), "1000");
-  EXPECT_EQ(r.Context("library:lm"),
-            MakeRootSolverOrThrow("lm")->library_version());
+  EXPECT_EQ(r.Context("library:lm"), MakeRootSolverOrThrow("lm")->library_version());
   std::string all;
   for (const std::string& s : RegisteredSolverNames()) {
     all += (all.empty() ? "" : ",") + s;
@@ -97,8 +96,8 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
       }
     }
     for (const char* profile : {"warm-start", "library-defaults"}) {
-      EXPECT_TRUE(Contains(
-          r.out, "replay/table1-inverse/" + solver + "/" + profile + "/"))
+      EXPECT_TRUE(Contains(r.out, "replay/table1-inverse/" + solver + "/" +
+                                      profile + "/"))
           << solver << " " << profile;
     }
     EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
