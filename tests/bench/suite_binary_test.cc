@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
+#include "solvers/qp/dense_qp.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
@@ -101,6 +102,14 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
     }
     EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
   }
+  // The barrier-certificate QPs, for every QP backend at N = 4, 8.
+  for (const std::string& qp : RegisteredQpSolverNames()) {
+    for (const char* n : {"4", "8"}) {
+      const std::string name = "qp/barrier/" + qp + "/N:" + n + "/";
+      EXPECT_TRUE(Contains(r.out, name)) << name;
+    }
+  }
+  EXPECT_TRUE(Contains(r.out, "qp/barrier/active-set/N:16/"));
   // --quick drops the large sizes.
   EXPECT_FALSE(Contains(r.out, "m:100,n:100")) << r.out;
 }
