@@ -4,17 +4,35 @@
 // direct/<backend>/<scenario> against wrapped/<backend>/<scenario>).
 //
 // A DirectSolver drives one library the way a competent user would without
-// RootSolver: everything is set up once, outside the timed region, exactly
-// as the backend's Setup configures it with its default backend options (the
-// same algorithm, formulation, stopping rules and iteration budget, read off
-// solvers/<backend>_root_solver.cc), and a solve does only what the library
-// needs per call. What it leaves out is the wrapper's: size checks, the copy
-// of the warm start, the counting ResidualFunction, the finiteness checks
-// and failure bookkeeping, the exception guard and the harness's residual
-// re-check. One file per library (direct_call_<library>.cc); each library's
-// code is compiled only when HERDBENCH_HAVE_<LIBRARY> is 1.
+// RootSolver, configured exactly as the backend's Setup configures it under
+// the warm-start profile with its default backend options (what the wrapped
+// half runs: PerSolveOptions, no backend options), read off
+// solvers/<backend>_root_solver.cc: the same library calls, formulation,
+// options (trust-region radius, box around u_k, xtol, KINSOL's
+// max_newton_step and msbset, Ipopt's tolerances and mumps_mem_percent,
+// hybrj's factor, ...), the same stopping rules and the same iteration
+// count. Where a backend enforces the comparison's residual test
+// ||h||_2 <= residual_tolerance or the iteration budget k_max from a
+// library callback (Ceres' iteration callback, NLopt's objective and
+// constraints, Ipopt's intermediate_callback, KINSOL's residual function,
+// hybrj's functor), the direct solver has the same callback: a direct user
+// who wants that test needs it too. NLopt's callback tests are the very
+// class the backends use (nlopt_internal::CallbackTests).
+//
+// What it leaves out is the wrapper's own: the size checks, the copy of the
+// warm start, the counting ResidualFunction (virtual) indirection, the
+// finiteness checks and the failure bookkeeping (last good point, failed
+// evaluation flags, verdict mapping), the exception guard, the harness's
+// residual re-check and the time limit (RequireMirroredOptions). On the
+// problems of this family (no failed evaluation, no non-finite value) the
+// two halves therefore take the same iterations and evaluations and end at
+// the same u; tests/bench/direct_call_test.cc checks it per solve. One file
+// per library (direct_call_<library>.cc); each library's code is compiled
+// only when HERDBENCH_HAVE_<LIBRARY> is 1.
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -50,6 +68,21 @@ class CountedResidual {
   HerdingResidual& residual_;
 };
 
+/// Throws std::invalid_argument unless `common` is what the direct solvers
+/// mirror: the warm-start profile and no time limit (the time limit is
+/// enforced from callbacks in some backends and is not part of the family).
+inline void RequireMirroredOptions(const CommonOptions& common,
+                                   const char* backend) {
+  if (common.profile != SettingsProfile::kWarmStart) {
+    throw std::invalid_argument(std::string("direct/") + backend +
+                                ": mirrors the warm-start profile only");
+  }
+  if (common.time_limit_s != 0.0) {
+    throw std::invalid_argument(std::string("direct/") + backend +
+                                ": time_limit_s is not mirrored (must be 0)");
+  }
+}
+
 /// One library set up for one problem size. The caller changes the
 /// residual's sample between solves and times each Solve call.
 class DirectSolver {
@@ -75,9 +108,11 @@ class DirectSolver {
 };
 
 /// The direct solver of one backend for the residual's size, set up with
-/// `common` and the backend's default options; null when the library is not
-/// built in. Throws std::runtime_error when the library rejects the setup.
-/// The residual must outlive the solver.
+/// `common` (warm-start profile, see RequireMirroredOptions) and the
+/// backend's default options; null when the library is not built in.
+/// Throws std::invalid_argument for options it does not mirror and
+/// std::runtime_error when the library rejects the setup. The residual must
+/// outlive the solver.
 using DirectSolverFactory = std::unique_ptr<DirectSolver> (*)(
     HerdingResidual& residual, const CommonOptions& common);
 

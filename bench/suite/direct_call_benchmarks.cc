@@ -2,8 +2,9 @@
 // overhead of each library backend. Both solve the same problems with the
 // same budget: every 10th sample of the scenario's reference run (200 solves
 // of table1-inverse), in order, each warm-started from the recorded u_k,
-// with PerSolveOptions (the scenario's tolerances, k_max removed) and the
-// backend's default options. `wrapped` calls RootSolver::Solve on a solver
+// with PerSolveOptions (the scenario's tolerances, k_max removed, the
+// warm-start profile) and the backend's default options
+// (direct_call_workload.h). `wrapped` calls RootSolver::Solve on a solver
 // from the registry; `direct` calls the library itself (direct_call.h). One
 // benchmark iteration is one pass; the manual time is the sum of the solve
 // calls only. A direct solve's status is decided after the timed call:
@@ -20,6 +21,7 @@
 
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/direct_call.h"
+#include "bench/suite/direct_call_workload.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "control/herding_residual.h"
@@ -28,42 +30,8 @@
 namespace herdbench::bench {
 namespace {
 
-constexpr const char* kScenario = "table1-inverse";
-constexpr int kSampleStride = 10;
-
-struct Backend {
-  const char* name;
-  DirectSolverFactory make_direct;
-};
-
-constexpr Backend kBackends[] = {
-    {"ceres-tiny", &MakeDirectCeresTiny},
-    {"ceres", &MakeDirectCeres},
-    {"nlopt-slsqp", &MakeDirectNloptSlsqp},
-    {"nlopt-lsq", &MakeDirectNloptLsq},
-    {"ipopt", &MakeDirectIpopt},
-    {"kinsol", &MakeDirectKinsol},
-    {"eigen-hybrid", &MakeDirectEigenHybrid},
-};
-
-/// The problems both halves of a pair solve.
-struct Workload {
-  std::vector<const RecordedSample*> samples;  // every kSampleStride-th
-  std::unique_ptr<HerdingProblem> problem;
-  CommonOptions common;
-};
-
-/// Throws ScenarioError when the scenario does not load.
-Workload LoadWorkload(int iteration_cap) {
-  const ReferenceSequence& seq = GetReferenceSequence(kScenario);
-  Workload w;
-  for (std::size_t k = 0; k < seq.samples.size(); k += kSampleStride) {
-    w.samples.push_back(&seq.samples[k]);
-  }
-  w.problem = MakeScenarioProblem(seq.scenario);
-  w.common = PerSolveOptions(seq.scenario, iteration_cap);
-  return w;
-}
+using Workload = DirectCallWorkload;
+using Backend = DirectCallBackend;
 
 /// Runs the passes. `start_pass()` runs before each pass, `solve(u)` is the
 /// timed call and returns its report, `judge(sample, u, report)` completes
@@ -100,7 +68,7 @@ void RunWrapped(benchmark::State& state, const Backend& backend,
   Workload w;
   std::unique_ptr<RootSolver> solver;
   try {
-    w = LoadWorkload(iteration_cap);
+    w = LoadDirectCallWorkload(iteration_cap);
     solver = MakeRootSolverOrThrow(backend.name);
     if (!solver->available()) {
       SkipNotBuiltIn(state, backend);
@@ -130,7 +98,7 @@ void RunDirect(benchmark::State& state, const Backend& backend,
   std::unique_ptr<DirectSolver> direct;
   std::string label;
   try {
-    w = LoadWorkload(iteration_cap);
+    w = LoadDirectCallWorkload(iteration_cap);
     residual = std::make_unique<HerdingResidual>(*w.problem);
     direct = backend.make_direct(*residual, w.common);
     label = MakeRootSolverOrThrow(backend.name)->library_version();
@@ -174,14 +142,14 @@ int RegisterDirectCallBenchmarks(const SuiteConfig& config) {
   const std::pair<const char*, RunFn> kinds[] = {{"direct/", &RunDirect},
                                                  {"wrapped/", &RunWrapped}};
   int count = 0;
-  for (const Backend& backend : kBackends) {
+  for (const Backend& backend : DirectCallBackends()) {
     if (std::find(config.solvers.begin(), config.solvers.end(), backend.name) ==
         config.solvers.end()) {
       continue;
     }
     for (const auto& [prefix, run] : kinds) {
       const std::string name =
-          std::string(prefix) + backend.name + "/" + kScenario;
+          std::string(prefix) + backend.name + "/" + kDirectCallScenario;
       benchmark::RegisterBenchmark(name.c_str(), run, backend,
                                    config.iteration_cap)
           ->UseManualTime()

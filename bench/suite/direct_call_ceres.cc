@@ -1,6 +1,7 @@
 // direct/ceres-tiny and direct/ceres: Ceres Solver 2.1 called directly,
 // configured as solvers/ceres_tiny_root_solver.cc and
-// solvers/ceres_root_solver.cc with their default options.
+// solvers/ceres_root_solver.cc under the warm-start profile with their
+// default backend options.
 
 #include "bench/suite/direct_call.h"
 
@@ -19,10 +20,11 @@ namespace {
 
 // ---- ceres-tiny: ceres::TinySolver on 1/2 ||h||^2 ------------------------
 // As the backend: compile-time sizes where it has them (the 10x10 system of
-// the Table I scenarios), cost_threshold = 1/2 tol^2, function_tolerance = 0,
-// gradient_tolerance = 1e-14, initial radius 1e4, max_num_iterations =
-// max_iterations + 1, parameter_tolerance = step_tolerance / (||u_in|| + 1)
-// per solve; iterations = linear solves.
+// the Table I scenarios), cost_threshold = 1/2 tol^2 (TinySolver's own
+// residual test is the comparison's), function_tolerance = 0,
+// gradient_tolerance = 1e-14, initial trust-region radius 1 (first damping
+// 1), max_num_iterations = max_iterations + 1, parameter_tolerance =
+// step_tolerance / (||u_in|| + 1) per solve; iterations = linear solves.
 
 template <int M, int N>
 struct TinyFunctor {
@@ -49,7 +51,7 @@ class DirectCeresTiny final : public DirectSolver {
     o.function_tolerance = 0.0;
     o.cost_threshold =
         0.5 * common.residual_tolerance * common.residual_tolerance;
-    o.initial_trust_region_radius = 1e4;
+    o.initial_trust_region_radius = 1.0;
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
@@ -75,11 +77,12 @@ class DirectCeresTiny final : public DirectSolver {
 };
 
 // ---- ceres: ceres::Solve, one residual block on one parameter block -----
-// As the backend: DENSE_QR, LEVENBERG_MARQUARDT, SILENT, one thread,
-// max_num_iterations = max_iterations, no time limit, function_tolerance
-// 1e-15, gradient_tolerance 1e-16, parameter_tolerance = step_tolerance /
-// (||u_in|| + 1) per solve, and an iteration callback that ends the solve
-// once 1/2 ||h||^2 <= 1/2 tol^2; iterations = Summary::iterations.size() - 1.
+// As the backend: DENSE_QR, LEVENBERG_MARQUARDT, initial trust-region radius
+// 1, SILENT, one thread, max_num_iterations = max_iterations, no time limit,
+// function_tolerance 1e-15, gradient_tolerance 1e-16, parameter_tolerance =
+// step_tolerance / (||u_in|| + 1) per solve, and an iteration callback that
+// ends the solve once 1/2 ||h||^2 <= 1/2 tol^2 (the residual test, which
+// ceres::Solve lacks); iterations = Summary::iterations.size() - 1.
 
 using RowMajorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -136,7 +139,9 @@ class DirectCeres final : public DirectSolver {
     problem_.AddResidualBlock(new HerdingCost(residual_), nullptr, x_.data());
     options_.linear_solver_type = ceres::DENSE_QR;
     options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    options_.initial_trust_region_radius = 1.0;
     options_.logging_type = ceres::SILENT;
+    options_.minimizer_progress_to_stdout = false;
     options_.num_threads = 1;
     options_.max_num_iterations = common.max_iterations;
     options_.max_solver_time_in_seconds = 1e9;
@@ -169,6 +174,7 @@ class DirectCeres final : public DirectSolver {
 
 std::unique_ptr<DirectSolver> MakeDirectCeresTiny(HerdingResidual& residual,
                                                   const CommonOptions& common) {
+  RequireMirroredOptions(common, "ceres-tiny");
   if (residual.num_equations() == 10 && residual.num_unknowns() == 10) {
     return std::make_unique<DirectCeresTiny<10, 10>>(residual, common);
   }
@@ -178,6 +184,7 @@ std::unique_ptr<DirectSolver> MakeDirectCeresTiny(HerdingResidual& residual,
 
 std::unique_ptr<DirectSolver> MakeDirectCeres(HerdingResidual& residual,
                                               const CommonOptions& common) {
+  RequireMirroredOptions(common, "ceres");
   return std::make_unique<DirectCeres>(residual, common);
 }
 

@@ -1,11 +1,14 @@
 // direct/eigen-hybrid: Eigen's HybridNonLinearSolver (MINPACK hybrj port)
-// called directly, configured as solvers/eigen_hybrid_root_solver.cc: factor
-// 100, xtol = step_tolerance, maxfev = max_iterations + 1, driven step by step
-// so that it stops once ||h||_2 <= residual_tolerance. Header-only, always
-// built. This translation unit must not include
-// <unsupported/Eigen/LevenbergMarquardt> (the two headers clash).
-
-#include <algorithm>
+// called directly, configured as solvers/eigen_hybrid_root_solver.cc under
+// the warm-start profile with its default backend options: factor 0.1,
+// xtol = step_tolerance / (||u_in|| + 1) per solve, maxfev =
+// max_iterations + 2, driven by solveInit / solveOneStep, and the backend's
+// functor tests after every single evaluation (hybrj runs several Broyden
+// steps inside one solveOneStep): a point with ||h||_2 <= residual_tolerance
+// ends the solve (and is u), and trial max_iterations + 1 is refused.
+// Iterations = trial evaluations. Header-only, always built. This
+// translation unit must not include <unsupported/Eigen/LevenbergMarquardt>
+// (the two headers clash).
 
 #include <unsupported/Eigen/NonLinearOptimization>
 
@@ -14,11 +17,26 @@
 namespace herdbench::bench {
 namespace {
 
-/// hybrj's functor concept; a negative return would abort hybrj.
+/// hybrj's functor concept with the backend's tests; a negative return
+/// aborts hybrj.
 struct HybridFunctor {
   CountedResidual* residual = nullptr;
+  double residual_tolerance = 0.0;
+  long max_trials = 0;
+  long evaluations = 0;  // 1 initial + trials
+  bool residual_reached = false;
+  Eigen::VectorXd converged_x;
+
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& fvec) {
-    return (*residual)(x.data(), fvec.data(), nullptr) ? 0 : -1;
+    if (evaluations > max_trials) return -1;  // would be trial k_max + 1
+    ++evaluations;
+    if (!(*residual)(x.data(), fvec.data(), nullptr)) return -1;
+    if (fvec.norm() <= residual_tolerance) {
+      converged_x = x;
+      residual_reached = true;
+      return -1;
+    }
+    return 0;
   }
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& fjac) {
     return (*residual)(x.data(), nullptr, fjac.data()) ? 0 : -1;
@@ -31,24 +49,34 @@ class DirectEigenHybrid final : public DirectSolver {
       : DirectSolver(residual),
         solver_(functor_),
         x_(residual.num_unknowns()),
-        tolerance_(common.residual_tolerance) {
+        step_tolerance_(common.step_tolerance) {
     functor_.residual = &residual_;
-    solver_.parameters.factor = 100.0;
-    solver_.parameters.xtol = common.step_tolerance;
+    functor_.residual_tolerance = common.residual_tolerance;
+    functor_.max_trials = common.max_iterations;
+    functor_.converged_x.resize(residual.num_unknowns());
+    solver_.parameters.factor = 0.1;
     solver_.parameters.maxfev =
-        static_cast<Eigen::DenseIndex>(common.max_iterations) + 1;
+        static_cast<Eigen::DenseIndex>(common.max_iterations) + 2;
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
     residual_.ResetCounts();
+    functor_.evaluations = 0;
+    functor_.residual_reached = false;
+    solver_.parameters.xtol = step_tolerance_ / (u.norm() + 1.0);
     x_ = u;
     auto status = solver_.solveInit(x_);
-    while (status == Eigen::HybridNonLinearSolverSpace::Running &&
-           !(solver_.fnorm <= tolerance_)) {
+    while (status == Eigen::HybridNonLinearSolverSpace::Running) {
       status = solver_.solveOneStep(x_);
     }
-    u = x_;
-    report.iterations = std::max(0, static_cast<int>(solver_.nfev) - 1);
+    if (functor_.residual_reached) {
+      u = functor_.converged_x;
+    } else {
+      u = x_;
+    }
+    report.iterations =
+        static_cast<int>(functor_.evaluations > 0 ? functor_.evaluations - 1
+                                                  : 0);
     ReportCounts(report);
   }
 
@@ -56,13 +84,14 @@ class DirectEigenHybrid final : public DirectSolver {
   HybridFunctor functor_;  // before solver_, which keeps a reference
   Eigen::HybridNonLinearSolver<HybridFunctor> solver_;
   Eigen::VectorXd x_;
-  double tolerance_;
+  double step_tolerance_;
 };
 
 }  // namespace
 
 std::unique_ptr<DirectSolver> MakeDirectEigenHybrid(
     HerdingResidual& residual, const CommonOptions& common) {
+  RequireMirroredOptions(common, "eigen-hybrid");
   return std::make_unique<DirectEigenHybrid>(residual, common);
 }
 

@@ -1,13 +1,16 @@
 // direct/ipopt: Ipopt 3.11 + MUMPS called directly through a TNLP,
-// configured as solvers/ipopt_root_solver.cc with its default options: the
-// same formulation (square: min 0 s.t. h = 0; wide: min 1/2 ||u - u_k||^2
-// s.t. h = 0, no bounds), the same options (print_level 0, sb, no options
-// file, nlp_scaling_method none, tol = residual_tolerance, constr_viol_tol =
-// acceptable_constr_viol_tol = residual_tolerance / sqrt(m), max_iter =
-// max_iterations, exact Hessian, mumps_mem_percent 100), the same exact
-// Hessian (forward differences of the analytic J^T lambda, step 1e-7
-// max(1, |u_j|)), OptimizeTNLP once and ReOptimizeTNLP afterwards.
-// Iterations = Ipopt's iteration count.
+// configured as solvers/ipopt_root_solver.cc under the warm-start profile
+// with its default backend options: the same formulation (square: min 0
+// s.t. h = 0; wide: min 1/2 ||u - u_k||^2 s.t. h = 0; bounds u_k +- 1), the
+// same options (print_level 0, sb, no options file, nlp_scaling_method
+// none, tol = constr_viol_tol = acceptable_constr_viol_tol =
+// residual_tolerance / sqrt(m), max_iter = max_iterations, exact Hessian,
+// mumps_mem_percent 100), the same exact Hessian (forward differences of
+// the analytic J^T lambda, step 1e-7 max(1, |u_j|)), the same
+// intermediate_callback that ends the solve once the unscaled constraint
+// violation ||h||_2 <= residual_tolerance in regular mode (the residual
+// test, which Ipopt lacks), OptimizeTNLP once and ReOptimizeTNLP after a
+// solve that left Ipopt consistent. Iterations = Ipopt's iteration count.
 
 #include "bench/suite/direct_call.h"
 
@@ -18,6 +21,7 @@
 #include <string>
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #endif
@@ -30,14 +34,15 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-constexpr Number kNoBound = 2e19;  // Ipopt reads |bound| >= 1e19 as none
-constexpr double kFdStep = 1e-7;   // the backend's default fd_step
+constexpr double kFdStep = 1e-7;        // the backend's default fd_step
+constexpr double kBoxHalfWidth = 1.0;   // the backend's warm-start box
 
 /// h(u) = 0 as a TNLP (dense Jacobian, dense lower-triangle Hessian).
 class HerdingTnlp final : public Ipopt::TNLP {
  public:
-  explicit HerdingTnlp(CountedResidual& residual)
+  HerdingTnlp(CountedResidual& residual, double residual_tolerance)
       : residual_(residual),
+        residual_tolerance_(residual_tolerance),
         m_(residual.num_equations()),
         n_(residual.num_unknowns()),
         start_(n_),
@@ -48,7 +53,8 @@ class HerdingTnlp final : public Ipopt::TNLP {
         g0_(n_),
         H_(n_, n_) {}
 
-  void set_start(const Eigen::Ref<Eigen::VectorXd>& u) { start_ = u; }
+  /// Prepares one solve from the warm start u (also the anchor u_k).
+  void Begin(const Eigen::Ref<Eigen::VectorXd>& u) { start_ = x_out_ = u; }
   const Eigen::VectorXd& solution() const { return x_out_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -63,15 +69,18 @@ class HerdingTnlp final : public Ipopt::TNLP {
 
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
                        Number* g_u) override {
-    std::fill(x_l, x_l + n_, -kNoBound);
-    std::fill(x_u, x_u + n_, kNoBound);
+    for (int j = 0; j < n_; ++j) {
+      x_l[j] = start_[j] - kBoxHalfWidth;
+      x_u[j] = start_[j] + kBoxHalfWidth;
+    }
     std::fill(g_l, g_l + m_, 0.0);
     std::fill(g_u, g_u + m_, 0.0);
     return true;
   }
 
-  bool get_starting_point(Index, bool init_x, Number* x, bool, Number*, Number*,
-                          Index, bool, Number*) override {
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*,
+                          Number*, Index, bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;  // never requested
     if (init_x) Eigen::Map<Eigen::VectorXd>(x, n_) = start_;
     return true;
   }
@@ -136,6 +145,17 @@ class HerdingTnlp final : public Ipopt::TNLP {
     if (x != nullptr) x_out_ = Map(x);
   }
 
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number,
+                             Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities* cq) override {
+    // The residual test at the current iterate, before Ipopt's own tests;
+    // not in the restoration phase (another problem).
+    return !(mode == Ipopt::RegularMode && cq != nullptr &&
+             cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_2) <=
+                 residual_tolerance_);
+  }
+
  private:
   bool wide() const { return m_ < n_; }
   Eigen::Map<const Eigen::VectorXd> Map(const Number* x) const {
@@ -164,6 +184,7 @@ class HerdingTnlp final : public Ipopt::TNLP {
   }
 
   CountedResidual& residual_;
+  const double residual_tolerance_;
   const int m_, n_;
   Eigen::VectorXd start_, x_out_;
   Eigen::MatrixXd J0_, Jp_;
@@ -176,7 +197,7 @@ class DirectIpopt final : public DirectSolver {
   DirectIpopt(HerdingResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
         app_(IpoptApplicationFactory()),
-        tnlp_(new HerdingTnlp(residual_)),
+        tnlp_(new HerdingTnlp(residual_, common.residual_tolerance)),
         tnlp_owner_(tnlp_) {
     Ipopt::OptionsList& o = *app_->Options();
     const double viol =
@@ -185,7 +206,7 @@ class DirectIpopt final : public DirectSolver {
         o.SetIntegerValue("print_level", 0) && o.SetStringValue("sb", "yes");
     ok = ok && app_->Initialize("") == Ipopt::Solve_Succeeded;
     ok = ok && o.SetStringValue("nlp_scaling_method", "none") &&
-         o.SetNumericValue("tol", common.residual_tolerance) &&
+         o.SetNumericValue("tol", viol) &&
          o.SetNumericValue("constr_viol_tol", viol) &&
          o.SetNumericValue("acceptable_constr_viol_tol", viol) &&
          o.SetIntegerValue("max_iter", common.max_iterations) &&
@@ -196,7 +217,7 @@ class DirectIpopt final : public DirectSolver {
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
     residual_.ResetCounts();
-    tnlp_->set_start(u);
+    tnlp_->Begin(u);
     const Ipopt::ApplicationReturnStatus status =
         reoptimize_ ? app_->ReOptimizeTNLP(tnlp_owner_)
                     : app_->OptimizeTNLP(tnlp_owner_);
@@ -218,6 +239,7 @@ class DirectIpopt final : public DirectSolver {
 
 std::unique_ptr<DirectSolver> MakeDirectIpopt(HerdingResidual& residual,
                                               const CommonOptions& common) {
+  RequireMirroredOptions(common, "ipopt");
   return std::make_unique<DirectIpopt>(residual, common);
 }
 

@@ -1,9 +1,14 @@
 // direct/kinsol: SUNDIALS 6 KINSOL called directly, configured as
-// solvers/kinsol_root_solver.cc with its default options: KIN_LINESEARCH,
-// dense LU (SUNLinSol_Dense) with the analytic Jacobian, msbset = 1 (exact
-// Newton), fnormtol = residual_tolerance / sqrt(m), scsteptol =
-// step_tolerance, mxiter = max_iterations, unit scaling, error messages off.
-// Square systems only. Iterations = KINGetNumNonlinSolvIters.
+// solvers/kinsol_root_solver.cc under the warm-start profile with its
+// default backend options: KIN_LINESEARCH, dense LU (SUNLinSol_Dense) with
+// the analytic Jacobian, msbset = 1 (exact Newton), max_newton_step = 1,
+// fnormtol = residual_tolerance / sqrt(n), scsteptol = step_tolerance,
+// mxiter = max_iterations, unit scaling, error messages off, and the
+// backend's residual function that ends the solve (returns -1, which KINSOL
+// treats as unrecoverable) at the first point it evaluates with
+// ||h||_2 <= residual_tolerance (KINSOL's own test is the stricter
+// max-norm one); u is then that point. Square systems only. Iterations =
+// KINGetNumNonlinSolvIters.
 
 #include "bench/suite/direct_call.h"
 
@@ -28,7 +33,9 @@ namespace {
 class DirectKinsol final : public DirectSolver {
  public:
   DirectKinsol(HerdingResidual& residual, const CommonOptions& common)
-      : DirectSolver(residual) {
+      : DirectSolver(residual),
+        tolerance_(common.residual_tolerance),
+        converged_u_(residual.num_unknowns()) {
     const sunindextype n = residual.num_unknowns();
     if (residual.num_equations() != n) {
       throw std::runtime_error("kinsol: square systems only");
@@ -49,6 +56,7 @@ class DirectKinsol final : public DirectSolver {
           "KINSetLinearSolver");
     Check(KINSetJacFn(kinsol_, &Jacobian), "KINSetJacFn");
     Check(KINSetMaxSetupCalls(kinsol_, 1), "KINSetMaxSetupCalls");
+    Check(KINSetMaxNewtonStep(kinsol_, 1.0), "KINSetMaxNewtonStep");
     Check(KINSetFuncNormTol(kinsol_,
                             common.residual_tolerance / std::sqrt(double(n))),
           "KINSetFuncNormTol");
@@ -67,8 +75,13 @@ class DirectKinsol final : public DirectSolver {
     residual_.ResetCounts();
     Eigen::Map<Eigen::VectorXd> uu(N_VGetArrayPointer(u_), u.size());
     uu = u;
+    residual_reached_ = false;
     KINSol(kinsol_, u_, KIN_LINESEARCH, scale_, scale_);
-    u = uu;
+    if (residual_reached_) {
+      u = converged_u_;
+    } else {
+      u = uu;
+    }
     long iterations = 0;
     KINGetNumNonlinSolvIters(kinsol_, &iterations);
     report.iterations = static_cast<int>(iterations);
@@ -78,10 +91,16 @@ class DirectKinsol final : public DirectSolver {
  private:
   static int Residual(N_Vector u, N_Vector h, void* data) {
     auto* self = static_cast<DirectKinsol*>(data);
-    return self->residual_(N_VGetArrayPointer(u), N_VGetArrayPointer(h),
-                           nullptr)
-               ? 0
-               : -1;
+    const double* x = N_VGetArrayPointer(u);
+    double* r = N_VGetArrayPointer(h);
+    if (!self->residual_(x, r, nullptr)) return -1;
+    const int n = self->residual_.num_unknowns();
+    if (Eigen::Map<const Eigen::VectorXd>(r, n).norm() <= self->tolerance_) {
+      self->converged_u_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+      self->residual_reached_ = true;
+      return -1;  // stops KINSol
+    }
+    return 0;
   }
   static int Jacobian(N_Vector u, N_Vector, SUNMatrix J, void* data, N_Vector,
                       N_Vector) {
@@ -118,12 +137,16 @@ class DirectKinsol final : public DirectSolver {
   SUNMatrix J_ = nullptr;
   SUNLinearSolver linear_solver_ = nullptr;
   void* kinsol_ = nullptr;
+  double tolerance_;
+  bool residual_reached_ = false;
+  Eigen::VectorXd converged_u_;
 };
 
 }  // namespace
 
 std::unique_ptr<DirectSolver> MakeDirectKinsol(HerdingResidual& residual,
                                                const CommonOptions& common) {
+  RequireMirroredOptions(common, "kinsol");
   return std::make_unique<DirectKinsol>(residual, common);
 }
 

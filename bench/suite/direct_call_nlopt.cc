@@ -1,7 +1,15 @@
 // direct/nlopt-slsqp and direct/nlopt-lsq: NLopt 2.7 through its C API (no
 // exceptions to catch), configured as solvers/nlopt_slsqp_root_solver.cc and
-// solvers/nlopt_lsq_root_solver.cc with their default options. Iterations
-// are NLopt's evaluation counts, as in the backends.
+// solvers/nlopt_lsq_root_solver.cc under the warm-start profile with their
+// default backend options: LD_SLSQP, xtol_abs = step_tolerance, no
+// evaluation budget, no time limit, bounds u_k +- 1 set before each solve,
+// and the backends' callback tests (nlopt_internal::CallbackTests, shared
+// with them): NLopt has neither the residual test ||h||_2 <= tol nor an
+// iteration budget, so the callback force-stops the solve at the first
+// point that passes the test or at the gradient evaluation of iterate k_max
+// (plus the backends' guard against a line search that never completes an
+// iteration). Iterations are gradient evaluations after the first, as in
+// the backends; u is the point the tests stopped at, else NLopt's x.
 
 #include "bench/suite/direct_call.h"
 
@@ -10,7 +18,10 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
+
+#include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal::CallbackTests
 #endif
 
 namespace herdbench::bench {
@@ -18,26 +29,47 @@ namespace herdbench::bench {
 #if HERDBENCH_HAVE_NLOPT
 namespace {
 
-/// Owns an nlopt_opt; the derived classes configure it.
+constexpr double kBoxHalfWidth = 1.0;  // the backends' warm-start box
+
+/// Owns an nlopt_opt; the derived classes add the objective and constraints.
 class DirectNlopt : public DirectSolver {
  public:
-  DirectNlopt(HerdingResidual& residual, nlopt_algorithm algorithm)
+  DirectNlopt(HerdingResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
-        opt_(nlopt_create(algorithm, residual.num_unknowns())),
+        opt_(nlopt_create(NLOPT_LD_SLSQP, residual.num_unknowns())),
         x_(residual.num_unknowns()),
+        lower_(residual.num_unknowns()),
+        upper_(residual.num_unknowns()),
         J_(residual.num_equations(), residual.num_unknowns()) {
     if (opt_ == nullptr) throw std::runtime_error("nlopt_create failed");
+    if (common.step_tolerance > 0) {
+      Check(nlopt_set_xtol_abs1(opt_, common.step_tolerance), "xtol_abs");
+    }
+    tests_.Setup(residual.num_unknowns(), common.residual_tolerance,
+                 common.max_iterations);
   }
   ~DirectNlopt() override { nlopt_destroy(opt_); }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
     residual_.ResetCounts();
+    tests_.Begin();
     BeginSolve(u);
-    x_ = u;
+    for (int j = 0; j < u.size(); ++j) {
+      lower_[j] = u[j] - kBoxHalfWidth;
+      upper_[j] = u[j] + kBoxHalfWidth;
+    }
+    nlopt_set_lower_bounds(opt_, lower_.data());
+    nlopt_set_upper_bounds(opt_, upper_.data());
+    Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
     double f = 0.0;
     nlopt_optimize(opt_, x_.data(), &f);
-    u = x_;
-    report.iterations = nlopt_get_numevals(opt_);
+    if (tests_.residual_reached() || tests_.budget_reached() ||
+        tests_.looping()) {
+      u = tests_.stop_point();
+    } else {
+      u = Eigen::Map<const Eigen::VectorXd>(x_.data(), u.size());
+    }
+    report.iterations = tests_.iterations();
     ReportCounts(report);
   }
 
@@ -49,20 +81,26 @@ class DirectNlopt : public DirectSolver {
     if (result < 0) throw std::runtime_error(std::string("nlopt: ") + what);
   }
 
+  /// The callback tests after an evaluation at x with residual h.
+  void Test(const double* x, const double* h, bool with_gradient) {
+    const double h_norm =
+        Eigen::Map<const Eigen::VectorXd>(h, residual_.num_equations()).norm();
+    if (tests_.Check(x, h_norm, with_gradient)) nlopt_force_stop(opt_);
+  }
+
   nlopt_opt opt_;
-  Eigen::VectorXd x_;
+  std::vector<double> x_, lower_, upper_;
   Eigen::MatrixXd J_;  // column-major m x n scratch
+  nlopt_internal::CallbackTests tests_;
 };
 
-// ---- nlopt-slsqp: min 1/2 ||u - u_k||^2 s.t. h(u) = 0, LD_SLSQP ----------
-// Equality tolerance residual_tolerance / sqrt(m) per component, xtol_abs =
-// step_tolerance, stopval = 1/2 step_tolerance^2, maxeval = max_iterations.
+// ---- nlopt-slsqp: min 1/2 ||u - u_k||^2 s.t. h(u) = 0 ---------------------
+// Equality tolerance residual_tolerance / sqrt(m) per component.
 
 class DirectNloptSlsqp final : public DirectNlopt {
  public:
   DirectNloptSlsqp(HerdingResidual& residual, const CommonOptions& common)
-      : DirectNlopt(residual, NLOPT_LD_SLSQP),
-        anchor_(residual.num_unknowns()) {
+      : DirectNlopt(residual, common), anchor_(residual.num_unknowns()) {
     const int m = residual.num_equations();
     Check(nlopt_set_min_objective(opt_, &Objective, this), "objective");
     const std::vector<double> tol(
@@ -70,13 +108,6 @@ class DirectNloptSlsqp final : public DirectNlopt {
     Check(
         nlopt_add_equality_mconstraint(opt_, m, &Constraints, this, tol.data()),
         "constraints");
-    Check(nlopt_set_xtol_abs1(opt_, common.step_tolerance), "xtol_abs");
-    Check(nlopt_set_stopval(
-              opt_, common.step_tolerance > 0
-                        ? 0.5 * common.step_tolerance * common.step_tolerance
-                        : -HUGE_VAL),
-          "stopval");
-    Check(nlopt_set_maxeval(opt_, common.max_iterations), "maxeval");
   }
 
  private:
@@ -100,30 +131,31 @@ class DirectNloptSlsqp final : public DirectNlopt {
     double* J = grad != nullptr ? self->J_.data() : nullptr;
     if (!self->residual_(x, result, J)) {
       nlopt_force_stop(self->opt_);
+      for (unsigned i = 0; i < m; ++i) result[i] = HUGE_VAL;
       return;
     }
+    self->Test(x, result, grad != nullptr);
     // NLopt's row-major m x n gradient is the column-major n x m J^T.
-    if (grad != nullptr)
+    if (grad != nullptr) {
       Eigen::Map<Eigen::MatrixXd>(grad, n, m) = self->J_.transpose();
+    }
   }
 
   Eigen::VectorXd anchor_;
 };
 
-// ---- nlopt-lsq: min 1/2 ||h(u)||^2, LD_SLSQP unconstrained ---------------
-// stopval = 1/2 residual_tolerance^2, xtol_abs = step_tolerance, maxeval =
-// max_iterations, vector storage 20 (the backend's defaults).
+// ---- nlopt-lsq: min 1/2 ||h(u)||^2 ----------------------------------------
+// stopval = 1/2 residual_tolerance^2 and vector storage 20 (the backend's
+// defaults).
 
 class DirectNloptLsq final : public DirectNlopt {
  public:
   DirectNloptLsq(HerdingResidual& residual, const CommonOptions& common)
-      : DirectNlopt(residual, NLOPT_LD_SLSQP), h_(residual.num_equations()) {
+      : DirectNlopt(residual, common), h_(residual.num_equations()) {
     Check(nlopt_set_min_objective(opt_, &Objective, this), "objective");
     Check(nlopt_set_stopval(opt_, 0.5 * common.residual_tolerance *
                                       common.residual_tolerance),
           "stopval");
-    Check(nlopt_set_xtol_abs1(opt_, common.step_tolerance), "xtol_abs");
-    Check(nlopt_set_maxeval(opt_, common.max_iterations), "maxeval");
     Check(nlopt_set_vector_storage(opt_, 20), "vector_storage");
   }
 
@@ -136,6 +168,7 @@ class DirectNloptLsq final : public DirectNlopt {
       nlopt_force_stop(self->opt_);
       return HUGE_VAL;
     }
+    self->Test(x, self->h_.data(), grad != nullptr);
     if (grad != nullptr) {
       Eigen::Map<Eigen::VectorXd>(grad, n).noalias() =
           self->J_.transpose() * self->h_;
@@ -150,11 +183,13 @@ class DirectNloptLsq final : public DirectNlopt {
 
 std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(
     HerdingResidual& residual, const CommonOptions& common) {
+  RequireMirroredOptions(common, "nlopt-slsqp");
   return std::make_unique<DirectNloptSlsqp>(residual, common);
 }
 
 std::unique_ptr<DirectSolver> MakeDirectNloptLsq(HerdingResidual& residual,
                                                  const CommonOptions& common) {
+  RequireMirroredOptions(common, "nlopt-lsq");
   return std::make_unique<DirectNloptLsq>(residual, common);
 }
 
