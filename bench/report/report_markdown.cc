@@ -447,7 +447,11 @@ std::string WrapperOverhead(const ResultsIndex& index) {
       "The same library called directly (set up once, the same residual, "
       "Jacobian, algorithm, tolerances and budget) against the backend "
       "through `RootSolver`, on every 10th sample of the table1-inverse "
-      "reference sequence. Time per pass (ms), median over repetitions.\n\n";
+      "reference sequence. Time per pass (ms), median over repetitions. The "
+      "direct calls mirror each backend's warm-start configuration, options, "
+      "stopping callbacks and iteration count (a test checks that both "
+      "halves take the same iterations per solve); a row whose iteration "
+      "counts still differ is marked not comparable.\n\n";
   out += Header({"backend", "direct (ms)", "wrapped (ms)", "wrapped / direct",
                  "iterations direct", "iterations wrapped",
                  "success direct", "success wrapped"});

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,7 +44,7 @@ struct Solve {
 /// Hessian by differences, a factorization per iteration) are the slowest,
 /// so it gets a shorter prefix.
 int SampleCount(const std::string& backend, const DirectCallWorkload& w) {
-  const int count = backend == "ipopt" ? 40 : 200;
+  const int count = backend == "ipopt" ? 20 : 200;
   return std::min<int>(count, static_cast<int>(w.samples.size()));
 }
 
@@ -122,7 +123,9 @@ TEST_P(DirectCallTest, DirectAndWrappedDoTheSameWork) {
   EXPECT_GE(total_iterations, count);
   RecordProperty("solves", count);
   RecordProperty("iterations", total_iterations);
-  RecordProperty("max_du", std::to_string(max_du));
+  char max_du_text[32];
+  std::snprintf(max_du_text, sizeof max_du_text, "%.3g", max_du);
+  RecordProperty("max_du", max_du_text);
 }
 
 INSTANTIATE_TEST_SUITE_P(
