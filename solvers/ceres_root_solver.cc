@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solvers/backend_factories.h"
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench {
 namespace ceres_detail {
@@ -135,13 +136,17 @@ void CeresRootSolver::DoSetup(const ProblemSize& size,
                         {"levenberg_marquardt", "dogleg"});
   const double radius = options.GetDouble(
       "initial_trust_region_radius",
-      warm ? 1.0 : defaults.initial_trust_region_radius, 1e-12, 1e32);
+      warm ? CeresWarmStart::kInitialTrustRegionRadius
+           : defaults.initial_trust_region_radius,
+      1e-12, 1e32);
   const double function_tolerance = options.GetDouble(
-      "function_tolerance", warm ? 1e-15 : defaults.function_tolerance, 0.0,
-      1.0);
+      "function_tolerance",
+      warm ? CeresWarmStart::kFunctionTolerance : defaults.function_tolerance,
+      0.0, 1.0);
   const double gradient_tolerance = options.GetDouble(
-      "gradient_tolerance", warm ? 1e-16 : defaults.gradient_tolerance, 0.0,
-      1.0);
+      "gradient_tolerance",
+      warm ? CeresWarmStart::kGradientTolerance : defaults.gradient_tolerance,
+      0.0, 1.0);
   relative_step_tolerance_ = warm ? -1.0 : defaults.parameter_tolerance;
   if (options.Has("parameter_tolerance")) {
     relative_step_tolerance_ =

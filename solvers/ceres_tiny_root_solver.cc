@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "solvers/backend_factories.h"
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench {
 namespace ceres_tiny_detail {
@@ -235,14 +236,20 @@ void CeresTinyRootSolver::DoSetup(const ProblemSize& size,
   // the step test is in units of u, and the first damping is 1 instead of
   // 1e-4, so the first step from a far warm start is not a Newton step.
   gradient_tolerance_ = options.GetDouble(
-      "gradient_tolerance", warm ? 1e-14 : defaults.gradient_tolerance, 0.0,
-      1.0);
+      "gradient_tolerance",
+      warm ? CeresTinyWarmStart::kGradientTolerance
+           : defaults.gradient_tolerance,
+      0.0, 1.0);
   function_tolerance_ = options.GetDouble(
-      "function_tolerance", warm ? 0.0 : defaults.function_tolerance, 0.0,
-      1e300);
+      "function_tolerance",
+      warm ? CeresTinyWarmStart::kFunctionTolerance
+           : defaults.function_tolerance,
+      0.0, 1e300);
   initial_radius_ = options.GetDouble(
       "initial_trust_region_radius",
-      warm ? 1.0 : defaults.initial_trust_region_radius, 1e-12, 1e32);
+      warm ? CeresTinyWarmStart::kInitialTrustRegionRadius
+           : defaults.initial_trust_region_radius,
+      1e-12, 1e32);
   relative_step_tolerance_ = warm ? -1.0 : defaults.parameter_tolerance;
   if (options.Has("parameter_tolerance")) {
     relative_step_tolerance_ =

@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "solvers/backend_factories.h"
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench {
 namespace eigen_hybrid_detail {
@@ -157,7 +158,9 @@ void EigenHybridRootSolver::DoSetup(const ProblemSize& size,
   // when the start is close: here it is the last sample's root), and the
   // step test in units of u.
   const double factor =
-      options.GetDouble("factor", warm ? 0.1 : defaults.factor, 1e-6, 1e6);
+      options.GetDouble(
+      "factor", warm ? EigenHybridWarmStart::kFactor : defaults.factor, 1e-6,
+      1e6);
   relative_xtol_ = warm ? -1.0 : defaults.xtol;
   if (options.Has("xtol")) relative_xtol_ = options.GetDouble("xtol", 0, 0, 1);
   auto ws = std::make_unique<eigen_hybrid_detail::Workspace>(size.num_unknowns);

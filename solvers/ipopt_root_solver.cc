@@ -12,6 +12,7 @@
 #include <string>
 
 #include "solvers/backend_factories.h"
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench {
 namespace {
@@ -338,11 +339,12 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
   // Ipopt's default is 1000; warm-start 100 (same iterates, no 2 MB
   // allocation per factorization; see the header).
   const int mumps_mem_percent =
-      options.GetInt("mumps_mem_percent", warm ? 100 : 1000, 1, 100000);
+      options.GetInt("mumps_mem_percent",
+                     warm ? IpoptWarmStart::kMumpsMemPercent : 1000, 1, 100000);
   // warm-start: bounds u_k +- 1 m keep the iterates (and the restoration
   // phase) near the warm start; 0 = no bounds, as Ipopt's problem has none.
-  const double box = options.GetDouble("box_half_width", warm ? 1.0 : 0.0,
-                                       0.0, 1e9);
+  const double box = options.GetDouble(
+      "box_half_width", warm ? IpoptWarmStart::kBoxHalfWidth : 0.0, 0.0, 1e9);
   // Infeasible_Problem_Detected ends the restoration phase at a local
   // minimiser of the constraint violation. Without bounds that point can be
   // anywhere (traced at 1e3-1e14 m here), so it is discarded (status

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "solvers/backend_factories.h"
+#include "solvers/warm_start_settings.h"
 
 #if SUNDIALS_VERSION_MAJOR != 6
 #error "kinsol_root_solver.cc is written against the SUNDIALS 6 API"
@@ -134,11 +135,14 @@ void KinsolRootSolver::DoSetup(const ProblemSize& size,
       options.GetChoice("strategy", "linesearch", {"linesearch", "none"});
   // KINSOL's own default msbset is 10 (modified Newton); warm-start: exact
   // Newton, the analytic Jacobian being cheap next to a wasted iteration.
-  const int msbset = options.GetInt("max_setup_calls", warm ? 1 : 10, 1, 1000);
+  const int msbset = options.GetInt(
+      "max_setup_calls", warm ? KinsolWarmStart::kMaxSetupCalls : 10, 1, 1000);
   // 0 = KINSOL's default, 1000 ||u_0|| (kilometres here); warm-start: 1 m,
   // the most a warm-started root moves in one sample.
   const double max_newton_step =
-      options.GetDouble("max_newton_step", warm ? 1.0 : 0.0, 0.0, 1e300);
+      options.GetDouble(
+      "max_newton_step", warm ? KinsolWarmStart::kMaxNewtonStep : 0.0, 0.0,
+      1e300);
   const std::string on_5x =
       options.GetChoice("max_newton_5x", warm ? "improved_iterate" : "failure",
                         {"failure", "improved_iterate"});

@@ -5,6 +5,7 @@
 
 #include "solvers/backend_factories.h"
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench {
 namespace {
@@ -37,8 +38,8 @@ void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
   const int vector_storage = options.GetInt("vector_storage", 20, 1, 10000);
   // warm-start: bounds u_k +- 1 m and the step test in units of u; NLopt's
   // defaults have neither.
-  box_half_width_ = options.GetDouble("box_half_width", warm ? 1.0 : 0.0,
-                                      0.0, 1e9);
+  box_half_width_ = options.GetDouble(
+      "box_half_width", warm ? NloptWarmStart::kBoxHalfWidth : 0.0, 0.0, 1e9);
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
   const int m = size.num_equations;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solvers/backend_factories.h"
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench {
 namespace nlopt_internal {
@@ -161,8 +162,8 @@ void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
       options.GetInt("max_evaluations", 0, 0, 1000000000);
   // warm-start: bounds u_k +- 1 m (SLSQP takes bounds natively) and the
   // step test in units of u; NLopt's defaults have neither.
-  box_half_width_ = options.GetDouble("box_half_width", warm ? 1.0 : 0.0,
-                                      0.0, 1e9);
+  box_half_width_ = options.GetDouble(
+      "box_half_width", warm ? NloptWarmStart::kBoxHalfWidth : 0.0, 0.0, 1e9);
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
   const int m = size.num_equations;

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <vector>
+
+#include "solvers/warm_start_settings.h"
 #endif
 
 namespace herdbench::bench {
@@ -47,11 +49,12 @@ class DirectCeresTiny final : public DirectSolver {
     x_.resize(residual.num_unknowns());
     auto& o = solver_.options;
     o.max_num_iterations = common.max_iterations + 1;
-    o.gradient_tolerance = 1e-14;
-    o.function_tolerance = 0.0;
+    o.gradient_tolerance = CeresTinyWarmStart::kGradientTolerance;
+    o.function_tolerance = CeresTinyWarmStart::kFunctionTolerance;
     o.cost_threshold =
         0.5 * common.residual_tolerance * common.residual_tolerance;
-    o.initial_trust_region_radius = 1.0;
+    o.initial_trust_region_radius =
+        CeresTinyWarmStart::kInitialTrustRegionRadius;
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
@@ -139,14 +142,15 @@ class DirectCeres final : public DirectSolver {
     problem_.AddResidualBlock(new HerdingCost(residual_), nullptr, x_.data());
     options_.linear_solver_type = ceres::DENSE_QR;
     options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    options_.initial_trust_region_radius = 1.0;
+    options_.initial_trust_region_radius =
+        CeresWarmStart::kInitialTrustRegionRadius;
     options_.logging_type = ceres::SILENT;
     options_.minimizer_progress_to_stdout = false;
     options_.num_threads = 1;
     options_.max_num_iterations = common.max_iterations;
     options_.max_solver_time_in_seconds = 1e9;
-    options_.function_tolerance = 1e-15;
-    options_.gradient_tolerance = 1e-16;
+    options_.function_tolerance = CeresWarmStart::kFunctionTolerance;
+    options_.gradient_tolerance = CeresWarmStart::kGradientTolerance;
     options_.callbacks.push_back(&stop_);
   }
 

@@ -13,6 +13,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 
 #include "bench/suite/direct_call.h"
+#include "solvers/warm_start_settings.h"
 
 namespace herdbench::bench {
 namespace {
@@ -54,7 +55,7 @@ class DirectEigenHybrid final : public DirectSolver {
     functor_.residual_tolerance = common.residual_tolerance;
     functor_.max_trials = common.max_iterations;
     functor_.converged_x.resize(residual.num_unknowns());
-    solver_.parameters.factor = 0.1;
+    solver_.parameters.factor = EigenHybridWarmStart::kFactor;
     solver_.parameters.maxfev =
         static_cast<Eigen::DenseIndex>(common.max_iterations) + 2;
   }
@@ -74,9 +75,8 @@ class DirectEigenHybrid final : public DirectSolver {
     } else {
       u = x_;
     }
-    report.iterations =
-        static_cast<int>(functor_.evaluations > 0 ? functor_.evaluations - 1
-                                                  : 0);
+    report.iterations = static_cast<int>(
+        functor_.evaluations > 0 ? functor_.evaluations - 1 : 0);
     ReportCounts(report);
   }
 

@@ -24,6 +24,8 @@
 #include <IpIpoptCalculatedQuantities.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+
+#include "solvers/warm_start_settings.h"
 #endif
 
 namespace herdbench::bench {
@@ -34,8 +36,8 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-constexpr double kFdStep = 1e-7;        // the backend's default fd_step
-constexpr double kBoxHalfWidth = 1.0;   // the backend's warm-start box
+constexpr double kFdStep = 1e-7;  // the backend's default fd_step
+constexpr double kBoxHalfWidth = IpoptWarmStart::kBoxHalfWidth;
 
 /// h(u) = 0 as a TNLP (dense Jacobian, dense lower-triangle Hessian).
 class HerdingTnlp final : public Ipopt::TNLP {
@@ -145,9 +147,9 @@ class HerdingTnlp final : public Ipopt::TNLP {
     if (x != nullptr) x_out_ = Map(x);
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number,
                              Number, Number, Number, Number, Number, Number,
-                             Number, Index, const Ipopt::IpoptData*,
+                             Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities* cq) override {
     // The residual test at the current iterate, before Ipopt's own tests;
     // not in the restoration phase (another problem).
@@ -211,7 +213,8 @@ class DirectIpopt final : public DirectSolver {
          o.SetNumericValue("acceptable_constr_viol_tol", viol) &&
          o.SetIntegerValue("max_iter", common.max_iterations) &&
          o.SetStringValue("hessian_approximation", "exact") &&
-         o.SetIntegerValue("mumps_mem_percent", 100);
+         o.SetIntegerValue("mumps_mem_percent",
+                           IpoptWarmStart::kMumpsMemPercent);
     if (!ok) throw std::runtime_error("ipopt: setup failed");
   }
 

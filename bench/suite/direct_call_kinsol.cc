@@ -23,6 +23,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "solvers/warm_start_settings.h"
 #endif
 
 namespace herdbench::bench {
@@ -55,8 +57,10 @@ class DirectKinsol final : public DirectSolver {
     Check(KINSetLinearSolver(kinsol_, linear_solver_, J_),
           "KINSetLinearSolver");
     Check(KINSetJacFn(kinsol_, &Jacobian), "KINSetJacFn");
-    Check(KINSetMaxSetupCalls(kinsol_, 1), "KINSetMaxSetupCalls");
-    Check(KINSetMaxNewtonStep(kinsol_, 1.0), "KINSetMaxNewtonStep");
+    Check(KINSetMaxSetupCalls(kinsol_, KinsolWarmStart::kMaxSetupCalls),
+          "KINSetMaxSetupCalls");
+    Check(KINSetMaxNewtonStep(kinsol_, KinsolWarmStart::kMaxNewtonStep),
+          "KINSetMaxNewtonStep");
     Check(KINSetFuncNormTol(kinsol_,
                             common.residual_tolerance / std::sqrt(double(n))),
           "KINSetFuncNormTol");

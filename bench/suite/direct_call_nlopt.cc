@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal::CallbackTests
+#include "solvers/warm_start_settings.h"
 #endif
 
 namespace herdbench::bench {
@@ -29,7 +30,7 @@ namespace herdbench::bench {
 #if HERDBENCH_HAVE_NLOPT
 namespace {
 
-constexpr double kBoxHalfWidth = 1.0;  // the backends' warm-start box
+constexpr double kBoxHalfWidth = NloptWarmStart::kBoxHalfWidth;
 
 /// Owns an nlopt_opt; the derived classes add the objective and constraints.
 class DirectNlopt : public DirectSolver {

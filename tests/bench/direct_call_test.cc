@@ -7,22 +7,32 @@
 // the same u. A direct adapter whose configuration drifts from its
 // backend's (an option, a stopping rule, the iteration count) fails here.
 
+#include "bench/suite/direct_call.h"
+
 #include <gtest/gtest.h>
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "bench/suite/benchmark_suite.h"
-#include "bench/suite/direct_call.h"
 #include "bench/suite/direct_call_workload.h"
 #include "control/herding_residual.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {
+
+// gtest prints the parameter by its name (found by argument-dependent
+// lookup).
+void PrintTo(const DirectCallBackend& backend, std::ostream* os) {
+  *os << backend.name;
+}
+
 namespace {
 
 /// Largest componentwise difference allowed between the two halves' u (m).
@@ -89,7 +99,8 @@ class DirectCallTest : public ::testing::TestWithParam<DirectCallBackend> {};
 
 TEST_P(DirectCallTest, DirectAndWrappedDoTheSameWork) {
   const DirectCallBackend& backend = GetParam();
-  const std::unique_ptr<RootSolver> solver = MakeRootSolverOrThrow(backend.name);
+  const std::unique_ptr<RootSolver> solver =
+      MakeRootSolverOrThrow(backend.name);
   DirectCallWorkload w = LoadDirectCallWorkload(SuiteConfig{}.iteration_cap);
   HerdingResidual residual(*w.problem);
   const std::unique_ptr<DirectSolver> direct =
@@ -129,8 +140,7 @@ TEST_P(DirectCallTest, DirectAndWrappedDoTheSameWork) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    LibraryBackends, DirectCallTest,
-    ::testing::ValuesIn(DirectCallBackends()),
+    LibraryBackends, DirectCallTest, ::testing::ValuesIn(DirectCallBackends()),
     [](const ::testing::TestParamInfo<DirectCallBackend>& info) {
       std::string name = info.param.name;
       std::replace(name.begin(), name.end(), '-', '_');
