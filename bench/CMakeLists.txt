@@ -41,7 +41,8 @@ file(GLOB HERDBENCH_TOOLS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
 add_library(herdbench_tools STATIC ${HERDBENCH_TOOLS_SOURCES})
 target_link_libraries(herdbench_tools PUBLIC herdbench_suite
                       PRIVATE nlohmann_json::nlohmann_json)
@@ -59,6 +60,7 @@ add_executable(herdbench
   cli_report.cc
   cli_compare.cc
   cli_baseline.cc
+  cli_merge.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
 
