@@ -1,14 +1,16 @@
 #include "control/explicit_controller.h"
 
-#include <boost/numeric/odeint.hpp>
-#include <limits>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include <boost/numeric/odeint.hpp>
+
 #include "models/saturation.h"
+#include "solvers/small_dense_kernels.h"
 
 namespace herdbench {
 
@@ -72,6 +74,31 @@ bool ExplicitController::ActionRate(const Eigen::VectorXd& x,
     return false;
   }
   if (residual_norm != nullptr) *residual_norm = h_.norm();
+  const int a = problem_->action_size();
+  bool factorised = false;
+  const bool fixed =
+      small_dense::WithFixedSize(static_cast<int>(h_.size()), [&](auto size) {
+        constexpr int S = decltype(size)::value;
+        // rhs = -K_h h - J_x f - dh/dt, the same operations in the same
+        // order per entry as the dynamic path below except J_x f, which
+        // is summed column by column.
+        const double* dh_dt = problem_->residual_time_derivative().data();
+        double* rhs = rhs_.data();
+        for (int i = 0; i < S; ++i) rhs[i] = -options_.k_h * h_[i];
+        small_dense::SubtractProduct<S>(J_x_.data(), S, xdot.data(), rhs);
+        for (int i = 0; i < S; ++i) rhs[i] -= dh_dt[i];
+        // (J_u J_u^T + mu I) w = rhs; the columns of J_u are the updates.
+        double* g = gram_.data();
+        small_dense::SymmetricProductLower<S>(J_u_.data(), a, g);
+        small_dense::AddToDiagonal<S>(options_.mu, g);
+        if (!small_dense::CholeskyLower<S>(g)) return;
+        double* w = w_.data();
+        for (int i = 0; i < S; ++i) w[i] = rhs[i];
+        small_dense::CholeskySolveInPlace<S>(g, w);
+        small_dense::TransposeTimesVector<S>(J_u_.data(), a, w, udot.data());
+        factorised = true;
+      });
+  if (fixed) return factorised && small_dense::AllFinite(udot.data(), a);
   rhs_.noalias() = -options_.k_h * h_;
   rhs_.noalias() -= J_x_ * xdot;
   rhs_ -= problem_->residual_time_derivative();
@@ -126,7 +153,8 @@ bool ExplicitController::IntegrateRk4(const Eigen::VectorXd& x,
 bool ExplicitController::IntegrateAdaptive(const Eigen::VectorXd& x,
                                            const Eigen::VectorXd& u, double t,
                                            Eigen::Ref<Eigen::VectorXd> velocity,
-                                           int* evaluations, bool* budget_spent) {
+                                           int* evaluations,
+                                           bool* budget_spent) {
   namespace odeint = boost::numeric::odeint;
   using State = std::vector<double>;
   const int s = problem_->state_size();
@@ -201,12 +229,14 @@ SolveReport ExplicitController::Compute(const Eigen::VectorXd& x,
   } else if (budget_spent) {
     velocity = last_velocity_;  // hold the last command
     report.status = SolveStatus::kMaxIterations;
-    report.native_message = "adaptive integrator: step budget of the sample spent "
-                            "(tolerances too tight?)";
+    report.native_message =
+        "adaptive integrator: step budget of the sample spent "
+        "(tolerances too tight?)";
   } else {
     velocity = last_velocity_;  // hold the last command
     report.status = SolveStatus::kNumericalFailure;
-    report.native_message = "action law not finite or J_u J_u^T + mu I singular";
+    report.native_message =
+        "action law not finite or J_u J_u^T + mu I singular";
   }
   last_velocity_ = velocity;
   report.step_norm = velocity.norm() * options_.sample_time;

@@ -44,6 +44,11 @@ struct ExplicitControllerOptions {
 /// model of the closed loop, dx/dt = sat(f(x, u)), du/dt = sat(action law),
 /// from (x_k, u_k) over one sample and return (u(t+T) - u_k) / T.
 ///
+/// State sizes 2m of 4, 6, 8, 10 or 12 (2-6 evaders; the paper's 10) use the
+/// compile-time-sized kernels of solvers/small_dense_kernels.h for J_x f,
+/// J_u J_u^T, its Cholesky factorisation, the solve and J_u^T w; other sizes
+/// Eigen's dynamic ones. Both give the same law up to rounding.
+///
 /// Report: iterations = evaluations of the action law; residual_norm =
 /// ||h(x_k, u_k, t_k)||_2, the residual the dynamics drive to zero;
 /// solve_time_s = wall time of the update; status converged unless the law

@@ -21,10 +21,80 @@ void Herd::Velocities(const double* x, const double* u, int num_herders,
                       double* f) const {
   for (int j = 0; j < num_evaders(); ++j) {
     const double* p = x + j * kDim;
-    EvaderVelocity(evaders_[j], IsScared(evaders_[j], p, u, num_herders), p,
-                   u, num_herders, f + j * kDim);
+    EvaderVelocity(evaders_[j], IsScared(evaders_[j], p, u, num_herders), p, u,
+                   num_herders, f + j * kDim);
   }
 }
+
+namespace {
+
+/// One evader's f_j (scaled by `gain`) and, when non-null, its rows of dfdu
+/// and its diagonal block of dfdx, in one pass over the herders: the
+/// distance, the kernel weight and B_ij are computed once per pair and
+/// used by all three outputs. kDim = 2 is written out; the arithmetic of
+/// every entry (operands and order) is the generic formula's:
+///   B(c, k) = (c == k ? a : 0) + (b d_c) d_k,  dfdu = -B gain,
+///   dfdx block = gain sum_i B_ij,  f = gain sum_i d w.
+/// Returns false when f_j is not finite.
+template <bool kInverse>
+bool EvaluateEvader(double inv_sigma2, double gain, const double* p,
+                    const double* u, int num_herders, int rows, int j,
+                    double* f, double* dfdu, double* dfdx) {
+  static_assert(kDim == 2, "written out for planar agents");
+  double f0 = 0.0, f1 = 0.0;
+  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;  // sum_i B_ij
+  const double p0 = p[0], p1 = p[1];
+  double* out = dfdu != nullptr ? dfdu + kDim * j : nullptr;
+  // -B gain as B (-gain): the same value (rounding is symmetric in sign),
+  // one negation per evader instead of four per pair.
+  const double minus_gain = -gain;
+  for (int i = 0; i < num_herders; ++i) {
+    const double d0 = p0 - u[2 * i], d1 = p1 - u[2 * i + 1];
+    const double r2 = d0 * d0 + d1 * d1;
+    // B = a I + b d d^T (unscaled by the evader's gain); weight = a.
+    double a, b;
+    if (kInverse) {
+      a = 1.0 / (r2 * std::sqrt(r2));
+      b = -3.0 * a / r2;
+    } else {
+      a = std::exp(-r2 * inv_sigma2);
+      b = -2.0 * a * inv_sigma2;
+    }
+    f0 += d0 * a;
+    f1 += d1 * a;
+    const double bd0 = b * d0, bd1 = b * d1;
+    // 0.0 + ...: the generic formula's off-diagonal term, which turns a
+    // -0.0 into +0.0.
+    const double b00 = a + bd0 * d0, b01 = 0.0 + bd0 * d1;
+    const double b10 = 0.0 + bd1 * d0, b11 = a + bd1 * d1;
+    s00 += b00;
+    s01 += b01;
+    s10 += b10;
+    s11 += b11;
+    if (out != nullptr) {
+      // rows 2j, 2j+1 of columns 2i, 2i+1
+      double* c0 = out + (2 * i) * rows;
+      double* c1 = c0 + rows;
+      c0[0] = b00 * minus_gain;
+      c0[1] = b10 * minus_gain;
+      c1[0] = b01 * minus_gain;
+      c1[1] = b11 * minus_gain;
+    }
+  }
+  f[2 * j] = gain * f0;
+  f[2 * j + 1] = gain * f1;
+  if (dfdx != nullptr) {
+    double* c0 = dfdx + (2 * j) * rows + 2 * j;
+    double* c1 = c0 + rows;
+    c0[0] = gain * s00;
+    c0[1] = gain * s10;
+    c1[0] = gain * s01;
+    c1[1] = gain * s11;
+  }
+  return std::isfinite(f[2 * j]) && std::isfinite(f[2 * j + 1]);
+}
+
+}  // namespace
 
 bool Herd::EvaluateAnalytic(const double* x, const double* u, int num_herders,
                             double* f, double* dfdu, double* dfdx) const {
@@ -35,66 +105,16 @@ bool Herd::EvaluateAnalytic(const double* x, const double* u, int num_herders,
   bool finite = true;
   for (int j = 0; j < num_evaders(); ++j) {
     const EvaderParameters& par = evaders_[j];
-    const bool inverse = par.kind == EvaderModelKind::kInverse;
     const double* p = x + j * kDim;
-    const double inv_sigma2 = 1.0 / (par.sigma * par.sigma);
-    double fj[kDim] = {};
-    double bsum[kDim][kDim] = {};  // sum_i B_ij (unscaled), for dfdx
-    for (int i = 0; i < num_herders; ++i) {
-      double d[kDim];
-      double r2 = 0.0;
-      for (int c = 0; c < kDim; ++c) {
-        d[c] = p[c] - u[i * kDim + c];
-        r2 += d[c] * d[c];
-      }
-      // B = a I + b d d^T (unscaled by the evader's gain).
-      double weight, a, b;
-      if (inverse) {
-        const double inv_r3 = 1.0 / (r2 * std::sqrt(r2));
-        weight = inv_r3;
-        a = inv_r3;
-        b = -3.0 * inv_r3 / r2;
-      } else {
-        const double e = std::exp(-r2 * inv_sigma2);
-        weight = e;
-        a = e;
-        b = -2.0 * e * inv_sigma2;
-      }
-      for (int c = 0; c < kDim; ++c) fj[c] += d[c] * weight;
-      for (int c = 0; c < kDim; ++c) {
-        for (int k = 0; k < kDim; ++k) {
-          const double bck = (c == k ? a : 0.0) + b * d[c] * d[k];
-          bsum[c][k] += bck;
-          if (dfdu != nullptr) {
-            // row kDim*j + c, column kDim*i + k
-            dfdu[(kDim * i + k) * rows + kDim * j + c] = -bck;
-          }
-        }
-      }
-    }
-    const double gain =
-        inverse ? par.gamma
-                : (IsScared(par, p, u, num_herders) ? par.alpha
-                                                    : par.beta * par.alpha);
-    for (int c = 0; c < kDim; ++c) {
-      f[kDim * j + c] = gain * fj[c];
-      finite = finite && std::isfinite(f[kDim * j + c]);
-    }
-    if (dfdu != nullptr) {
-      for (int i = 0; i < num_herders; ++i) {
-        for (int k = 0; k < kDim; ++k) {
-          for (int c = 0; c < kDim; ++c) {
-            dfdu[(kDim * i + k) * rows + kDim * j + c] *= gain;
-          }
-        }
-      }
-    }
-    if (dfdx != nullptr) {
-      for (int c = 0; c < kDim; ++c) {
-        for (int k = 0; k < kDim; ++k) {
-          dfdx[(kDim * j + k) * rows + kDim * j + c] = gain * bsum[c][k];
-        }
-      }
+    if (par.kind == EvaderModelKind::kInverse) {
+      finite &= EvaluateEvader<true>(0.0, par.gamma, p, u, num_herders, rows, j,
+                                     f, dfdu, dfdx);
+    } else {
+      // The switch at (x, u), held constant while differentiating.
+      const double gain =
+          IsScared(par, p, u, num_herders) ? par.alpha : par.beta * par.alpha;
+      finite &= EvaluateEvader<false>(1.0 / (par.sigma * par.sigma), gain, p, u,
+                                      num_herders, rows, j, f, dfdu, dfdx);
     }
   }
   return finite;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solvers/backend_factories.h"
+#include "solvers/small_dense_kernels.h"
 
 namespace herdbench {
 namespace {
@@ -48,7 +49,9 @@ bool EvaluateFinite(ResidualFunction& problem, const double* u,
   if (!problem.Evaluate(u, h.data(), J != nullptr ? J->data() : nullptr)) {
     return false;
   }
-  return h.allFinite() && (J == nullptr || J->allFinite());
+  return small_dense::AllFinite(h.data(), static_cast<int>(h.size())) &&
+         (J == nullptr ||
+          small_dense::AllFinite(J->data(), static_cast<int>(J->size())));
 }
 
 }  // namespace
@@ -80,12 +83,35 @@ void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
   rhs_.resize(m);
   delta_.resize(n);
   u_trial_.resize(n);
+  transposed_.resize(n, m);
+  // The compile-time-sized kernels when the normal matrix has one of their
+  // sizes (a probe call: the lambda does nothing).
+  fixed_size_ = small_dense::WithFixedSize(k, [](auto) {});
   // Size the factorisation once (an identity factorises trivially); moving
   // a fresh Eigen::LLT in trips -Wmaybe-uninitialized in GCC 12.
   llt_.compute(Eigen::MatrixXd::Identity(k, k));
 }
 
 void LmAdaptiveRootSolver::FormNormalEquations() {
+  if (fixed_size_) {
+    const int k = static_cast<int>(normal_.rows());
+    const int n = static_cast<int>(J_.cols());
+    small_dense::WithFixedSize(k, [&](auto size) {
+      constexpr int K = decltype(size)::value;
+      if (use_dual_form_) {  // J J^T: the columns of J are the updates
+        small_dense::SymmetricProductLower<K>(J_.data(), n, normal_.data());
+        small_dense::TransposeTimesVector<K>(J_.data(), n, h_.data(),
+                                             g_.data());
+      } else {  // J^T J: the rows of J are the updates
+        small_dense::Transpose<K>(J_.data(), K, transposed_.data());
+        small_dense::SymmetricProductLower<K>(transposed_.data(), K,
+                                              normal_.data());
+        small_dense::ProductWithVector<K>(transposed_.data(), K, h_.data(),
+                                          g_.data());
+      }
+    });
+    return;
+  }
   if (use_dual_form_) {
     normal_.noalias() = J_ * J_.transpose();
   } else {
@@ -95,6 +121,31 @@ void LmAdaptiveRootSolver::FormNormalEquations() {
 }
 
 bool LmAdaptiveRootSolver::ComputeStep() {
+  if (fixed_size_) {
+    bool ok = false;
+    small_dense::WithFixedSize(
+        static_cast<int>(normal_.rows()), [&](auto size) {
+          constexpr int K = decltype(size)::value;
+          double* a = damped_.data();
+          const double* src = normal_.data();
+          for (int e = 0; e < K * K; ++e) a[e] = src[e];
+          small_dense::AddToDiagonal<K>(lambda_, a);
+          if (!small_dense::CholeskyLower<K>(a)) return;
+          if (use_dual_form_) {
+            rhs_ = h_;
+            small_dense::CholeskySolveInPlace<K>(a, rhs_.data());
+            small_dense::TransposeTimesVector<K>(J_.data(),
+                                                 static_cast<int>(J_.cols()),
+                                                 rhs_.data(), delta_.data());
+          } else {
+            delta_ = g_;
+            small_dense::CholeskySolveInPlace<K>(a, delta_.data());
+          }
+          ok = true;
+        });
+    return ok && small_dense::AllFinite(delta_.data(),
+                                        static_cast<int>(delta_.size()));
+  }
   damped_ = normal_;
   damped_.diagonal().array() += lambda_;
   llt_.compute(damped_);
@@ -135,10 +186,9 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
   const CommonOptions& opt = common_options();
   const auto start = std::chrono::steady_clock::now();
   const auto out_of_time = [&] {
-    return opt.time_limit_s > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                         start)
-                   .count() > opt.time_limit_s;
+    return opt.time_limit_s > 0 && std::chrono::duration<double>(
+                                       std::chrono::steady_clock::now() - start)
+                                           .count() > opt.time_limit_s;
   };
   lambda_ = lambda0_;
   nu_ = 2.0;
@@ -162,8 +212,7 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
       if (EvaluateFinite(problem, u_trial_.data(), h_trial_, nullptr)) {
         cost_trial = 0.5 * h_trial_.squaredNorm();
         // Predicted decrease of the linear model: 1/2 D^T (lambda D + J^T h).
-        const double predicted =
-            0.5 * delta_.dot(lambda_ * delta_ + g_);
+        const double predicted = 0.5 * delta_.dot(lambda_ * delta_ + g_);
         rho = predicted > 0 ? (cost - cost_trial) / predicted : 0.0;
         accepted = rule_ == Rule::kMarquardt ? cost_trial < cost : rho > 0;
       }
@@ -177,7 +226,8 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
       ++accepted_;
       if (cost <= cost_target) return Finish(report, 0);
       if (step2 <= eps2) return Finish(report, 1);
-      if (!problem.Evaluate(u.data(), nullptr, J_.data()) || !J_.allFinite()) {
+      if (!problem.Evaluate(u.data(), nullptr, J_.data()) ||
+          !small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
         return Finish(report, 5);
       }
       FormNormalEquations();

@@ -1,8 +1,9 @@
 #pragma once
 
+#include <string>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <string>
 
 #include "solvers/root_solver.h"
 
@@ -55,6 +56,11 @@ namespace herdbench {
 ///  7 Cholesky of the damped matrix
 ///    failed at maximal damping          -> kNumericalFailure
 ///
+/// Normal matrices of 4, 6, 8, 10 or 12 rows (2-6 agents; the paper's 10 x 10)
+/// use lm's compile-time-sized kernels (solvers/small_dense_kernels.h:
+/// register-tiled symmetric product, Cholesky and triangular solves); other
+/// sizes Eigen's dynamic ones. Both compute the same step up to rounding.
+///
 /// Allocation-free after Setup; wide systems supported.
 class LmAdaptiveRootSolver final : public RootSolver {
  public:
@@ -103,6 +109,8 @@ class LmAdaptiveRootSolver final : public RootSolver {
   Eigen::VectorXd rhs_;      // h (dual form only)
   Eigen::VectorXd delta_;
   Eigen::VectorXd u_trial_;
+  Eigen::MatrixXd transposed_;  // J^T (fixed-size square path)
+  bool fixed_size_ = false;     // small_dense kernels instead of Eigen's
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

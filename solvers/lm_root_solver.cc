@@ -1,11 +1,11 @@
 #include "solvers/lm_root_solver.h"
 
-#include <cmath>
-
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include "solvers/backend_factories.h"
+#include "solvers/small_dense_kernels.h"
 
 namespace herdbench {
 namespace {
@@ -62,58 +62,46 @@ namespace {
 /// (J^T J + lambda I)^{-1} J^T h, J column-major N x N.
 ///
 /// Why not Eigen::LLT on a fixed-size matrix: at N = 10 Eigen still runs its
-/// dynamic-size unblocked Cholesky and triangular-solve kernels (callgrind:
-/// ~7000 instructions per step, more than the Jacobian evaluation). With N
-/// known at compile time the symmetric product, the Cholesky factorisation
-/// and the two triangular solves below unroll into ~1/4 of that. Same
-/// arithmetic as the dynamic step up to rounding; fails (returns false)
+/// dynamic-size unblocked Cholesky and triangular-solve kernels. The kernels
+/// of small_dense_kernels.h (J transposed once so that J^T J is a sequence
+/// of column updates, a right-looking Cholesky, column-oriented solves)
+/// vectorise without reordering any sum; they give the same bits as the
+/// scalar row-by-row loops this step had before. Fails (returns false)
 /// exactly when a pivot is not positive, as Eigen::LLT does.
 template <int N>
 struct FixedSquareStep {
   double lambda;
   bool operator()(const Eigen::MatrixXd& J, const Eigen::VectorXd& h,
                   Eigen::VectorXd& delta) const {
-    const double* jd = J.data();  // J(r, c) = jd[c * N + r]
-    const double* hd = h.data();
-    double a[N][N];  // lower triangle: J^T J + lambda I, then its factor L
-    double g[N];     // J^T h, then the solution
-    for (int i = 0; i < N; ++i) {
-      const double* ci = jd + i * N;
-      for (int j = 0; j <= i; ++j) {
-        const double* cj = jd + j * N;
-        double sum = 0.0;
-        for (int r = 0; r < N; ++r) sum += ci[r] * cj[r];
-        a[i][j] = sum;
-      }
-      a[i][i] += lambda;
-      double sum = 0.0;
-      for (int r = 0; r < N; ++r) sum += ci[r] * hd[r];
-      g[i] = sum;
-    }
-    for (int j = 0; j < N; ++j) {  // Cholesky: a = L L^T
-      double d = a[j][j];
-      for (int k = 0; k < j; ++k) d -= a[j][k] * a[j][k];
-      if (!(d > 0.0)) return false;
-      d = std::sqrt(d);
-      a[j][j] = d;
-      const double inv = 1.0 / d;
-      for (int i = j + 1; i < N; ++i) {
-        double sum = a[i][j];
-        for (int k = 0; k < j; ++k) sum -= a[i][k] * a[j][k];
-        a[i][j] = sum * inv;
-      }
-    }
-    for (int i = 0; i < N; ++i) {  // L y = g
-      double sum = g[i];
-      for (int k = 0; k < i; ++k) sum -= a[i][k] * g[k];
-      g[i] = sum / a[i][i];
-    }
-    for (int i = N - 1; i >= 0; --i) {  // L^T delta = y
-      double sum = g[i];
-      for (int k = i + 1; k < N; ++k) sum -= a[k][i] * g[k];
-      g[i] = sum / a[i][i];
-    }
-    for (int i = 0; i < N; ++i) delta[i] = g[i];
+    alignas(16) double jt[N * N];  // J^T: row r of J is column r here
+    alignas(16) double a[N * N];   // lower: J^T J + lambda I, then L
+    small_dense::Transpose<N>(J.data(), N, jt);
+    small_dense::SymmetricProductLower<N>(jt, N, a);
+    small_dense::AddToDiagonal<N>(lambda, a);
+    small_dense::TransposeTimesVector<N>(J.data(), N, h.data(), delta.data());
+    if (!small_dense::CholeskyLower<N>(a)) return false;
+    small_dense::CholeskySolveInPlace<N>(a, delta.data());
+    return true;
+  }
+};
+
+/// The LM step of a wide M x n system (M < n) from the M x M system:
+/// delta = J^T (J J^T + lambda I)^{-1} h, with the same kernels.
+template <int M>
+struct FixedDualStep {
+  double lambda;
+  Eigen::VectorXd* scratch;  // M entries
+  bool operator()(const Eigen::MatrixXd& J, const Eigen::VectorXd& h,
+                  Eigen::VectorXd& delta) const {
+    alignas(16) double a[M * M];  // lower: J J^T + lambda I, then L
+    const int n = static_cast<int>(J.cols());
+    small_dense::SymmetricProductLower<M>(J.data(), n, a);
+    small_dense::AddToDiagonal<M>(lambda, a);
+    if (!small_dense::CholeskyLower<M>(a)) return false;
+    double* w = scratch->data();
+    for (int i = 0; i < M; ++i) w[i] = h[i];
+    small_dense::CholeskySolveInPlace<M>(a, w);
+    small_dense::TransposeTimesVector<M>(J.data(), n, w, delta.data());
     return true;
   }
 };
@@ -168,8 +156,9 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
 #ifdef HERDBENCH_TEST_SLOWDOWN_SPINS
     TestSlowdown();
 #endif
-    if (!problem.Evaluate(u.data(), h_.data(), J_.data()) || !h_.allFinite() ||
-        !J_.allFinite()) {
+    if (!problem.Evaluate(u.data(), h_.data(), J_.data()) ||
+        !small_dense::AllFinite(h_.data(), static_cast<int>(h_.size())) ||
+        !small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
       report.status = SolveStatus::kEvaluationFailed;
       report.native_code = 3;
       report.native_message = "residual evaluation failed";
@@ -199,9 +188,9 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
       report.stopped_by = StopTest::kStep;
       return;
     }
-    if (timed && std::chrono::duration<double>(
-                     std::chrono::steady_clock::now() - start)
-                         .count() > opt.time_limit_s) {
+    if (timed &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                .count() > opt.time_limit_s) {
       report.status = SolveStatus::kTimeLimit;
       report.native_code = 2;
       report.native_message = "time limit reached";
@@ -212,24 +201,17 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
 }
 
 void LmRootSolver::DoSolve(ResidualFunction& problem,
-                           Eigen::Ref<Eigen::VectorXd> u,
-                           SolveReport& report) {
-  if (!use_dual_form_) {
-    switch (J_.cols()) {
-      case 4:
-        return Iterate(problem, u, report, FixedSquareStep<4>{lambda_});
-      case 6:
-        return Iterate(problem, u, report, FixedSquareStep<6>{lambda_});
-      case 8:
-        return Iterate(problem, u, report, FixedSquareStep<8>{lambda_});
-      case 10:
-        return Iterate(problem, u, report, FixedSquareStep<10>{lambda_});
-      case 12:
-        return Iterate(problem, u, report, FixedSquareStep<12>{lambda_});
-      default:
-        break;
-    }
-  }
+                           Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) {
+  const bool fixed = small_dense::WithFixedSize(
+      static_cast<int>(normal_.rows()), [&](auto size) {
+        constexpr int K = decltype(size)::value;
+        if (use_dual_form_) {
+          Iterate(problem, u, report, FixedDualStep<K>{lambda_, &rhs_});
+        } else {
+          Iterate(problem, u, report, FixedSquareStep<K>{lambda_});
+        }
+      });
+  if (fixed) return;
   Iterate(problem, u, report,
           [this](const Eigen::MatrixXd&, const Eigen::VectorXd&,
                  Eigen::VectorXd&) { return DynamicStep(); });

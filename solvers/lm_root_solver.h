@@ -30,10 +30,12 @@ namespace herdbench {
 /// m x m system through the identity (J^T J + lambda I)^{-1} J^T
 /// = J^T (J J^T + lambda I)^{-1}.
 ///
-/// Square systems of 4, 6, 8, 10 or 12 unknowns (2-6 herders and evaders,
-/// the paper's sizes) use a compile-time-sized step on the stack (symmetric
-/// product, Cholesky and triangular solves unrolled); other sizes the
-/// dynamic Eigen one. Both compute the same step up to rounding.
+/// Normal matrices of 4, 6, 8, 10 or 12 rows (2-6 herders, or evaders for
+/// wide systems; the paper's sizes) use a compile-time-sized step on the
+/// stack (solvers/small_dense_kernels.h: register-tiled symmetric product,
+/// Cholesky and triangular solves); other sizes the dynamic Eigen one. Both
+/// compute the same step up to rounding; the square fixed-size step gives
+/// the same bits as the scalar loops it replaced.
 ///
 /// Options: `lambda` (damping, default 0.1 as in the paper's Table I, > 0),
 /// `stop_on_residual` (bool, default true).
@@ -67,8 +69,8 @@ class LmRootSolver final : public RootSolver {
   bool use_dual_form_ = false;
   Eigen::VectorXd h_;
   Eigen::MatrixXd J_;
-  Eigen::MatrixXd normal_;          // J^T J + lambda I  (or J J^T + lambda I)
-  Eigen::VectorXd rhs_;             // J^T h             (or h)
+  Eigen::MatrixXd normal_;  // J^T J + lambda I  (or J J^T + lambda I)
+  Eigen::VectorXd rhs_;     // J^T h             (or h)
   Eigen::VectorXd delta_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
