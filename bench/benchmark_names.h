@@ -26,6 +26,15 @@ inline std::string Replay(const std::string& scenario,
   return "replay/" + scenario + "/" + solver + "/" + profile;
 }
 
+/// floor/<path>/m:<m>,n:<n>: one h + J_u evaluation and one dense solve of
+/// a herd of m evaders and n herders by one linear-algebra path.
+inline std::string Floor(const std::string& path, int m, int n) {
+  return "floor/" + path + "/m:" + std::to_string(m) + ",n:" +
+         std::to_string(n);
+}
+/// The floor path that only evaluates (no solve): never the floor itself.
+inline const char kFloorEvaluationPath[] = "evaluation";
+
 /// Counter prefix of the share of solves each stopping test ended
 /// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).
 inline const char kStoppedByPrefix[] = "stopped_by:";

@@ -1,6 +1,7 @@
 #include "bench/report/report_markdown.h"
 
 #include "bench/benchmark_names.h"
+#include "bench/report/floor_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -154,15 +155,18 @@ std::string TableII(const ResultsIndex& index) {
       "is not bound by a residual test). A single closed-loop run is "
       "chaotic: a slightly different early solve can send the herd down "
       "another path, so read success here with the replay below.\n\n";
+  // Both Table I scenarios are herds of 5 evaders and 5 herders.
+  const double floor_5x5 = FloorSeconds(index, 5, 5);
   for (const PaperTableIIRow& row : PaperTableII()) {
     out += "### " + ScenarioTitle(row.scenario) + ", T = " +
            std::to_string(row.T_ms) + " ms\n\n";
     out += Header({"backend", "profile", "success", "τ̄ (µs)",
                    "speed-up vs paper", "k̄", "σ(k)", "η̄ ·10⁻³",
-                   "σ(η) ·10⁻³", "failures", "τ̄ / k̄ (µs)", "stopped by"});
+                   "σ(η) ·10⁻³", "failures", "τ̄ / k̄ (µs)", "× floor",
+                   "stopped by"});
     out += Row({"paper (MATLAB)", "—", row.failed ? "no (marked failing)" : "yes",
                 Num(row.tau_ms * 1e3), "1×", Num(row.k_mean), Num(row.k_std),
-                Num(row.eta_mean_e3), Num(row.eta_std_e3), "", "", "ε"});
+                Num(row.eta_mean_e3), Num(row.eta_std_e3), "", "", "", "ε"});
     std::string why;
     for (const std::string& solver : index.solvers()) {
       for (const std::string& profile : Profiles()) {
@@ -170,7 +174,7 @@ std::string TableII(const ResultsIndex& index) {
             index.Get(TableIIName(row.scenario, solver, profile, row.T_ms));
         if (!s.ok) {
           out += Row({"`" + solver + "`", profile, NotRun(s), "", "", "", "",
-                      "", "", "", "", ""});
+                      "", "", "", "", "", ""});
           continue;
         }
         const double tau = s.Get("tau_mean"), k = s.Get("k_mean");
@@ -179,7 +183,8 @@ std::string TableII(const ResultsIndex& index) {
                     Us(tau), Ratio(row.tau_ms * 1e-3 / tau), Num(k),
                     Num(s.Get("k_std")), Num(s.Get("eta_mean") * 1e3),
                     Num(s.Get("eta_std") * 1e3), Int(s.Get("failures")),
-                    k > 0 ? Us(tau / k) : "n/a", StoppedBy(s)});
+                    k > 0 ? Us(tau / k) : "n/a",
+                    Ratio(PerIterationSeconds(s) / floor_5x5), StoppedBy(s)});
         if (!success) {
           why += "- `" + solver + "` (" + profile + "): " + WhyItFails(s) +
                  ".\n";
@@ -283,12 +288,13 @@ std::string Replay(const ResultsIndex& index) {
       "trajectory. Only the solve call is timed. SGM: shifted geometric mean "
       "exp(mean(log(τ + 1 µs))) − 1 µs; ratio: SGM over the fastest SGM of "
       "the scenario.\n\n";
+  const double floor_5x5 = FloorSeconds(index, 5, 5);  // both are 5 x 5
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     out += "### " + ScenarioTitle(stem) + "\n\n";
     out += Header({"backend", "profile", "median τ (µs)", "SGM τ (µs)",
                    "mean τ (µs)", "ratio to fastest", "success rate",
                    "iterations", "residual evals", "Jacobian evals",
-                   "stopped by"});
+                   "per iteration (µs)", "× floor", "stopped by"});
     double fastest = std::numeric_limits<double>::infinity();
     for (const std::string& solver : index.solvers()) {
       for (const std::string& profile : Profiles()) {
@@ -305,7 +311,7 @@ std::string Replay(const ResultsIndex& index) {
             index.Get(bench_names::Replay(stem, solver, profile));
         if (!s.ok) {
           out += Row({"`" + solver + "`", profile, NotRun(s), "", "", "", "",
-                      "", "", "", ""});
+                      "", "", "", "", "", ""});
           continue;
         }
         out += Row({"`" + solver + "`", profile, Us(s.Get("tau_median")),
@@ -314,7 +320,9 @@ std::string Replay(const ResultsIndex& index) {
                     Num(s.Get("success_rate")),
                     Num(s.Get("solver_iterations")),
                     Num(s.Get("residual_evals")),
-                    Num(s.Get("jacobian_evals")), StoppedBy(s)});
+                    Num(s.Get("jacobian_evals")),
+                    Us(PerIterationSeconds(s)),
+                    Ratio(PerIterationSeconds(s) / floor_5x5), StoppedBy(s)});
       }
     }
     out += "\n";
@@ -399,6 +407,80 @@ std::string Jacobians(const ResultsIndex& index) {
   return out + "\n";
 }
 
+/// The scaling runs' cost per iteration beside the floor of their size.
+std::string ScalingAgainstFloor(const ResultsIndex& index,
+                                const std::vector<std::pair<int, int>>& sizes) {
+  std::string out =
+      "\n### Per iteration against the floor\n\n"
+      "Mean solve time over mean iterations per solve (µs), and in brackets "
+      "that cost over the floor of the size (one h + J_u evaluation and one "
+      "dense solve by the fastest path, see \"The floor\" below).\n\n";
+  std::vector<std::string> head = {"backend"};
+  std::vector<double> floors;
+  for (const auto& [m, n] : sizes) {
+    head.push_back("m=" + std::to_string(m) + " n=" + std::to_string(n));
+    floors.push_back(FloorSeconds(index, m, n));
+  }
+  out += Header(head);
+  for (const std::string& solver : index.solvers()) {
+    std::vector<std::string> row = {"`" + solver + "`"};
+    for (std::size_t c = 0; c < sizes.size(); ++c) {
+      const auto& [m, n] = sizes[c];
+      const BenchmarkSummary& s =
+          index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
+                    ",n:" + std::to_string(n));
+      if (!s.ok) {
+        row.push_back("—");
+        continue;
+      }
+      const double per_it = PerIterationSeconds(s);
+      row.push_back(Us(per_it) + " (" + Ratio(per_it / floors[c]) + ")");
+    }
+    out += Row(row);
+  }
+  return out;
+}
+
+/// The floor family: every path's time per size and the fastest.
+std::string Floor(const ResultsIndex& index) {
+  const auto sizes = FloorSizes(index);
+  std::string out = "## The floor\n\n";
+  if (sizes.empty()) return out + "No floor benchmarks in this file.\n\n";
+  out +=
+      "What one iteration of a Newton-type backend cannot go below on this "
+      "machine: one evaluation of h and J_u of a random herd of m evaders "
+      "and n herders plus one dense solve of that size (λ = 0.1), nothing "
+      "else. Median time per evaluation + solve (µs) by each path: `lu` "
+      "Eigen's partial-pivoting LU of J (square) or of J Jᵀ + λI (wide); "
+      "`llt`, `ldlt` Eigen's Cholesky factorisations of the damped normal "
+      "matrix (JᵀJ + λI, or J Jᵀ + λI when wide) formed by Eigen's product; "
+      "`llt-syrk` the same formed by Eigen's symmetric rank-k update; "
+      "`-fixed` with compile-time-sized Eigen types; `kernel` lm's own "
+      "fixed-size step. `evaluation` is h and J_u alone. The floor is the "
+      "fastest path; the tables above divide each backend's cost per "
+      "iteration by it (× floor).\n\n";
+  const auto paths = FloorPaths(index);
+  std::vector<std::string> head = {"m, n"};
+  for (const std::string& p : paths) head.push_back("`" + p + "` (µs)");
+  head.push_back("fastest path");
+  head.push_back("floor (µs)");
+  out += Header(head);
+  for (const auto& [m, n] : sizes) {
+    std::vector<std::string> row = {std::to_string(m) + ", " +
+                                    std::to_string(n)};
+    for (const std::string& p : paths) {
+      const BenchmarkSummary& s = index.Get(bench_names::Floor(p, m, n));
+      row.push_back(!s.present ? "—" : s.ok ? Us(s.real_time_s) : NotRun(s));
+    }
+    std::string best;
+    const double floor = FloorSeconds(index, m, n, &best);
+    row.push_back(best.empty() ? "n/a" : "`" + best + "`");
+    row.push_back(Us(floor));
+    out += Row(row);
+  }
+  return out + "\n";
+}
+
 std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
   const auto sizes = ScalingSizes(index);
   std::string out = "## Scaling with herd size\n\n";
@@ -428,6 +510,7 @@ std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
     }
     out += Row(row);
   }
+  out += ScalingAgainstFloor(index, sizes);
   if (links.figures) {
     out += "\n![Scaling](" + links.figures_dir +
            "/scaling.png)\n\n*Median solve time against system size 2m "
@@ -499,13 +582,28 @@ std::string Goals(const ResultsIndex& index) {
   out += Row({"best backend τ̄ ≤ 5 µs (table1-inverse, T = 10 ms, successful runs)",
               std::isnan(best) ? "n/a" : Us(best) + " µs (" + best_name + ")",
               verdict(best, 5e-6)});
-  const BenchmarkSummary& lm =
-      index.Get(TableIIName("table1-inverse", "lm", Profiles().front(), 10));
-  const double per_it = lm.ok && lm.Get("k_mean") > 0
-                            ? lm.Get("tau_mean") / lm.Get("k_mean")
-                            : kNaN;
-  out += Row({"`lm` τ̄ / k̄ ≤ 1 µs per iteration (same run)",
-              std::isnan(per_it) ? "n/a" : Us(per_it) + " µs", verdict(per_it, 1e-6)});
+  // Cost per iteration of the built-in LMs on the same Table II run.
+  const double floor_5x5 = FloorSeconds(index, 5, 5);
+  for (const auto& [solver, goal] :
+       {std::pair<std::string, double>{"lm", 0.45e-6},
+        std::pair<std::string, double>{"lm-adaptive", 0.6e-6}}) {
+    const double per_it = PerIterationSeconds(
+        index.Get(TableIIName("table1-inverse", solver, Profiles().front(), 10)));
+    out += Row({"`" + solver + "` τ̄ / k̄ ≤ " + Num(goal * 1e6) +
+                    " µs per iteration (same run)",
+                std::isnan(per_it)
+                    ? "n/a"
+                    : Us(per_it) + " µs (" + Ratio(per_it / floor_5x5) +
+                          " floor)",
+                verdict(per_it, goal)});
+  }
+  const BenchmarkSummary& euler =
+      index.Get("closed_loop/table1-inverse/explicit/euler/T:10");
+  const double euler_tau = euler.ok ? euler.Get("tau_mean") : kNaN;
+  out += Row({"explicit `euler` τ̄ ≤ 0.8 µs per sample (table1-inverse, "
+              "T = 10 ms)",
+              std::isnan(euler_tau) ? "n/a" : Us(euler_tau) + " µs",
+              verdict(euler_tau, 0.8e-6)});
   for (const std::string& name : index.WithPrefix("direct/")) {
     const std::string rest = name.substr(7);
     const BenchmarkSummary& d = index.Get(name);
@@ -531,10 +629,22 @@ std::string Goals(const ResultsIndex& index) {
       best100_name = solver;
     }
   }
-  out += Row({"m = n = 100 ≤ 5 ms per solve (best backend, every solve converged)",
+  out += Row({"m = n = 100 ≤ 3 ms per solve (best backend, every solve converged)",
               std::isnan(best100) ? "n/a (not in this run)"
                                   : Ms(best100) + " ms (`" + best100_name + "`)",
-              verdict(best100, 5e-3)});
+              verdict(best100, 3e-3)});
+  // Instruction counts exist in `herdbench baseline` files only.
+  const BenchmarkSummary& instructions = index.Get("instructions/lm");
+  const double count = instructions.ok ? instructions.Get("instructions") : kNaN;
+  constexpr double kLmInstructionsBefore = 1653729;  // before the floor work
+  out += Row({"`lm` callgrind instructions of the gate workload ≤ 55 % of "
+              "1,653,729",
+              std::isnan(count) ? "n/a (measured by `herdbench baseline`)"
+                                : Int(count) + " (" +
+                                      Num(100 * count / kLmInstructionsBefore) +
+                                      " %)",
+              std::isnan(count) ? "not measured in this file"
+                                : verdict(count, 0.55 * kLmInstructionsBefore)});
   out += "\nWhere a goal is missed, docs/performance.md says why (profiles).\n\n";
   return out;
 }
@@ -588,7 +698,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          "). Regenerating from the same file gives this same text.\n\n";
   out += "Contents: environment · Table II for every backend and profile · closed-loop "
          "summary · replay speed · performance profile · Jacobian methods · "
-         "scaling · wrapper overhead · performance goals · figures.\n\n";
+         "scaling · the floor · wrapper overhead · performance goals · figures.\n\n";
   out += Environment(index, links);
   out += TableII(index);
   out += ClosedLoopSummary(index);
@@ -596,6 +706,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
   out += Profile(index, links);
   out += Jacobians(index);
   out += Scaling(index, links);
+  out += Floor(index);
   out += WrapperOverhead(index);
   out += Goals(index);
   out += Figures(links);

@@ -22,6 +22,10 @@
 //       one f, df/du, df/dx evaluation per iteration.
 //   scaling/<solver>/m:<m>,n:<n>
 //       seeded random herds with a root near the start; manual time.
+//   floor/<path>/m:<m>,n:<n>
+//       one h + J_u evaluation plus one dense solve of that size by each
+//       linear-algebra path; the fastest path is the floor the report sets
+//       every backend's per-iteration cost against.
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
@@ -33,6 +37,7 @@
 // infrastructure problems (a backend not built in, a size it cannot take).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace herdbench::bench {
@@ -85,6 +90,11 @@ int RegisterReplayBenchmarks(const SuiteConfig& config);
 int RegisterJacobianBenchmarks(const SuiteConfig& config);
 int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+int RegisterFloorBenchmarks(const SuiteConfig& config);
+
+/// The herd sizes (m evaders, n herders) of the scaling and floor families:
+/// square first, then wide.
+std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,

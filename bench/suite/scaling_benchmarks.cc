@@ -75,17 +75,19 @@ void RunScaling(benchmark::State& state, const std::string& solver_name,
 
 }  // namespace
 
-int RegisterScalingBenchmarks(const SuiteConfig& config) {
-  std::vector<std::pair<int, int>> sizes;
+std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config) {
   if (config.quick) {
-    sizes = {{5, 5}, {10, 10}, {20, 20}, {5, 10}, {10, 20}};
-  } else {
-    sizes = {{5, 5},   {10, 10}, {20, 20}, {50, 50},
-             {100, 100}, {5, 10}, {10, 20}, {20, 40}, {50, 100}};
+    // m = n = 100 too: its goal is checked in the quick run as well.
+    return {{5, 5}, {10, 10}, {20, 20}, {100, 100}, {5, 10}, {10, 20}};
   }
+  return {{5, 5},     {10, 10}, {20, 20},  {50, 50}, {100, 100},
+          {5, 10},    {10, 20}, {20, 40},  {50, 100}};
+}
+
+int RegisterScalingBenchmarks(const SuiteConfig& config) {
   int count = 0;
   for (const std::string& solver : config.solvers) {
-    for (const auto& [m, n] : sizes) {
+    for (const auto& [m, n] : ScalingSizes(config)) {
       const std::string name = "scaling/" + solver + "/m:" + std::to_string(m) +
                                ",n:" + std::to_string(n);
       benchmark::RegisterBenchmark(name.c_str(), RunScaling, solver, m, n,

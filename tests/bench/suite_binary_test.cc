@@ -101,8 +101,15 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
     }
     EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
   }
-  // --quick drops the large sizes.
-  EXPECT_FALSE(Contains(r.out, "m:100,n:100")) << r.out;
+  // --quick drops the large sizes except m = n = 100 (its goal is checked
+  // in quick runs too), and has the floor of every scaling size.
+  EXPECT_FALSE(Contains(r.out, "m:50,n:50")) << r.out;
+  EXPECT_FALSE(Contains(r.out, "m:50,n:100")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "scaling/lm/m:100,n:100/")) << r.out;
+  for (const char* floor : {"floor/evaluation/m:5,n:5/", "floor/kernel/m:5,n:5/",
+                            "floor/llt/m:100,n:100/", "floor/lu/m:5,n:10/"}) {
+    EXPECT_TRUE(Contains(r.out, floor)) << floor;
+  }
 }
 
 TEST(SuiteBinary, SolversFlagRestrictsTheBackends) {

@@ -69,6 +69,14 @@ std::string CraftedFile() {
   parts.push_back(Repetitions(Scaling("lm", 5, 10), 3, ok));
   parts.push_back({ErroredRepetition(Scaling("lm-adaptive", 5, 10), 0,
                                      "lm-adaptive: square systems only")});
+  // The floor of 5 x 5: the kernel path (0.5 us) beats lu (0.8 us); the
+  // evaluation alone (0.1 us) is never the floor.
+  parts.push_back({Repetition(
+      "floor/evaluation/m:5,n:5/min_time:0.050/repeats:3", 0, 1e-4)});
+  parts.push_back({Repetition("floor/lu/m:5,n:5/min_time:0.050/repeats:3", 0,
+                              8e-4)});
+  parts.push_back({Repetition(
+      "floor/kernel/m:5,n:5/min_time:0.050/repeats:3", 0, 5e-4)});
   parts.push_back({Repetition(
       "closed_loop/table1-inverse/explicit/euler/T:10/iterations:1/repeats:3",
       0, 50,
@@ -156,8 +164,9 @@ TEST(FormatReport, EveryBackendAppearsInEveryPerBackendTable) {
   tables.push_back(Section(text, "## Performance profile"));
   ASSERT_EQ(tables.size(), 10u);
   for (std::size_t t = 0; t < tables.size(); ++t) {
-    // One row per settings profile, except in the scaling table (t = 8).
-    const std::size_t rows = t == 8 ? 1u : Profiles().size();
+    // One row per settings profile, except in the scaling section (t = 8):
+    // one in its time table, one in its per-iteration table.
+    const std::size_t rows = t == 8 ? 2u : Profiles().size();
     for (const std::string& solver : kSolvers) {
       EXPECT_EQ(BackendRows(tables[t], solver).size(), rows)
           << "table " << t << ", backend " << solver << ":\n" << tables[t];
@@ -194,7 +203,7 @@ TEST(FormatReport, TableTwoRowOfARun) {
   // no stopped_by counters in the file.
   EXPECT_EQ(lm[0],
             "| `lm` | warm-start | yes | 2.00 | 900× | 3.00 | 1.50 | 0.5 | 0.2 "
-            "| 0 | 0.667 | n/a |");
+            "| 0 | 0.667 | 1.33× | n/a |");
   EXPECT_EQ(lm[1].rfind("| `lm` | library-defaults | missing |", 0), 0u);
 }
 
@@ -218,7 +227,7 @@ TEST(FormatReport, ReplayMarksMissingAndErroredRuns) {
   ASSERT_EQ(lm.size(), 2u);
   EXPECT_EQ(lm[0],
             "| `lm` | warm-start | 3.00 | 2.50 | 4.00 | 1.00× | 1.00 | 4.50 "
-            "| 6.00 | 5.00 | n/a |");
+            "| 6.00 | 5.00 | 0.889 | 1.78× | n/a |");
   const auto adaptive = BackendRows(inverse, "lm-adaptive");
   ASSERT_EQ(adaptive.size(), 2u);
   EXPECT_EQ(adaptive[0].rfind(
@@ -236,12 +245,16 @@ TEST(FormatReport, ReplayMarksMissingAndErroredRuns) {
 TEST(FormatReport, ScalingMarksMissingRuns) {
   const std::string scaling = Section(Report(false), "## Scaling with herd size");
   EXPECT_TRUE(Contains(scaling, "| backend | m=5 n=5 | m=5 n=10 |")) << scaling;
+  // The time table, then the per-iteration table (no floor in the file,
+  // no tau_mean in the scaling counters: n/a).
   EXPECT_EQ(BackendRows(scaling, "lm"),
-            std::vector<std::string>{"| `lm` | 25.0 | 25.0 |"});
+            (std::vector<std::string>{"| `lm` | 25.0 | 25.0 |",
+                                      "| `lm` | n/a (n/a) | n/a (n/a) |"}));
   EXPECT_EQ(BackendRows(scaling, "kinsol"),
-            std::vector<std::string>{"| `kinsol` | missing | missing |"});
+            (std::vector<std::string>{"| `kinsol` | missing | missing |",
+                                      "| `kinsol` | — | — |"}));
   const auto adaptive = BackendRows(scaling, "lm-adaptive");
-  ASSERT_EQ(adaptive.size(), 1u);
+  ASSERT_EQ(adaptive.size(), 2u);
   EXPECT_EQ(adaptive[0].rfind("| `lm-adaptive` | missing | ", 0), 0u)
       << adaptive[0];
   EXPECT_TRUE(Contains(adaptive[0], "lm-adaptive: square systems only"))
@@ -252,9 +265,34 @@ TEST(FormatReport, ScalingMarksErroredRunsAsNotRun) {
   // Like every other per-backend table: "not run: <message>".
   const std::string scaling = Section(Report(false), "## Scaling with herd size");
   EXPECT_EQ(BackendRows(scaling, "lm-adaptive"),
-            std::vector<std::string>{
+            (std::vector<std::string>{
                 "| `lm-adaptive` | missing | not run: lm-adaptive: square "
-                "systems only |"});
+                "systems only |",
+                "| `lm-adaptive` | — | — |"}));
+}
+
+TEST(FormatReport, FloorTakesTheFastestSolvePath) {
+  const std::string floor = Section(Report(false), "## The floor");
+  EXPECT_TRUE(Contains(floor,
+                       "| m, n | `evaluation` (µs) | `lu` (µs) | `kernel` (µs) "
+                       "| fastest path | floor (µs) |"))
+      << floor;
+  EXPECT_TRUE(Contains(floor, "| 5, 5 | 0.1 | 0.8 | 0.5 | `kernel` | 0.5 |"))
+      << floor;
+}
+
+TEST(FormatReport, GoalsSetThePerIterationCostAgainstTheFloor) {
+  const std::string goals = Section(Report(false), "## Performance goals");
+  // lm: 2 us / 3 iterations = 0.667 us, 1.33x the 0.5 us floor.
+  EXPECT_TRUE(Contains(goals,
+                       "| `lm` τ̄ / k̄ ≤ 0.45 µs per iteration (same run) | "
+                       "0.667 µs (1.33× floor) | missed by 1.48× |"))
+      << goals;
+  EXPECT_TRUE(Contains(goals, "| explicit `euler` τ̄ ≤ 0.8 µs per sample "
+                              "(table1-inverse, T = 10 ms) | 1.00 µs | "
+                              "missed by 1.25× |"))
+      << goals;
+  EXPECT_TRUE(Contains(goals, "not measured in this file")) << goals;
 }
 
 TEST(FormatReport, ProfileCountsSolvedProblems) {
@@ -340,9 +378,9 @@ TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
   EXPECT_TRUE(Contains(text, "| paper (MATLAB) | — | yes | 1800 |"));
   EXPECT_EQ(BackendRows(Section(text, "### Inverse, T = 10 ms"), "lm"),
             (std::vector<std::string>{
-                "| `lm` | warm-start | missing |  |  |  |  |  |  |  |  |  |",
+                "| `lm` | warm-start | missing |  |  |  |  |  |  |  |  |  |  |",
                 "| `lm` | library-defaults | missing |  |  |  |  |  |  |  |  "
-                "|  |"}));
+                "|  |  |"}));
   EXPECT_FALSE(Contains(text, "## Benchmarks that did not run"));
 }
 
