@@ -58,10 +58,13 @@ inline void SymmetricProductLower(const double* k, int cols, double* a) {
     Pair col0[N / 2], col1[N / 2];
 #pragma GCC unroll 16
     for (int p = j / 2; p < N / 2; ++p) col0[p] = col1[p] = Broadcast(0.0);
-#pragma GCC unroll 16
+      // The loop over r stays rolled: unrolled, GCC hoists every load of K
+      // and spills (callgrind: 1495 instead of 1276 instructions at N = 10).
+#pragma GCC unroll 1
     for (int r = 0; r < cols; ++r) {
       const double* kr = k + r * N;
-      const Pair b0 = Broadcast(kr[j]), b1 = Broadcast(kr[j + 1]);
+      const Pair y = LoadPair(kr + j);
+      const Pair b0 = Pair{y[0], y[0]}, b1 = Pair{y[1], y[1]};
 #pragma GCC unroll 16
       for (int p = j / 2; p < N / 2; ++p) {
         const Pair x = LoadPair(kr + 2 * p);
