@@ -45,6 +45,7 @@ int RegisterSuite(const SuiteConfig& config) {
   count += RegisterScalingBenchmarks(config);
   count += RegisterDirectCallBenchmarks(config);
   count += RegisterQpBarrierBenchmarks(config);
+  count += RegisterFloorBenchmarks(config);
   return count;
 }
 

@@ -25,6 +25,10 @@
 //   qp/barrier/<qp-solver>/N:<n>
 //       one single-integrator barrier certificate (QP set-up and solve) per
 //       iteration on seeded random clustered configurations of N robots.
+//   floor/<path>/m:<m>,n:<n>
+//       one h + J_u evaluation plus one dense solve of that size by each
+//       linear-algebra path; the fastest path is the floor the report sets
+//       every backend's per-iteration cost against.
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
@@ -36,6 +40,7 @@
 // infrastructure problems (a backend not built in, a size it cannot take).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace herdbench::bench {
@@ -90,6 +95,11 @@ int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
 /// qp/barrier/<qp-solver>/N:<n> (qp_barrier_benchmarks.cc).
 int RegisterQpBarrierBenchmarks(const SuiteConfig& config);
+int RegisterFloorBenchmarks(const SuiteConfig& config);
+
+/// The herd sizes (m evaders, n herders) of the scaling and floor families:
+/// square first, then wide.
+std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,
