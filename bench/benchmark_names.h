@@ -26,6 +26,18 @@ inline std::string Replay(const std::string& scenario,
   return "replay/" + scenario + "/" + solver + "/" + profile;
 }
 
+/// qp/barrier/<qp-solver>/N:<n>: one barrier certificate per iteration.
+inline std::string QpBarrier(const std::string& qp_solver, int robots) {
+  return "qp/barrier/" + qp_solver + "/N:" + std::to_string(robots);
+}
+/// floor/<path>/m:<m>,n:<n>: one h + J_u evaluation and one dense solve of
+/// a herd of m evaders and n herders by one linear-algebra path.
+inline std::string Floor(const std::string& path, int m, int n) {
+  return "floor/" + path + "/m:" + std::to_string(m) + ",n:" +
+         std::to_string(n);
+}
+/// The floor path that only evaluates (no solve): never the floor itself.
+inline const char kFloorEvaluationPath[] = "evaluation";
 /// montecarlo/<scenario>/implicit/<solver>/<profile>: Monte Carlo closed
 /// loops with the comparison's protocol at T = 10 ms.
 inline std::string MonteCarloImplicit(const std::string& scenario,

@@ -28,6 +28,8 @@ herdbench_add_test_folder(models)
 herdbench_add_test_folder(solvers)
 herdbench_add_test_folder(control)
 herdbench_add_test_folder(sim nlohmann_json::nlohmann_json)
+# The Robotarium components: robot model, mappings, certificates, QP solvers.
+herdbench_add_test_folder(robotarium)
 herdbench_add_test_folder(cli nlohmann_json::nlohmann_json)
 if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.
@@ -48,6 +50,11 @@ herdbench_add_test_folder(report herdbench_tools nlohmann_json::nlohmann_json)
 if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
+endif()
+herdbench_add_test_folder(shards herdbench_tools)
+if(TARGET herdbench_shards_tests)
+  # The merge tests run the real command.
+  add_dependencies(herdbench_shards_tests herdbench)
 endif()
 # The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
 herdbench_add_test_folder(fuzz herdbench_tools)
