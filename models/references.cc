@@ -46,14 +46,17 @@ void SinusoidReference::Evaluate(double t, double* position, double* velocity,
   Fill(acceleration, size, 0.0);
   for (int j = 0; j < num_evaders(); ++j) {
     const Track& tr = tracks_[j];
-    const double arg = tr.frequency * t + tr.phase;
+    const bool moving = t > tr.hold;
+    const double tm = moving ? t - tr.hold : 0.0;
+    const double arg = tr.frequency * tm + tr.phase;
     double* p = position ? position + kDim * j : nullptr;
     double* v = velocity ? velocity + kDim * j : nullptr;
     double* a = acceleration ? acceleration + kDim * j : nullptr;
     if (p) {
-      p[0] = tr.start[0] + tr.speed * t;
+      p[0] = tr.start[0] + tr.speed * tm;
       p[1] = tr.start[1] + tr.amplitude * (std::sin(arg) - std::sin(tr.phase));
     }
+    if (!moving) continue;  // holding: zero derivatives
     if (v) {
       v[0] = tr.speed;
       v[1] = tr.amplitude * tr.frequency * std::cos(arg);

@@ -11,6 +11,8 @@ namespace herdbench {
 ///   dx*_j/dt = v_j,   dy*_j/dt = A_j w_j cos(w_j t + phi_j)
 /// integrated from start_j:
 ///   x*_j(t) = x0_j + v_j t,   y*_j(t) = y0_j + A_j (sin(w_j t + phi_j) - sin phi_j).
+/// A track with hold_j > 0 stays at its start (zero derivatives) until
+/// t = hold_j and then moves as above with t replaced by t - hold_j.
 /// The paper uses A_j = 0.5 and phi_j = 2 pi / j (j = 1..m). Further axes
 /// (kDim > 2) stay at their start value.
 class SinusoidReference final : public Reference {
@@ -21,6 +23,7 @@ class SinusoidReference final : public Reference {
     double frequency = 0.0;        ///< w_j (rad/s)
     double amplitude = 0.5;        ///< A_j (m)
     double phase = 0.0;            ///< phi_j (rad)
+    double hold = 0.0;             ///< s at the start before moving
   };
   explicit SinusoidReference(std::vector<Track> tracks);
   int num_evaders() const override { return static_cast<int>(tracks_.size()); }

@@ -28,6 +28,11 @@ struct ClosedLoopSample {
   const Eigen::VectorXd* command = nullptr;    ///< v_k, null for the final column
   /// The final column of a run stopped by a non-finite state.
   bool non_finite_end = false;
+  /// Unicycle robots only (sim/robotarium_simulator.h), else null: every
+  /// robot's heading (m + n, evaders first) and the applied (v, omega)
+  /// (2 (m + n), null for the final column).
+  const Eigen::VectorXd* headings = nullptr;
+  const Eigen::VectorXd* unicycle_command = nullptr;
 };
 
 /// Receives every column of a run as it happens, so a run need not keep its

@@ -156,11 +156,14 @@ class Tee : public ClosedLoopObserver {
 
 }  // namespace
 
-RunMetrics RunExperimentStreamed(const Scenario& s, Experiment& e, ClosedLoopObserver& observer) {
+RunMetrics RunExperimentStreamed(const Scenario& s, Experiment& e, ClosedLoopObserver& observer,
+                                 RobotRunReport* robot) {
   RunMetricsAccumulator metrics(s.T, s.success_radius);
   Tee both(metrics, observer);
   const ClosedLoopOutcome outcome =
-      RunClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, SettingsOf(s), both);
+      NeedsRobotLoop(s)
+          ? RunRobotLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, s, both, robot)
+          : RunClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, SettingsOf(s), both);
   return metrics.Finish(outcome);
 }
 
@@ -168,8 +171,10 @@ ExperimentResult RunExperiment(const Scenario& s) {
   Experiment e = Experiment::Build(s);
   const SimulationSettings settings = SettingsOf(s);
   ExperimentResult result;
-  result.trajectory = SimulateClosedLoop(*e.controller, e.plant, *e.reference,
-                                         e.x0, e.u0, settings);
+  result.trajectory =
+      NeedsRobotLoop(s)
+          ? SimulateRobotLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, s, &result.robot)
+          : SimulateClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, settings);
   result.metrics = ComputeRunMetrics(result.trajectory, s.success_radius);
   result.solver_name = e.solver_name;
   result.solver_library = e.solver_library;

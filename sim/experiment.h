@@ -7,6 +7,7 @@
 #include "models/herd.h"
 #include "models/reference.h"
 #include "sim/closed_loop_simulator.h"
+#include "sim/robotarium_simulator.h"
 #include "sim/run_metrics.h"
 #include "sim/scenario.h"
 #include "sim/trajectory.h"
@@ -37,6 +38,9 @@ struct ExperimentResult {
   Trajectory trajectory;
   RunMetrics metrics;
   std::string solver_name, solver_library, integrator;
+  /// Robot experiments (NeedsRobotLoop): checks, barrier activity,
+  /// initialisation; `used` false otherwise.
+  RobotRunReport robot;
 };
 
 /// Builds and runs the closed loop, then computes the metrics.
@@ -46,6 +50,7 @@ ExperimentResult RunExperiment(const Scenario& scenario);
 /// goes to `observer` (e.g. a RunOutputWriter) as the run goes; returns the
 /// metrics. Memory does not grow with the number of samples.
 RunMetrics RunExperimentStreamed(const Scenario& scenario, Experiment& experiment,
-                                 ClosedLoopObserver& observer);
+                                 ClosedLoopObserver& observer,
+                                 RobotRunReport* robot = nullptr);
 
 }  // namespace herdbench

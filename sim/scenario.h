@@ -12,6 +12,7 @@
 #include "models/jacobian_method.h"
 #include "models/sinusoid_reference.h"
 #include "models/waypoint_reference.h"
+#include "sim/robot_scenario.h"
 #include "solvers/solver_options.h"
 
 namespace herdbench {
@@ -32,6 +33,11 @@ struct ScenarioReference {
   std::vector<double> targets;             ///< static: kDim*m
   std::vector<SinusoidReference::Track> tracks;        ///< sinusoid
   std::vector<WaypointReference::Waypoint> waypoints;  ///< waypoints
+  /// given: entry j is evader j's; hungarian: the entries were reordered at
+  /// load time by a minimum-cost assignment (`assigned` says how).
+  std::string assignment = "given";
+  /// assigned[j] = index in the file's list of the entry evader j got.
+  std::vector<int> assigned;
 };
 
 /// Controller settings (docs/mathematics.md §4-§5; fields in docs/scenarios.md).
@@ -85,6 +91,9 @@ struct Scenario {
   ScenarioReference reference;
   ScenarioController controller;
   ScenarioSolver solver;
+  ScenarioRobot robot;      ///< what the agents are (default: points)
+  ScenarioArena arena;      ///< where they must stay (default: off)
+  ScenarioBarrier barrier;  ///< collision avoidance (default: off)
 
   int num_evaders() const { return static_cast<int>(evaders.size()); }
   int num_herders() const { return static_cast<int>(herders.size()); }

@@ -26,6 +26,7 @@
 #include <system_error>
 #include <utility>
 
+#include "sim/robot_scenario_file.h"
 #include "sim/text_safety.h"
 #include "solvers/solver_registry.h"
 
@@ -381,7 +382,12 @@ const Names& TopLevelNames() {
                               "v_max",    "success_radius", "seed",   "defaults",
                               "evaders",  "herders",     "reference", "controller",
                               "solver"};
-  return names;
+  static const Names with_robots = [] {
+    Names out = names;
+    out.insert(out.end(), RobotSectionNames().begin(), RobotSectionNames().end());
+    return out;
+  }();
+  return with_robots;
 }
 
 const Names& ModelNames() {
@@ -535,7 +541,7 @@ std::vector<double> ReadTargets(const Field& field, std::size_t m) {
 }
 
 SinusoidReference::Track ReadTrack(const Field& field, std::size_t j) {
-  static const Names names = {"start", "speed", "frequency", "amplitude", "phase"};
+  static const Names names = {"start", "speed", "frequency", "amplitude", "phase", "hold"};
   field.ExpectMap("a track: a map with 'start' and optional speed, frequency, amplitude, phase");
   field.AllowOnly(names);
   static_assert(kDim == 2, "SinusoidReference::Track::start holds two coordinates");
@@ -548,6 +554,7 @@ SinusoidReference::Track ReadTrack(const Field& field, std::size_t j) {
   track.amplitude = OptionalNumber(field, "amplitude", Bound::kNonNegative, 0.5);
   track.phase = OptionalNumber(field, "phase", Bound::kFinite,
                                2.0 * kPi / static_cast<double>(j + 1));
+  track.hold = OptionalNumber(field, "hold", Bound::kNonNegative, 0.0);
   return track;
 }
 
@@ -599,7 +606,7 @@ void ReadReference(const Field& top, Scenario& s) {
       Required(reference, "type", "one of: static, sinusoid, waypoints")
           .Choice({"static", "sinusoid", "waypoints"});
   const std::string data = type == "static" ? "targets" : type == "sinusoid" ? "tracks" : "waypoints";
-  reference.AllowOnly({"type", data}, "for reference type '" + type + "'");
+  reference.AllowOnly({"type", data, "assignment"}, "for reference type '" + type + "'");
   s.reference.type = type;
   const std::size_t m = s.evaders.size();
   if (type == "static") {
@@ -791,6 +798,8 @@ Scenario BuildScenario(const YAML::Node& root, const std::string& source) {
   ReadController(top, s.controller);
   ReadSolver(top, s.solver);
   CheckSolverFitsHerd(top, s);
+  ReadRobotSections(root, source, s);
+  ReadAndApplyAssignment(root, source, s);
   return s;
 }
 
