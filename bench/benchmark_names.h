@@ -33,4 +33,21 @@ inline const char kStoppedByPrefix[] = "stopped_by:";
 /// ("status:converged", "status:stalled", ...).
 inline const char kStatusPrefix[] = "status:";
 
+/// The Robotarium emulation's experiments (scenarios/robotarium/).
+inline const char* const kRobotariumExperiments[] = {"fig5a", "fig5b", "fig5c", "fig5d",
+                                                     "fig6-time-varying"};
+
+/// closed_loop/robotarium/<exp>/explicit/euler/T:33.
+inline std::string RobotariumExplicit(const std::string& experiment) {
+  return "closed_loop/robotarium/" + experiment + "/explicit/euler/T:33";
+}
+
+/// closed_loop/robotarium/<exp>/implicit/<solver>/<profile>/T:33.
+inline std::string RobotariumImplicit(const std::string& experiment,
+                                      const std::string& solver,
+                                      const std::string& profile) {
+  return "closed_loop/robotarium/" + experiment + "/implicit/" + solver + "/" +
+         profile + "/T:33";
+}
+
 }  // namespace herdbench::bench_names

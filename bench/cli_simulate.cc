@@ -7,6 +7,7 @@
 #include "bench/cli_commands.h"
 #include "sim/atomic_file.h"
 #include "sim/experiment.h"
+#include "sim/robotarium_simulator.h"
 #include "sim/run_outputs.h"
 #include "sim/scenario_file.h"
 
@@ -101,13 +102,16 @@ Command AddSimulateCommand(CLI::App& app) {
                     out.c_str(), needed / 1e6, available / 1e6);
       throw OutputError(message);
     }
-    RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders());
-    const RunMetrics metrics = RunExperimentStreamed(scenario, experiment, writer);
+    RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders(),
+                           scenario.robot.unicycle());
+    RobotRunReport robot;
+    const RunMetrics metrics = RunExperimentStreamed(scenario, experiment, writer, &robot);
     const RunIdentity identity{experiment.solver_name, experiment.solver_library,
                                experiment.integrator};
-    writer.Commit(FormatSummaryJson(scenario, metrics, identity));
-    std::printf("%s -> %s\n", FormatOneLineSummary(scenario, metrics, identity).c_str(),
-                out.c_str());
+    writer.Commit(FormatSummaryJson(scenario, metrics, identity, &robot));
+    std::string line = FormatOneLineSummary(scenario, metrics, identity);
+    if (robot.used) line += " " + FormatRobotLine(robot);
+    std::printf("%s -> %s\n", line.c_str(), out.c_str());
     return 0;
   };
 }

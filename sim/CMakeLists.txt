@@ -4,6 +4,9 @@ add_library(herdbench_sim
   closed_loop_simulator.cc
   experiment.cc
   run_metrics.cc
+  robot_scenario_file.cc
+  robot_summary.cc
+  robotarium_simulator.cc
   run_outputs.cc
   scenario.cc
   scenario_file.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -233,6 +234,16 @@ void Initialise(const Scenario& s, RobotPipeline& pipeline, std::vector<Unicycle
 }
 
 }  // namespace
+
+std::string FormatRobotLine(const RobotRunReport& r) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "checks outside=%ld too_close=%ld wheel=%ld barrier=%.1f%% init=%.3gs%s",
+                r.checks.outside_arena, r.checks.too_close, r.checks.wheel_limit,
+                100.0 * r.barrier_active_fraction, r.initialisation_time_s,
+                r.initialisation_reached ? "" : " (timed out)");
+  return line;
+}
 
 bool NeedsRobotLoop(const Scenario& s) {
   return s.robot.unicycle() || s.arena.enabled || s.barrier.enabled;

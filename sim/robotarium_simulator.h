@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 
 #include "control/controller.h"
 #include "models/herd.h"
@@ -35,6 +36,10 @@ struct RobotRunReport {
   /// Smallest distance between two robots over the experiment's samples (m).
   double min_pair_distance = 0.0;
 };
+
+/// "checks outside=.. too_close=.. wheel=.. barrier=..% init=..s" for the
+/// one-line summary.
+std::string FormatRobotLine(const RobotRunReport& report);
 
 /// True when a scenario needs RunRobotLoop (unicycle robots, an arena or a
 /// barrier certificate); the others run the reference protocol's loop.

@@ -20,6 +20,7 @@
 #include "models/dimension.h"
 #include "models/jacobian_method.h"
 #include "sim/atomic_file.h"
+#include "sim/robot_summary.h"
 
 #ifndef HERDBENCH_GIT_COMMIT
 #define HERDBENCH_GIT_COMMIT "unknown"
@@ -155,12 +156,21 @@ int ExchangePaths(const fs::path& a, const fs::path& b) {
 
 // ---- trajectory.csv -------------------------------------------------------
 
-std::string TrajectoryCsvHeader(int num_evaders, int num_herders) {
+std::string TrajectoryCsvHeader(int num_evaders, int num_herders, bool unicycle) {
   std::string out = "t";
   AppendAgentHeaders(out, 'p', num_evaders);
   AppendAgentHeaders(out, 'h', num_herders);
   AppendAgentHeaders(out, 'r', num_evaders);
-  out += ",iterations,residual,solve_time_s,status\n";
+  out += ",iterations,residual,solve_time_s,status";
+  if (unicycle) {
+    const auto robot = [&](int r) {
+      return r < num_evaders ? "p" + std::to_string(r + 1) : "h" + std::to_string(r - num_evaders + 1);
+    };
+    const int robots = num_evaders + num_herders;
+    for (int r = 0; r < robots; ++r) out += "," + robot(r) + "_th";
+    for (int r = 0; r < robots; ++r) out += "," + robot(r) + "_v," + robot(r) + "_omega";
+  }
+  out += "\n";
   return out;
 }
 
@@ -183,6 +193,16 @@ void AppendTrajectoryCsvRow(std::string& out, const ClosedLoopSample& s, int dig
   } else {
     out += s.non_finite_end ? ",0,nan,0,non_finite" : ",0,nan,0,end";
   }
+  if (s.headings != nullptr) {
+    for (Eigen::Index r = 0; r < s.headings->size(); ++r) {
+      out += ',';
+      AppendNumber(out, (*s.headings)[r], digits);
+    }
+    for (Eigen::Index r = 0; r < 2 * s.headings->size(); ++r) {
+      out += s.unicycle_command != nullptr ? "," : ",nan";
+      if (s.unicycle_command != nullptr) AppendNumber(out, (*s.unicycle_command)[r], digits);
+    }
+  }
   out += '\n';
 }
 
@@ -202,7 +222,8 @@ std::string FormatTrajectoryCsv(const Trajectory& tr, const CsvFormat& format) {
 
 // ---- summary.json -------------------------------------------------------
 
-std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunIdentity& id) {
+std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunIdentity& id,
+                              const RobotRunReport* robot) {
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["controller"] = s.controller.design;
@@ -243,13 +264,15 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunI
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["solver_library"] = id.solver_library;
   j["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
+  if (robot != nullptr && robot->used) AddRobotSummary(s, *robot, j);
   // Text fields are validated as UTF-8 when read; replace rather than throw
   // should anything else slip through.
   return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 std::string FormatSummaryJson(const Scenario& s, const ExperimentResult& r) {
-  return FormatSummaryJson(s, r.metrics, {r.solver_name, r.solver_library, r.integrator});
+  return FormatSummaryJson(s, r.metrics, {r.solver_name, r.solver_library, r.integrator},
+                           &r.robot);
 }
 
 // ---- Writing ------------------------------------------------------------
@@ -293,11 +316,11 @@ double FreeBytesFor(const std::string& directory) {
 
 double RunOutputWriter::EstimatedCsvBytes(int m, int n, int steps) {
   // At most 24 characters and a comma per number (17 significant digits).
-  const double columns = 1.0 + kDim * (2.0 * m + n) + 4.0;
+  const double columns = 1.0 + kDim * (2.0 * m + n) + 4.0 + 3.0 * (m + n);
   return (steps + 2.0) * columns * 25.0;
 }
 
-RunOutputWriter::RunOutputWriter(const std::string& directory, int m, int n)
+RunOutputWriter::RunOutputWriter(const std::string& directory, int m, int n, bool unicycle)
     : directory_(directory) {
   const fs::path dir = NormalDirectory(directory);
   if (dir.filename().empty() || !dir.has_parent_path()) {
@@ -332,7 +355,7 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int m, int n)
     fs::remove_all(temp_, ec);
     throw OutputError("cannot write '" + directory + "/" + kTrajectoryFile + "': " + reason);
   }
-  row_ = TrajectoryCsvHeader(m, n);
+  row_ = TrajectoryCsvHeader(m, n, unicycle);
   Flush();
 }
 

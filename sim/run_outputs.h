@@ -27,8 +27,11 @@ struct CsvFormat {
 std::string FormatTrajectoryCsv(const Trajectory& trajectory,
                                 const CsvFormat& format);
 
-/// The header row of trajectory.csv (with its line break).
-std::string TrajectoryCsvHeader(int num_evaders, int num_herders);
+/// The header row of trajectory.csv (with its line break). Unicycle robots
+/// (sim/robotarium_simulator.h) add, after `status`, p{j}_th and h{i}_th for
+/// every robot, then p{j}_v, p{j}_omega, ..., h{i}_v, h{i}_omega (the applied
+/// command; nan in the final row).
+std::string TrajectoryCsvHeader(int num_evaders, int num_herders, bool unicycle = false);
 /// Appends one row of trajectory.csv (with its line break) for a column.
 void AppendTrajectoryCsvRow(std::string& out, const ClosedLoopSample& sample,
                             int significant_digits = 17);
@@ -39,9 +42,12 @@ struct RunIdentity {
 };
 
 /// summary.json (docs/contracts.md) with every listed key, plus seed, jacobian,
-/// solver_library, status_counts, run_status and herdbench_commit.
+/// solver_library, status_counts, run_status and herdbench_commit; a robot
+/// experiment (`robot` non-null with `used`) adds robot_model,
+/// robotarium_checks, barrier_active_fraction and initialisation.
 std::string FormatSummaryJson(const Scenario& scenario, const RunMetrics& metrics,
-                              const RunIdentity& identity);
+                              const RunIdentity& identity,
+                              const RobotRunReport* robot = nullptr);
 std::string FormatSummaryJson(const Scenario& scenario,
                               const ExperimentResult& result);
 
@@ -65,7 +71,8 @@ void WriteRunOutputs(const std::string& directory, const Scenario& scenario,
 /// SIGINT, SIGTERM and SIGHUP remove it too. Throws OutputError.
 class RunOutputWriter : public ClosedLoopObserver {
  public:
-  RunOutputWriter(const std::string& directory, int num_evaders, int num_herders);
+  RunOutputWriter(const std::string& directory, int num_evaders, int num_herders,
+                  bool unicycle = false);
   ~RunOutputWriter() override;
   RunOutputWriter(const RunOutputWriter&) = delete;
   RunOutputWriter& operator=(const RunOutputWriter&) = delete;

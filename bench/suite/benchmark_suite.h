@@ -22,6 +22,10 @@
 //       one f, df/du, df/dx evaluation per iteration.
 //   scaling/<solver>/m:<m>,n:<n>
 //       seeded random herds with a root near the start; manual time.
+//   closed_loop/robotarium/<exp>/explicit/euler/T:33,
+//   closed_loop/robotarium/<exp>/implicit/<solver>/warm-start/T:33
+//       the Robotarium emulation of the paper's Sec. V (unicycles, arena,
+//       barrier certificates) as scenarios/robotarium/ gives it.
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
@@ -85,6 +89,7 @@ int RegisterReplayBenchmarks(const SuiteConfig& config);
 int RegisterJacobianBenchmarks(const SuiteConfig& config);
 int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+int RegisterRobotariumBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,

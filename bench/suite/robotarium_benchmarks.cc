@@ -1,0 +1,111 @@
+// closed_loop/robotarium/<experiment>/...: the Robotarium emulation of the
+// paper's Sec. V (scenarios/robotarium/), one whole run per iteration
+// (scenario build, initialisation, experiment, metrics), as the scenario
+// files give them:
+//   closed_loop/robotarium/<exp>/explicit/euler/T:33        (the authors' design)
+//   closed_loop/robotarium/<exp>/implicit/<solver>/<profile>/T:33
+// The implicit runs use the scenario's solver settings (k_max 20,
+// residual tolerance 1e-3 m/s) with each backend under the warm-start
+// profile. Counters: those of the closed_loop family plus the Robotarium
+// checks (samples), the barrier activity and the initialisation time.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "bench/benchmark_names.h"
+#include "bench/suite/benchmark_suite.h"
+#include "bench/suite/problem_sets.h"
+#include "sim/experiment.h"
+#include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
+
+namespace herdbench::bench {
+namespace {
+
+struct RobotariumCase {
+  std::string experiment;  // e.g. fig5a
+  std::vector<ScenarioOverride> overrides;
+};
+
+void SetCounters(benchmark::State& state, const Scenario& s, const ExperimentResult& r) {
+  const RunMetrics& m = r.metrics;
+  auto& c = state.counters;
+  c["k_mean"] = m.k_mean;
+  c["k_std"] = m.k_std;
+  c["k_max_seen"] = m.k_max_seen;
+  c["eta_mean"] = m.eta_mean;
+  c["tau_mean"] = m.tau_mean_s;
+  c["tau_std"] = m.tau_std_s;
+  c["success"] = m.success ? 1.0 : 0.0;
+  c["failures"] = m.failures;
+  c["deadline_misses"] = m.deadline_misses;
+  c["final_error_max"] = m.final_error_max;
+  c["final_error_norm"] = m.final_error_norm;
+  c["settling_time"] = m.settling_time_s ? *m.settling_time_s : -1.0;
+  c["samples"] = r.trajectory.steps;
+  c["T"] = s.T;
+  c["outside_arena"] = static_cast<double>(r.robot.checks.outside_arena);
+  c["too_close"] = static_cast<double>(r.robot.checks.too_close);
+  c["wheel_limit"] = static_cast<double>(r.robot.checks.wheel_limit);
+  c["barrier_active_fraction"] = r.robot.barrier_active_fraction;
+  c["barrier_failures"] = static_cast<double>(r.robot.barrier_failures);
+  c["initialisation_time"] = r.robot.initialisation_time_s;
+  c["min_pair_distance"] = r.robot.min_pair_distance;
+}
+
+void RunRobotarium(benchmark::State& state, const RobotariumCase& c) {
+  Scenario scenario;
+  try {
+    scenario = LoadScenario(ResolveScenarioPath("robotarium/" + c.experiment), c.overrides);
+    if (scenario.controller.design == "implicit") {
+      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
+      const std::string reason =
+          CannotRunReason(*solver, scenario.num_evaders(), scenario.num_herders());
+      if (!reason.empty()) {
+        state.SkipWithError(reason.c_str());
+        return;
+      }
+    }
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  ExperimentResult result;
+  for (auto _ : state) result = RunExperiment(scenario);
+  SetCounters(state, scenario, result);
+  state.SetLabel(result.solver_library);
+}
+
+int Register(const std::string& name, RobotariumCase c, int repetitions) {
+  benchmark::RegisterBenchmark(name.c_str(), RunRobotarium, std::move(c))
+      ->Iterations(1)
+      ->Repetitions(repetitions)
+      ->Unit(benchmark::kMillisecond);
+  return 1;
+}
+
+}  // namespace
+
+int RegisterRobotariumBenchmarks(const SuiteConfig& config) {
+  int count = 0;
+  const std::string profile = bench_names::kProfiles[0];  // warm-start
+  for (const char* exp : bench_names::kRobotariumExperiments) {
+    count += Register(bench_names::RobotariumExplicit(exp), {exp, {{"controller.design", "explicit"}}},
+                      config.closed_loop_repetitions);
+    // Quick runs keep the authors' design and the paper's LM family only.
+    for (const std::string& solver : config.solvers) {
+      if (config.quick && solver != "lm" && solver != "lm-adaptive") continue;
+      count += Register(bench_names::RobotariumImplicit(exp, solver, profile),
+                        {exp,
+                         {{"controller.design", "implicit"},
+                          {"solver.name", solver},
+                          {"solver.profile", profile}}},
+                        1);
+    }
+  }
+  return count;
+}
+
+}  // namespace herdbench::bench

@@ -1,0 +1,75 @@
+# Paper Fig. 5a (Sec. V, Robotarium): 3 herders vs 3 Inverse evaders.
+
+# Model parameters are the paper's for the static experiments (gamma = 0.025,
+# alpha = 0.05, sigma = 1.2; beta = 0.5, r = 1 m); T = 0.033 s and
+# v_max = 0.2 m/s are the Robotarium's. Start positions and targets are
+# those of the authors' experiment scripts.
+name: robotarium/fig5a
+description: "Fig. 5a, Robotarium emulation: 3 herders vs 3 Inverse evaders, 66 s"
+T: 0.033
+duration: 66
+v_max: 0.2
+success_radius: 0.05
+seed: 1
+
+defaults:
+  gamma: 0.025
+  alpha: 0.05
+  beta: 0.5
+  sigma: 1.2
+  scare_radius: 1.0
+
+evaders:
+  - {position: [0.7, 0.2], model: inverse}
+  - {position: [-0.4, -0.4], model: inverse}
+  - {position: [0, 0], model: inverse}
+
+herders:
+  - [-1.4, 0]
+  - [0, -0.8]
+  - [1.2, 0.8]
+
+reference:
+  type: static
+  targets: [[0.6, -0.15], [-0.2, -0.3], [0.2, 0.2]]
+  assignment: given
+
+controller:
+  design: explicit         # the authors' scripts run the explicit design
+  K_f: 0.25
+  K_h: 50
+  mu: 1.0e-3
+  integrator: euler
+  jacobian: analytic
+  warm_start: herders
+
+solver:                    # for --controller implicit
+  name: lm
+  k_max: 20
+  step_tolerance: 1.0e-3
+  residual_tolerance: 1.0e-3  # ||f - f*|| <= 1 mm/s (0.5 % of v_max)
+  options:
+    lm: {lambda: 0.1, stop_on_residual: false}
+    lm-adaptive: {lambda: 0.1}
+
+# The Robotarium emulation (docs/robotarium_emulation.md): GRITSBot X
+# unicycles in the 3.2 m x 2 m arena, velocities clipped to keep every robot
+# within +-1.5 m x +-0.9 m, the single-integrator and the unicycle barrier
+# certificates with the authors' values (safety radius 0.14 m, gain 30).
+robot:
+  model: unicycle
+  mapping: projection      # gains 1 and pi (the Robotarium's si_to_uni dynamics)
+  initialise: true         # drive to the start poses first (waypoint controller)
+arena:
+  enabled: true
+  width: 3.2
+  height: 2.0
+  margin_x: 1.5
+  margin_y: 0.9
+barrier:
+  enabled: true
+  certificate: both
+  safety_radius: 0.14
+  gain: 30
+  projection_distance: 0.05
+  magnitude_limit: 0.2

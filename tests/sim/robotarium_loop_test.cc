@@ -1,0 +1,104 @@
+// The Robotarium emulation's closed loop on the paper's Sec. V scenarios:
+// the Robotarium's checks must stay clean after the initialisation and every
+// applied wheel speed within its limit, with either design.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim/experiment.h"
+#include "sim/robotarium_simulator.h"
+#include "sim/scenario_file.h"
+#include "tests/support/test_paths.h"
+
+namespace herdbench {
+namespace {
+
+Scenario Load(const std::string& name, const std::vector<ScenarioOverride>& overrides = {}) {
+  return LoadScenario(testing::SourcePath("scenarios/robotarium/" + name + ".yaml"), overrides);
+}
+
+void ExpectCleanRun(const Scenario& s) {
+  const ExperimentResult r = RunExperiment(s);
+  ASSERT_TRUE(r.robot.used);
+  EXPECT_FALSE(r.metrics.non_finite_state);
+  EXPECT_TRUE(r.robot.initialisation_reached);
+  EXPECT_GT(r.robot.initialisation_time_s, 0.0);
+  EXPECT_EQ(r.robot.checks.outside_arena, 0);
+  EXPECT_EQ(r.robot.checks.too_close, 0);
+  EXPECT_EQ(r.robot.barrier_failures, 0);
+  EXPECT_GT(r.robot.min_pair_distance, 0.11);
+  EXPECT_LE(r.robot.max_applied_wheel_speed, s.robot.max_wheel_speed * (1.0 + 1e-12));
+  EXPECT_GT(r.robot.max_applied_wheel_speed, 0.0);
+  // Every robot stayed in the clipping box at every sample.
+  const Trajectory& tr = r.trajectory;
+  for (int k = 0; k <= tr.steps; ++k) {
+    for (const Eigen::MatrixXd* block : {&tr.evaders, &tr.herders}) {
+      for (Eigen::Index a = 0; a < block->rows(); a += 2) {
+        EXPECT_LE(std::abs((*block)(a, k)), s.arena.margin_x + 1e-9);
+        EXPECT_LE(std::abs((*block)(a + 1, k)), s.arena.margin_y + 1e-9);
+      }
+    }
+  }
+}
+
+class RobotariumScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RobotariumScenario, ExplicitDesignKeepsTheChecksClean) {
+  ExpectCleanRun(Load(GetParam(), {{"duration", "40"}}));
+}
+
+TEST_P(RobotariumScenario, ImplicitLmAdaptiveKeepsTheChecksClean) {
+  ExpectCleanRun(Load(GetParam(), {{"duration", "40"},
+                                   {"controller.design", "implicit"},
+                                   {"solver.name", "lm-adaptive"}}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sec5, RobotariumScenario,
+                         ::testing::Values("fig5a", "fig5b", "fig5c", "fig5d",
+                                           "fig6-time-varying"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+TEST(RobotariumLoop, WithoutTheCertificateRobotsCanCollideAndTheCheckCountsIt) {
+  // Two evaders placed 0.12 m apart and herders pushing them together: with
+  // the certificates off, the too_close check must see it.
+  const Scenario s = Load("fig5a", {{"duration", "20"},
+                                    {"barrier.enabled", "false"},
+                                    {"robot.initialise", "false"},
+                                    {"evaders.0.position", "[0.05, 0.0]"},
+                                    {"evaders.2.position", "[-0.05, 0.0]"},
+                                    {"reference.targets", "[[-0.1, 0.0], [-0.2, -0.3], [0.1, 0.0]]"}});
+  const ExperimentResult r = RunExperiment(s);
+  EXPECT_GT(r.robot.checks.too_close, 0);
+  EXPECT_EQ(r.robot.barrier_active_samples, 0);
+}
+
+TEST(RobotariumLoop, PointRobotsInTheArenaStayInsideTheClippingBox) {
+  // The paper's Table I herd is larger than the arena: with point robots and
+  // the arena on, clipping holds every robot inside +-1.5 x +-0.9 although
+  // the controller asks for more.
+  Scenario s = Load("fig5a", {{"duration", "30"},
+                              {"robot.model", "single-integrator"},
+                              {"barrier.certificate", "single-integrator"}});
+  const ExperimentResult r = RunExperiment(s);
+  EXPECT_EQ(r.robot.checks.outside_arena, 0);
+  EXPECT_EQ(r.robot.checks.wheel_limit, 0);
+  EXPECT_DOUBLE_EQ(r.robot.initialisation_time_s, 0.0);  // points start in place
+  EXPECT_DOUBLE_EQ(r.robot.max_applied_wheel_speed, 0.0);
+}
+
+TEST(RobotariumLoop, TheInitialisationIsReproducibleFromTheSeed) {
+  const Scenario a = Load("fig5a", {{"duration", "1"}});
+  const Scenario b = Load("fig5a", {{"duration", "1"}, {"seed", "2"}});
+  const double ta = RunExperiment(a).robot.initialisation_time_s;
+  EXPECT_EQ(ta, RunExperiment(a).robot.initialisation_time_s);
+  EXPECT_NE(ta, RunExperiment(b).robot.initialisation_time_s);
+}
+
+}  // namespace
+}  // namespace herdbench
