@@ -31,6 +31,53 @@ void WriteFigureTrajectories(const std::string& directory) {
           FormatTrajectoryCsv(r.trajectory, format));
     }
   }
+  WriteRobotariumFigureTrajectories(directory);
+}
+
+namespace {
+
+/// Keeps every `every`-th row (and the last) of trajectory.csv in memory.
+class ReducedCsv : public ClosedLoopObserver {
+ public:
+  ReducedCsv(std::string header, int every) : out_(std::move(header)), every_(every) {}
+  void OnSample(const ClosedLoopSample& sample) override {
+    if (sample.k % every_ == 0 || sample.report == nullptr) {
+      AppendTrajectoryCsvRow(out_, sample, 9);
+    }
+  }
+  const std::string& text() const { return out_; }
+
+ private:
+  std::string out_;
+  int every_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& RobotariumFigureExperiments() {
+  static const std::vector<std::string> stems = {"fig5a", "fig5b", "fig5c", "fig5d",
+                                                 "fig6-time-varying"};
+  return stems;
+}
+
+void WriteRobotariumFigureTrajectories(const std::string& directory) {
+  PrepareOutputDirectory(directory);
+  std::string models = "experiment,evader,model\n";
+  for (const std::string& stem : RobotariumFigureExperiments()) {
+    const Scenario s = LoadScenario(ResolveScenarioPath("robotarium/" + stem));
+    Experiment e = Experiment::Build(s);
+    ReducedCsv csv(TrajectoryCsvHeader(s.num_evaders(), s.num_herders(), s.robot.unicycle()),
+                   std::max(1, s.steps() / 1500));
+    RunExperimentStreamed(s, e, csv);
+    WriteFileAtomically(directory + "/trajectory-robotarium-" + stem + "-" + s.controller.design +
+                            ".csv",
+                        csv.text());
+    for (int j = 0; j < s.num_evaders(); ++j) {
+      models += stem + "," + std::to_string(j + 1) + "," +
+                std::string(ToString(s.evaders[j].plant.kind)) + "\n";
+    }
+  }
+  WriteFileAtomically(directory + "/robotarium-models.csv", models);
 }
 
 }  // namespace herdbench::report

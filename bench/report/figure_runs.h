@@ -16,8 +16,17 @@ namespace herdbench::report {
 const std::vector<std::string>& FigureScenarios();
 
 /// Runs every figure scenario with both designs and writes the reduced
-/// trajectories into `directory` (created; files written atomically).
+/// trajectories into `directory` (created; files written atomically), then
+/// the Robotarium ones (WriteRobotariumFigureTrajectories).
 /// Throws ScenarioError / OutputError.
 void WriteFigureTrajectories(const std::string& directory);
+
+/// The Robotarium emulation's experiments behind the Fig. 5- and Fig. 6-style
+/// figures (scenarios/robotarium/), run with the authors' explicit design as
+/// their files say: trajectory-robotarium-<exp>-explicit.csv (with the
+/// unicycle columns: headings and commands) and robotarium-models.csv
+/// (experiment, evader, model: one row per evader, for the colours).
+const std::vector<std::string>& RobotariumFigureExperiments();
+void WriteRobotariumFigureTrajectories(const std::string& directory);
 
 }  // namespace herdbench::report

@@ -560,7 +560,66 @@ std::string Figures(const ReportLinks& links) {
          "evaders (two Inverse, one Exponential) following sinusoidal "
          "references for 500 s: whole run, time windows, and the worst "
          "evader-to-reference distance of both designs.*\n\n";
+  out += "![Fig. 5 (Robotarium)](" + d +
+         "/fig5-robotarium.png)\n\n*Fig. 5 style, Robotarium emulation with the explicit "
+         "design: (a) 3 Inverse, (b) 3 Exponential, (c) 2 Inverse + 1 Exponential, (d) 2 "
+         "Inverse + 2 Exponential evaders (4 herders). Robots as 0.11 m discs with heading "
+         "ticks at the end of the run, herders blue, Inverse evaders green, Exponential "
+         "purple, desired positions as red contours, trajectories since the clock "
+         "started.*\n\n";
+  out += "![Fig. 6 (Robotarium)](" + d +
+         "/fig6-robotarium.png)\n\n*Fig. 6 style: 3 herders and 2 heterogeneous evaders "
+         "(Inverse green, Exponential purple) on time-varying references; left the initial "
+         "configuration, right the final one with the desired (red) and performed paths.*\n\n";
   return out;
+}
+
+/// The Robotarium emulation (closed_loop/robotarium/...): per experiment and
+/// design.
+std::string RobotariumEmulation(const ResultsIndex& index) {
+  if (index.WithPrefix("closed_loop/robotarium/").empty()) return "";
+  std::string out = "## Robotarium emulation (paper Sec. V)\n\n";
+  out +=
+      "The paper's real-robot experiments emulated (docs/robotarium_emulation.md): GRITSBot X "
+      "unicycles at T = 33 ms, v_max = 0.2 m/s, velocities clipped to keep every robot within "
+      "±1.5 m × ±0.9 m, the single-integrator and unicycle barrier certificates (0.14 m, gain "
+      "30), wheel saturation, after an initialisation that drives the robots to their start "
+      "poses. One run per row, the scenario files as written; implicit rows use each backend "
+      "under the warm-start profile with the files' k_max = 20. Checks count experiment samples "
+      "(after the initialisation) with a robot outside the arena, two robots closer than "
+      "0.11 m, or a wheel command above 12.5 rad/s before saturation. Barrier: share of samples "
+      "in which a certificate changed the command. Why the final errors differ from the "
+      "paper's figures: docs/reproduction.md.\n\n";
+  out += Header({"experiment", "design", "method", "success", "final error max (m)",
+                 "settling (s)", "outside / too close / wheel", "barrier active", "init (s)",
+                 "τ̄ (µs)", "k̄", "failures", "run (ms)"});
+  for (const char* exp : bench_names::kRobotariumExperiments) {
+    std::vector<std::pair<std::string, std::string>> rows = {
+        {bench_names::RobotariumExplicit(exp), "euler"}};
+    for (const std::string& solver : index.solvers()) {
+      rows.push_back({bench_names::RobotariumImplicit(exp, solver, Profiles().front()), solver});
+    }
+    for (const auto& [name, method] : rows) {
+      const BenchmarkSummary& s = index.Get(name);
+      const bool implicit = name.find("/implicit/") != std::string::npos;
+      if (!s.present) continue;
+      if (!s.ok) {
+        out += Row({exp, implicit ? "implicit" : "explicit", "`" + method + "`", NotRun(s), "",
+                    "", "", "", "", "", "", "", ""});
+        continue;
+      }
+      const double settle = s.Get("settling_time");
+      out += Row({exp, implicit ? "implicit" : "explicit", "`" + method + "`",
+                  s.Get("success") == 1 ? "yes" : "**no**", Num(s.Get("final_error_max")),
+                  settle < 0 ? "—" : Num(settle),
+                  Int(s.Get("outside_arena")) + " / " + Int(s.Get("too_close")) + " / " +
+                      Int(s.Get("wheel_limit")),
+                  Num(s.Get("barrier_active_fraction")), Num(s.Get("initialisation_time")),
+                  Us(s.Get("tau_mean")), Num(s.Get("k_mean")), Int(s.Get("failures")),
+                  Ms(s.real_time_s)});
+    }
+  }
+  return out + "\n";
 }
 
 std::string Errors(const ResultsIndex& index) {
@@ -588,7 +647,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          "). Regenerating from the same file gives this same text.\n\n";
   out += "Contents: environment · Table II for every backend and profile · closed-loop "
          "summary · replay speed · performance profile · Jacobian methods · "
-         "scaling · wrapper overhead · performance goals · figures.\n\n";
+         "scaling · wrapper overhead · performance goals · Robotarium emulation · figures.\n\n";
   out += Environment(index, links);
   out += TableII(index);
   out += ClosedLoopSummary(index);
@@ -598,6 +657,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
   out += Scaling(index, links);
   out += WrapperOverhead(index);
   out += Goals(index);
+  out += RobotariumEmulation(index);
   out += Figures(links);
   out += Errors(index);
   return out;
