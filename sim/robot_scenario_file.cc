@@ -126,7 +126,8 @@ const Names& RobotFields() {
                               "initialise",
                               "position_tolerance",
                               "heading_tolerance",
-                              "initialisation_timeout"};
+                              "initialisation_timeout",
+                              "stop_when_herded"};
   return names;
 }
 
@@ -159,6 +160,7 @@ void ReadRobot(const Cursor& c, ScenarioRobot& r) {
   r.heading_tolerance = c.At("heading_tolerance").Number(r.heading_tolerance, 0.0, true);
   r.initialisation_timeout =
       c.At("initialisation_timeout").Number(r.initialisation_timeout, 0.0, true, 1e6);
+  r.stop_when_herded = c.At("stop_when_herded").Flag(r.stop_when_herded);
 }
 
 void ReadArena(const Cursor& c, ScenarioArena& a) {

@@ -16,6 +16,7 @@
 #include "models/dimension.h"
 #include "models/gritsbot.h"
 #include "models/saturation.h"
+#include "sim/trajectory.h"
 
 namespace herdbench {
 namespace {
@@ -297,6 +298,13 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       break;
     }
     min_distance = std::min(min_distance, MinPairDistance(poses));
+    if (s.robot.stop_when_herded && k > 0 && ErrorMax(x, r) <= s.success_radius) {
+      // Herded: the run ends here, this column is its final state.
+      report.stopped_at_s = sample.t;
+      outcome.steps = k;
+      observer.OnSample(sample);
+      break;
+    }
     const SolveReport solve = controller.Compute(x, u, sample.t, v);
     plant.Velocities(x.data(), u.data(), n, f.data());
     SaturateAgentVelocities(f.data(), m, s.v_max);
