@@ -842,7 +842,7 @@ def robotarium_handles():
 def figure5_robotarium(data, out_dir):
     models = data._get("robotarium-models.csv", read_robotarium_models)
     fig = plt.figure(figsize=(FIG_WIDTH_IN, 8.0))
-    grid = fig.add_gridspec(3, 2, height_ratios=[1, 1, 0.12])
+    grid = fig.add_gridspec(3, 2, height_ratios=[1, 1, 0.12], hspace=0.38)
     errors = []
     for k, (exp, title) in enumerate([
             ("fig5a", "(a) 3 herders vs 3 Inverse"),

@@ -3,6 +3,8 @@
 // applied wheel speed within its limit, with either design.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -19,6 +21,23 @@ Scenario Load(const std::string& name, const std::vector<ScenarioOverride>& over
   return LoadScenario(testing::SourcePath("scenarios/robotarium/" + name + ".yaml"), overrides);
 }
 
+// Every robot within |x| <= wx, |y| <= wy at every sample (counted per
+// failing coordinate so a failure prints once).
+void ExpectInside(const Trajectory& tr, double wx, double wy) {
+  int outside = 0;
+  double worst = 0.0;
+  for (int k = 0; k <= tr.steps; ++k) {
+    for (const Eigen::MatrixXd* block : {&tr.evaders, &tr.herders}) {
+      for (Eigen::Index a = 0; a < block->rows(); a += 2) {
+        const double ex = std::abs((*block)(a, k)) - wx, ey = std::abs((*block)(a + 1, k)) - wy;
+        if (ex > 1e-9 || ey > 1e-9) ++outside;
+        worst = std::max({worst, ex, ey});
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0) << "largest excess " << worst << " m";
+}
+
 void ExpectCleanRun(const Scenario& s) {
   const ExperimentResult r = RunExperiment(s);
   ASSERT_TRUE(r.robot.used);
@@ -31,27 +50,17 @@ void ExpectCleanRun(const Scenario& s) {
   EXPECT_GT(r.robot.min_pair_distance, 0.11);
   EXPECT_LE(r.robot.max_applied_wheel_speed, s.robot.max_wheel_speed * (1.0 + 1e-12));
   EXPECT_GT(r.robot.max_applied_wheel_speed, 0.0);
-  // Every robot stayed in the clipping box at every sample.
-  const Trajectory& tr = r.trajectory;
-  for (int k = 0; k <= tr.steps; ++k) {
-    for (const Eigen::MatrixXd* block : {&tr.evaders, &tr.herders}) {
-      for (Eigen::Index a = 0; a < block->rows(); a += 2) {
-        EXPECT_LE(std::abs((*block)(a, k)), s.arena.margin_x + 1e-9);
-        EXPECT_LE(std::abs((*block)(a + 1, k)), s.arena.margin_y + 1e-9);
-      }
-    }
-  }
+  ExpectInside(r.trajectory, s.arena.half_width, s.arena.half_height);
 }
 
 class RobotariumScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RobotariumScenario, ExplicitDesignKeepsTheChecksClean) {
-  ExpectCleanRun(Load(GetParam(), {{"duration", "40"}}));
+  ExpectCleanRun(Load(GetParam()));
 }
 
 TEST_P(RobotariumScenario, ImplicitLmAdaptiveKeepsTheChecksClean) {
-  ExpectCleanRun(Load(GetParam(), {{"duration", "40"},
-                                   {"controller.design", "implicit"},
+  ExpectCleanRun(Load(GetParam(), {{"controller.design", "implicit"},
                                    {"solver.name", "lm-adaptive"}}));
 }
 
@@ -86,6 +95,7 @@ TEST(RobotariumLoop, PointRobotsInTheArenaStayInsideTheClippingBox) {
                               {"robot.model", "single-integrator"},
                               {"barrier.certificate", "single-integrator"}});
   const ExperimentResult r = RunExperiment(s);
+  ExpectInside(r.trajectory, s.arena.margin_x, s.arena.margin_y);
   EXPECT_EQ(r.robot.checks.outside_arena, 0);
   EXPECT_EQ(r.robot.checks.wheel_limit, 0);
   EXPECT_DOUBLE_EQ(r.robot.initialisation_time_s, 0.0);  // points start in place
