@@ -13,7 +13,7 @@ struct ScenarioRobot {
   std::string mapping = "projection";  ///< projection | near-identity
   double linear_gain = 1.0;            ///< projection: k_v
   double angular_limit = 3.14159265358979323846;  ///< projection: omega_lim
-  double projection_distance = 0.05;  ///< near-identity: d (m)
+  double projection_distance = 0.05;              ///< near-identity: d (m)
   /// GRITSBot X (the Robotarium's robot).
   double diameter = 0.11;         ///< m, also the "too close" distance
   double wheel_radius = 0.016;    ///< m
@@ -24,8 +24,8 @@ struct ScenarioRobot {
   /// Initialisation: the robots start at seeded random poses in the arena and
   /// are driven to their start poses before the clock starts.
   bool initialise = true;
-  double position_tolerance = 0.05;  ///< m
-  double heading_tolerance = 0.05;   ///< rad
+  double position_tolerance = 0.05;       ///< m
+  double heading_tolerance = 0.05;        ///< rad
   double initialisation_timeout = 120.0;  ///< s of simulated time
   /// Static references: once every evader is within success_radius of its
   /// target, stop commanding (every robot holds still for the rest of the
@@ -41,8 +41,8 @@ struct ScenarioArena {
   bool enabled = false;
   double half_width = 1.6;   ///< x in [-half_width, half_width] (m)
   double half_height = 1.0;  ///< y in [-half_height, half_height] (m)
-  double margin_x = 1.5;     ///< clip so the next x stays in [-margin_x, margin_x]
-  double margin_y = 0.9;     ///< likewise for y
+  double margin_x = 1.5;  ///< clip so the next x stays in [-margin_x, margin_x]
+  double margin_y = 0.9;  ///< likewise for y
 };
 
 /// Collision-avoiding barrier certificates (section `barrier`).
@@ -51,9 +51,9 @@ struct ScenarioBarrier {
   /// Which certificates run: the single-integrator one on the velocities,
   /// the unicycle one on the (v, omega) commands (unicycle robots only), or
   /// both.
-  std::string certificate = "both";  ///< single-integrator | unicycle | both
-  double safety_radius = 0.14;       ///< D_s (m)
-  double gain = 30.0;                ///< gamma_b
+  std::string certificate = "both";   ///< single-integrator | unicycle | both
+  double safety_radius = 0.14;        ///< D_s (m)
+  double gain = 30.0;                 ///< gamma_b
   double projection_distance = 0.05;  ///< unicycle certificate: d (m)
   /// Each nominal velocity is scaled to this norm before the QP (m/s).
   double magnitude_limit = 0.2;
@@ -61,7 +61,8 @@ struct ScenarioBarrier {
   std::string qp_solver = "active-set";
 
   bool single_integrator() const {
-    return enabled && (certificate == "single-integrator" || certificate == "both");
+    return enabled &&
+           (certificate == "single-integrator" || certificate == "both");
   }
   bool unicycle() const {
     return enabled && (certificate == "unicycle" || certificate == "both");

@@ -13,18 +13,22 @@ nlohmann::ordered_json Checks(const RobotariumChecks& c) {
 
 }  // namespace
 
-void AddRobotSummary(const Scenario& s, const RobotRunReport& r, nlohmann::ordered_json& j) {
+void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
+                     nlohmann::ordered_json& j) {
   j["robot_model"] = s.robot.model;
-  j["si_to_unicycle"] = s.robot.unicycle() ? s.robot.mapping : std::string("none");
+  j["si_to_unicycle"] =
+      s.robot.unicycle() ? s.robot.mapping : std::string("none");
   j["arena"] = s.arena.enabled;
-  j["barrier"] = s.barrier.enabled ? s.barrier.certificate : std::string("none");
+  j["barrier"] =
+      s.barrier.enabled ? s.barrier.certificate : std::string("none");
   j["robotarium_checks"] = Checks(r.checks);
   j["barrier_active_fraction"] = r.barrier_active_fraction;
   j["barrier_failures"] = r.barrier_failures;
   j["max_applied_wheel_speed"] = r.max_applied_wheel_speed;
   j["min_pair_distance"] = r.min_pair_distance;
-  j["stopped_when_herded_at_s"] = r.stopped_at_s >= 0.0 ? nlohmann::ordered_json(r.stopped_at_s)
-                                                         : nlohmann::ordered_json(nullptr);
+  j["stopped_when_herded_at_s"] = r.stopped_at_s >= 0.0
+                                      ? nlohmann::ordered_json(r.stopped_at_s)
+                                      : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json init;
   init["time_s"] = r.initialisation_time_s;
   init["reached"] = r.initialisation_reached;

@@ -49,7 +49,8 @@ double Uniform01(std::mt19937_64& rng) {
 
 /// N poses in the clipping box, at least kInitialSpacing apart (up to a
 /// bounded number of draws per robot), headings uniform in [-pi, pi).
-std::vector<UnicyclePose> DrawInitialPoses(int count, const ScenarioArena& arena,
+std::vector<UnicyclePose> DrawInitialPoses(int count,
+                                           const ScenarioArena& arena,
                                            std::uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   const double wx = arena.margin_x - 0.5 * kInitialSpacing;
@@ -62,7 +63,8 @@ std::vector<UnicyclePose> DrawInitialPoses(int count, const ScenarioArena& arena
       pose.y = (2.0 * Uniform01(rng) - 1.0) * wy;
       bool free = true;
       for (const UnicyclePose& other : poses) {
-        free = free && std::hypot(pose.x - other.x, pose.y - other.y) >= kInitialSpacing;
+        free = free && std::hypot(pose.x - other.x, pose.y - other.y) >=
+                           kInitialSpacing;
       }
       if (free) break;
     }
@@ -76,7 +78,8 @@ double MinPairDistance(const std::vector<UnicyclePose>& poses) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     for (std::size_t j = i + 1; j < poses.size(); ++j) {
-      best = std::min(best, std::hypot(poses[i].x - poses[j].x, poses[i].y - poses[j].y));
+      best = std::min(
+          best, std::hypot(poses[i].x - poses[j].x, poses[i].y - poses[j].y));
     }
   }
   return best;
@@ -86,7 +89,9 @@ double MinPairDistance(const std::vector<UnicyclePose>& poses) {
 class RobotPipeline {
  public:
   RobotPipeline(const Scenario& s, int robots)
-      : s_(s), params_(RobotParameters(s.robot, s.v_max)), arena_(Bounds(s.arena)) {
+      : s_(s),
+        params_(RobotParameters(s.robot, s.v_max)),
+        arena_(Bounds(s.arena)) {
     const ScenarioBarrier& b = s.barrier;
     if (b.single_integrator()) {
       SingleIntegratorBarrierOptions o;
@@ -114,7 +119,8 @@ class RobotPipeline {
 
   /// Clips each component of the stacked velocities so the next position
   /// stays within the clipping box.
-  void ClipToArena(const std::vector<UnicyclePose>& poses, Eigen::VectorXd& velocity) const {
+  void ClipToArena(const std::vector<UnicyclePose>& poses,
+                   Eigen::VectorXd& velocity) const {
     if (!s_.arena.enabled) return;
     const double T = s_.T;
     for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -122,7 +128,8 @@ class RobotPipeline {
       const double position[2] = {poses[i].x, poses[i].y};
       for (int c = 0; c < kDim; ++c) {
         double& v = velocity[kDim * i + c];
-        v = std::clamp(v, (-limits[c] - position[c]) / T, (limits[c] - position[c]) / T);
+        v = std::clamp(v, (-limits[c] - position[c]) / T,
+                       (limits[c] - position[c]) / T);
       }
     }
   }
@@ -131,7 +138,8 @@ class RobotPipeline {
   /// certificates, mapping, checks, saturation; moves `poses` one sample.
   /// Returns whether a certificate changed the command.
   bool Step(std::vector<UnicyclePose>& poses, Eigen::VectorXd& velocity,
-            RobotariumChecks& checks, RobotRunReport& report, Eigen::VectorXd* applied) {
+            RobotariumChecks& checks, RobotRunReport& report,
+            Eigen::VectorXd* applied) {
     bool changed = false;
     for (std::size_t i = 0; i < poses.size(); ++i) {
       positions_[kDim * i] = poses[i].x;
@@ -163,8 +171,9 @@ class RobotPipeline {
 
   /// The unicycle certificate, the wheel check, saturation and the step,
   /// for the commands in commands() (used by the initialisation too).
-  bool CertifyAndMove(std::vector<UnicyclePose>& poses, RobotariumChecks& checks,
-                      RobotRunReport& report, Eigen::VectorXd* applied) {
+  bool CertifyAndMove(std::vector<UnicyclePose>& poses,
+                      RobotariumChecks& checks, RobotRunReport& report,
+                      Eigen::VectorXd* applied) {
     bool changed = false;
     if (uni_barrier_) {
       const BarrierOutcome out = uni_barrier_->Apply(poses, &commands_);
@@ -173,10 +182,12 @@ class RobotPipeline {
     }
     if (CountWheelLimitExceeded(commands_, params_) > 0) ++checks.wheel_limit;
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      const UnicycleCommand command = SaturateWheels(commands_[i], params_).command;
+      const UnicycleCommand command =
+          SaturateWheels(commands_[i], params_).command;
       const WheelSpeeds wheels = ToWheelSpeeds(command, params_);
-      report.max_applied_wheel_speed = std::max(
-          {report.max_applied_wheel_speed, std::abs(wheels.left), std::abs(wheels.right)});
+      report.max_applied_wheel_speed =
+          std::max({report.max_applied_wheel_speed, std::abs(wheels.left),
+                    std::abs(wheels.right)});
       if (applied != nullptr) {
         (*applied)[2 * i] = command.v;
         (*applied)[2 * i + 1] = command.omega;
@@ -186,7 +197,8 @@ class RobotPipeline {
     return changed;
   }
 
-  void CountPoseChecks(const std::vector<UnicyclePose>& poses, RobotariumChecks& checks) const {
+  void CountPoseChecks(const std::vector<UnicyclePose>& poses,
+                       RobotariumChecks& checks) const {
     if (CountOutsideArena(poses, arena_) > 0) ++checks.outside_arena;
     if (CountTooClosePairs(poses, params_.diameter) > 0) ++checks.too_close;
   }
@@ -207,8 +219,8 @@ class RobotPipeline {
 
 /// Drives the robots from drawn poses to their start poses; returns the
 /// simulated time it took.
-void Initialise(const Scenario& s, RobotPipeline& pipeline, std::vector<UnicyclePose>& poses,
-                RobotRunReport& report) {
+void Initialise(const Scenario& s, RobotPipeline& pipeline,
+                std::vector<UnicyclePose>& poses, RobotRunReport& report) {
   const std::vector<UnicyclePose> targets = poses;
   poses = DrawInitialPoses(static_cast<int>(targets.size()), s.arena, s.seed);
   WaypointController waypoint(static_cast<int>(poses.size()));
@@ -225,10 +237,12 @@ void Initialise(const Scenario& s, RobotPipeline& pipeline, std::vector<Unicycle
   };
   for (; k < max_steps && !reached(); ++k) {
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      pipeline.commands()[i] = waypoint.Command(static_cast<int>(i), poses[i], targets[i]);
+      pipeline.commands()[i] =
+          waypoint.Command(static_cast<int>(i), poses[i], targets[i]);
     }
     pipeline.CountPoseChecks(poses, report.initialisation_checks);
-    pipeline.CertifyAndMove(poses, report.initialisation_checks, report, nullptr);
+    pipeline.CertifyAndMove(poses, report.initialisation_checks, report,
+                            nullptr);
   }
   report.initialisation_time_s = static_cast<double>(k) * s.T;
   report.initialisation_reached = reached();
@@ -238,11 +252,12 @@ void Initialise(const Scenario& s, RobotPipeline& pipeline, std::vector<Unicycle
 
 std::string FormatRobotLine(const RobotRunReport& r) {
   char line[256];
-  std::snprintf(line, sizeof line,
-                "checks outside=%ld too_close=%ld wheel=%ld barrier=%.1f%% init=%.3gs%s",
-                r.checks.outside_arena, r.checks.too_close, r.checks.wheel_limit,
-                100.0 * r.barrier_active_fraction, r.initialisation_time_s,
-                r.initialisation_reached ? "" : " (timed out)");
+  std::snprintf(
+      line, sizeof line,
+      "checks outside=%ld too_close=%ld wheel=%ld barrier=%.1f%% init=%.3gs%s",
+      r.checks.outside_arena, r.checks.too_close, r.checks.wheel_limit,
+      100.0 * r.barrier_active_fraction, r.initialisation_time_s,
+      r.initialisation_reached ? "" : " (timed out)");
   return line;
 }
 
@@ -251,9 +266,11 @@ bool NeedsRobotLoop(const Scenario& s) {
 }
 
 ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
-                               const Reference& reference, const Eigen::VectorXd& x0,
+                               const Reference& reference,
+                               const Eigen::VectorXd& x0,
                                const Eigen::VectorXd& u0, const Scenario& s,
-                               ClosedLoopObserver& observer, RobotRunReport* report_out) {
+                               ClosedLoopObserver& observer,
+                               RobotRunReport* report_out) {
   const int m = plant.num_evaders();
   const int n = static_cast<int>(u0.size()) / kDim;
   const int robots = m + n;
@@ -268,13 +285,16 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
     const double* p = r < m ? x0.data() + kDim * r : u0.data() + kDim * (r - m);
     poses[r] = {p[0], p[1], s.robot.start_heading};
   }
-  if (s.robot.unicycle() && s.robot.initialise) Initialise(s, pipeline, poses, report);
+  if (s.robot.unicycle() && s.robot.initialise)
+    Initialise(s, pipeline, poses, report);
 
   ClosedLoopOutcome outcome;
   outcome.steps = steps;
   const bool unicycle = s.robot.unicycle();
-  Eigen::VectorXd x(kDim * m), u(kDim * n), v(kDim * n), f(kDim * m), r(kDim * m);
-  Eigen::VectorXd velocity(kDim * robots), headings(robots), applied(2 * robots);
+  Eigen::VectorXd x(kDim * m), u(kDim * n), v(kDim * n), f(kDim * m),
+      r(kDim * m);
+  Eigen::VectorXd velocity(kDim * robots), headings(robots),
+      applied(2 * robots);
   applied.setZero();
   double min_distance = std::numeric_limits<double>::infinity();
   for (int k = 0;; ++k) {
@@ -298,7 +318,8 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       break;
     }
     min_distance = std::min(min_distance, MinPairDistance(poses));
-    if (s.robot.stop_when_herded && k > 0 && ErrorMax(x, r) <= s.success_radius) {
+    if (s.robot.stop_when_herded && k > 0 &&
+        ErrorMax(x, r) <= s.success_radius) {
       // Herded: the run ends here, this column is its final state.
       report.stopped_at_s = sample.t;
       outcome.steps = k;
@@ -320,14 +341,17 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
     if (unicycle) sample.unicycle_command = &applied;
     observer.OnSample(sample);
     for (const UnicyclePose& pose : poses) {
-      if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) {
+      if (!std::isfinite(pose.x) || !std::isfinite(pose.y) ||
+          !std::isfinite(pose.theta)) {
         outcome.non_finite_state = true;
         outcome.steps = k + 1;
       }
     }
   }
   report.barrier_active_fraction =
-      outcome.steps > 0 ? static_cast<double>(report.barrier_active_samples) / outcome.steps : 0.0;
+      outcome.steps > 0
+          ? static_cast<double>(report.barrier_active_samples) / outcome.steps
+          : 0.0;
   report.min_pair_distance = std::isfinite(min_distance) ? min_distance : 0.0;
   if (report_out != nullptr) *report_out = report;
   return outcome;
@@ -349,7 +373,8 @@ class Recorder : public ClosedLoopObserver {
     }
   }
   void Finish() {
-    auto pack = [](const std::vector<Eigen::VectorXd>& columns, Eigen::MatrixXd& out, int rows) {
+    auto pack = [](const std::vector<Eigen::VectorXd>& columns,
+                   Eigen::MatrixXd& out, int rows) {
       out.resize(rows, static_cast<Eigen::Index>(columns.size()));
       for (std::size_t k = 0; k < columns.size(); ++k) out.col(k) = columns[k];
     };
@@ -367,7 +392,8 @@ class Recorder : public ClosedLoopObserver {
 }  // namespace
 
 Trajectory SimulateRobotLoop(Controller& controller, const Herd& plant,
-                             const Reference& reference, const Eigen::VectorXd& x0,
+                             const Reference& reference,
+                             const Eigen::VectorXd& x0,
                              const Eigen::VectorXd& u0, const Scenario& s,
                              RobotRunReport* report) {
   Trajectory traj;

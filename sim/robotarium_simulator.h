@@ -1,7 +1,8 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "control/controller.h"
 #include "models/herd.h"
@@ -16,20 +17,23 @@ namespace herdbench {
 struct RobotariumChecks {
   long outside_arena = 0;  ///< some robot outside the arena
   long too_close = 0;      ///< some pair closer than one robot diameter
-  long wheel_limit = 0;    ///< some wheel command above its limit (before saturation)
+  long wheel_limit =
+      0;  ///< some wheel command above its limit (before saturation)
 };
 
 /// What a robot experiment adds to the run's metrics (summary.json).
 struct RobotRunReport {
-  bool used = false;  ///< the run went through RunRobotLoop
-  RobotariumChecks checks;                 ///< samples 0..steps-1 of the experiment
-  RobotariumChecks initialisation_checks;  ///< samples of the initialisation phase
+  bool used = false;        ///< the run went through RunRobotLoop
+  RobotariumChecks checks;  ///< samples 0..steps-1 of the experiment
+  RobotariumChecks
+      initialisation_checks;  ///< samples of the initialisation phase
   /// Share of experiment samples in which a barrier certificate changed the
   /// command (0 when no certificate runs).
   double barrier_active_fraction = 0.0;
   long barrier_active_samples = 0;
   long barrier_failures = 0;  ///< samples with a certificate QP not solved
-  double initialisation_time_s = 0.0;  ///< simulated time to reach the start poses
+  double initialisation_time_s =
+      0.0;  ///< simulated time to reach the start poses
   bool initialisation_reached = true;  ///< false: timed out
   /// Largest |wheel speed| applied (after saturation), rad/s; 0 for points.
   double max_applied_wheel_speed = 0.0;
@@ -76,8 +80,9 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
 /// The same, recording the whole trajectory in memory (headings and
 /// unicycle commands are not kept).
 Trajectory SimulateRobotLoop(Controller& controller, const Herd& plant,
-                             const Reference& reference, const Eigen::VectorXd& x0,
-                             const Eigen::VectorXd& u0, const Scenario& scenario,
-                             RobotRunReport* report);
+                             const Reference& reference,
+                             const Eigen::VectorXd& x0,
+                             const Eigen::VectorXd& u0,
+                             const Scenario& scenario, RobotRunReport* report);
 
 }  // namespace herdbench

@@ -2,11 +2,11 @@
 // paper's Sec. V (scenarios/robotarium/), one whole run per iteration
 // (scenario build, initialisation, experiment, metrics), as the scenario
 // files give them:
-//   closed_loop/robotarium/<exp>/explicit/euler/T:33        (the authors' design)
-//   closed_loop/robotarium/<exp>/implicit/<solver>/<profile>/T:33
+//   closed_loop/robotarium/<exp>/explicit/euler/T:33        (the authors'
+//   design) closed_loop/robotarium/<exp>/implicit/<solver>/<profile>/T:33
 // The implicit runs use the scenario's solver settings (k_max 20,
 // residual tolerance 1e-3 m/s) with each backend under the warm-start
-// profile. Counters: those of the closed_loop family plus the Robotarium
+// profile (the slow backends on fig5a only). Counters: those of the closed_loop family plus the Robotarium
 // checks (samples), the barrier activity and the initialisation time.
 
 #include <benchmark/benchmark.h>
@@ -29,7 +29,8 @@ struct RobotariumCase {
   std::vector<ScenarioOverride> overrides;
 };
 
-void SetCounters(benchmark::State& state, const Scenario& s, const ExperimentResult& r) {
+void SetCounters(benchmark::State& state, const Scenario& s,
+                 const ExperimentResult& r) {
   const RunMetrics& m = r.metrics;
   auto& c = state.counters;
   c["k_mean"] = m.k_mean;
@@ -58,11 +59,12 @@ void SetCounters(benchmark::State& state, const Scenario& s, const ExperimentRes
 void RunRobotarium(benchmark::State& state, const RobotariumCase& c) {
   Scenario scenario;
   try {
-    scenario = LoadScenario(ResolveScenarioPath("robotarium/" + c.experiment), c.overrides);
+    scenario = LoadScenario(ResolveScenarioPath("robotarium/" + c.experiment),
+                            c.overrides);
     if (scenario.controller.design == "implicit") {
       const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
-      const std::string reason =
-          CannotRunReason(*solver, scenario.num_evaders(), scenario.num_herders());
+      const std::string reason = CannotRunReason(
+          *solver, scenario.num_evaders(), scenario.num_herders());
       if (!reason.empty()) {
         state.SkipWithError(reason.c_str());
         return;
@@ -92,11 +94,15 @@ int RegisterRobotariumBenchmarks(const SuiteConfig& config) {
   int count = 0;
   const std::string profile = bench_names::kProfiles[0];  // warm-start
   for (const char* exp : bench_names::kRobotariumExperiments) {
-    count += Register(bench_names::RobotariumExplicit(exp), {exp, {{"controller.design", "explicit"}}},
+    count += Register(bench_names::RobotariumExplicit(exp),
+                      {exp, {{"controller.design", "explicit"}}},
                       config.closed_loop_repetitions);
-    // Quick runs keep the authors' design and the paper's LM family only.
+    // Quick runs keep the authors' design and the paper's LM family only;
+    // the slow backends (SuiteConfig::single_repetition_solvers: one
+    // 2000-sample fig5a run with ipopt takes about 85 s here) run fig5a only.
     for (const std::string& solver : config.solvers) {
       if (config.quick && solver != "lm" && solver != "lm-adaptive") continue;
+      if (config.RepetitionsOf(solver, 2) == 1 && std::string(exp) != "fig5a") continue;
       count += Register(bench_names::RobotariumImplicit(exp, solver, profile),
                         {exp,
                          {{"controller.design", "implicit"},

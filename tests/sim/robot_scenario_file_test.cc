@@ -13,7 +13,8 @@ namespace {
 
 const char kSource[] = "robots.yaml";
 
-std::string Base(const std::string& extra = "", const std::string& reference_extra = "") {
+std::string Base(const std::string& extra = "",
+                 const std::string& reference_extra = "") {
   return R"(T: 0.033
 duration: 1
 v_max: 0.2
@@ -30,7 +31,8 @@ reference:
          extra;
 }
 
-Scenario Parse(const std::string& text, const std::vector<ScenarioOverride>& overrides = {}) {
+Scenario Parse(const std::string& text,
+               const std::vector<ScenarioOverride>& overrides = {}) {
   return ParseScenario(text, kSource, overrides);
 }
 
@@ -88,8 +90,10 @@ barrier: {certificate: unicycle, safety_radius: 0.17, gain: 100}
 TEST(RobotScenarioFile, UnknownFieldsAreErrorsNamingTheField) {
   ExpectError(Base("robot: {modle: unicycle}\n"), "robot.modle",
               {"unknown field 'modle'", "allowed:", "model"});
-  ExpectError(Base("arena: {size: 3}\n"), "arena.size", {"unknown field 'size'"});
-  ExpectError(Base("barrier: {radius: 0.1}\n"), "barrier.radius", {"safety_radius"});
+  ExpectError(Base("arena: {size: 3}\n"), "arena.size",
+              {"unknown field 'size'"});
+  ExpectError(Base("barrier: {radius: 0.1}\n"), "barrier.radius",
+              {"safety_radius"});
   ExpectError(Base("", "  assignement: hungarian\n"), "reference.assignement",
               {"unknown field"});
 }
@@ -97,18 +101,26 @@ TEST(RobotScenarioFile, UnknownFieldsAreErrorsNamingTheField) {
 TEST(RobotScenarioFile, BadValuesAreErrorsSayingWhatWasExpected) {
   ExpectError(Base("robot: {model: bicycle}\n"), "robot.model",
               {"single-integrator", "unicycle", "'bicycle'"});
-  ExpectError(Base("robot: {mapping: identity}\n"), "robot.mapping", {"near-identity"});
+  ExpectError(Base("robot: {mapping: identity}\n"), "robot.mapping",
+              {"near-identity"});
   ExpectError(Base("robot: {diameter: -0.1}\n"), "robot.diameter", {"> 0"});
-  ExpectError(Base("robot: {diameter: \"0.11\"}\n"), "robot.diameter", {"quoted"});
-  ExpectError(Base("robot: {start_heading: 4}\n"), "robot.start_heading", {"<= 3.14"});
-  ExpectError(Base("robot: {initialise: maybe}\n"), "robot.initialise", {"true or false"});
+  ExpectError(Base("robot: {diameter: \"0.11\"}\n"), "robot.diameter",
+              {"quoted"});
+  ExpectError(Base("robot: {start_heading: 4}\n"), "robot.start_heading",
+              {"<= 3.14"});
+  ExpectError(Base("robot: {initialise: maybe}\n"), "robot.initialise",
+              {"true or false"});
   ExpectError(Base("robot: [unicycle]\n"), "robot", {"expected a map"});
-  ExpectError(Base("arena: {margin_x: 1.7}\n"), "arena.margin_x", {"<= width / 2"});
+  ExpectError(Base("arena: {margin_x: 1.7}\n"), "arena.margin_x",
+              {"<= width / 2"});
   ExpectError(Base("arena: {width: .inf}\n"), "arena.width", {"finite"});
-  ExpectError(Base("barrier: {certificate: cbf}\n"), "barrier.certificate", {"both"});
+  ExpectError(Base("barrier: {certificate: cbf}\n"), "barrier.certificate",
+              {"both"});
   ExpectError(Base("barrier: {gain: 0}\n"), "barrier.gain", {"> 0"});
-  ExpectError(Base("barrier: {qp_solver: quadprog}\n"), "barrier.qp_solver", {"active-set"});
-  ExpectError(Base("", "  assignment: greedy\n"), "reference.assignment", {"hungarian"});
+  ExpectError(Base("barrier: {qp_solver: quadprog}\n"), "barrier.qp_solver",
+              {"active-set"});
+  ExpectError(Base("", "  assignment: greedy\n"), "reference.assignment",
+              {"hungarian"});
 }
 
 TEST(RobotScenarioFile, TheUnicycleCertificateNeedsUnicycleRobots) {
@@ -118,16 +130,18 @@ TEST(RobotScenarioFile, TheUnicycleCertificateNeedsUnicycleRobots) {
 }
 
 TEST(RobotScenarioFile, StartsMustLieInsideTheArena) {
-  ExpectError(Base("arena: {enabled: true}\n"), "herders.0", {"outside the arena", "1.5"},
-              {{"herders.0", "[-1.55, 0.0]"}});
-  ExpectError(Base("arena: {enabled: true}\n"), "evaders.1.position", {"outside the arena"},
-              {{"evaders.1.position", "[0.0, 0.95]"}});
-  EXPECT_NO_THROW(Parse(Base("arena: {enabled: false}\n"), {{"herders.0", "[-1.55, 0.0]"}}));
+  ExpectError(Base("arena: {enabled: true}\n"), "herders.0",
+              {"outside the arena", "1.5"}, {{"herders.0", "[-1.55, 0.0]"}});
+  ExpectError(Base("arena: {enabled: true}\n"), "evaders.1.position",
+              {"outside the arena"}, {{"evaders.1.position", "[0.0, 0.95]"}});
+  EXPECT_NO_THROW(Parse(Base("arena: {enabled: false}\n"),
+                        {{"herders.0", "[-1.55, 0.0]"}}));
 }
 
 TEST(RobotScenarioFile, OverridesReachTheNewSections) {
-  const Scenario s = Parse(Base("robot: {model: unicycle}\n"),
-                           {{"barrier.enabled", "true"}, {"barrier.gain", "100"}});
+  const Scenario s =
+      Parse(Base("robot: {model: unicycle}\n"),
+            {{"barrier.enabled", "true"}, {"barrier.gain", "100"}});
   EXPECT_TRUE(s.barrier.enabled);
   EXPECT_DOUBLE_EQ(s.barrier.gain, 100.0);
   ExpectError(Base(), "robot.model", {"(from --set robot.model=car)"},
@@ -141,7 +155,8 @@ TEST(RobotScenarioFile, GivenAssignmentKeepsTheListedOrder) {
 
 TEST(RobotScenarioFile, HungarianAssignmentGivesEachEvaderItsNearestTargetSet) {
   if (!TargetAssignmentAvailable()) {
-    ExpectError(Base("", "  assignment: hungarian\n"), "reference.assignment", {"dlib"});
+    ExpectError(Base("", "  assignment: hungarian\n"), "reference.assignment",
+                {"dlib"});
     return;
   }
   // Evader 0 starts at (0.7, 0.2), evader 1 at (-0.4, -0.4): the listed

@@ -17,8 +17,10 @@
 namespace herdbench {
 namespace {
 
-Scenario Load(const std::string& name, const std::vector<ScenarioOverride>& overrides = {}) {
-  return LoadScenario(testing::SourcePath("scenarios/robotarium/" + name + ".yaml"), overrides);
+Scenario Load(const std::string& name,
+              const std::vector<ScenarioOverride>& overrides = {}) {
+  return LoadScenario(
+      testing::SourcePath("scenarios/robotarium/" + name + ".yaml"), overrides);
 }
 
 // Every robot within |x| <= wx, |y| <= wy at every sample (counted per
@@ -29,7 +31,8 @@ void ExpectInside(const Trajectory& tr, double wx, double wy) {
   for (int k = 0; k <= tr.steps; ++k) {
     for (const Eigen::MatrixXd* block : {&tr.evaders, &tr.herders}) {
       for (Eigen::Index a = 0; a < block->rows(); a += 2) {
-        const double ex = std::abs((*block)(a, k)) - wx, ey = std::abs((*block)(a + 1, k)) - wy;
+        const double ex = std::abs((*block)(a, k)) - wx,
+                     ey = std::abs((*block)(a + 1, k)) - wy;
         if (ex > 1e-9 || ey > 1e-9) ++outside;
         worst = std::max({worst, ex, ey});
       }
@@ -48,7 +51,8 @@ void ExpectCleanRun(const Scenario& s) {
   EXPECT_EQ(r.robot.checks.too_close, 0);
   EXPECT_EQ(r.robot.barrier_failures, 0);
   EXPECT_GT(r.robot.min_pair_distance, 0.11);
-  EXPECT_LE(r.robot.max_applied_wheel_speed, s.robot.max_wheel_speed * (1.0 + 1e-12));
+  EXPECT_LE(r.robot.max_applied_wheel_speed,
+            s.robot.max_wheel_speed * (1.0 + 1e-12));
   EXPECT_GT(r.robot.max_applied_wheel_speed, 0.0);
   ExpectInside(r.trajectory, s.arena.half_width, s.arena.half_height);
 }
@@ -69,19 +73,24 @@ INSTANTIATE_TEST_SUITE_P(Sec5, RobotariumScenario,
                                            "fig6-time-varying"),
                          [](const auto& info) {
                            std::string name = info.param;
-                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : name)
+                             c = std::isalnum(static_cast<unsigned char>(c))
+                                     ? c
+                                     : '_';
                            return name;
                          });
 
 TEST(RobotariumLoop, WithoutTheCertificateRobotsCanCollideAndTheCheckCountsIt) {
   // Two evaders placed 0.12 m apart and herders pushing them together: with
   // the certificates off, the too_close check must see it.
-  const Scenario s = Load("fig5a", {{"duration", "20"},
-                                    {"barrier.enabled", "false"},
-                                    {"robot.initialise", "false"},
-                                    {"evaders.0.position", "[0.05, 0.0]"},
-                                    {"evaders.2.position", "[-0.05, 0.0]"},
-                                    {"reference.targets", "[[-0.1, 0.0], [-0.2, -0.3], [0.1, 0.0]]"}});
+  const Scenario s =
+      Load("fig5a",
+           {{"duration", "20"},
+            {"barrier.enabled", "false"},
+            {"robot.initialise", "false"},
+            {"evaders.0.position", "[0.05, 0.0]"},
+            {"evaders.2.position", "[-0.05, 0.0]"},
+            {"reference.targets", "[[-0.1, 0.0], [-0.2, -0.3], [0.1, 0.0]]"}});
   const ExperimentResult r = RunExperiment(s);
   EXPECT_GT(r.robot.checks.too_close, 0);
   EXPECT_EQ(r.robot.barrier_active_samples, 0);
@@ -98,7 +107,8 @@ TEST(RobotariumLoop, PointRobotsInTheArenaStayInsideTheClippingBox) {
   ExpectInside(r.trajectory, s.arena.margin_x, s.arena.margin_y);
   EXPECT_EQ(r.robot.checks.outside_arena, 0);
   EXPECT_EQ(r.robot.checks.wheel_limit, 0);
-  EXPECT_DOUBLE_EQ(r.robot.initialisation_time_s, 0.0);  // points start in place
+  EXPECT_DOUBLE_EQ(r.robot.initialisation_time_s,
+                   0.0);  // points start in place
   EXPECT_DOUBLE_EQ(r.robot.max_applied_wheel_speed, 0.0);
 }
 
