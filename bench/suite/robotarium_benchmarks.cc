@@ -99,7 +99,7 @@ int RegisterRobotariumBenchmarks(const SuiteConfig& config) {
                       config.closed_loop_repetitions);
     // Quick runs keep the authors' design and the paper's LM family only;
     // the slow backends (SuiteConfig::single_repetition_solvers: one
-    // 2000-sample fig5a run with ipopt takes about 85 s here) run fig5a only.
+    // 2000-sample fig5a run with ipopt takes 45-85 s here) run fig5a only.
     for (const std::string& solver : config.solvers) {
       if (config.quick && solver != "lm" && solver != "lm-adaptive") continue;
       if (config.RepetitionsOf(solver, 2) == 1 && std::string(exp) != "fig5a") continue;
