@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "sim/experiment.h"
 #include "sim/robotarium_simulator.h"
+#include "sim/run_outputs.h"
 #include "sim/scenario_file.h"
 #include "tests/support/test_paths.h"
 
@@ -110,6 +113,58 @@ TEST(RobotariumLoop, PointRobotsInTheArenaStayInsideTheClippingBox) {
   EXPECT_DOUBLE_EQ(r.robot.initialisation_time_s,
                    0.0);  // points start in place
   EXPECT_DOUBLE_EQ(r.robot.max_applied_wheel_speed, 0.0);
+}
+
+TEST(RobotariumLoop, OutputsCarryHeadingsCommandsAndTheChecks) {
+  const Scenario s = Load("fig5a", {{"duration", "2"}});
+  Experiment e = Experiment::Build(s);
+  const std::string dir = testing::MakeTempDir("robotarium-outputs") + "/run";
+  RobotRunReport robot;
+  {
+    RunOutputWriter writer(dir, s.num_evaders(), s.num_herders(),
+                           s.robot.unicycle());
+    const RunMetrics metrics = RunExperimentStreamed(s, e, writer, &robot);
+    writer.Commit(
+        FormatSummaryJson(s, metrics, {"none", "none", "euler"}, &robot));
+  }
+  std::ifstream csv(dir + "/trajectory.csv");
+  std::string header, row, last;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  for (std::string line; std::getline(csv, line);) last = line;
+  EXPECT_NE(
+      header.find(",status,p1_th,p2_th,p3_th,h1_th,h2_th,h3_th,p1_v,p1_omega,"),
+      std::string::npos)
+      << header;
+  EXPECT_NE(header.find(",h3_v,h3_omega"), std::string::npos);
+  const auto columns = [](const std::string& line) {
+    return std::count(line.begin(), line.end(), ',') + 1;
+  };
+  EXPECT_EQ(columns(row), columns(header));
+  EXPECT_EQ(columns(last), columns(header));
+  EXPECT_NE(last.find(",end,"), std::string::npos);
+  EXPECT_NE(last.find(",nan"),
+            std::string::npos);  // no command in the final row
+  std::ifstream json(dir + "/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(json)),
+                            std::istreambuf_iterator<char>());
+  for (const char* key :
+       {"\"robotarium_checks\"", "\"outside_arena\"", "\"too_close\"",
+        "\"wheel_limit\"", "\"barrier_active_fraction\"", "\"initialisation\"",
+        "\"time_s\"", "\"robot_model\": \"unicycle\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(RobotariumLoop, StopWhenHerdedEndsTheRunInsideTheRadius) {
+  // 5c's explicit run first has every evader within 5 cm at 15.1 s.
+  const ExperimentResult r =
+      RunExperiment(Load("fig5c", {{"robot.stop_when_herded", "true"}}));
+  EXPECT_TRUE(r.metrics.success);
+  EXPECT_LE(r.metrics.final_error_max, 0.05);
+  EXPECT_GT(r.robot.stopped_at_s, 0.0);
+  EXPECT_LT(r.trajectory.steps, 4000);
+  EXPECT_NEAR(r.robot.stopped_at_s, r.trajectory.steps * 0.033, 1e-9);
 }
 
 TEST(RobotariumLoop, TheInitialisationIsReproducibleFromTheSeed) {
