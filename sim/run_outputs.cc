@@ -20,11 +20,8 @@
 #include "models/dimension.h"
 #include "models/jacobian_method.h"
 #include "sim/atomic_file.h"
+#include "sim/build_info.h"
 #include "sim/robot_summary.h"
-
-#ifndef HERDBENCH_GIT_COMMIT
-#define HERDBENCH_GIT_COMMIT "unknown"
-#endif
 
 namespace herdbench {
 namespace {
@@ -263,7 +260,7 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunI
   j["seed"] = s.seed;
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["solver_library"] = id.solver_library;
-  j["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
+  j["herdbench_commit"] = BuildCommit();
   if (robot != nullptr && robot->used) AddRobotSummary(s, *robot, j);
   // Text fields are validated as UTF-8 when read; replace rather than throw
   // should anything else slip through.

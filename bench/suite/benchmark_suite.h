@@ -22,6 +22,9 @@
 //       one f, df/du, df/dx evaluation per iteration.
 //   scaling/<solver>/m:<m>,n:<n>
 //       seeded random herds with a root near the start; manual time.
+//   qp/barrier/<qp-solver>/N:<n>
+//       one single-integrator barrier certificate (QP set-up and solve) per
+//       iteration on seeded random clustered configurations of N robots.
 //   closed_loop/robotarium/<exp>/explicit/euler/T:33,
 //   closed_loop/robotarium/<exp>/implicit/<solver>/warm-start/T:33
 //       the Robotarium emulation of the paper's Sec. V (unicycles, arena,
@@ -89,6 +92,8 @@ int RegisterReplayBenchmarks(const SuiteConfig& config);
 int RegisterJacobianBenchmarks(const SuiteConfig& config);
 int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+/// qp/barrier/<qp-solver>/N:<n> (qp_barrier_benchmarks.cc).
+int RegisterQpBarrierBenchmarks(const SuiteConfig& config);
 int RegisterRobotariumBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
