@@ -227,8 +227,11 @@ TEST_F(ReportCli, RunWritesResultsTrajectoriesAndReport) {
 
   const std::vector<std::string> trajectories =
       Listing(machine_dir + "/" + stem + "-trajectories");
-  ASSERT_EQ(trajectories.size(), 6u) << ::testing::PrintToString(trajectories);
+  // The paper's 3 scenarios x 2 designs, the 5 Robotarium experiments and
+  // their evader models.
+  ASSERT_EQ(trajectories.size(), 12u) << ::testing::PrintToString(trajectories);
   for (const std::string& name : trajectories) {
+    if (name == "robotarium-models.csv") continue;
     EXPECT_EQ(name.rfind("trajectory-", 0), 0u) << name;
     EXPECT_EQ(name.substr(name.size() - 4), ".csv") << name;
   }
