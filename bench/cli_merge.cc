@@ -3,8 +3,9 @@
 // report` and `herdbench compare` read like an unsharded run's
 // (bench/shard/shard_merge.h). Exit 0 merged, 2 refused (files of different
 // runs, overlaps, missing parts, unreadable input; the message names the
-// files). Monte Carlo files ("format": "herdbench-montecarlo") are merged by
-// the Monte Carlo merge.
+// files). Monte Carlo files ("format": "herdbench-montecarlo", from
+// `herdbench montecarlo --shard K/N`) are merged by sim/monte_carlo_file.h
+// into --out FILE.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,6 +13,8 @@
 
 #include "bench/cli_commands.h"
 #include "bench/shard/shard_merge.h"
+#include "sim/monte_carlo_file.h"
+#include "sim/scenario_file.h"
 
 namespace herdbench::cli {
 namespace {
@@ -28,9 +31,9 @@ Command AddMergeCommand(CLI::App& app) {
   auto args = std::make_shared<MergeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "merge",
-      "Join the shards of one suite run (herdbench run --shard K/N) into one "
-      "results file; refuses shards of different commits, modes or suite "
-      "versions, overlaps and missing parts (exit 2)");
+      "Join the shards of one suite run (herdbench run --shard K/N) or of one "
+      "Monte Carlo run (herdbench montecarlo --shard K/N) into one file; "
+      "refuses shards of different runs, overlaps and missing parts (exit 2)");
   cmd->add_option("FILE", args->inputs, "the shard files, all N of them")
       ->required();
   auto* out = cmd->add_option("--out", args->out, "merged results file");
@@ -60,15 +63,15 @@ Command AddMergeCommand(CLI::App& app) {
             "\"herdbench-montecarlo\") with suite results files");
       }
       if (monte_carlo > 0) {
-        // Monte Carlo files: the call site of sim/monte_carlo_file.h's
-        // MergeMonteCarloFiles(args->inputs, output), which throws
-        // MonteCarloMergeError (exit 2). Wired when the Monte Carlo branch
-        // is merged.
-        std::fprintf(stderr,
-                     "herdbench merge: error: Monte Carlo merge not built in "
-                     "this branch (%s)\n",
-                     args->inputs.front().c_str());
-        return 2;
+        if (args->out.empty()) {
+          throw bench::MergeError(
+              "Monte Carlo files merge into --out FILE (--results-dir is for "
+              "suite results)");
+        }
+        MergeMonteCarloFiles(args->inputs, args->out);
+        std::printf("merged: %s (%zu Monte Carlo shard files)\n",
+                    args->out.c_str(), args->inputs.size());
+        return 0;
       }
       const std::string output =
           args->out.empty() ? bench::DefaultMergedPath(args->inputs.front(),
@@ -87,6 +90,9 @@ Command AddMergeCommand(CLI::App& app) {
       }
       return 0;
     } catch (const bench::MergeError& e) {
+      std::fprintf(stderr, "herdbench merge: error: %s\n", e.what());
+      return 2;
+    } catch (const MonteCarloMergeError& e) {
       std::fprintf(stderr, "herdbench merge: error: %s\n", e.what());
       return 2;
     }

@@ -7,6 +7,9 @@ add_library(herdbench_sim
   monte_carlo_aggregate.cc
   monte_carlo_file.cc
   run_metrics.cc
+  robot_scenario_file.cc
+  robot_summary.cc
+  robotarium_simulator.cc
   run_outputs.cc
   scenario.cc
   scenario_file.cc

@@ -48,6 +48,7 @@ int RegisterSuite(const SuiteConfig& config) {
   count += RegisterQpBarrierBenchmarks(config);
   count += RegisterFloorBenchmarks(config);
   count += RegisterMonteCarloBenchmarks(config);
+  count += RegisterRobotariumBenchmarks(config);
   return count;
 }
 

@@ -29,6 +29,10 @@
 //       one h + J_u evaluation plus one dense solve of that size by each
 //       linear-algebra path; the fastest path is the floor the report sets
 //       every backend's per-iteration cost against.
+//   closed_loop/robotarium/<exp>/explicit/euler/T:33,
+//   closed_loop/robotarium/<exp>/implicit/<solver>/warm-start/T:33
+//       the Robotarium emulation of the paper's Sec. V (unicycles, arena,
+//       barrier certificates) as scenarios/robotarium/ gives it.
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
@@ -156,6 +160,7 @@ int RegisterFloorBenchmarks(const SuiteConfig& config);
 /// square first, then wide.
 std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config);
 int RegisterMonteCarloBenchmarks(const SuiteConfig& config);
+int RegisterRobotariumBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,

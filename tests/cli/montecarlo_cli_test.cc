@@ -162,6 +162,29 @@ TEST_F(MonteCarloCli, ShardsMergeIntoTheUnshardedRows) {
       {dir_ + "/s2/montecarlo.json", dir_ + "/s1/montecarlo.json"},
       dir_ + "/merged.json");
   EXPECT_LE(ExpectSameButTimings(full, ReadFile(dir_ + "/merged.json")), 5);
+
+  // The same through `herdbench merge`, which tells the files' kind itself.
+  const std::string s1_file = dir_ + "/s1/montecarlo.json";
+  const std::string s2_file = dir_ + "/s2/montecarlo.json";
+  Result r = RunCli("merge " + s1_file + " " + s2_file + " --out " + dir_ +
+                        "/merged-cli.json",
+                    dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(dir_ + "/merged-cli.json"),
+            ReadFile(dir_ + "/merged.json"));
+  // Refusals: a missing shard, an overlap, and --results-dir.
+  r = RunCli("merge " + s1_file + " --out " + dir_ + "/refused.json", dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("herdbench merge: error:"), std::string::npos) << r.err;
+  r = RunCli("merge " + s1_file + " " + s1_file + " " + s2_file + " --out " +
+                 dir_ + "/refused.json",
+             dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  r = RunCli("merge " + s1_file + " " + s2_file + " --results-dir " + dir_,
+             dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--out FILE"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ + "/refused.json"));
 }
 
 TEST_F(MonteCarloCli, ExplicitDesignAndOverridesAreRecorded) {

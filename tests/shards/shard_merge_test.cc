@@ -21,14 +21,14 @@ namespace {
 namespace fs = std::filesystem;
 
 // One benchmark entry as Google Benchmark 1.7.1 writes it: a NaN counter and
-// the suite's "iterations" counter repeating the fixed field's key.
+// a deterministic counter (solver_iterations).
 std::string Entry(const std::string& name, int value) {
   std::ostringstream e;
   e << "{\n      \"name\": \"" << name << "\",\n      \"run_name\": \"" << name
     << "\",\n      \"run_type\": \"iteration\",\n      \"iterations\": 1,\n"
     << "      \"real_time\": 1.5, \"cpu_time\": 1.5, \"time_unit\": \"ms\",\n"
     << "      \"k_mean\": NaN,\n      \"success\": " << value
-    << ",\n      \"iterations\": " << value * 7 << "\n    }";
+    << ",\n      \"solver_iterations\": " << value * 7 << "\n    }";
   return e.str();
 }
 
@@ -136,7 +136,7 @@ TEST_F(MergeTest, JoinsInSuiteOrderEntriesByteForByte) {
   const std::string text = ReadAll(out);
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(merged.entries[i].name, NameAt(i));
-    EXPECT_EQ(merged.entries[i].counters.at("iterations"), 7.0 * i);
+    EXPECT_EQ(merged.entries[i].counters.at("solver_iterations"), 7.0 * i);
     EXPECT_TRUE(std::isnan(merged.entries[i].counters.at("k_mean")));
     EXPECT_NE(text.find(Entry(NameAt(i), i)), std::string::npos) << i;
   }

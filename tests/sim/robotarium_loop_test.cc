@@ -1,0 +1,179 @@
+// The Robotarium emulation's closed loop on the paper's Sec. V scenarios:
+// the Robotarium's checks must stay clean after the initialisation and every
+// applied wheel speed within its limit, with either design.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "sim/experiment.h"
+#include "sim/robotarium_simulator.h"
+#include "sim/run_outputs.h"
+#include "sim/scenario_file.h"
+#include "tests/support/test_paths.h"
+
+namespace herdbench {
+namespace {
+
+Scenario Load(const std::string& name,
+              const std::vector<ScenarioOverride>& overrides = {}) {
+  return LoadScenario(
+      testing::SourcePath("scenarios/robotarium/" + name + ".yaml"), overrides);
+}
+
+// Every robot within |x| <= wx, |y| <= wy at every sample (counted per
+// failing coordinate so a failure prints once).
+void ExpectInside(const Trajectory& tr, double wx, double wy) {
+  int outside = 0;
+  double worst = 0.0;
+  for (int k = 0; k <= tr.steps; ++k) {
+    for (const Eigen::MatrixXd* block : {&tr.evaders, &tr.herders}) {
+      for (Eigen::Index a = 0; a < block->rows(); a += 2) {
+        const double ex = std::abs((*block)(a, k)) - wx,
+                     ey = std::abs((*block)(a + 1, k)) - wy;
+        if (ex > 1e-9 || ey > 1e-9) ++outside;
+        worst = std::max({worst, ex, ey});
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0) << "largest excess " << worst << " m";
+}
+
+void ExpectCleanRun(const Scenario& s) {
+  const ExperimentResult r = RunExperiment(s);
+  ASSERT_TRUE(r.robot.used);
+  EXPECT_FALSE(r.metrics.non_finite_state);
+  EXPECT_TRUE(r.robot.initialisation_reached);
+  EXPECT_GT(r.robot.initialisation_time_s, 0.0);
+  EXPECT_EQ(r.robot.checks.outside_arena, 0);
+  EXPECT_EQ(r.robot.checks.too_close, 0);
+  EXPECT_EQ(r.robot.barrier_failures, 0);
+  EXPECT_GT(r.robot.min_pair_distance, 0.11);
+  EXPECT_LE(r.robot.max_applied_wheel_speed,
+            s.robot.max_wheel_speed * (1.0 + 1e-12));
+  EXPECT_GT(r.robot.max_applied_wheel_speed, 0.0);
+  ExpectInside(r.trajectory, s.arena.half_width, s.arena.half_height);
+}
+
+class RobotariumScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RobotariumScenario, ExplicitDesignKeepsTheChecksClean) {
+  ExpectCleanRun(Load(GetParam()));
+}
+
+TEST_P(RobotariumScenario, ImplicitLmAdaptiveKeepsTheChecksClean) {
+  ExpectCleanRun(Load(GetParam(), {{"controller.design", "implicit"},
+                                   {"solver.name", "lm-adaptive"}}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sec5, RobotariumScenario,
+                         ::testing::Values("fig5a", "fig5b", "fig5c", "fig5d",
+                                           "fig6-time-varying"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             c = std::isalnum(static_cast<unsigned char>(c))
+                                     ? c
+                                     : '_';
+                           return name;
+                         });
+
+TEST(RobotariumLoop, WithoutTheCertificateRobotsCanCollideAndTheCheckCountsIt) {
+  // Two evaders placed 0.12 m apart and herders pushing them together: with
+  // the certificates off, the too_close check must see it.
+  const Scenario s =
+      Load("fig5a",
+           {{"duration", "20"},
+            {"barrier.enabled", "false"},
+            {"robot.initialise", "false"},
+            {"evaders.0.position", "[0.05, 0.0]"},
+            {"evaders.2.position", "[-0.05, 0.0]"},
+            {"reference.targets", "[[-0.1, 0.0], [-0.2, -0.3], [0.1, 0.0]]"}});
+  const ExperimentResult r = RunExperiment(s);
+  EXPECT_GT(r.robot.checks.too_close, 0);
+  EXPECT_EQ(r.robot.barrier_active_samples, 0);
+}
+
+TEST(RobotariumLoop, PointRobotsInTheArenaStayInsideTheClippingBox) {
+  // The paper's Table I herd is larger than the arena: with point robots and
+  // the arena on, clipping holds every robot inside +-1.5 x +-0.9 although
+  // the controller asks for more.
+  Scenario s = Load("fig5a", {{"duration", "30"},
+                              {"robot.model", "single-integrator"},
+                              {"barrier.certificate", "single-integrator"}});
+  const ExperimentResult r = RunExperiment(s);
+  ExpectInside(r.trajectory, s.arena.margin_x, s.arena.margin_y);
+  EXPECT_EQ(r.robot.checks.outside_arena, 0);
+  EXPECT_EQ(r.robot.checks.wheel_limit, 0);
+  EXPECT_DOUBLE_EQ(r.robot.initialisation_time_s,
+                   0.0);  // points start in place
+  EXPECT_DOUBLE_EQ(r.robot.max_applied_wheel_speed, 0.0);
+}
+
+TEST(RobotariumLoop, OutputsCarryHeadingsCommandsAndTheChecks) {
+  const Scenario s = Load("fig5a", {{"duration", "2"}});
+  Experiment e = Experiment::Build(s);
+  const std::string dir = testing::MakeTempDir("robotarium-outputs") + "/run";
+  RobotRunReport robot;
+  {
+    RunOutputWriter writer(dir, s.num_evaders(), s.num_herders(),
+                           s.robot.unicycle());
+    const RunMetrics metrics = RunExperimentStreamed(s, e, writer, &robot);
+    writer.Commit(
+        FormatSummaryJson(s, metrics, {"none", "none", "euler"}, &robot));
+  }
+  std::ifstream csv(dir + "/trajectory.csv");
+  std::string header, row, last;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  for (std::string line; std::getline(csv, line);) last = line;
+  EXPECT_NE(
+      header.find(",status,p1_th,p2_th,p3_th,h1_th,h2_th,h3_th,p1_v,p1_omega,"),
+      std::string::npos)
+      << header;
+  EXPECT_NE(header.find(",h3_v,h3_omega"), std::string::npos);
+  const auto columns = [](const std::string& line) {
+    return std::count(line.begin(), line.end(), ',') + 1;
+  };
+  EXPECT_EQ(columns(row), columns(header));
+  EXPECT_EQ(columns(last), columns(header));
+  EXPECT_NE(last.find(",end,"), std::string::npos);
+  EXPECT_NE(last.find(",nan"),
+            std::string::npos);  // no command in the final row
+  std::ifstream json(dir + "/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(json)),
+                            std::istreambuf_iterator<char>());
+  for (const char* key :
+       {"\"robotarium_checks\"", "\"outside_arena\"", "\"too_close\"",
+        "\"wheel_limit\"", "\"barrier_active_fraction\"", "\"initialisation\"",
+        "\"time_s\"", "\"robot_model\": \"unicycle\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(RobotariumLoop, StopWhenHerdedEndsTheRunInsideTheRadius) {
+  // 5c's explicit run first has every evader within 5 cm at 15.1 s.
+  const ExperimentResult r =
+      RunExperiment(Load("fig5c", {{"robot.stop_when_herded", "true"}}));
+  EXPECT_TRUE(r.metrics.success);
+  EXPECT_LE(r.metrics.final_error_max, 0.05);
+  EXPECT_GT(r.robot.stopped_at_s, 0.0);
+  EXPECT_LT(r.trajectory.steps, 4000);
+  EXPECT_NEAR(r.robot.stopped_at_s, r.trajectory.steps * 0.033, 1e-9);
+}
+
+TEST(RobotariumLoop, TheInitialisationIsReproducibleFromTheSeed) {
+  const Scenario a = Load("fig5a", {{"duration", "1"}});
+  const Scenario b = Load("fig5a", {{"duration", "1"}, {"seed", "2"}});
+  const double ta = RunExperiment(a).robot.initialisation_time_s;
+  EXPECT_EQ(ta, RunExperiment(a).robot.initialisation_time_s);
+  EXPECT_NE(ta, RunExperiment(b).robot.initialisation_time_s);
+}
+
+}  // namespace
+}  // namespace herdbench
