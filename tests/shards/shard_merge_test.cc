@@ -235,7 +235,9 @@ TEST_F(MergeTest, CommandExitCodesAndMessages) {
   std::ofstream(mc) << "{\"format\": \"herdbench-montecarlo\"}";
   r = testing::RunCommand(testing::CliPath(), {"merge", mc, "--out", out});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("Monte Carlo merge not built in this branch"),
+  // A damaged Monte Carlo file goes to the Monte Carlo merge, which names
+  // the file and the missing field; the output is not written.
+  EXPECT_NE(r.err.find(mc + ": field 'format_version' is missing"),
             std::string::npos)
       << r.err;
   r = testing::RunCommand(testing::CliPath(), {"merge", mc, a, "--out", out});
