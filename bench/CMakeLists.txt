@@ -2,10 +2,18 @@
 # and the `herdbench` command line, which runs the suite in-process.
 find_package(benchmark REQUIRED)
 
+# Test sets of root problems (herd-v1): generator, runner, JSON export.
+file(GLOB HERDBENCH_TESTSET_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/testset/*.cc)
+add_library(herdbench_testset STATIC ${HERDBENCH_TESTSET_SOURCES})
+target_link_libraries(herdbench_testset PUBLIC herdbench_sim
+                      PRIVATE nlohmann_json::nlohmann_json)
+
 file(GLOB HERDBENCH_SUITE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cc)
 add_library(herdbench_suite STATIC ${HERDBENCH_SUITE_SOURCES})
-target_link_libraries(herdbench_suite PUBLIC herdbench_sim benchmark::benchmark)
+target_link_libraries(herdbench_suite PUBLIC herdbench_sim herdbench_testset
+                      benchmark::benchmark)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _herdbench_build_type)
 target_compile_definitions(herdbench_suite PRIVATE
   HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
@@ -60,6 +68,7 @@ add_executable(herdbench
   cli_report.cc
   cli_compare.cc
   cli_baseline.cc
+  cli_testset.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
 

@@ -26,6 +26,12 @@ inline std::string Replay(const std::string& scenario,
   return "replay/" + scenario + "/" + solver + "/" + profile;
 }
 
+/// testset/<solver>/<profile>: the herd-v1 test set (docs/testset.md).
+inline std::string TestSet(const std::string& solver,
+                           const std::string& profile) {
+  return "testset/" + solver + "/" + profile;
+}
+
 /// Counter prefix of the share of solves each stopping test ended
 /// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).
 inline const char kStoppedByPrefix[] = "stopped_by:";

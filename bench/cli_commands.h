@@ -20,6 +20,7 @@ Command AddRunCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 Command AddCompareCommand(CLI::App& app);
 Command AddBaselineCommand(CLI::App& app);
+Command AddTestSetCommand(CLI::App& app);
 
 /// Lowercase, '/'-free form of a scenario name for folder names.
 std::string Slug(const std::string& name);

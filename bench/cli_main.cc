@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   auto report = herdbench::cli::AddReportCommand(app);
   auto compare = herdbench::cli::AddCompareCommand(app);
   auto baseline = herdbench::cli::AddBaselineCommand(app);
+  auto testset = herdbench::cli::AddTestSetCommand(app);
   // CLI11 would report an unknown command as "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("report")) return report();
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("baseline")) return baseline();
+    if (app.got_subcommand("testset")) return testset();
   } catch (const herdbench::ScenarioError& e) {
     PrintError("error", e.what());
     return 2;

@@ -49,6 +49,11 @@ if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
 endif()
+herdbench_add_test_folder(testset herdbench_tools nlohmann_json::nlohmann_json)
+if(TARGET herdbench_testset_tests)
+  # The CLI and family tests run the real commands.
+  add_dependencies(herdbench_testset_tests herdbench herdbench-bench)
+endif()
 # The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
 herdbench_add_test_folder(fuzz herdbench_tools)
 if(TARGET herdbench_fuzz_tests)

@@ -41,6 +41,9 @@ Outputs, written into OUT_DIR (created if needed), each one PNG of at most about
   fig4-time-varying.png      fig4-time-varying, both designs (paper Fig. 4)
   scaling.png                solve time against system size 2m, per solver
   performance-profile.png    Dolan-More performance profile, per solver
+  testset-profile.png        the same over the herd-v1 test set (from
+                             testset-profile.csv, same columns as
+                             profile.csv; skipped when it has no rows)
 
 The path of every figure written is printed on stdout, one per line. A missing
 or malformed input prints `plot_figures: error: <file>: <what was expected>` on
@@ -273,6 +276,17 @@ class DataDir:
 
     def profile(self):
         return self._get("profile.csv", read_profile)
+
+    def testset_profile(self):
+        """The test-set profile, or None when the run had no testset/ entries
+        (the file is then missing or has its header only)."""
+        path = os.path.join(self.root, "testset-profile.csv")
+        if not os.path.exists(path):
+            return None
+        with open(path, encoding="utf-8") as f:
+            if sum(1 for line in f if line.strip()) <= 1:
+                return None
+        return self._get("testset-profile.csv", read_profile)
 
 
 # --------------------------------------------------------------------------
@@ -678,7 +692,21 @@ def figure_scaling(data, out_dir):
 
 def figure_profile(data, out_dir):
     """Dolan-More performance profile: fraction solved within a factor of the best."""
-    curves = data.profile()
+    return draw_profile(data.profile(), out_dir, "performance-profile.png",
+                        "Performance profile (Dolan and Moré)")
+
+
+def figure_testset_profile(data, out_dir):
+    """The same profile over the herd-v1 test set (None: no testset/ entries)."""
+    curves = data.testset_profile()
+    if curves is None:
+        return None
+    return draw_profile(curves, out_dir, "testset-profile.png",
+                        "Performance profile over the herd-v1 test set")
+
+
+def draw_profile(curves, out_dir, name, title):
+    """One step curve per "<solver>/<profile>" entry of a profile CSV."""
     # Entries are "<solver>/<profile>": colour and marker by solver, solid
     # for warm-start, dashed for library-defaults.
     styles = solver_styles(list(dict.fromkeys(k.split("/")[0] for k in curves)))
@@ -708,11 +736,11 @@ def figure_profile(data, out_dir):
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel(r"performance ratio factor $\theta$ (solve time / best solve time)")
     ax.set_ylabel(r"fraction of problems solved within $\theta$")
-    ax.set_title("Performance profile (Dolan and Moré)", fontsize=12)
+    ax.set_title(title, fontsize=12)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9,
               frameon=False)
-    return save(fig, out_dir, "performance-profile.png")
+    return save(fig, out_dir, name)
 
 
 # --------------------------------------------------------------------------
@@ -765,6 +793,7 @@ def main(argv=None):
                                      args.success_radius),
         lambda: figure_scaling(data, args.out),
         lambda: figure_profile(data, args.out),
+        lambda: figure_testset_profile(data, args.out),
     ]
     reported = set()
     failed = False
@@ -778,7 +807,8 @@ def main(argv=None):
                     reported.add(str(err))
                     print(f"plot_figures: error: {err}", file=sys.stderr)
             continue
-        print(path, flush=True)
+        if path is not None:
+            print(path, flush=True)
     return 2 if failed else 0
 
 

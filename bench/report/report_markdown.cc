@@ -1,6 +1,7 @@
 #include "bench/report/report_markdown.h"
 
 #include "bench/benchmark_names.h"
+#include "bench/report/testset_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -588,7 +589,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          "). Regenerating from the same file gives this same text.\n\n";
   out += "Contents: environment · Table II for every backend and profile · closed-loop "
          "summary · replay speed · performance profile · Jacobian methods · "
-         "scaling · wrapper overhead · performance goals · figures.\n\n";
+         "scaling · test set · wrapper overhead · performance goals · figures.\n\n";
   out += Environment(index, links);
   out += TableII(index);
   out += ClosedLoopSummary(index);
@@ -596,6 +597,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
   out += Profile(index, links);
   out += Jacobians(index);
   out += Scaling(index, links);
+  out += TestSetSection(index, links);
   out += WrapperOverhead(index);
   out += Goals(index);
   out += Figures(links);

@@ -9,6 +9,7 @@
 #include "bench/gate/child_process.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
+#include "bench/report/testset_report.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
 
@@ -82,6 +83,9 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
         data + "/profile.csv",
         FormatProfileCsv(ComputePerformanceProfile(index),
                          ProfileEntries(index)));
+    WriteFileAtomically(
+        data + "/testset-profile.csv",
+        FormatProfileCsv(ComputeTestSetProfile(index), ProfileEntries(index)));
     const int rc =
         Spawn({python, script, "--data", data, "--out", out}, /*quiet=*/false,
               /*quiet_stdout=*/true);  // it lists the staging paths

@@ -46,6 +46,7 @@ int RegisterSuite(const SuiteConfig& config) {
   count += RegisterJacobianBenchmarks(config);
   count += RegisterScalingBenchmarks(config);
   count += RegisterDirectCallBenchmarks(config);
+  count += RegisterTestSetBenchmarks(config);
   return count;
 }
 

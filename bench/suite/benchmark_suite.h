@@ -25,6 +25,9 @@
 //   direct/<backend>/<scenario>, wrapped/<backend>/<scenario>
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
+//   testset/<solver>/<profile>
+//       every problem of the herd-v1 test set once per pass, cold from its
+//       warm start, with the comparison's tolerances; manual time.
 //
 // <scenario> is the scenario's file stem (e.g. table1-inverse). Counters are
 // in SI units (seconds, metres); every benchmark of a family reports the same
@@ -85,6 +88,7 @@ int RegisterReplayBenchmarks(const SuiteConfig& config);
 int RegisterJacobianBenchmarks(const SuiteConfig& config);
 int RegisterScalingBenchmarks(const SuiteConfig& config);
 int RegisterDirectCallBenchmarks(const SuiteConfig& config);
+int RegisterTestSetBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,
