@@ -86,7 +86,7 @@ TEST(TestSetFamily, TinyRunReportsTheCountersAndPerProblemResults) {
   const std::string name = "testset/lm/warm-start";
   const CommandResult r =
       RunCommand(::herdbench::testing::BenchBinaryPath(),
-                 {"--quick", "--benchmark_filter=^" + name + "$",
+                 {"--quick", "--benchmark_filter=^" + name + "/",
                   "--benchmark_format=json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const results::BenchmarkResults res =
