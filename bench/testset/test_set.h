@@ -6,7 +6,7 @@
 //   size   m = n in {2, 3, 5, 10, 20, 50} and wide n = 2m for m in {2, 5, 10}
 //   model  inverse, exponential, mixed
 //   origin planted (u* chosen, f* := f(x, u*)) and snapshot (x_k, u_k of a
-//          closed loop of a random herd, u* solved to ||h|| <= 1e-10 and
+//          closed loop of a random herd, u* solved to ||h|| <= 1e-11 and
 //          verified)
 //   start  near (<= 0.1 m), mid (0.1-0.5 m), far (0.5-3 m) from u*
 // with 2 instances each. Generated from (name, seed) with PortableRandom
