@@ -16,7 +16,6 @@ target_link_libraries(herdbench_suite PUBLIC herdbench_sim herdbench_testset
                       benchmark::benchmark)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _herdbench_build_type)
 target_compile_definitions(herdbench_suite PRIVATE
-  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
   HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   HERDBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_herdbench_build_type}}"
   HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
@@ -50,7 +49,8 @@ file(GLOB HERDBENCH_TOOLS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
 add_library(herdbench_tools STATIC ${HERDBENCH_TOOLS_SOURCES})
 target_link_libraries(herdbench_tools PUBLIC herdbench_suite
                       PRIVATE nlohmann_json::nlohmann_json)
@@ -68,6 +68,7 @@ add_executable(herdbench
   cli_report.cc
   cli_compare.cc
   cli_baseline.cc
+  cli_merge.cc
   cli_testset.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
@@ -79,7 +80,6 @@ find_path(HERDBENCH_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)
 add_executable(herdbench-workload gate/workload/workload_main.cc)
 target_link_libraries(herdbench-workload PRIVATE herdbench_tools)
 target_compile_definitions(herdbench-workload PRIVATE
-  HERDBENCH_GIT_COMMIT="${HERDBENCH_GIT_COMMIT}"
   HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 if(HERDBENCH_VALGRIND_INCLUDE_DIR)
