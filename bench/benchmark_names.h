@@ -54,6 +54,11 @@ inline std::string MonteCarloExplicit(const std::string& scenario,
 
 /// The explicit design's integrators in report order.
 inline const char* const kIntegrators[] = {"euler", "rk4", "adaptive"};
+/// testset/<solver>/<profile>: the herd-v1 test set (docs/testset.md).
+inline std::string TestSet(const std::string& solver,
+                           const std::string& profile) {
+  return "testset/" + solver + "/" + profile;
+}
 
 /// Counter prefix of the share of solves each stopping test ended
 /// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).

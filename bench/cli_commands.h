@@ -22,6 +22,7 @@ Command AddCompareCommand(CLI::App& app);
 Command AddBaselineCommand(CLI::App& app);
 Command AddMergeCommand(CLI::App& app);
 Command AddMonteCarloCommand(CLI::App& app);
+Command AddTestSetCommand(CLI::App& app);
 
 /// One safe path component for folder names (out/<scenario>/...): letters,
 /// digits and -_.+ kept with their case, anything else becomes '-'; never

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   auto baseline = herdbench::cli::AddBaselineCommand(app);
   auto merge = herdbench::cli::AddMergeCommand(app);
   auto montecarlo = herdbench::cli::AddMonteCarloCommand(app);
+  auto testset = herdbench::cli::AddTestSetCommand(app);
   // CLI11 would report an unknown command as "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("baseline")) return baseline();
     if (app.got_subcommand("merge")) return merge();
     if (app.got_subcommand("montecarlo")) return montecarlo();
+    if (app.got_subcommand("testset")) return testset();
   } catch (const herdbench::ScenarioError& e) {
     PrintError("error", e.what());
     return 2;

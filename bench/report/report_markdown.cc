@@ -2,6 +2,7 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/report/floor_data.h"
+#include "bench/report/testset_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -876,7 +877,8 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          "). Regenerating from the same file gives this same text.\n\n";
   out += "Contents: environment · Table II for every backend and profile · closed-loop "
          "summary · closed-loop success rate · replay speed · performance profile · Jacobian methods · "
-         "scaling · the floor · wrapper overhead · performance goals · Robotarium emulation · figures.\n\n";
+         "scaling · the floor · test set · wrapper overhead · performance goals · Robotarium emulation · "
+         "figures.\n\n";
   out += Environment(index, links);
   out += TableII(index);
   out += ClosedLoopSummary(index);
@@ -886,6 +888,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
   out += Jacobians(index);
   out += Scaling(index, links);
   out += Floor(index);
+  out += TestSetSection(index, links);
   out += WrapperOverhead(index);
   out += Goals(index);
   out += RobotariumEmulation(index);

@@ -49,6 +49,7 @@ int RegisterSuite(const SuiteConfig& config) {
   count += RegisterFloorBenchmarks(config);
   count += RegisterMonteCarloBenchmarks(config);
   count += RegisterRobotariumBenchmarks(config);
+  count += RegisterTestSetBenchmarks(config);
   return count;
 }
 

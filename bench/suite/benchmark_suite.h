@@ -41,6 +41,9 @@
 //       N closed-loop runs from perturbed initial positions (Table II's
 //       protocol at T = 10 ms; explicit runs as the scenario file says):
 //       success rate with its Wilson interval, medians.
+//   testset/<solver>/<profile>
+//       every problem of the herd-v1 test set once per pass, cold from its
+//       warm start, with the comparison's tolerances; manual time.
 //
 // <scenario> is the scenario's file stem (e.g. table1-inverse). Counters are
 // in SI units (seconds, metres); every benchmark of a family reports the same
@@ -161,6 +164,7 @@ int RegisterFloorBenchmarks(const SuiteConfig& config);
 std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config);
 int RegisterMonteCarloBenchmarks(const SuiteConfig& config);
 int RegisterRobotariumBenchmarks(const SuiteConfig& config);
+int RegisterTestSetBenchmarks(const SuiteConfig& config);
 
 /// Adds the environment to the JSON context (commit, compiler and flags,
 /// build type, CPU model, machine slug, every backend's library version,
