@@ -765,6 +765,16 @@ std::string Goals(const ResultsIndex& index) {
                                       " %)",
               std::isnan(count) ? "not measured in this file"
                                 : verdict(count, 0.55 * kLmInstructionsBefore)});
+  // The Robotarium emulation's barrier certificate (qp/barrier/...).
+  const BenchmarkSummary& qp =
+      index.Get(bench_names::QpBarrier("active-set", 8));
+  if (qp.present) {
+    const double t = qp.ok ? qp.real_time_s : kNaN;
+    out += Row({"single-integrator barrier certificate ≤ 20 µs at N = 8 "
+                "(`active-set`, wall time per certificate)",
+                std::isnan(t) ? NotRun(qp) : Us(t) + " µs",
+                verdict(t, 20e-6)});
+  }
   out += "\nWhere a goal is missed, docs/performance.md says why (profiles).\n\n";
   return out;
 }
@@ -807,7 +817,10 @@ std::string Figures(const ReportLinks& links) {
 /// The Robotarium emulation (closed_loop/robotarium/...): per experiment and
 /// design.
 std::string RobotariumEmulation(const ResultsIndex& index) {
-  if (index.WithPrefix("closed_loop/robotarium/").empty()) return "";
+  if (index.WithPrefix("closed_loop/robotarium/").empty() &&
+      index.WithPrefix("qp/barrier/").empty()) {
+    return "";
+  }
   std::string out = "## Robotarium emulation (paper Sec. V)\n\n";
   out +=
       "The paper's real-robot experiments emulated (docs/robotarium_emulation.md): GRITSBot X "
@@ -848,6 +861,34 @@ std::string RobotariumEmulation(const ResultsIndex& index) {
                   Us(s.Get("tau_mean")), Num(s.Get("k_mean")), Int(s.Get("failures")),
                   Ms(s.real_time_s)});
     }
+  }
+  out += "\n";
+  const std::vector<std::string> qp = index.WithPrefix("qp/barrier/");
+  if (qp.empty()) return out;
+  out +=
+      "### Barrier-certificate QP\n\n"
+      "One single-integrator certificate per iteration (building the QP and "
+      "solving it: minimise ‖v − v̂‖² over the 2N stacked velocities subject "
+      "to one constraint per pair of robots) on 64 seeded clustered "
+      "configurations of N robots with velocities aimed at the cluster "
+      "centre, so that many constraints are active (docs/robotarium.md). "
+      "Time: median wall time per certificate over the repetitions.\n\n";
+  out += Header({"QP solver", "N", "constraints", "µs per certificate",
+                 "active constraints", "QP iterations", "changed", "optimal"});
+  for (const std::string& name : qp) {
+    const BenchmarkSummary& s = index.Get(name);
+    // qp/barrier/<qp-solver>/N:<n>
+    const std::string rest = name.substr(std::string("qp/barrier/").size());
+    const std::string solver = rest.substr(0, rest.find('/'));
+    const std::string n = rest.substr(rest.find("N:") + 2);
+    if (!s.ok) {
+      out += Row({"`" + solver + "`", n, "", NotRun(s), "", "", "", ""});
+      continue;
+    }
+    out += Row({"`" + solver + "`", n, Int(s.Get("constraints")),
+                Us(s.real_time_s), Num(s.Get("active")),
+                Num(s.Get("qp_iterations")), Num(s.Get("changed")),
+                Num(s.Get("success"))});
   }
   return out + "\n";
 }

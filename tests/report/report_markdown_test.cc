@@ -386,3 +386,37 @@ TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
 
 }  // namespace
 }  // namespace herdbench::report
+
+namespace herdbench::report {
+namespace {
+
+TEST(FormatReport, BarrierCertificateQpTableAndGoal) {
+  const std::string counters =
+      "\"changed\": 0.75, \"success\": 1, \"active\": 8.6, "
+      "\"qp_iterations\": 9.5, \"N\": 8, \"constraints\": 28";
+  // active-set at N = 8: 0.015 ms per certificate (the goal is 20 µs).
+  const results::BenchmarkResults results = results::ParseBenchmarkResults(
+      testing::ResultsFile(testing::Concat(
+          {testing::Repetitions("qp/barrier/active-set/N:8", 3, counters,
+                                0.015, 0.0),
+           testing::Repetitions("qp/barrier/nlopt-slsqp/N:8", 3, counters,
+                                0.060, 0.0)})),
+      "qp.json");
+  const ResultsIndex index(results);
+  ReportLinks links;
+  links.results_file = "qp.json";
+  const std::string text = FormatReport(index, links);
+  EXPECT_NE(text.find("### Barrier-certificate QP"), std::string::npos);
+  EXPECT_NE(text.find("| `active-set` | 8 | 28 | 15.0 | 8.60 | 9.50 | 0.75 | "
+                      "1.00 |"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("| `nlopt-slsqp` | 8 | 28 | 60.0 |"), std::string::npos);
+  EXPECT_NE(text.find("barrier certificate ≤ 20 µs at N = 8 (`active-set`, "
+                      "wall time per certificate) | 15.0 µs | met |"),
+            std::string::npos)
+      << text;
+}
+
+}  // namespace
+}  // namespace herdbench::report
