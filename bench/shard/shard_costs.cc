@@ -1,10 +1,10 @@
 #include "bench/shard/shard_costs.h"
+#include "bench/shard/file_names.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <regex>
 
 namespace herdbench::bench {
 namespace {
@@ -51,14 +51,12 @@ int ContextInt(const results::BenchmarkResults& r, const std::string& key) {
 }  // namespace
 
 std::string FindCostFile(const std::string& machine_dir, bool quick) {
-  static const std::regex kResultsName(
-      R"(\d{4}-\d{2}-\d{2}-[0-9A-Za-z]+(-dirty)?(-quick)?\.json)");
   std::string same, other;
   std::error_code ec;
   for (fs::directory_iterator it(machine_dir, ec), end; !ec && it != end;
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (!it->is_regular_file(ec) || !std::regex_match(name, kResultsName)) {
+    if (!it->is_regular_file(ec) || !IsResultsFileName(name)) {
       continue;
     }
     const bool is_quick = name.size() > 11 && name.compare(name.size() - 11, 11,

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -14,6 +13,7 @@
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
+#include "bench/shard/file_names.h"
 
 namespace herdbench::bench {
 namespace {
@@ -436,13 +436,10 @@ std::string DefaultMergedPath(const std::string& first_input,
                               const std::string& results_dir) {
   const results::BenchmarkResults r =
       results::LoadBenchmarkResults(first_input);
-  static const std::regex kSlug("[0-9A-Za-z][0-9A-Za-z._-]*");
-  static const std::regex kDate(R"(\d{4}-\d{2}-\d{2})");
   const std::string machine = r.Context("machine", "");
   const std::string commit = r.Context("herdbench_commit", "");
   const std::string date = r.Context("date", "").substr(0, 10);
-  if (!std::regex_match(machine, kSlug) || !std::regex_match(commit, kSlug) ||
-      !std::regex_match(date, kDate)) {
+  if (!IsSlug(machine) || !IsSlug(commit) || !IsIsoDate(date)) {
     throw MergeError(first_input +
                      ": context lacks a usable machine, herdbench_commit or "
                      "date to name the merged file; pass --out FILE");

@@ -206,9 +206,9 @@ TEST_F(MonteCarloFile, DifferentExperimentsAreRefused) {
   ExpectRefused({a, Write("runs.json", {2, 2}, 5, 12)}, {"'runs'"});
   const Scenario other = LoadScenario(
       testing::SourcePath("scenarios/paper/table1-exponential.yaml"),
-      {{"solver.name", "ceres"}});
+      {{"solver.name", "lm-adaptive"}});
   ExpectRefused({a, Write("solver.json", {2, 2}, 5, 10, &other)},
-                {"solver.json", "'settings.solver'", "\"ceres\"", "\"lm\""});
+                {"solver.json", "'settings.solver'", "\"lm-adaptive\"", "\"lm\""});
   // Same settings reached with other flags: the overrides differ.
   overrides_ = {{"T", "0.01"}, {"solver.name", "lm"}};
   ExpectRefused({a, Write("order.json", {2, 2})}, {"'overrides'"});
