@@ -72,22 +72,10 @@ void SetCounters(benchmark::State& state, const Scenario& s,
 }
 
 void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
-  Scenario scenario;
-  try {
-    scenario = LoadScenario(ResolveScenarioPath(c.scenario_path), c.overrides);
-    if (scenario.controller.design == "implicit") {
-      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
-      const std::string reason = CannotRunReason(
-          *solver, scenario.num_evaders(), scenario.num_herders());
-      if (!reason.empty()) {
-        state.SkipWithError(reason.c_str());
-        return;
-      }
-    }
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
+  const std::optional<Scenario> loaded =
+      LoadRunnableScenario(state, c.scenario_path, c.overrides);
+  if (!loaded) return;
+  const Scenario& scenario = *loaded;
   ExperimentResult result;
   for (auto _ : state) {
     // The result feeds the counters below, so the run cannot be optimised

@@ -67,22 +67,10 @@ void RunMonteCarloBenchmark(benchmark::State& state, const MonteCarloCase& c) {
     state.SkipWithError(c.skip_reason.c_str());
     return;
   }
-  Scenario scenario;
-  try {
-    scenario = LoadScenario(ResolveScenarioPath(c.scenario_path), c.overrides);
-    if (scenario.controller.design == "implicit") {
-      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
-      const std::string reason = CannotRunReason(
-          *solver, scenario.num_evaders(), scenario.num_herders());
-      if (!reason.empty()) {
-        state.SkipWithError(reason.c_str());
-        return;
-      }
-    }
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
+  const std::optional<Scenario> loaded =
+      LoadRunnableScenario(state, c.scenario_path, c.overrides);
+  if (!loaded) return;
+  const Scenario& scenario = *loaded;
   MonteCarloResult result;
   for (auto _ : state) {
     try {

@@ -9,6 +9,7 @@
 #include "models/static_reference.h"
 #include "sim/experiment.h"
 #include "sim/scenario_file.h"
+#include "solvers/solver_registry.h"
 
 namespace herdbench::bench {
 
@@ -46,6 +47,27 @@ CommonOptions PerSolveOptions(const Scenario& s, int iteration_cap) {
 
 std::string CannotRunReason(const RootSolver& solver, int m, int n) {
   return solver.CannotSolve({kDim * n, kDim * m});
+}
+
+std::optional<Scenario> LoadRunnableScenario(
+    benchmark::State& state, const std::string& path,
+    const std::vector<ScenarioOverride>& overrides) {
+  try {
+    Scenario scenario = LoadScenario(ResolveScenarioPath(path), overrides);
+    if (scenario.controller.design == "implicit") {
+      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
+      const std::string reason = CannotRunReason(
+          *solver, scenario.num_evaders(), scenario.num_herders());
+      if (!reason.empty()) {
+        state.SkipWithError(reason.c_str());
+        return std::nullopt;
+      }
+    }
+    return scenario;
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return std::nullopt;
+  }
 }
 
 RandomHerdProblem MakeRandomHerdProblem(int m, int n, std::uint32_t seed) {

@@ -5,13 +5,16 @@
 // wrapped) and seeded random herds with a known root (scaling).
 
 #include <Eigen/Core>
+#include <benchmark/benchmark.h>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "models/herding_problem.h"
 #include "sim/scenario.h"
+#include "sim/scenario_file.h"
 #include "solvers/root_solver.h"
 #include "solvers/solver_options.h"
 
@@ -47,6 +50,13 @@ CommonOptions PerSolveOptions(const Scenario& scenario, int iteration_cap);
 /// Why `solver` cannot run a herd of m evaders and n herders
 /// (RootSolver::CannotSolve for that herd's system), or "" when it can. The
 /// families report a non-empty reason with SkipWithError.
+/// The scenario at `path` (scenarios/ name or file) with `overrides`, ready
+/// to run as one benchmark: nullopt after state.SkipWithError when it does
+/// not load or its implicit solver cannot take the herd (CannotRunReason).
+std::optional<Scenario> LoadRunnableScenario(
+    benchmark::State& state, const std::string& path,
+    const std::vector<ScenarioOverride>& overrides);
+
 std::string CannotRunReason(const RootSolver& solver, int num_evaders,
                             int num_herders);
 

@@ -57,23 +57,10 @@ void SetCounters(benchmark::State& state, const Scenario& s,
 }
 
 void RunRobotarium(benchmark::State& state, const RobotariumCase& c) {
-  Scenario scenario;
-  try {
-    scenario = LoadScenario(ResolveScenarioPath("robotarium/" + c.experiment),
-                            c.overrides);
-    if (scenario.controller.design == "implicit") {
-      const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
-      const std::string reason = CannotRunReason(
-          *solver, scenario.num_evaders(), scenario.num_herders());
-      if (!reason.empty()) {
-        state.SkipWithError(reason.c_str());
-        return;
-      }
-    }
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
+  const std::optional<Scenario> loaded =
+      LoadRunnableScenario(state, "robotarium/" + c.experiment, c.overrides);
+  if (!loaded) return;
+  const Scenario& scenario = *loaded;
   ExperimentResult result;
   for (auto _ : state) result = RunExperiment(scenario);
   SetCounters(state, scenario, result);
