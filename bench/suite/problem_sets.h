@@ -4,13 +4,15 @@
 // the recorded sequence of a reference closed-loop run (replay, direct/
 // wrapped) and seeded random herds with a known root (scaling).
 
-#include <Eigen/Core>
 #include <benchmark/benchmark.h>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "models/herding_problem.h"
 #include "sim/scenario.h"

@@ -8,6 +8,14 @@
 
 namespace herdbench {
 
+bool DenseQp::IsWellFormed() const {
+  const int n = num_variables();
+  const int m = num_constraints();
+  return n > 0 && H.rows() == n && H.cols() == n && A.rows() == m &&
+         (m == 0 || A.cols() == n) && H.allFinite() && g.allFinite() &&
+         A.allFinite() && b.allFinite();
+}
+
 void DenseQp::Resize(int n, int m) {
   if (H.rows() != n || H.cols() != n) H.resize(n, n);
   if (g.size() != n) g.resize(n);

@@ -27,6 +27,9 @@ struct DenseQp {
   /// Resizes every member for n variables and m constraints (contents
   /// unspecified afterwards; no allocation when the sizes are unchanged).
   void Resize(int n, int m);
+  /// At least one variable, H n x n, A m x n, every entry finite: what
+  /// every backend checks before solving (kNumericalFailure otherwise).
+  bool IsWellFormed() const;
 };
 
 enum class QpStatus {

@@ -31,9 +31,7 @@ class DlibQpSolver final : public DenseQpSolver {
     out.active_constraints = 0;
     out.x.resize(n);
     out.lambda.setZero(m);
-    if (n == 0 || qp.H.rows() != n || qp.H.cols() != n || qp.A.rows() != m ||
-        (m > 0 && qp.A.cols() != n) || !qp.H.allFinite() || !qp.g.allFinite() ||
-        !qp.A.allFinite() || !qp.b.allFinite()) {
+    if (!qp.IsWellFormed()) {
       Fail(&out);
       return;
     }

@@ -107,9 +107,7 @@ void GoldfarbIdnaniQpSolver::Solve(const DenseQp& qp,
   out.x.resize(n);
   out.lambda.resize(m);
   out.lambda.setZero();
-  if (qp.H.rows() != n || qp.H.cols() != n || qp.A.rows() != m ||
-      (m > 0 && qp.A.cols() != n) || n == 0 || !qp.H.allFinite() ||
-      !qp.g.allFinite() || !qp.A.allFinite() || !qp.b.allFinite()) {
+  if (!qp.IsWellFormed()) {
     out.status = QpStatus::kNumericalFailure;
     out.x.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;

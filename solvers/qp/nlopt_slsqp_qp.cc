@@ -33,9 +33,7 @@ class NloptSlsqpQpSolver final : public DenseQpSolver {
     out.active_constraints = 0;
     out.lambda.resize(0);
     out.x.resize(n);
-    if (n == 0 || qp.H.rows() != n || qp.H.cols() != n || qp.A.rows() != m ||
-        (m > 0 && qp.A.cols() != n) || !qp.H.allFinite() || !qp.g.allFinite() ||
-        !qp.A.allFinite() || !qp.b.allFinite()) {
+    if (!qp.IsWellFormed()) {
       Fail(&out);
       return;
     }
