@@ -3,6 +3,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/floor_data.h"
 #include "bench/report/testset_report.h"
+#include "bench/report/markdown_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,18 +51,6 @@ std::string Ratio(double r) {
   if (std::isnan(r)) return "n/a";
   if (std::isinf(r)) return "∞";
   return Num(r) + "×";
-}
-
-std::string Row(const std::vector<std::string>& cells) {
-  std::string out = "|";
-  for (const std::string& c : cells) out += " " + c + " |";
-  return out + "\n";
-}
-
-std::string Header(const std::vector<std::string>& cells) {
-  std::string out = Row(cells) + "|";
-  for (std::size_t i = 0; i < cells.size(); ++i) out += "---|";
-  return out + "\n";
 }
 
 /// "failed: <why>" for a run that did not produce numbers.

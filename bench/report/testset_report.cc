@@ -9,6 +9,7 @@
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
+#include "bench/report/markdown_table.h"
 
 namespace herdbench::report {
 namespace {
@@ -20,18 +21,6 @@ std::string Fmt(const char* format, double v) {
   char b[48];
   std::snprintf(b, sizeof b, format, v);
   return b;
-}
-
-std::string Row(const std::vector<std::string>& cells) {
-  std::string out = "|";
-  for (const std::string& c : cells) out += " " + c + " |";
-  return out + "\n";
-}
-
-std::string Header(const std::vector<std::string>& cells) {
-  std::string out = Row(cells) + "|";
-  for (std::size_t i = 0; i < cells.size(); ++i) out += "---|";
-  return out + "\n";
 }
 
 struct Entry {
