@@ -7,6 +7,7 @@
 #include "bench/cli_commands.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_json.h"
+#include "sim/atomic_file.h"
 
 namespace herdbench::cli {
 namespace {
@@ -69,6 +70,8 @@ Command AddTestSetCommand(CLI::App& app) {
     sub->add_option("--seed", args->seed, "seed of the set (default 1)");
   }
   return [args, list, exp]() {
+    // A bad output path fails at once, not after the set is generated.
+    if (exp->parsed()) CheckOutputFile(args->file);
     const testset::TestSet set =
         testset::GenerateTestSet(testset::kHerdV1, args->seed);
     if (list->parsed()) {

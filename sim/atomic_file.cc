@@ -42,6 +42,27 @@ void PrepareOutputDirectory(const std::string& directory) {
   std::remove(probe.c_str());
 }
 
+void CheckOutputFile(const std::string& path) {
+  const fs::path file(path);
+  const fs::path folder =
+      file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    throw OutputError("cannot write '" + path + "': folder '" +
+                      folder.string() + "' does not exist");
+  }
+  if (fs::is_directory(file, ec)) {
+    throw OutputError("cannot write '" + path + "': it is a folder");
+  }
+  const std::string probe = TempName(file);
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (f == nullptr) {
+    throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  std::fclose(f);
+  std::remove(probe.c_str());
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::string temp = TempName(fs::path(path));
   std::FILE* f = std::fopen(temp.c_str(), "wb");

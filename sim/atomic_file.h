@@ -15,6 +15,12 @@ class OutputError : public std::runtime_error {
 /// creating and removing a temporary file in it. Throws OutputError.
 void PrepareOutputDirectory(const std::string& directory);
 
+/// Checks, before any expensive work, that `path` can later be written by
+/// WriteFileAtomically: its folder exists and is writable and `path` is not a
+/// folder. Writes nothing (a probe file is created and removed). Throws
+/// OutputError naming the path and the reason.
+void CheckOutputFile(const std::string& path);
+
 /// Writes `contents` to `path` atomically: a temporary file in the same
 /// folder, flushed, then renamed over `path`. On failure the temporary file
 /// is removed and an existing `path` is left untouched. Throws OutputError.

@@ -10,8 +10,17 @@ target_compile_definitions(herdbench_test_support PRIVATE
   HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>"
   HERDBENCH_BENCH_PATH="$<TARGET_FILE:herdbench-bench>")
 
-# One test binary per source folder: tests/<folder>/*_test.cc.
+# One test binary per source folder: tests/<folder>/*_test.cc, one CTest
+# test per GoogleTest test. With ONE_PROCESS (the first extra argument) the
+# folder's binary runs as a single CTest test instead, so state its tests
+# share through a function-local static (the generated test set) is built
+# once, not once per test.
 function(herdbench_add_test_folder folder)
+  set(one_process OFF)
+  if(ARGV1 STREQUAL "ONE_PROCESS")
+    set(one_process ON)
+    list(REMOVE_AT ARGN 0)
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT sources)
     return()
@@ -19,9 +28,14 @@ function(herdbench_add_test_folder folder)
   set(target herdbench_${folder}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE herdbench_test_support GTest::gtest_main ${ARGN})
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                       PROPERTIES LABELS ${folder})
+  if(one_process)
+    add_test(NAME ${folder} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${folder} PROPERTIES LABELS ${folder})
+  else()
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                         PROPERTIES LABELS ${folder})
+  endif()
 endfunction()
 
 herdbench_add_test_folder(models)
@@ -56,10 +70,13 @@ if(TARGET herdbench_shards_tests)
   # The merge tests run the real command.
   add_dependencies(herdbench_shards_tests herdbench)
 endif()
-herdbench_add_test_folder(testset herdbench_tools nlohmann_json::nlohmann_json)
-if(TARGET herdbench_testset_tests)
+# The test set's unit tests share one generated herd-v1 set (about 3 s in
+# Release, ten times that under the sanitizers): one process.
+herdbench_add_test_folder(testset ONE_PROCESS herdbench_tools nlohmann_json::nlohmann_json)
+herdbench_add_test_folder(testset_cli herdbench_tools nlohmann_json::nlohmann_json)
+if(TARGET herdbench_testset_cli_tests)
   # The CLI and family tests run the real commands.
-  add_dependencies(herdbench_testset_tests herdbench herdbench-bench)
+  add_dependencies(herdbench_testset_cli_tests herdbench herdbench-bench)
 endif()
 # The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
 herdbench_add_test_folder(fuzz herdbench_tools)

@@ -59,8 +59,10 @@ TEST(PortableRandom, FixedSequence) {
 }
 
 TEST(TestSetGenerator, SameNameAndSeedGiveIdenticalProblems) {
-  const TestSet a = GenerateTestSet(kHerdV1, 7);
-  const TestSet b = GenerateTestSet(kHerdV1, 7);
+  // A fresh generation against the cached default set (same name and seed),
+  // then another seed.
+  const TestSet a = GenerateTestSet(kHerdV1, kDefaultSeed);
+  const TestSet& b = DefaultTestSet();
   ASSERT_EQ(a.problems.size(), b.problems.size());
   for (std::size_t i = 0; i < a.problems.size(); ++i) {
     const TestProblem &p = a.problems[i], &q = b.problems[i];
@@ -71,7 +73,7 @@ TEST(TestSetGenerator, SameNameAndSeedGiveIdenticalProblems) {
     EXPECT_EQ(p.u_star, q.u_star);
   }
   EXPECT_EQ(Fingerprint(a), Fingerprint(b));
-  EXPECT_NE(Fingerprint(a), Fingerprint(DefaultTestSet()));
+  EXPECT_NE(Fingerprint(GenerateTestSet(kHerdV1, 7)), Fingerprint(b));
 }
 
 TEST(TestSetGenerator, PinnedValuesOfTheDefaultSet) {
