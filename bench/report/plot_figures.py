@@ -279,21 +279,32 @@ class DataDir:
     def trajectory(self, scenario, design):
         return self._get(f"trajectory-{scenario}-{design}.csv", read_trajectory)
 
+    def header_only(self, name):
+        """True when `name` is missing or has its header line only: the run
+        (a filtered one) had no benchmarks of that family. Such a figure is
+        left out; a file with malformed rows is still an error."""
+        path = os.path.join(self.root, name)
+        if not os.path.exists(path):
+            return True
+        with open(path, encoding="utf-8") as f:
+            return sum(1 for line in f if line.strip()) <= 1
+
     def scaling(self):
+        """The scaling points, or None when the run had no scaling/ entries."""
+        if self.header_only("scaling.csv"):
+            return None
         return self._get("scaling.csv", read_scaling)
 
     def profile(self):
+        """The Table II profile, or None when the run had no Table II entries."""
+        if self.header_only("profile.csv"):
+            return None
         return self._get("profile.csv", read_profile)
 
     def testset_profile(self):
-        """The test-set profile, or None when the run had no testset/ entries
-        (the file is then missing or has its header only)."""
-        path = os.path.join(self.root, "testset-profile.csv")
-        if not os.path.exists(path):
+        """The test-set profile, or None when the run had no testset/ entries."""
+        if self.header_only("testset-profile.csv"):
             return None
-        with open(path, encoding="utf-8") as f:
-            if sum(1 for line in f if line.strip()) <= 1:
-                return None
         return self._get("testset-profile.csv", read_profile)
 
 
@@ -655,8 +666,11 @@ def figure4_time_varying(data, out_dir, models, success_radius):
 
 
 def figure_scaling(data, out_dir):
-    """Median solve time against the system size 2m, per solver and shape."""
+    """Median solve time against the system size 2m, per solver and shape
+    (None: no scaling/ entries in the run)."""
     points = data.scaling()
+    if points is None:
+        return None
     solvers = list(dict.fromkeys(p["solver"] for p in points))
     styles = solver_styles(solvers)
     fig, ax = plt.subplots(figsize=(9.5, 5.6), layout="constrained")
@@ -699,8 +713,12 @@ def figure_scaling(data, out_dir):
 
 
 def figure_profile(data, out_dir):
-    """Dolan-More performance profile: fraction solved within a factor of the best."""
-    return draw_profile(data.profile(), out_dir, "performance-profile.png",
+    """Dolan-More performance profile: fraction solved within a factor of the
+    best (None: no Table II entries in the run)."""
+    curves = data.profile()
+    if curves is None:
+        return None
+    return draw_profile(curves, out_dir, "performance-profile.png",
                         "Performance profile (Dolan and Moré)")
 
 

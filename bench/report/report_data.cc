@@ -239,9 +239,8 @@ PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index) {
   const std::vector<std::string> entries = ProfileEntries(index);
   std::vector<std::vector<double>> cost;  // [problem][entry]
   for (const PaperTableIIRow& row : PaperTableII()) {
-    p.problems.push_back(std::string(row.scenario) + " T=" +
-                         std::to_string(row.T_ms) + " ms");
     std::vector<double> c;
+    std::vector<bool> ran;
     for (const std::string& solver : index.solvers()) {
       for (const std::string& profile : Profiles()) {
         const BenchmarkSummary& s =
@@ -249,7 +248,15 @@ PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index) {
         const double tau = s.Get("tau_mean");
         const bool solved = s.ok && s.Get("success") == 1.0 && tau > 0;
         c.push_back(solved ? tau : kInf);
+        ran.push_back(s.ok);
       }
+    }
+    // A problem of a filtered run that nothing ran on is not a problem.
+    if (std::find(ran.begin(), ran.end(), true) == ran.end()) continue;
+    p.problems.push_back(std::string(row.scenario) + " T=" +
+                         std::to_string(row.T_ms) + " ms");
+    for (std::size_t k = 0; k < entries.size() && k < ran.size(); ++k) {
+      p.not_run[entries[k]] += ran[k] ? 0 : 1;
     }
     cost.push_back(c);
   }
@@ -270,7 +277,7 @@ std::string FormatProfileCsv(const PerformanceProfile& profile,
   char line[128];
   for (const std::string& solver : solvers) {
     const auto it = profile.ratio.find(solver);
-    if (it == profile.ratio.end()) continue;
+    if (it == profile.ratio.end() || it->second.empty()) continue;
     std::vector<double> r = it->second;
     std::sort(r.begin(), r.end());
     // The step function starts at factor 1; one point per distinct ratio.
@@ -325,6 +332,11 @@ std::string FormatScalingCsv(const ResultsIndex& index) {
     }
   }
   return out;
+}
+
+bool CsvHasRows(const std::string& csv) {
+  const auto eol = csv.find('\n');
+  return eol != std::string::npos && eol + 1 < csv.size();
 }
 
 }  // namespace herdbench::report

@@ -80,6 +80,10 @@ struct PerformanceProfile {
   std::vector<std::string> problems;  ///< "table1-inverse T=10 ms", ...
   /// ratio["<solver>/<profile>"][problem] (>= 1, or +inf).
   std::map<std::string, std::vector<double>> ratio;
+  /// not_run["<solver>/<profile>"]: problems on which the entry did not run
+  /// (missing or an infrastructure error; counted as not solved). Problems
+  /// no entry ran on are left out of `problems` altogether.
+  std::map<std::string, int> not_run;
   /// Fraction of problems solved (finite ratio) with ratio <= factor.
   double Fraction(const std::string& solver, double factor) const;
 };
@@ -103,5 +107,9 @@ std::string StoppedBy(const BenchmarkSummary& run);
 std::vector<std::pair<int, int>> ScalingSizes(const ResultsIndex& index);
 /// CSV: solver,m,n,tau_median_s,success_rate (rows only for runs that ran).
 std::string FormatScalingCsv(const ResultsIndex& index);
+
+/// True when `csv` (one of the Format*Csv texts) has a data row after its
+/// header: plot_figures.py draws a figure from it, so the report links it.
+bool CsvHasRows(const std::string& csv);
 
 }  // namespace herdbench::report

@@ -400,13 +400,18 @@ std::string Replay(const ResultsIndex& index) {
 std::string Profile(const ResultsIndex& index, const ReportLinks& links) {
   const PerformanceProfile p = ComputePerformanceProfile(index);
   std::string out = "## Performance profile\n\n";
+  if (p.problems.empty()) {
+    return out + "No Table II closed-loop benchmarks in this file.\n\n";
+  }
   out +=
       "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
       " Table II problems (scenario, T), one entry per backend and settings "
-      "profile: cost = τ̄; a run that misses the success criterion counts as "
-      "not solved (ratio ∞). ρ(f) is the fraction of problems an entry "
-      "solves within f times the best entry's τ̄. Six single closed-loop "
-      "runs: a ranking of speed, not a verdict on reliability.\n\n";
+      "profile: cost = τ̄; a run that misses the success criterion, or that "
+      "was not run in this mode (counted in brackets), counts as not solved "
+      "(ratio ∞). ρ(f) is the fraction of problems an entry solves within f "
+      "times the best entry's τ̄. " + std::to_string(p.problems.size()) +
+      " single closed-loop runs per entry: a ranking of speed, not a verdict "
+      "on reliability.\n\n";
   const std::vector<double> factors = {1, 2, 4, 10, 100};
   std::vector<std::string> head = {"backend", "profile", "solved"};
   for (double f : factors) head.push_back("ρ(" + Int(f) + ")");
@@ -418,11 +423,14 @@ std::string Profile(const ResultsIndex& index, const ReportLinks& links) {
     const auto slash = entry.find('/');
     std::vector<std::string> row = {
         "`" + entry.substr(0, slash) + "`", entry.substr(slash + 1),
-        std::to_string(solved) + " / " + std::to_string(r.size())};
+        std::to_string(solved) + " / " + std::to_string(r.size()) +
+            (p.not_run.at(entry) > 0
+                 ? " (" + std::to_string(p.not_run.at(entry)) + " not run)"
+                 : "")};
     for (double f : factors) row.push_back(Num(p.Fraction(entry, f)));
     out += Row(row);
   }
-  if (links.figures) {
+  if (links.figures && CsvHasRows(FormatProfileCsv(p, ProfileEntries(index)))) {
     out += "\n![Performance profile](" + links.figures_dir +
            "/performance-profile.png)\n\n*Performance profile: fraction of "
            "the Table II problems each backend solves within a factor of the "
@@ -578,7 +586,7 @@ std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
     out += Row(row);
   }
   out += ScalingAgainstFloor(index, sizes);
-  if (links.figures) {
+  if (links.figures && CsvHasRows(FormatScalingCsv(index))) {
     out += "\n![Scaling](" + links.figures_dir +
            "/scaling.png)\n\n*Median solve time against system size 2m "
            "(log–log); solid: square herds (n = m), dashed: wide herds "

@@ -122,6 +122,27 @@ struct SuiteConfig {
       {"table1-exponential", "ipopt", "warm-start", 2, 0},       // ~50 s
       {"table1-exponential", "ipopt", "library-defaults", 2, 0},  // ~90 s
   };
+  /// Table II closed loops not run in --quick (registered, reported as not
+  /// run with the reason): one Ipopt closed loop at T = 10 ms took 9-95 s on
+  /// the reference machine (2000 solves; 94 s under library-defaults on the
+  /// Inverse herd), more than half of a quick run's wall time. The full
+  /// suite runs them all.
+  struct QuickSkippedClosedLoop {
+    const char* solver;
+    int T_ms;
+  };
+  std::vector<QuickSkippedClosedLoop> quick_skipped_closed_loops = {
+      {"ipopt", 10}};
+  /// Whether closed_loop/.../implicit/<solver>/<profile>/T:<T_ms> is left
+  /// out of this run.
+  bool SkipsClosedLoop(const std::string& solver, int T_ms) const {
+    if (!quick) return false;
+    for (const QuickSkippedClosedLoop& c : quick_skipped_closed_loops) {
+      if (solver == c.solver && T_ms == c.T_ms) return true;
+    }
+    return false;
+  }
+
   /// Runs of montecarlo/<scenario>/implicit/<solver>/<profile> (explicit
   /// runs: solver = the integrator, profile "").
   int MonteCarloRunsOf(const std::string& scenario, const std::string& solver,

@@ -32,6 +32,8 @@ namespace {
 struct ClosedLoopCase {
   std::string scenario_path;  // e.g. paper/table1-inverse
   std::vector<ScenarioOverride> overrides;
+  /// Non-empty: registered but not run in this mode (the reason).
+  std::string skip_reason;
 };
 
 void SetCounters(benchmark::State& state, const Scenario& s,
@@ -72,6 +74,10 @@ void SetCounters(benchmark::State& state, const Scenario& s,
 }
 
 void RunClosedLoop(benchmark::State& state, const ClosedLoopCase& c) {
+  if (!c.skip_reason.empty()) {
+    state.SkipWithError(c.skip_reason.c_str());
+    return;
+  }
   const std::optional<Scenario> loaded =
       LoadRunnableScenario(state, c.scenario_path, c.overrides);
   if (!loaded) return;
@@ -109,9 +115,15 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
           const int T_ms = static_cast<int>(std::lround(T * 1000));
           const std::vector<ScenarioOverride> overrides =
               ComparisonOverrides(config, solver, profile, T);
+          ClosedLoopCase c{std::string("paper/") + stem, overrides, ""};
+          if (config.SkipsClosedLoop(solver, T_ms)) {
+            c.skip_reason =
+                "not run in --quick mode: one closed loop of this backend at "
+                "this T takes tens of seconds "
+                "(SuiteConfig::quick_skipped_closed_loops)";
+          }
           count += Register(
-              bench_names::TableII(stem, solver, profile, T_ms),
-              {std::string("paper/") + stem, overrides},
+              bench_names::TableII(stem, solver, profile, T_ms), std::move(c),
               config.RepetitionsOf(solver, config.closed_loop_repetitions));
         }
       }
@@ -123,7 +135,8 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
       count += Register(name,
                         {std::string("paper/") + stem,
                          {{"controller.design", "explicit"},
-                          {"controller.integrator", integrator}}},
+                          {"controller.integrator", integrator}},
+                         ""},
                         config.closed_loop_repetitions);
     }
   }
@@ -132,12 +145,14 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
                     {"paper/fig4-time-varying",
                      {{"controller.design", "implicit"},
                       {"solver.name", "lm"},
-                      {"solver.k_max", cap}}},
+                      {"solver.k_max", cap}},
+                     ""},
                     config.closed_loop_repetitions);
   count += Register("closed_loop/fig4-time-varying/explicit/euler/T:10",
                     {"paper/fig4-time-varying",
                      {{"controller.design", "explicit"},
-                      {"controller.integrator", "euler"}}},
+                      {"controller.integrator", "euler"}},
+                     ""},
                     config.closed_loop_repetitions);
   return count;
 }

@@ -257,6 +257,26 @@ TEST(PerformanceProfile, MissingBackendIsNeverSolved) {
   EXPECT_DOUBLE_EQ(p.Fraction("ghost/warm-start", 100.0), 0.0);
 }
 
+TEST(PerformanceProfile, ProblemsNothingRanOnAreLeftOutAndNotRunIsCounted) {
+  // A filtered run: the Inverse rows only; beta did not run at T = 10 ms.
+  const std::string inv = "table1-inverse";
+  const Indexed f(ResultsFile(
+      Concat({Repetitions(TableII(inv, "alpha", 10), 1, Solved("1e-6")),
+              {ErroredRepetition(TableII(inv, "beta", 10), 0,
+                                 "not run in --quick mode")},
+              Repetitions(TableII(inv, "alpha", 100), 1, Solved("3e-6")),
+              Repetitions(TableII(inv, "beta", 100), 1, Solved("1.5e-6"))}),
+      "\"solvers\": \"alpha,beta\""));
+  const PerformanceProfile p = ComputePerformanceProfile(f.index);
+  EXPECT_EQ(p.problems, (std::vector<std::string>{"table1-inverse T=10 ms",
+                                                  "table1-inverse T=100 ms"}));
+  EXPECT_EQ(p.not_run.at("alpha/warm-start"), 0);
+  EXPECT_EQ(p.not_run.at("beta/warm-start"), 1);
+  EXPECT_EQ(p.not_run.at("beta/library-defaults"), 2);
+  EXPECT_EQ(p.ratio.at("beta/warm-start")[0], kInf);
+  EXPECT_DOUBLE_EQ(p.ratio.at("beta/warm-start")[1], 1.0);
+}
+
 TEST(FormatProfileCsv, OnePointPerDistinctFiniteRatio) {
   const Indexed f(ProfileFile());
   const std::string csv =

@@ -301,10 +301,13 @@ TEST(FormatReport, ProfileCountsSolvedProblems) {
             (std::vector<std::string>{
                 "| `lm` | warm-start | 6 / 6 | 1.00 | 1.00 | 1.00 | 1.00 | "
                 "1.00 |",
-                "| `lm` | library-defaults | 0 / 6 | 0 | 0 | 0 | 0 | 0 |"}));
+                "| `lm` | library-defaults | 0 / 6 (6 not run) | 0 | 0 | 0 | 0 "
+                "| 0 |"}));
+  // Entries missing from the file are not solved, and say they did not run.
   for (const char* solver : {"lm-adaptive", "kinsol"}) {
     for (const std::string& row : BackendRows(profile, solver)) {
-      EXPECT_TRUE(Contains(row, "| 0 / 6 | 0 | 0 | 0 | 0 | 0 |")) << row;
+      EXPECT_TRUE(Contains(row, "| 0 / 6 (6 not run) | 0 | 0 | 0 | 0 | 0 |"))
+          << row;
     }
   }
 }
@@ -416,6 +419,23 @@ TEST(FormatReport, BarrierCertificateQpTableAndGoal) {
                       "wall time per certificate) | 15.0 µs | met |"),
             std::string::npos)
       << text;
+}
+
+
+TEST(FormatReport, FilteredRunLinksOnlyTheFiguresItHasDataFor) {
+  // Only QP benchmarks: no scaling points and no Table II closed loops, so
+  // plot_figures.py draws neither figure and the report links neither.
+  const results::BenchmarkResults results = results::ParseBenchmarkResults(
+      testing::ResultsFile(testing::Repetitions(
+          "qp/barrier/active-set/N:8", 1, "\"success\": 1", 0.015, 0.0)),
+      "qp.json");
+  const ResultsIndex index(results);
+  const std::string text = FormatReport(index, Links(true));
+  EXPECT_FALSE(Contains(text, "scaling.png")) << text;
+  EXPECT_FALSE(Contains(text, "performance-profile.png")) << text;
+  EXPECT_TRUE(Contains(text, "No Table II closed-loop benchmarks in this file."));
+  // The trajectory figures come from the run's own figure runs: still linked.
+  EXPECT_TRUE(Contains(text, "](figures/fig2-trajectories.png)"));
 }
 
 }  // namespace
