@@ -4,8 +4,9 @@
 // the Robotarium arena, clustered so that constraints bind, nominal
 // velocities of 0.2 m/s aimed at the cluster's centre. One benchmark
 // iteration certifies one configuration (cycling through them): the time per
-// iteration is the time per certificate, QP set-up included. Counters (per
-// certificate): changed (share where the QP moved the command), active
+// iteration is the time per certificate, QP set-up included. Counters, from
+// one untimed pass over the kConfigurations configurations (so they are the
+// same in every run): changed (share where the QP moved the command), active
 // (mean active constraints), qp_iterations (mean backend iterations),
 // success (share solved to optimality).
 
@@ -78,25 +79,31 @@ void RunQpBarrier(benchmark::State& state, const std::string& qp_solver,
   const std::vector<BarrierConfiguration> configurations =
       MakeConfigurations(n, 7919u * static_cast<unsigned>(n));
   Eigen::VectorXd v(2 * n);
-  long count = 0, changed = 0, optimal = 0, active = 0, iterations = 0;
-  size_t next = 0;
-  for (auto _ : state) {
-    const BarrierConfiguration& c = configurations[next];
-    next = (next + 1) % configurations.size();
+  // The counters come from one pass over every configuration, outside the
+  // timing, so they do not depend on how many iterations Google Benchmark
+  // chose (the regression gate compares them exactly).
+  long changed = 0, optimal = 0, active = 0, iterations = 0;
+  for (const BarrierConfiguration& c : configurations) {
     v = c.nominal;
     const BarrierOutcome outcome = certificate->Apply(c.positions, v);
-    benchmark::DoNotOptimize(v.data());
-    ++count;
     changed += outcome.changed;
     optimal += outcome.status == QpStatus::kOptimal;
     active += outcome.active_constraints;
     iterations += outcome.iterations;
   }
-  const double per = count > 0 ? 1.0 / static_cast<double>(count) : 0.0;
-  state.counters["changed"] = static_cast<double>(changed) * per;
-  state.counters["success"] = static_cast<double>(optimal) * per;
-  state.counters["active"] = static_cast<double>(active) * per;
-  state.counters["qp_iterations"] = static_cast<double>(iterations) * per;
+  size_t next = 0;
+  for (auto _ : state) {
+    const BarrierConfiguration& c = configurations[next];
+    next = (next + 1) % configurations.size();
+    v = c.nominal;
+    benchmark::DoNotOptimize(certificate->Apply(c.positions, v).status);
+    benchmark::DoNotOptimize(v.data());
+  }
+  const double count = static_cast<double>(configurations.size());
+  state.counters["changed"] = static_cast<double>(changed) / count;
+  state.counters["success"] = static_cast<double>(optimal) / count;
+  state.counters["active"] = static_cast<double>(active) / count;
+  state.counters["qp_iterations"] = static_cast<double>(iterations) / count;
   state.counters["N"] = n;
   state.counters["constraints"] = n * (n - 1) / 2;
 }
