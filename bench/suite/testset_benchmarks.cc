@@ -117,6 +117,12 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
   state.counters["sgm_time_s"] = all.sgm_time_s;
   state.counters["sgm_time_solved_s"] = all.sgm_time_solved_s;
   state.counters["sgm_iterations"] = all.sgm_iterations;
+  // Problems whose verdict the per-solve time limit decided (first pass):
+  // the regression gate does not compare a benchmark's verdicts exactly
+  // when either side has any.
+  state.counters["time_limited"] = static_cast<double>(std::count_if(
+      results.begin(), results.end(),
+      [](const ProblemResult& r) { return r.time_limited; }));
   state.counters["passes"] = static_cast<double>(passes.size());
   state.counters["generation_time_s"] = set->generation_time_s;
   std::vector<ClassFilter> classes;

@@ -88,6 +88,7 @@ double TestSetRunner::RunPass(std::vector<ProblemResult>* results) {
     total += r.time_s;
     r.solved = report.status == SolveStatus::kConverged;
     r.iterations = report.iterations;
+    r.time_limited = report.status == SolveStatus::kTimeLimit;
   }
   return total;
 }

@@ -44,6 +44,9 @@ struct ProblemResult {
   bool solved = false;
   double time_s = 0;   ///< the solve call (median over passes in the family)
   int iterations = 0;  ///< as the backend counts them
+  /// The solve stopped on time_limit_s: its verdict depends on the machine's
+  /// speed and load, not only on the algorithm.
+  bool time_limited = false;
 };
 
 /// Backends are set up once per size (outside any timing); RunPass solves
