@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "models/evader_velocity.h"
 
@@ -35,8 +36,10 @@ namespace {
 /// every entry (operands and order) is the generic formula's:
 ///   B(c, k) = (c == k ? a : 0) + (b d_c) d_k,  dfdu = -B gain,
 ///   dfdx block = gain sum_i B_ij,  f = gain sum_i d w.
+/// kWithDfdu / kWithDfdx: whether dfdu / dfdx are wanted (non-null), so
+/// that the loop carries no unused sums and no test per pair.
 /// Returns false when f_j is not finite.
-template <bool kInverse>
+template <bool kInverse, bool kWithDfdu, bool kWithDfdx>
 bool EvaluateEvader(double inv_sigma2, double gain, const double* p,
                     const double* u, int num_herders, int rows, int j,
                     double* f, double* dfdu, double* dfdx) {
@@ -44,7 +47,7 @@ bool EvaluateEvader(double inv_sigma2, double gain, const double* p,
   double f0 = 0.0, f1 = 0.0;
   double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;  // sum_i B_ij
   const double p0 = p[0], p1 = p[1];
-  double* out = dfdu != nullptr ? dfdu + kDim * j : nullptr;
+  double* out = kWithDfdu ? dfdu + kDim * j : nullptr;
   // -B gain as B (-gain): the same value (rounding is symmetric in sign),
   // one negation per evader instead of four per pair.
   const double minus_gain = -gain;
@@ -67,11 +70,13 @@ bool EvaluateEvader(double inv_sigma2, double gain, const double* p,
     // -0.0 into +0.0.
     const double b00 = a + bd0 * d0, b01 = 0.0 + bd0 * d1;
     const double b10 = 0.0 + bd1 * d0, b11 = a + bd1 * d1;
-    s00 += b00;
-    s01 += b01;
-    s10 += b10;
-    s11 += b11;
-    if (out != nullptr) {
+    if (kWithDfdx) {
+      s00 += b00;
+      s01 += b01;
+      s10 += b10;
+      s11 += b11;
+    }
+    if (kWithDfdu) {
       // rows 2j, 2j+1 of columns 2i, 2i+1
       double* c0 = out + (2 * i) * rows;
       double* c1 = c0 + rows;
@@ -83,7 +88,7 @@ bool EvaluateEvader(double inv_sigma2, double gain, const double* p,
   }
   f[2 * j] = gain * f0;
   f[2 * j + 1] = gain * f1;
-  if (dfdx != nullptr) {
+  if (kWithDfdx) {
     double* c0 = dfdx + (2 * j) * rows + 2 * j;
     double* c1 = c0 + rows;
     c0[0] = gain * s00;
@@ -96,28 +101,50 @@ bool EvaluateEvader(double inv_sigma2, double gain, const double* p,
 
 }  // namespace
 
-bool Herd::EvaluateAnalytic(const double* x, const double* u, int num_herders,
-                            double* f, double* dfdu, double* dfdx) const {
-  const int rows = kDim * num_evaders();
-  if (dfdx != nullptr) {
+namespace {
+
+template <bool kWithDfdu, bool kWithDfdx>
+bool EvaluateHerd(const std::vector<EvaderParameters>& evaders, const double* x,
+                  const double* u, int num_herders, double* f, double* dfdu,
+                  double* dfdx) {
+  const int num_evaders = static_cast<int>(evaders.size());
+  const int rows = kDim * num_evaders;
+  if (kWithDfdx) {
     for (int k = 0; k < rows * rows; ++k) dfdx[k] = 0.0;
   }
   bool finite = true;
-  for (int j = 0; j < num_evaders(); ++j) {
-    const EvaderParameters& par = evaders_[j];
+  for (int j = 0; j < num_evaders; ++j) {
+    const EvaderParameters& par = evaders[j];
     const double* p = x + j * kDim;
     if (par.kind == EvaderModelKind::kInverse) {
-      finite &= EvaluateEvader<true>(0.0, par.gamma, p, u, num_herders, rows, j,
-                                     f, dfdu, dfdx);
+      finite &= EvaluateEvader<true, kWithDfdu, kWithDfdx>(
+          0.0, par.gamma, p, u, num_herders, rows, j, f, dfdu, dfdx);
     } else {
       // The switch at (x, u), held constant while differentiating.
       const double gain =
           IsScared(par, p, u, num_herders) ? par.alpha : par.beta * par.alpha;
-      finite &= EvaluateEvader<false>(1.0 / (par.sigma * par.sigma), gain, p, u,
-                                      num_herders, rows, j, f, dfdu, dfdx);
+      finite &= EvaluateEvader<false, kWithDfdu, kWithDfdx>(
+          1.0 / (par.sigma * par.sigma), gain, p, u, num_herders, rows, j, f,
+          dfdu, dfdx);
     }
   }
   return finite;
+}
+
+}  // namespace
+
+bool Herd::EvaluateAnalytic(const double* x, const double* u, int num_herders,
+                            double* f, double* dfdu, double* dfdx) const {
+  if (dfdu != nullptr) {
+    return dfdx != nullptr ? EvaluateHerd<true, true>(
+                                 evaders_, x, u, num_herders, f, dfdu, dfdx)
+                           : EvaluateHerd<true, false>(
+                                 evaders_, x, u, num_herders, f, dfdu, dfdx);
+  }
+  return dfdx != nullptr ? EvaluateHerd<false, true>(evaders_, x, u,
+                                                     num_herders, f, dfdu, dfdx)
+                         : EvaluateHerd<false, false>(
+                               evaders_, x, u, num_herders, f, dfdu, dfdx);
 }
 
 }  // namespace herdbench

@@ -76,9 +76,9 @@ struct FixedSquareStep {
     alignas(16) double jt[N * N];  // J^T: row r of J is column r here
     alignas(16) double a[N * N];   // lower: J^T J + lambda I, then L
     small_dense::Transpose<N>(J.data(), N, jt);
-    small_dense::SymmetricProductLower<N>(jt, N, a);
+    small_dense::SymmetricProductLowerAndVector<N>(jt, N, h.data(), a,
+                                                   delta.data());
     small_dense::AddToDiagonal<N>(lambda, a);
-    small_dense::TransposeTimesVector<N>(J.data(), N, h.data(), delta.data());
     if (!small_dense::CholeskyLower<N>(a)) return false;
     small_dense::CholeskySolveInPlace<N>(a, delta.data());
     return true;
@@ -105,6 +105,12 @@ struct FixedDualStep {
     return true;
   }
 };
+
+/// Every entry of h and J finite, any size.
+bool AnySizeFinite(const Eigen::VectorXd& h, const Eigen::MatrixXd& J) {
+  return small_dense::AllFinite(h.data(), static_cast<int>(h.size())) &&
+         small_dense::AllFinite(J.data(), static_cast<int>(J.size()));
+}
 
 }  // namespace
 
@@ -139,10 +145,11 @@ bool LmRootSolver::DynamicStep() {
   return true;
 }
 
-template <typename StepFunction>
+template <typename StepFunction, typename FiniteCheck>
 void LmRootSolver::Iterate(ResidualFunction& problem,
                            Eigen::Ref<Eigen::VectorXd> u, SolveReport& report,
-                           const StepFunction& step) {
+                           const StepFunction& step,
+                           const FiniteCheck& finite) {
   const CommonOptions& opt = common_options();
   const bool timed = opt.time_limit_s > 0;
   const auto start = std::chrono::steady_clock::now();
@@ -156,9 +163,7 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
 #ifdef HERDBENCH_TEST_SLOWDOWN_SPINS
     TestSlowdown();
 #endif
-    if (!problem.Evaluate(u.data(), h_.data(), J_.data()) ||
-        !small_dense::AllFinite(h_.data(), static_cast<int>(h_.size())) ||
-        !small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
+    if (!problem.Evaluate(u.data(), h_.data(), J_.data()) || !finite(h_, J_)) {
       report.status = SolveStatus::kEvaluationFailed;
       report.native_code = 3;
       report.native_message = "residual evaluation failed";
@@ -206,15 +211,23 @@ void LmRootSolver::DoSolve(ResidualFunction& problem,
       static_cast<int>(normal_.rows()), [&](auto size) {
         constexpr int K = decltype(size)::value;
         if (use_dual_form_) {
-          Iterate(problem, u, report, FixedDualStep<K>{lambda_, &rhs_});
+          Iterate(problem, u, report, FixedDualStep<K>{lambda_, &rhs_},
+                  AnySizeFinite);
         } else {
-          Iterate(problem, u, report, FixedSquareStep<K>{lambda_});
+          Iterate(problem, u, report, FixedSquareStep<K>{lambda_},
+                  [](const Eigen::VectorXd& h, const Eigen::MatrixXd& J) {
+                    return small_dense::AllFinite<K>(h.data()) &&
+                           small_dense::AllFinite<K * K>(J.data());
+                  });
         }
       });
   if (fixed) return;
-  Iterate(problem, u, report,
-          [this](const Eigen::MatrixXd&, const Eigen::VectorXd&,
-                 Eigen::VectorXd&) { return DynamicStep(); });
+  Iterate(
+      problem, u, report,
+      [this](const Eigen::MatrixXd&, const Eigen::VectorXd&, Eigen::VectorXd&) {
+        return DynamicStep();
+      },
+      AnySizeFinite);
 }
 
 std::unique_ptr<RootSolver> MakeLmRootSolver() {

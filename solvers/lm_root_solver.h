@@ -57,10 +57,12 @@ class LmRootSolver final : public RootSolver {
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
   /// The LM loop; `step(J, h, delta)` computes delta and returns false when
-  /// the damped normal matrix cannot be factorised.
-  template <typename StepFunction>
+  /// the damped normal matrix cannot be factorised; `finite(h, J)` is true
+  /// when every entry of h and J is finite.
+  template <typename StepFunction, typename FiniteCheck>
   void Iterate(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
-               SolveReport& report, const StepFunction& step);
+               SolveReport& report, const StepFunction& step,
+               const FiniteCheck& finite);
   /// The dynamic-size step (any size, square or wide).
   bool DynamicStep();
 

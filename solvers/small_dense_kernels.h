@@ -26,6 +26,7 @@
 // Header-only; no allocation.
 
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 namespace herdbench::small_dense {
@@ -45,21 +46,30 @@ inline Pair Broadcast(double x) {
   return Pair{x, x};
 }
 
-/// Lower triangle (and the upper halves of the diagonal 2 x 2 blocks) of
-/// A = K K^T into a, K column-major N x cols (K(i, r) at k[r * N + i]).
-/// With K = J^T this is J^T J; with K = J it is J J^T.
-template <int N>
-inline void SymmetricProductLower(const double* k, int cols, double* a) {
+namespace internal {
+
+/// SymmetricProductLower and, when kWithVector, g = K h summed in column
+/// order (ProductWithVector) inside the last column pair's pass over K,
+/// where only one accumulator pair of A is live: the loads of K are shared
+/// and g costs no loop of its own.
+template <int N, bool kWithVector>
+inline void SymmetricProduct(const double* k, int cols, const double* h,
+                             double* a, double* g) {
   static_assert(N % 2 == 0, "N must be even");
 #pragma GCC unroll 16
   for (int j = 0; j < N; j += 2) {
+    const bool with_vector = kWithVector && j == N - 2;
     // Columns j, j+1, rows j..N-1: one accumulator pair per row pair, so
     // each broadcast of K(j, r), K(j+1, r) serves the whole column.
-    Pair col0[N / 2], col1[N / 2];
+    Pair col0[N / 2], col1[N / 2], acc[N / 2];
 #pragma GCC unroll 16
     for (int p = j / 2; p < N / 2; ++p) col0[p] = col1[p] = Broadcast(0.0);
-      // The loop over r stays rolled: unrolled, GCC hoists every load of K
-      // and spills (callgrind: 1495 instead of 1276 instructions at N = 10).
+    if (with_vector) {
+#pragma GCC unroll 16
+      for (int p = 0; p < N / 2; ++p) acc[p] = Broadcast(0.0);
+    }
+    // The loop over r stays rolled: unrolled, GCC hoists every load of K
+    // and spills (callgrind: 1495 instead of 1276 instructions at N = 10).
 #pragma GCC unroll 1
     for (int r = 0; r < cols; ++r) {
       const double* kr = k + r * N;
@@ -71,13 +81,42 @@ inline void SymmetricProductLower(const double* k, int cols, double* a) {
         col0[p] += x * b0;
         col1[p] += x * b1;
       }
+      if (with_vector) {
+        const Pair hr = Broadcast(h[r]);
+#pragma GCC unroll 16
+        for (int p = 0; p < N / 2; ++p) acc[p] += LoadPair(kr + 2 * p) * hr;
+      }
     }
 #pragma GCC unroll 16
     for (int p = j / 2; p < N / 2; ++p) {
       StorePair(a + j * N + 2 * p, col0[p]);
       StorePair(a + (j + 1) * N + 2 * p, col1[p]);
     }
+    if (with_vector) {
+#pragma GCC unroll 16
+      for (int p = 0; p < N / 2; ++p) StorePair(g + 2 * p, acc[p]);
+    }
   }
+}
+
+}  // namespace internal
+
+/// Lower triangle (and the upper halves of the diagonal 2 x 2 blocks) of
+/// A = K K^T into a, K column-major N x cols (K(i, r) at k[r * N + i]).
+/// With K = J^T this is J^T J; with K = J it is J J^T.
+template <int N>
+inline void SymmetricProductLower(const double* k, int cols, double* a) {
+  internal::SymmetricProduct<N, false>(k, cols, nullptr, a, nullptr);
+}
+
+/// SymmetricProductLower(k, cols, a) and ProductWithVector(k, cols, h, g)
+/// in one pass (the same bits as the two calls): with K = J^T, the normal
+/// matrix J^T J and the gradient J^T h of one LM step.
+template <int N>
+inline void SymmetricProductLowerAndVector(const double* k, int cols,
+                                           const double* h, double* a,
+                                           double* g) {
+  internal::SymmetricProduct<N, true>(k, cols, h, a, g);
 }
 
 /// t = J^T, J column-major rows x N (leading dimension rows); t column-major
@@ -187,39 +226,93 @@ inline bool CholeskyLower(double* a) {
   return true;
 }
 
-/// b <- (L L^T)^{-1} b with L from CholeskyLower.
+/// b <- (L L^T)^{-1} b with L from CholeskyLower. The forward solve runs
+/// by columns of L on row pairs (y(k) = b(k) / L(k, k), then b(i) -=
+/// L(i, k) y(k) for the rows below): each b(i) still receives its terms in
+/// ascending k, the scalar row-by-row order. For an even k the pair of rows
+/// k, k + 1 also updates row k, whose y(k) is already taken (y has its own
+/// array).
+/// The backward solve is one dot product per row (its order, k ascending
+/// from the diagonal, does not pair).
 template <int N>
 inline void CholeskySolveInPlace(const double* l, double* b) {
+  static_assert(N % 2 == 0, "N must be even");
+  double y[N];
+  Pair rest[N / 2];
 #pragma GCC unroll 16
-  for (int i = 0; i < N; ++i) {  // L y = b
-    double sum = b[i];
+  for (int p = 0; p < N / 2; ++p) rest[p] = LoadPair(b + 2 * p);
 #pragma GCC unroll 16
-    for (int k = 0; k < i; ++k) sum -= l[k * N + i] * b[k];
-    b[i] = sum / l[i * N + i];
+  for (int k = 0; k < N; ++k) {  // L y = b
+    y[k] = rest[k / 2][k % 2] / l[k * N + k];
+    if (k + 1 == N) break;
+    const Pair yk = Broadcast(y[k]);
+#pragma GCC unroll 16
+    for (int p = (k + 1) / 2; p < N / 2; ++p) {
+      rest[p] -= LoadPair(l + k * N + 2 * p) * yk;
+    }
   }
 #pragma GCC unroll 16
   for (int i = N - 1; i >= 0; --i) {  // L^T x = y
     const double* li = l + i * N;
-    double sum = b[i];
+    double sum = y[i];
 #pragma GCC unroll 16
     for (int k = i + 1; k < N; ++k) sum -= li[k] * b[k];
     b[i] = sum / li[i];
   }
 }
 
-/// True when every v[0..n) is finite (any size). Each entry times 0.0 is
-/// +-0 when finite and NaN otherwise, summed over two lanes without an early
-/// exit: about a quarter of the instructions of Eigen's allFinite, whose
-/// all() runs one compare-and-branch per entry.
+/// True when every v[0..n) is finite (any size, any alignment), exactly.
+/// The fast path sums the entries over two lanes: a NaN or an infinity
+/// makes the sum NaN or infinite, so a finite sum proves every entry finite
+/// with one add per pair (no compare-and-branch per entry as in Eigen's
+/// allFinite; 16-byte aligned data, as Eigen's heap storage is, is added
+/// straight from memory, eight entries per loop trip). Only a non-finite
+/// sum (a bad entry, or finite entries whose sum overflows) takes the exact
+/// check, entry times 0.0 (+-0 when finite, NaN otherwise).
 inline bool AllFinite(const double* v, int n) {
-  Pair acc = Broadcast(0.0);
-  const Pair zero = Broadcast(0.0);
+  Pair acc0 = Broadcast(0.0), acc1 = Broadcast(0.0);
   int i = 0;
-  for (; i + 2 <= n; i += 2) acc += LoadPair(v + i) * zero;
-  double tail = 0.0;
-  if (i < n) tail = v[i] * 0.0;
-  const double sum = acc[0] + acc[1] + tail;
-  return sum == sum;
+  if ((reinterpret_cast<std::uintptr_t>(v) & 15) == 0) {
+    const Pair* pairs =
+        static_cast<const Pair*>(__builtin_assume_aligned(v, 16));
+    const Pair* const end = pairs + n / 8 * 4;
+    for (; pairs != end; pairs += 4) {
+      acc0 += pairs[0];
+      acc1 += pairs[1];
+      acc0 += pairs[2];
+      acc1 += pairs[3];
+    }
+    i = n / 8 * 8;
+  }
+  for (; i + 2 <= n; i += 2) acc0 += LoadPair(v + i);
+  if (i < n) acc1[0] += v[i];
+  const Pair acc = acc0 + acc1;
+  const double sum = acc[0] + acc[1];
+  if (sum - sum == 0.0) return true;
+  double zero_or_nan = 0.0;
+  for (int e = 0; e < n; ++e) zero_or_nan += v[e] * 0.0;
+  return zero_or_nan == zero_or_nan;
+}
+
+/// AllFinite(v, Count) with the loop written out for a compile-time
+/// Count (the fixed-size paths' h and J): the same result.
+template <int Count>
+inline bool AllFinite(const double* v) {
+  if ((reinterpret_cast<std::uintptr_t>(v) & 15) != 0) {
+    return AllFinite(v, Count);
+  }
+  const Pair* pairs = static_cast<const Pair*>(__builtin_assume_aligned(v, 16));
+  Pair acc0 = Broadcast(0.0), acc1 = Broadcast(0.0);
+#pragma GCC unroll 128
+  for (int p = 0; p + 1 < Count / 2; p += 2) {
+    acc0 += pairs[p];
+    acc1 += pairs[p + 1];
+  }
+  if ((Count / 2) % 2 == 1) acc0 += pairs[Count / 2 - 1];
+  if (Count % 2 == 1) acc1[0] += v[Count - 1];
+  const Pair acc = acc0 + acc1;
+  const double sum = acc[0] + acc[1];
+  return sum - sum == 0.0 || AllFinite(v, Count);
 }
 
 /// The sizes these kernels are instantiated for: 4, 6, 8, 10 and 12 (2-6

@@ -131,6 +131,13 @@ TEST(SmallDenseKernels, SumInTheOrderOfScalarLoops) {
     ASSERT_TRUE(CholeskyLower<N>(a));
     CholeskySolveInPlace<N>(a, d);
     EXPECT_EQ(std::memcmp(d, g, sizeof d), 0) << "trial " << trial;
+    // The fused product gives the same bits as the two separate calls.
+    alignas(16) double a2[N * N], d2[N];
+    SymmetricProductLowerAndVector<N>(jt, N, h.data(), a2, d2);
+    AddToDiagonal<N>(0.1, a2);
+    ASSERT_TRUE(CholeskyLower<N>(a2));
+    CholeskySolveInPlace<N>(a2, d2);
+    EXPECT_EQ(std::memcmp(d2, g, sizeof d2), 0) << "trial " << trial;
   }
 }
 
@@ -162,6 +169,12 @@ TEST(SmallDenseKernels, AllFiniteFindsEveryNonFiniteEntry) {
   }
   const double large[2] = {1e308, -1e308};  // huge but finite
   EXPECT_TRUE(AllFinite(large, 2));
+  // Finite entries whose sum overflows take the exact path.
+  const double overflow[5] = {1e308, 1e308, 1e308, 1e308, 1e308};
+  EXPECT_TRUE(AllFinite(overflow, 5));
+  const double overflow_nan[5] = {1e308, 1e308, 1e308, 1e308,
+                                  std::numeric_limits<double>::quiet_NaN()};
+  EXPECT_FALSE(AllFinite(overflow_nan, 5));
 }
 
 }  // namespace
