@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solvers/backend_factories.h"
+#include "solvers/lower_normal_product.h"
 #include "solvers/small_dense_kernels.h"
 
 namespace herdbench {
@@ -77,8 +78,8 @@ void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
   h_.resize(m);
   h_trial_.resize(m);
   J_.resize(m, n);
-  normal_.resize(k, k);
-  damped_.resize(k, k);
+  normal_.setZero(k, k);  // the dynamic path fills only the lower triangle
+  damped_.setZero(k, k);
   g_.resize(n);
   rhs_.resize(m);
   delta_.resize(n);
@@ -112,10 +113,11 @@ void LmAdaptiveRootSolver::FormNormalEquations() {
     });
     return;
   }
+  // Lower triangles only: ComputeStep's LLT reads nothing else.
   if (use_dual_form_) {
-    normal_.noalias() = J_ * J_.transpose();
+    LowerOuterProduct(J_, normal_);
   } else {
-    normal_.noalias() = J_.transpose() * J_;
+    LowerTransposeProduct(J_, normal_);
   }
   g_.noalias() = J_.transpose() * h_;
 }
@@ -146,7 +148,7 @@ bool LmAdaptiveRootSolver::ComputeStep() {
     return ok && small_dense::AllFinite(delta_.data(),
                                         static_cast<int>(delta_.size()));
   }
-  damped_ = normal_;
+  damped_.triangularView<Eigen::Lower>() = normal_;  // all the LLT reads
   damped_.diagonal().array() += lambda_;
   llt_.compute(damped_);
   if (llt_.info() != Eigen::Success) return false;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "solvers/backend_factories.h"
+#include "solvers/lower_normal_product.h"
 #include "solvers/small_dense_kernels.h"
 
 namespace herdbench {
@@ -48,7 +49,7 @@ void LmRootSolver::DoSetup(const ProblemSize& size, const CommonOptions&,
   const int k = use_dual_form_ ? m : n;
   h_.resize(m);
   J_.resize(m, n);
-  normal_.resize(k, k);
+  normal_.setZero(k, k);  // large sizes fill only the lower triangle
   rhs_.resize(k);
   delta_.resize(n);
   // Size the factorisation once (an identity factorises trivially); moving
@@ -122,7 +123,7 @@ bool LmRootSolver::DynamicStep() {
     if (small) {
       normal_.noalias() = J_.lazyProduct(J_.transpose());
     } else {
-      normal_.noalias() = J_ * J_.transpose();
+      LowerOuterProduct(J_, normal_);  // the LLT reads the lower triangle
     }
     normal_.diagonal().array() += lambda_;
     llt_.compute(normal_);
@@ -134,7 +135,7 @@ bool LmRootSolver::DynamicStep() {
     if (small) {
       normal_.noalias() = J_.transpose().lazyProduct(J_);
     } else {
-      normal_.noalias() = J_.transpose() * J_;
+      LowerTransposeProduct(J_, normal_);  // the LLT reads the lower triangle
     }
     normal_.diagonal().array() += lambda_;
     llt_.compute(normal_);

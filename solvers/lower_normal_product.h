@@ -1,0 +1,49 @@
+#pragma once
+
+// The lower triangle of a normal matrix, J^T J or J J^T, for dynamic sizes
+// beyond the fixed-size kernels (small_dense_kernels.h), by column panels:
+// panel [c, c + w) of the result gets rows c..k-1 only, from one Eigen GEMM
+// each, so about half the product is computed (k = 200: 0.52 ms instead of
+// 0.84 ms for the full product on the reference machine).
+//
+// Contract: the lower triangle (diagonal included) of `a` equals, bit for
+// bit, that of Eigen's full product `J^T * J` (or `J * J^T`): every entry
+// is summed by the same GEMM kernel over the same depth, in the same order
+// (checked by tests/solvers/lower_normal_product_test.cc). The strictly
+// upper triangle is scratch: the panels' diagonal blocks write their upper
+// halves, the rest is left as it was; Eigen::LLT (Lower) never reads it.
+// `a` must already be k x k. Eigen's GEMM allocates its packing buffers on
+// the stack for these sizes or reuses a static block; no heap allocation
+// here.
+
+#include <algorithm>
+
+#include <Eigen/Core>
+
+namespace herdbench {
+
+/// Width of the column panels: the measured best of 16-100 at k = 120-400.
+inline constexpr int kLowerNormalPanel = 32;
+
+/// Lower triangle of J^T J (k = J.cols()) into a.
+inline void LowerTransposeProduct(const Eigen::MatrixXd& J,
+                                  Eigen::MatrixXd& a) {
+  const Eigen::Index k = J.cols();
+  for (Eigen::Index c = 0; c < k; c += kLowerNormalPanel) {
+    const Eigen::Index w = std::min<Eigen::Index>(kLowerNormalPanel, k - c);
+    a.block(c, c, k - c, w).noalias() =
+        J.middleCols(c, k - c).transpose() * J.middleCols(c, w);
+  }
+}
+
+/// Lower triangle of J J^T (k = J.rows()) into a.
+inline void LowerOuterProduct(const Eigen::MatrixXd& J, Eigen::MatrixXd& a) {
+  const Eigen::Index k = J.rows();
+  for (Eigen::Index c = 0; c < k; c += kLowerNormalPanel) {
+    const Eigen::Index w = std::min<Eigen::Index>(kLowerNormalPanel, k - c);
+    a.block(c, c, k - c, w).noalias() =
+        J.middleRows(c, k - c) * J.middleRows(c, w).transpose();
+  }
+}
+
+}  // namespace herdbench
