@@ -34,6 +34,10 @@ namespace herdbench::small_dense {
 /// Two doubles in one vector register.
 typedef double Pair __attribute__((vector_size(16)));
 
+/// A Pair that may alias doubles (as the SSE intrinsics' __m128d does),
+/// for reading 16-byte aligned double arrays as pairs directly.
+typedef double AliasedPair __attribute__((vector_size(16), may_alias));
+
 inline Pair LoadPair(const double* p) {
   Pair v;
   __builtin_memcpy(&v, p, sizeof v);
@@ -273,14 +277,14 @@ inline bool AllFinite(const double* v, int n) {
   Pair acc0 = Broadcast(0.0), acc1 = Broadcast(0.0);
   int i = 0;
   if ((reinterpret_cast<std::uintptr_t>(v) & 15) == 0) {
-    const Pair* pairs =
-        static_cast<const Pair*>(__builtin_assume_aligned(v, 16));
-    const Pair* const end = pairs + n / 8 * 4;
-    for (; pairs != end; pairs += 4) {
-      acc0 += pairs[0];
-      acc1 += pairs[1];
-      acc0 += pairs[2];
-      acc1 += pairs[3];
+    const AliasedPair* p =
+        static_cast<const AliasedPair*>(__builtin_assume_aligned(v, 16));
+    const AliasedPair* const end = p + n / 8 * 4;
+    for (; p != end; p += 4) {
+      acc0 += p[0];
+      acc1 += p[1];
+      acc0 += p[2];
+      acc1 += p[3];
     }
     i = n / 8 * 8;
   }
@@ -301,15 +305,16 @@ inline bool AllFinite(const double* v) {
   if ((reinterpret_cast<std::uintptr_t>(v) & 15) != 0) {
     return AllFinite(v, Count);
   }
-  const Pair* pairs = static_cast<const Pair*>(__builtin_assume_aligned(v, 16));
+  const AliasedPair* a =
+      static_cast<const AliasedPair*>(__builtin_assume_aligned(v, 16));
   Pair acc0 = Broadcast(0.0), acc1 = Broadcast(0.0);
 #pragma GCC unroll 128
   for (int p = 0; p + 1 < Count / 2; p += 2) {
-    acc0 += pairs[p];
-    acc1 += pairs[p + 1];
+    acc0 += a[p];
+    acc1 += a[p + 1];
   }
-  if ((Count / 2) % 2 == 1) acc0 += pairs[Count / 2 - 1];
-  if (Count % 2 == 1) acc1[0] += v[Count - 1];
+  if constexpr ((Count / 2) % 2 == 1) acc0 += a[Count / 2 - 1];
+  if constexpr (Count % 2 == 1) acc1[0] += v[Count - 1];
   const Pair acc = acc0 + acc1;
   const double sum = acc[0] + acc[1];
   return sum - sum == 0.0 || AllFinite(v, Count);

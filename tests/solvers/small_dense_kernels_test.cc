@@ -177,5 +177,37 @@ TEST(SmallDenseKernels, AllFiniteFindsEveryNonFiniteEntry) {
   EXPECT_FALSE(AllFinite(overflow_nan, 5));
 }
 
+template <int Count>
+void CheckFixedCountFinite() {
+  // Aligned (Eigen's storage) and misaligned by one entry.
+  alignas(16) double storage[Count + 1];
+  for (double* v : {storage, storage + 1}) {
+    for (int e = 0; e < Count; ++e) v[e] = 0.5 + e;
+    EXPECT_TRUE(AllFinite<Count>(v)) << Count;
+    for (int at = 0; at < Count; ++at) {
+      for (double bad : {std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::quiet_NaN()}) {
+        const double keep = v[at];
+        v[at] = bad;
+        EXPECT_FALSE(AllFinite<Count>(v)) << Count << " " << at << " " << bad;
+        v[at] = keep;
+      }
+    }
+    for (int e = 0; e < Count; ++e) v[e] = 1e308;  // the sum overflows
+    EXPECT_TRUE(AllFinite<Count>(v)) << Count;
+  }
+}
+
+TEST(SmallDenseKernels, FixedCountAllFiniteAgreesAtEverySize) {
+  CheckFixedCountFinite<1>();
+  CheckFixedCountFinite<4>();
+  CheckFixedCountFinite<10>();
+  CheckFixedCountFinite<11>();
+  CheckFixedCountFinite<36>();
+  CheckFixedCountFinite<100>();
+  CheckFixedCountFinite<144>();
+}
+
 }  // namespace
 }  // namespace herdbench::small_dense
