@@ -1,10 +1,11 @@
 #pragma once
 
 // The lower triangle of a normal matrix, J^T J or J J^T, for dynamic sizes
-// beyond the fixed-size kernels (small_dense_kernels.h), by column panels:
-// panel [c, c + w) of the result gets rows c..k-1 only, from one Eigen GEMM
-// each, so about half the product is computed (k = 200: 0.52 ms instead of
-// 0.84 ms for the full product on the reference machine).
+// beyond the fixed-size kernels (small_dense_kernels.h), by panels: column
+// panel [c, c + 32) gets rows c..k-1 only, in blocks of at most 64 rows,
+// each from one Eigen GEMM, so about half the product is computed (k = 200:
+// 0.52 ms instead of 0.84 ms for the full product in a standalone probe on
+// the reference machine).
 //
 // Contract: the lower triangle (diagonal included) of `a` equals, bit for
 // bit, that of Eigen's full product `J^T * J` (or `J * J^T`): every entry
@@ -12,9 +13,10 @@
 // (checked by tests/solvers/lower_normal_product_test.cc). The strictly
 // upper triangle is scratch: the panels' diagonal blocks write their upper
 // halves, the rest is left as it was; Eigen::LLT (Lower) never reads it.
-// `a` must already be k x k. Eigen's GEMM allocates its packing buffers on
-// the stack for these sizes or reuses a static block; no heap allocation
-// here.
+// `a` must already be k x k. Allocation: none while the depth (the rows of
+// J for J^T J, its columns for J J^T) is at most 256, since each block's
+// packing buffers then fit Eigen's 128 KB stack limit (at k = 200 the full
+// product allocates twice per call).
 
 #include <algorithm>
 
@@ -24,6 +26,8 @@ namespace herdbench {
 
 /// Width of the column panels: the measured best of 16-100 at k = 120-400.
 inline constexpr int kLowerNormalPanel = 32;
+/// Rows per block of a panel (keeps Eigen's packing buffers on the stack).
+inline constexpr int kLowerNormalBlockRows = 64;
 
 /// Lower triangle of J^T J (k = J.cols()) into a.
 inline void LowerTransposeProduct(const Eigen::MatrixXd& J,
@@ -31,8 +35,12 @@ inline void LowerTransposeProduct(const Eigen::MatrixXd& J,
   const Eigen::Index k = J.cols();
   for (Eigen::Index c = 0; c < k; c += kLowerNormalPanel) {
     const Eigen::Index w = std::min<Eigen::Index>(kLowerNormalPanel, k - c);
-    a.block(c, c, k - c, w).noalias() =
-        J.middleCols(c, k - c).transpose() * J.middleCols(c, w);
+    for (Eigen::Index r = c; r < k; r += kLowerNormalBlockRows) {
+      const Eigen::Index h =
+          std::min<Eigen::Index>(kLowerNormalBlockRows, k - r);
+      a.block(r, c, h, w).noalias() =
+          J.middleCols(r, h).transpose() * J.middleCols(c, w);
+    }
   }
 }
 
@@ -41,8 +49,12 @@ inline void LowerOuterProduct(const Eigen::MatrixXd& J, Eigen::MatrixXd& a) {
   const Eigen::Index k = J.rows();
   for (Eigen::Index c = 0; c < k; c += kLowerNormalPanel) {
     const Eigen::Index w = std::min<Eigen::Index>(kLowerNormalPanel, k - c);
-    a.block(c, c, k - c, w).noalias() =
-        J.middleRows(c, k - c) * J.middleRows(c, w).transpose();
+    for (Eigen::Index r = c; r < k; r += kLowerNormalBlockRows) {
+      const Eigen::Index h =
+          std::min<Eigen::Index>(kLowerNormalBlockRows, k - r);
+      a.block(r, c, h, w).noalias() =
+          J.middleRows(r, h) * J.middleRows(c, w).transpose();
+    }
   }
 }
 
