@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "solvers/backend_factories.h"
+#include "solvers/lower_normal_product.h"
 #include "solvers/small_dense_kernels.h"
 
 namespace herdbench {
@@ -48,7 +49,7 @@ void LmRootSolver::DoSetup(const ProblemSize& size, const CommonOptions&,
   const int k = use_dual_form_ ? m : n;
   h_.resize(m);
   J_.resize(m, n);
-  normal_.resize(k, k);
+  normal_.setZero(k, k);  // large sizes fill only the lower triangle
   rhs_.resize(k);
   delta_.resize(n);
   // Size the factorisation once (an identity factorises trivially); moving
@@ -76,9 +77,9 @@ struct FixedSquareStep {
     alignas(16) double jt[N * N];  // J^T: row r of J is column r here
     alignas(16) double a[N * N];   // lower: J^T J + lambda I, then L
     small_dense::Transpose<N>(J.data(), N, jt);
-    small_dense::SymmetricProductLower<N>(jt, N, a);
+    small_dense::SymmetricProductLowerAndVector<N>(jt, N, h.data(), a,
+                                                   delta.data());
     small_dense::AddToDiagonal<N>(lambda, a);
-    small_dense::TransposeTimesVector<N>(J.data(), N, h.data(), delta.data());
     if (!small_dense::CholeskyLower<N>(a)) return false;
     small_dense::CholeskySolveInPlace<N>(a, delta.data());
     return true;
@@ -106,6 +107,12 @@ struct FixedDualStep {
   }
 };
 
+/// Every entry of h and J finite, any size.
+bool AnySizeFinite(const Eigen::VectorXd& h, const Eigen::MatrixXd& J) {
+  return small_dense::AllFinite(h.data(), static_cast<int>(h.size())) &&
+         small_dense::AllFinite(J.data(), static_cast<int>(J.size()));
+}
+
 }  // namespace
 
 bool LmRootSolver::DynamicStep() {
@@ -116,7 +123,7 @@ bool LmRootSolver::DynamicStep() {
     if (small) {
       normal_.noalias() = J_.lazyProduct(J_.transpose());
     } else {
-      normal_.noalias() = J_ * J_.transpose();
+      LowerOuterProduct(J_, normal_);  // the LLT reads the lower triangle
     }
     normal_.diagonal().array() += lambda_;
     llt_.compute(normal_);
@@ -128,7 +135,7 @@ bool LmRootSolver::DynamicStep() {
     if (small) {
       normal_.noalias() = J_.transpose().lazyProduct(J_);
     } else {
-      normal_.noalias() = J_.transpose() * J_;
+      LowerTransposeProduct(J_, normal_);  // the LLT reads the lower triangle
     }
     normal_.diagonal().array() += lambda_;
     llt_.compute(normal_);
@@ -139,10 +146,11 @@ bool LmRootSolver::DynamicStep() {
   return true;
 }
 
-template <typename StepFunction>
+template <typename StepFunction, typename FiniteCheck>
 void LmRootSolver::Iterate(ResidualFunction& problem,
                            Eigen::Ref<Eigen::VectorXd> u, SolveReport& report,
-                           const StepFunction& step) {
+                           const StepFunction& step,
+                           const FiniteCheck& finite) {
   const CommonOptions& opt = common_options();
   const bool timed = opt.time_limit_s > 0;
   const auto start = std::chrono::steady_clock::now();
@@ -156,9 +164,7 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
 #ifdef HERDBENCH_TEST_SLOWDOWN_SPINS
     TestSlowdown();
 #endif
-    if (!problem.Evaluate(u.data(), h_.data(), J_.data()) ||
-        !small_dense::AllFinite(h_.data(), static_cast<int>(h_.size())) ||
-        !small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
+    if (!problem.Evaluate(u.data(), h_.data(), J_.data()) || !finite(h_, J_)) {
       report.status = SolveStatus::kEvaluationFailed;
       report.native_code = 3;
       report.native_message = "residual evaluation failed";
@@ -206,15 +212,23 @@ void LmRootSolver::DoSolve(ResidualFunction& problem,
       static_cast<int>(normal_.rows()), [&](auto size) {
         constexpr int K = decltype(size)::value;
         if (use_dual_form_) {
-          Iterate(problem, u, report, FixedDualStep<K>{lambda_, &rhs_});
+          Iterate(problem, u, report, FixedDualStep<K>{lambda_, &rhs_},
+                  AnySizeFinite);
         } else {
-          Iterate(problem, u, report, FixedSquareStep<K>{lambda_});
+          Iterate(problem, u, report, FixedSquareStep<K>{lambda_},
+                  [](const Eigen::VectorXd& h, const Eigen::MatrixXd& J) {
+                    return small_dense::AllFinite<K>(h.data()) &&
+                           small_dense::AllFinite<K * K>(J.data());
+                  });
         }
       });
   if (fixed) return;
-  Iterate(problem, u, report,
-          [this](const Eigen::MatrixXd&, const Eigen::VectorXd&,
-                 Eigen::VectorXd&) { return DynamicStep(); });
+  Iterate(
+      problem, u, report,
+      [this](const Eigen::MatrixXd&, const Eigen::VectorXd&, Eigen::VectorXd&) {
+        return DynamicStep();
+      },
+      AnySizeFinite);
 }
 
 std::unique_ptr<RootSolver> MakeLmRootSolver() {
