@@ -9,7 +9,10 @@ option(HERDBENCH_WITH_IPOPT "Build the Ipopt backend" ON)
 option(HERDBENCH_WITH_KINSOL "Build the SUNDIALS KINSOL backend" ON)
 option(HERDBENCH_WITH_DLIB "Build the dlib QP backend and the Hungarian target assignment" ON)
 option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(HERDBENCH_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+# OFF leaves out the benchmark programs herdbench-bench and herdbench-workload
+# (and the tests that run them); the `herdbench` command, which runs the
+# suite in-process, is always built (docs/benchmarks.md).
+option(HERDBENCH_BUILD_BENCHMARKS "Build the benchmark programs herdbench-bench and herdbench-workload" ON)
 option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
 option(HERDBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # libFuzzer targets (tests/fuzz/, tools/fuzz.sh); needs clang.
@@ -114,13 +117,14 @@ add_subdirectory(solvers)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(bench)
+add_subdirectory(apps)
 
 # ---- Install: the libraries as the CMake package `herdbench` ----------------
 # find_package(herdbench CONFIG REQUIRED) gives herdbench::models,
 # herdbench::solvers, herdbench::control and herdbench::sim (docs/architecture.md).
 include(CMakePackageConfigHelpers)
 set(_herdbench_libraries herdbench_flags herdbench_models herdbench_solvers
-                         herdbench_control herdbench_sim)
+                         herdbench_control herdbench_text herdbench_sim)
 foreach(_target IN LISTS _herdbench_libraries)
   string(REPLACE "herdbench_" "" _export_name "${_target}")
   set_target_properties(${_target} PROPERTIES EXPORT_NAME ${_export_name})
@@ -149,7 +153,7 @@ endif()
 if(HERDBENCH_FUZZ)
   foreach(_target scenario results compare)
     add_executable(${_target}_fuzzer tests/fuzz/${_target}_fuzzer.cc tests/fuzz/fuzz_entries.cc)
-    target_link_libraries(${_target}_fuzzer PRIVATE herdbench_tools herdbench_flags)
+    target_link_libraries(${_target}_fuzzer PRIVATE herdbench_analysis herdbench_sim herdbench_flags)
     target_link_options(${_target}_fuzzer PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -1,6 +1,26 @@
-# The Google Benchmark suite (bench/suite/, also built as `herdbench-bench`)
-# and the `herdbench` command line, which runs the suite in-process.
+# bench/: the benchmark suite and the code that reads its results, one
+# library per concept; the programs built from them are in apps/. The layers
+# and the data flow between them are in docs/architecture.md.
 find_package(benchmark REQUIRED)
+
+# Starting helper programs and waiting for them (the gate's valgrind and
+# herdbench-bench, the report's plotting script).
+add_library(herdbench_process STATIC process/child_process.cc)
+target_link_libraries(herdbench_process PUBLIC herdbench_flags)
+
+# The JSON-only analysis: the results-file reader, the raw JSON scanner, the
+# comparison and its statistics. It needs no solver, no simulation and no
+# suite; tests/analysis/ proves it by linking against nothing else, and the
+# check below refuses any other dependency at configure time.
+file(GLOB HERDBENCH_ANALYSIS_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc)
+add_library(herdbench_analysis STATIC ${HERDBENCH_ANALYSIS_SOURCES})
+target_link_libraries(herdbench_analysis PUBLIC herdbench_flags herdbench_text
+                      PRIVATE nlohmann_json::nlohmann_json)
+include(${PROJECT_SOURCE_DIR}/cmake/herdbench_link_check.cmake)
+herdbench_check_links_only(herdbench_analysis
+  ALLOWED herdbench_flags herdbench_text nlohmann_json::nlohmann_json)
 
 # Test sets of root problems (herd-v1): generator, runner, JSON export.
 file(GLOB HERDBENCH_TESTSET_SOURCES CONFIGURE_DEPENDS
@@ -9,6 +29,9 @@ add_library(herdbench_testset STATIC ${HERDBENCH_TESTSET_SOURCES})
 target_link_libraries(herdbench_testset PUBLIC herdbench_sim
                       PRIVATE nlohmann_json::nlohmann_json)
 
+# The Google Benchmark families. The `herdbench` command runs them
+# in-process (`herdbench run`), so this library is built with or without
+# HERDBENCH_BUILD_BENCHMARKS.
 file(GLOB HERDBENCH_SUITE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cc)
 add_library(herdbench_suite STATIC ${HERDBENCH_SUITE_SOURCES})
@@ -44,51 +67,29 @@ if(HERDBENCH_WITH_KINSOL)
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 endif()
 
-# Results files, the report, the regression gate (one folder per concept).
-file(GLOB HERDBENCH_TOOLS_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
-add_library(herdbench_tools STATIC ${HERDBENCH_TOOLS_SOURCES})
-target_link_libraries(herdbench_tools PUBLIC herdbench_suite
-                      PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(herdbench_tools PRIVATE
+# REPORT.md and its figures from a results file (the figure trajectories
+# are simulated, the test-set tables read the test set).
+file(GLOB HERDBENCH_REPORT_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc)
+add_library(herdbench_report STATIC ${HERDBENCH_REPORT_SOURCES})
+target_link_libraries(herdbench_report PUBLIC herdbench_analysis herdbench_testset
+                      PRIVATE herdbench_process nlohmann_json::nlohmann_json)
+target_compile_definitions(herdbench_report PRIVATE
   HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(herdbench-bench benchmark_main.cc)
-target_link_libraries(herdbench-bench PRIVATE herdbench_suite)
+# The regression gate: the instruction workload, callgrind's output, the
+# baseline file (`herdbench baseline` runs the suite and the workload).
+file(GLOB HERDBENCH_GATE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/gate/*.cc)
+add_library(herdbench_gate STATIC ${HERDBENCH_GATE_SOURCES})
+target_link_libraries(herdbench_gate PUBLIC herdbench_analysis herdbench_suite
+                      PRIVATE herdbench_process nlohmann_json::nlohmann_json)
 
-add_executable(herdbench
-  cli_main.cc
-  cli_simulate.cc
-  cli_list.cc
-  cli_run.cc
-  cli_report.cc
-  cli_compare.cc
-  cli_baseline.cc
-  cli_merge.cc
-  cli_montecarlo.cc
-  cli_scenario_flags.cc
-  cli_testset.cc
-)
-target_link_libraries(herdbench PRIVATE herdbench_tools CLI11::CLI11)
-
-# The regression gate's instruction workload, run under callgrind by
-# `herdbench baseline` (which finds it next to itself). Without valgrind's
-# headers it still builds, with no-op measurement toggles.
-find_path(HERDBENCH_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)
-add_executable(herdbench-workload gate/workload/workload_main.cc)
-target_link_libraries(herdbench-workload PRIVATE herdbench_tools)
-target_compile_definitions(herdbench-workload PRIVATE
-  HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
-  HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-if(HERDBENCH_VALGRIND_INCLUDE_DIR)
-  target_include_directories(herdbench-workload SYSTEM PRIVATE
-                             ${HERDBENCH_VALGRIND_INCLUDE_DIR})
-  target_compile_definitions(herdbench-workload PRIVATE HERDBENCH_HAVE_CALLGRIND=1)
-else()
-  target_compile_definitions(herdbench-workload PRIVATE HERDBENCH_HAVE_CALLGRIND=0)
-endif()
-add_dependencies(herdbench herdbench-workload herdbench-bench)
+# The suite's shards: the plan, the costs, running one shard, the merge
+# (which regenerates the report).
+file(GLOB HERDBENCH_SHARD_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
+add_library(herdbench_shard STATIC ${HERDBENCH_SHARD_SOURCES})
+target_link_libraries(herdbench_shard PUBLIC herdbench_analysis
+                      PRIVATE herdbench_report benchmark::benchmark
+                              nlohmann_json::nlohmann_json)

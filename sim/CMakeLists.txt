@@ -1,3 +1,8 @@
+# Checks and cuts for user text (sim/text_safety.h), on its own so the
+# JSON-only analysis library (bench/) can use it without the simulation.
+add_library(herdbench_text STATIC text_safety.cc)
+target_link_libraries(herdbench_text PUBLIC herdbench_flags)
+
 # Closed-loop simulation, scenario files, trajectories, metrics, outputs.
 add_library(herdbench_sim
   atomic_file.cc
@@ -13,12 +18,11 @@ add_library(herdbench_sim
   run_outputs.cc
   scenario.cc
   scenario_file.cc
-  text_safety.cc
   trajectory.cc
   worker_processes.cc
   ${PROJECT_BINARY_DIR}/generated/build_info.cc
 )
-target_link_libraries(herdbench_sim PUBLIC herdbench_control
+target_link_libraries(herdbench_sim PUBLIC herdbench_control herdbench_text
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(herdbench_sim PRIVATE
   HERDBENCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -7,12 +7,37 @@ add_library(herdbench_test_support STATIC ${HERDBENCH_TEST_SUPPORT})
 target_link_libraries(herdbench_test_support PUBLIC herdbench_sim GTest::gtest)
 target_compile_definitions(herdbench_test_support PRIVATE
   HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>"
-  HERDBENCH_BENCH_PATH="$<TARGET_FILE:herdbench-bench>")
+  HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>")
+if(TARGET herdbench-bench)
+  target_compile_definitions(herdbench_test_support PRIVATE
+    HERDBENCH_BENCH_PATH="$<TARGET_FILE:herdbench-bench>")
+endif()
+
+# Tests that run the benchmark programs (herdbench-bench, or herdbench-workload
+# through `herdbench baseline`): left out with HERDBENCH_BUILD_BENCHMARKS=OFF.
+set(HERDBENCH_TESTS_OF_BENCHMARK_PROGRAMS
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_binary_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/montecarlo_suite_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/gate/baseline_cli_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/testset/testset_family_test.cc)
+
+# The JSON-only analysis library on its own: this binary links nothing else
+# (not even the test helpers, which need the simulation), so it fails to
+# link if the library comes to need a solver, the simulation or the suite.
+file(GLOB HERDBENCH_ANALYSIS_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*_test.cc)
+add_executable(herdbench_analysis_tests ${HERDBENCH_ANALYSIS_TESTS})
+target_link_libraries(herdbench_analysis_tests PRIVATE herdbench_analysis
+                      GTest::gtest_main)
+gtest_discover_tests(herdbench_analysis_tests DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS analysis)
 
 # One test binary per source folder: tests/<folder>/*_test.cc.
 function(herdbench_add_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  if(NOT HERDBENCH_BUILD_BENCHMARKS)
+    list(REMOVE_ITEM sources ${HERDBENCH_TESTS_OF_BENCHMARK_PROGRAMS})
+  endif()
   if(NOT sources)
     return()
   endif()
@@ -35,34 +60,44 @@ if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.
   add_dependencies(herdbench_cli_tests herdbench)
 endif()
-herdbench_add_test_folder(gate herdbench_tools nlohmann_json::nlohmann_json)
-herdbench_add_test_folder(compare herdbench_tools)
+herdbench_add_test_folder(gate herdbench_gate nlohmann_json::nlohmann_json)
+if(TARGET herdbench_gate_tests AND TARGET herdbench-workload)
+  # baseline_cli_test runs `herdbench baseline`, which runs the workload.
+  add_dependencies(herdbench_gate_tests herdbench)
+endif()
+herdbench_add_test_folder(process herdbench_process)
+herdbench_add_test_folder(compare herdbench_analysis)
 if(TARGET herdbench_compare_tests)
   # The exit-code tests run the real command.
   add_dependencies(herdbench_compare_tests herdbench)
 endif()
-herdbench_add_test_folder(bench herdbench_tools)
-if(TARGET herdbench_bench_tests)
+herdbench_add_test_folder(bench herdbench_suite herdbench_analysis)
+if(TARGET herdbench_bench_tests AND TARGET herdbench-bench)
   # suite_binary_test runs the real herdbench-bench.
   add_dependencies(herdbench_bench_tests herdbench-bench)
 endif()
-herdbench_add_test_folder(report herdbench_tools nlohmann_json::nlohmann_json)
+herdbench_add_test_folder(report herdbench_report herdbench_suite
+                          nlohmann_json::nlohmann_json)
 if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
 endif()
-herdbench_add_test_folder(shards herdbench_tools)
+herdbench_add_test_folder(shards herdbench_shard herdbench_suite)
 if(TARGET herdbench_shards_tests)
   # The merge tests run the real command.
   add_dependencies(herdbench_shards_tests herdbench)
 endif()
-herdbench_add_test_folder(testset herdbench_tools nlohmann_json::nlohmann_json)
+herdbench_add_test_folder(testset herdbench_report herdbench_testset
+                          nlohmann_json::nlohmann_json)
 if(TARGET herdbench_testset_tests)
   # The CLI and family tests run the real commands.
-  add_dependencies(herdbench_testset_tests herdbench herdbench-bench)
+  add_dependencies(herdbench_testset_tests herdbench)
+  if(TARGET herdbench-bench)
+    add_dependencies(herdbench_testset_tests herdbench-bench)
+  endif()
 endif()
 # The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
-herdbench_add_test_folder(fuzz herdbench_tools)
+herdbench_add_test_folder(fuzz herdbench_analysis)
 if(TARGET herdbench_fuzz_tests)
   target_sources(herdbench_fuzz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_entries.cc)
 endif()

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "bench/gate/callgrind_output.h"
-#include "bench/gate/child_process.h"
+#include "bench/process/child_process.h"
 #include "bench/gate/instruction_results.h"
 #include "bench/gate/instruction_workload.h"
 #include "bench/suite/benchmark_suite.h"
@@ -22,6 +22,12 @@
 
 namespace herdbench::gate {
 namespace {
+
+using process::ChildError;
+using process::ChildSpec;
+using process::CurrentExecutableDirectory;
+using process::FindOnPath;
+using process::RunChild;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -175,6 +181,10 @@ std::string RunSuite(const std::string& bench, const BaselineOptions& options,
   std::string text = ReadFile(out);
   try {
     const int entries = CheckResultsShape(text, kBenchProgram);
+    // Google Benchmark records argv[0], the program's path on this
+    // machine; the committed baseline names the program only.
+    text = ReplaceContextString(text, kBenchProgram, "executable",
+                                kBenchProgram);
     std::printf(
         "herdbench baseline: benchmark suite done: %d entries in %.0f s\n",
         entries, SecondsSince(start));
@@ -339,7 +349,7 @@ int Measure(const BaselineOptions& options) {
       // No suite context to extend: describe the machine and the build.
       context = {{"date", IsoDate()},
                  {"host_name", HostName()},
-                 {"executable", workload},
+                 {"executable", kWorkloadProgram},
                  {"cpu_model", bench::CpuModel()},
                  {"machine", bench::MachineSlug()},
                  {"herdbench_commit", build.herdbench_commit},

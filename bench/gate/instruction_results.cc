@@ -5,143 +5,37 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/results/raw_json_scanner.h"
+
 namespace herdbench::gate {
 namespace {
 
-// A member of a JSON object: its raw key (as written between the quotes)
-// and where its value starts and ends (one past the last character).
-struct Member {
-  std::string key;
-  std::size_t begin = 0, end = 0;
-};
+using results::JsonObjectSpan;
+using results::JsonSpan;
+using results::RawJsonError;
+using results::RawJsonScanner;
 
-// An object as scanned: its members and the position of its closing brace.
-struct ScannedObject {
-  std::vector<Member> members;
-  std::size_t close = 0;
-};
+[[noreturn]] void Fail(const std::string& source, const std::string& message) {
+  throw ResultsShapeError(source + ": not a Google Benchmark results file: " +
+                          message);
+}
 
-class Scanner {
- public:
-  Scanner(const std::string& text, const std::string& source)
-      : text_(text), source_(source) {}
-
-  std::size_t SkipSpace(std::size_t i) const {
-    while (i < text_.size() &&
-           std::isspace(static_cast<unsigned char>(text_[i]))) {
-      ++i;
-    }
-    return i;
+// The member `key` of `object`, which must be an object ('{') or an array
+// ('[') as `opener` says.
+const JsonSpan& FindContainer(const std::string& text,
+                              const JsonObjectSpan& object,
+                              const std::string& key, char opener,
+                              const std::string& source) {
+  const char* what = opener == '{' ? "an object" : "an array";
+  const results::JsonMember* member = object.Find(key);
+  if (member == nullptr) {
+    Fail(source, "no \"" + key + "\" " + (opener == '{' ? "object" : "array"));
   }
-
-  // `i` at an opening quote; returns the position after the closing one.
-  std::size_t SkipString(std::size_t i) const {
-    for (++i; i < text_.size(); ++i) {
-      if (text_[i] == '\\') {
-        ++i;
-      } else if (text_[i] == '"') {
-        return i + 1;
-      }
-    }
-    Fail("unterminated string");
+  if (text[member->value.begin] != opener) {
+    Fail(source, "\"" + key + "\" is not " + what);
   }
-
-  // `i` at the start of a value; returns the position after it. Containers
-  // are matched bracket by bracket (strings skipped); anything else (a
-  // number, true/false/null, a bare NaN token) runs up to the next
-  // delimiter.
-  std::size_t SkipValue(std::size_t i) const {
-    if (i >= text_.size()) Fail("value expected at the end of the text");
-    if (text_[i] == '"') return SkipString(i);
-    if (text_[i] == '{' || text_[i] == '[') {
-      int depth = 0;
-      for (; i < text_.size(); ++i) {
-        const char c = text_[i];
-        if (c == '"') {
-          i = SkipString(i) - 1;
-        } else if (c == '{' || c == '[') {
-          ++depth;
-        } else if (c == '}' || c == ']') {
-          if (--depth == 0) return i + 1;
-        }
-      }
-      Fail("unbalanced brackets");
-    }
-    const std::size_t start = i;
-    while (i < text_.size() && text_[i] != ',' && text_[i] != '}' &&
-           text_[i] != ']' &&
-           !std::isspace(static_cast<unsigned char>(text_[i]))) {
-      ++i;
-    }
-    if (i == start) Fail("value expected at offset " + std::to_string(i));
-    return i;
-  }
-
-  // `open` at a '{'.
-  ScannedObject ScanObject(std::size_t open) const {
-    ScannedObject object;
-    std::size_t i = SkipSpace(open + 1);
-    if (i < text_.size() && text_[i] == '}') {
-      object.close = i;
-      return object;
-    }
-    while (true) {
-      if (i >= text_.size() || text_[i] != '"') Fail("object key expected");
-      const std::size_t key_end = SkipString(i);
-      Member member;
-      member.key = text_.substr(i + 1, key_end - i - 2);
-      i = SkipSpace(key_end);
-      if (i >= text_.size() || text_[i] != ':') Fail("':' expected");
-      member.begin = SkipSpace(i + 1);
-      member.end = SkipValue(member.begin);
-      object.members.push_back(member);
-      i = SkipSpace(member.end);
-      if (i < text_.size() && text_[i] == ',') {
-        i = SkipSpace(i + 1);
-      } else if (i < text_.size() && text_[i] == '}') {
-        object.close = i;
-        return object;
-      } else {
-        Fail("',' or '}' expected");
-      }
-    }
-  }
-
-  const Member& Find(const ScannedObject& object, const std::string& key,
-                     char opener) const {
-    for (const Member& m : object.members) {
-      if (m.key == key) {
-        if (text_[m.begin] != opener) {
-          Fail(std::string("\"") + key + "\" is not " +
-               (opener == '{' ? "an object" : "an array"));
-        }
-        return m;
-      }
-    }
-    Fail("no \"" + key + "\" " + (opener == '{' ? "object" : "array"));
-  }
-
-  // Where to insert after the last element of the container member `m`,
-  // and whether it has none.
-  std::size_t InsertionPoint(const Member& m, bool& empty) const {
-    std::size_t i = m.end - 1;  // the closing bracket
-    while (i > m.begin &&
-           std::isspace(static_cast<unsigned char>(text_[i - 1]))) {
-      --i;
-    }
-    empty = i == m.begin + 1;
-    return i;
-  }
-
-  [[noreturn]] void Fail(const std::string& message) const {
-    throw ResultsShapeError(
-        source_ + ": not a Google Benchmark results file: " + message);
-  }
-
- private:
-  const std::string& text_;
-  const std::string& source_;
-};
+  return member->value;
+}
 
 std::string Quoted(const std::string& s) {
   return nlohmann::json(s).dump();
@@ -215,24 +109,30 @@ std::string AppendInstructionResults(
     const std::string& results_json, const std::string& source,
     const ContextEntries& context,
     const std::vector<InstructionCount>& counts) {
-  const Scanner scan(results_json, source);
-  const std::size_t open = scan.SkipSpace(0);
-  if (open >= results_json.size() || results_json[open] != '{') {
-    scan.Fail("the text is not a JSON object");
-  }
-  const ScannedObject top = scan.ScanObject(open);
-  const Member& ctx = scan.Find(top, "context", '{');
-  const Member& benchmarks = scan.Find(top, "benchmarks", '[');
-  const ScannedObject ctx_object = scan.ScanObject(ctx.begin);
-  for (const auto& [key, value] : context) {
-    for (const Member& m : ctx_object.members) {
-      if (m.key == key) scan.Fail("context already has \"" + key + "\"");
-    }
-  }
-
   bool ctx_empty = false, bench_empty = false;
-  const std::size_t ctx_at = scan.InsertionPoint(ctx, ctx_empty);
-  const std::size_t bench_at = scan.InsertionPoint(benchmarks, bench_empty);
+  std::size_t ctx_at = 0, bench_at = 0;
+  try {
+    const RawJsonScanner scan(results_json);
+    const std::size_t open = scan.SkipSpace(0);
+    if (open >= results_json.size() || results_json[open] != '{') {
+      Fail(source, "the text is not a JSON object");
+    }
+    const JsonObjectSpan top = scan.Object(open);
+    const JsonSpan& ctx =
+        FindContainer(results_json, top, "context", '{', source);
+    const JsonSpan& benchmarks =
+        FindContainer(results_json, top, "benchmarks", '[', source);
+    const JsonObjectSpan ctx_object = scan.Object(ctx.begin);
+    for (const auto& [key, value] : context) {
+      if (ctx_object.Find(key) != nullptr) {
+        Fail(source, "context already has \"" + key + "\"");
+      }
+    }
+    ctx_at = scan.InsertionPoint(ctx, ctx_empty);
+    bench_at = scan.InsertionPoint(benchmarks, bench_empty);
+  } catch (const RawJsonError& e) {
+    Fail(source, e.what());
+  }
   std::string ctx_text, bench_text;
   for (const auto& [key, value] : context) {
     ctx_text += (ctx_empty && ctx_text.empty() ? "\n" : ",\n");
@@ -249,6 +149,30 @@ std::string AppendInstructionResults(
   const std::size_t second_at = ctx_first ? bench_at : ctx_at;
   out.insert(second_at, ctx_first ? bench_text : ctx_text);
   out.insert(first_at, ctx_first ? ctx_text : bench_text);
+  return out;
+}
+
+std::string ReplaceContextString(const std::string& results_json,
+                                 const std::string& source,
+                                 const std::string& key,
+                                 const std::string& value) {
+  JsonSpan old;
+  try {
+    const RawJsonScanner scan(results_json);
+    const JsonObjectSpan top = scan.Object(0);
+    const JsonSpan& ctx =
+        FindContainer(results_json, top, "context", '{', source);
+    const results::JsonMember* member = scan.Object(ctx.begin).Find(key);
+    if (member == nullptr) Fail(source, "no context \"" + key + "\"");
+    old = member->value;
+  } catch (const RawJsonError& e) {
+    Fail(source, e.what());
+  }
+  if (results_json[old.begin] != '"') {
+    Fail(source, "context \"" + key + "\" is not a string");
+  }
+  std::string out = results_json;
+  out.replace(old.begin, old.end - old.begin, Quoted(value));
   return out;
 }
 

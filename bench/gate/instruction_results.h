@@ -57,6 +57,14 @@ std::string AppendInstructionResults(
     const std::string& results_json, const std::string& source,
     const ContextEntries& context, const std::vector<InstructionCount>& counts);
 
+/// `results_json` with the string value of its context's `key` replaced by
+/// `value`, the rest of the text as it was. Throws ResultsShapeError naming
+/// `source` when the context has no such key or its value is not a string.
+std::string ReplaceContextString(const std::string& results_json,
+                                 const std::string& source,
+                                 const std::string& key,
+                                 const std::string& value);
+
 /// A whole results file holding only `context` and `counts`, in the same
 /// layout.
 std::string MakeInstructionResults(const ContextEntries& context,

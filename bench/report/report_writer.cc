@@ -6,7 +6,7 @@
 #include <system_error>
 #include <vector>
 
-#include "bench/gate/child_process.h"
+#include "bench/process/child_process.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
 #include "bench/report/testset_report.h"
@@ -27,13 +27,13 @@ namespace fs = std::filesystem;
 /// exit status, -1 when it could not be started.
 int Spawn(const std::vector<std::string>& args, bool quiet,
           bool quiet_stdout = false) {
-  gate::ChildSpec spec;
+  process::ChildSpec spec;
   spec.argv = args;
   if (quiet || quiet_stdout) spec.stdout_path = "/dev/null";
   if (quiet) spec.stderr_path = "/dev/null";
   try {
-    return gate::RunChild(spec);
-  } catch (const gate::ChildError&) {
+    return process::RunChild(spec);
+  } catch (const process::ChildError&) {
     return -1;
   }
 }

@@ -12,6 +12,7 @@
 
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
+#include "bench/results/raw_json_scanner.h"
 #include "sim/atomic_file.h"
 #include "bench/shard/file_names.h"
 
@@ -20,118 +21,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// ---- A minimal scanner of JSON value boundaries -----------------------------
 // The entries are copied as written, so the merge finds where each value
-// begins and ends instead of parsing and re-printing it (Google Benchmark's
-// NaN tokens and repeated keys are not JSON a library would keep). The files
-// were validated by LoadBenchmarkResults first.
+// begins and ends (bench/results/raw_json_scanner.h) instead of parsing and
+// re-printing it. The files were validated by LoadBenchmarkResults first.
 
-struct Span {
-  std::size_t begin = 0, end = 0;  // [begin, end)
-};
+using Span = results::JsonSpan;
 
-class Scanner {
- public:
-  Scanner(const std::string& text, const std::string& file)
-      : text_(text), file_(file) {}
-
-  std::size_t SkipSpace(std::size_t i) const {
-    while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\n' ||
-                                text_[i] == '\r' || text_[i] == '\t')) {
-      ++i;
+// The top-level members of `text` by key (the first of a repeated key).
+std::map<std::string, Span> TopMembers(const std::string& text,
+                                       const std::string& path) {
+  std::map<std::string, Span> members;
+  try {
+    const results::JsonObjectSpan top = results::RawJsonScanner(text).Object(0);
+    for (const results::JsonMember& m : top.members) {
+      members.emplace(m.key, m.value);
     }
-    return i;
+  } catch (const results::RawJsonError& e) {
+    throw results::ResultsError(path, "", e.what());
   }
+  return members;
+}
 
-  /// End (one past) of the value starting at `i`.
-  std::size_t ValueEnd(std::size_t i) const {
-    if (i >= text_.size()) Fail("unexpected end of file");
-    if (text_[i] == '"') return StringEnd(i);
-    if (text_[i] != '{' && text_[i] != '[') {
-      while (i < text_.size() &&
-             std::string(",}] \t\r\n").find(text_[i]) == std::string::npos) {
-        ++i;
-      }
-      return i;
-    }
-    int depth = 0;
-    for (; i < text_.size(); ++i) {
-      const char c = text_[i];
-      if (c == '"') {
-        i = StringEnd(i) - 1;
-      } else if (c == '{' || c == '[') {
-        ++depth;
-      } else if (c == '}' || c == ']') {
-        if (--depth == 0) return i + 1;
-      }
-    }
-    Fail("unbalanced brackets");
+// The elements of the array `span` of `text`.
+std::vector<Span> Elements(const std::string& text, const Span& span,
+                           const std::string& path) {
+  try {
+    return results::RawJsonScanner(text).ArrayElements(span);
+  } catch (const results::RawJsonError& e) {
+    throw results::ResultsError(path, "", e.what());
   }
-
-  /// The members of the object at `i`: raw key -> value span.
-  std::map<std::string, Span> ObjectMembers(std::size_t i) const {
-    std::map<std::string, Span> members;
-    i = SkipSpace(i);
-    if (i >= text_.size() || text_[i] != '{') Fail("expected a JSON object");
-    i = SkipSpace(i + 1);
-    if (i < text_.size() && text_[i] == '}') return members;
-    while (true) {
-      if (i >= text_.size() || text_[i] != '"') Fail("expected a key");
-      const std::size_t key_end = StringEnd(i);
-      const std::string key = text_.substr(i + 1, key_end - i - 2);
-      i = SkipSpace(key_end);
-      if (i >= text_.size() || text_[i] != ':') Fail("expected ':'");
-      i = SkipSpace(i + 1);
-      const std::size_t end = ValueEnd(i);
-      members.emplace(key, Span{i, end});
-      i = SkipSpace(end);
-      if (i < text_.size() && text_[i] == ',') {
-        i = SkipSpace(i + 1);
-        continue;
-      }
-      if (i < text_.size() && text_[i] == '}') return members;
-      Fail("expected ',' or '}'");
-    }
-  }
-
-  /// The element spans of the array `span`.
-  std::vector<Span> ArrayElements(const Span& span) const {
-    std::vector<Span> elements;
-    std::size_t i = SkipSpace(span.begin + 1);
-    if (text_[span.begin] != '[') Fail("expected an array");
-    if (i < span.end && text_[i] == ']') return elements;
-    while (i < span.end) {
-      const std::size_t end = ValueEnd(i);
-      elements.push_back({i, end});
-      i = SkipSpace(end);
-      if (i < span.end && text_[i] == ',') {
-        i = SkipSpace(i + 1);
-        continue;
-      }
-      break;
-    }
-    return elements;
-  }
-
- private:
-  std::size_t StringEnd(std::size_t i) const {
-    for (++i; i < text_.size(); ++i) {
-      if (text_[i] == '\\') {
-        ++i;
-      } else if (text_[i] == '"') {
-        return i + 1;
-      }
-    }
-    Fail("unterminated string");
-  }
-
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw results::ResultsError(file_, "", what);
-  }
-
-  const std::string& text_;
-  const std::string& file_;
-};
+}
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -188,8 +107,7 @@ Shard LoadShard(const std::string& path) {
     }
   }
   s.text = ReadText(path);
-  const Scanner scan(s.text, path);
-  const auto top = scan.ObjectMembers(0);
+  const auto top = TopMembers(s.text, path);
   const auto benchmarks = top.find("benchmarks");
   const auto context = top.find("context");
   if (benchmarks == top.end() || context == top.end()) {
@@ -197,7 +115,7 @@ Shard LoadShard(const std::string& path) {
                                 "expected 'context' and 'benchmarks'");
   }
   s.context = context->second;
-  s.entries = scan.ArrayElements(benchmarks->second);
+  s.entries = Elements(s.text, benchmarks->second, path);
   if (s.entries.size() != s.results.entries.size()) {
     throw results::ResultsError(path, "benchmarks",
                                 "entries could not be delimited");
@@ -280,8 +198,7 @@ void CopyTrajectories(const std::string& from, const std::string& to) {
 
 ResultsKind DetectResultsKind(const std::string& path) {
   const std::string text = ReadText(path);
-  const Scanner scan(text, path);
-  const auto top = scan.ObjectMembers(0);
+  const auto top = TopMembers(text, path);
   const auto format = top.find("format");
   if (format != top.end() &&
       text.compare(format->second.begin,

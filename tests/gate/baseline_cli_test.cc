@@ -10,12 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/gate/child_process.h"
+#include "bench/process/child_process.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench::gate {
 namespace {
+
+using process::ChildSpec;
+using process::FindOnPath;
+using process::RunChild;
 
 namespace fs = std::filesystem;
 

@@ -7,7 +7,7 @@
 // folder, 3 a tool missing (valgrind, a sibling binary) or failing.
 #include <memory>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/gate/baseline.h"
 
 namespace herdbench::cli {

@@ -1,4 +1,4 @@
-#include "bench/gate/child_process.h"
+#include "bench/process/child_process.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace herdbench::gate {
+namespace herdbench::process {
 namespace {
 
 namespace fs = std::filesystem;
@@ -120,4 +120,4 @@ std::string CurrentExecutableDirectory() {
   return exe.parent_path().string();
 }
 
-}  // namespace herdbench::gate
+}  // namespace herdbench::process

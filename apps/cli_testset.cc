@@ -4,7 +4,7 @@
 #include <map>
 #include <memory>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_json.h"
 

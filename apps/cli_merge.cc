@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/shard/shard_merge.h"
 #include "sim/monte_carlo_file.h"
 #include "sim/scenario_file.h"

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/report/figure_runs.h"
-#include "bench/report/progress_reporter.h"
+#include "apps/progress_reporter.h"
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/shard/shard_costs.h"

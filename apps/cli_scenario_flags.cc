@@ -1,4 +1,4 @@
-#include "bench/cli_scenario_flags.h"
+#include "apps/cli_scenario_flags.h"
 
 namespace herdbench::cli {
 

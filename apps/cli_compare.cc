@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/compare/compare_markdown.h"
 #include "bench/compare/compare_results.h"
 #include "bench/results/benchmark_results.h"

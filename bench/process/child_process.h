@@ -1,14 +1,14 @@
 #pragma once
 
-// Starting the gate's helper programs (herdbench-bench, valgrind) and
-// waiting for them.
+// Starting helper programs and waiting for them: the gate's herdbench-bench
+// and valgrind, the report's Python plotting script.
 
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace herdbench::gate {
+namespace herdbench::process {
 
 /// A program that could not be started (not found, not executable, ...).
 class ChildError : public std::runtime_error {
@@ -41,4 +41,4 @@ std::string FindOnPath(const std::string& name);
 /// Throws ChildError when it cannot be determined.
 std::string CurrentExecutableDirectory();
 
-}  // namespace herdbench::gate
+}  // namespace herdbench::process

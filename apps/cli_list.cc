@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "models/jacobian_method.h"
 #include "sim/scenario_file.h"
 #include "sim/text_safety.h"

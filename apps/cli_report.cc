@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/report/report_writer.h"
 
 namespace herdbench::cli {

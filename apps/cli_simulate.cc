@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/cli_commands.h"
-#include "bench/cli_scenario_flags.h"
+#include "apps/cli_commands.h"
+#include "apps/cli_scenario_flags.h"
 #include "sim/atomic_file.h"
 #include "sim/experiment.h"
 #include "sim/robotarium_simulator.h"

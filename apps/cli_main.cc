@@ -5,7 +5,7 @@
 #include <new>
 #include <string>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
 #include "sim/scenario_file.h"

@@ -1,6 +1,6 @@
 // Starting helper programs: exit codes, redirection, working folder,
 // environment, and clear errors when a program cannot start.
-#include "bench/gate/child_process.h"
+#include "bench/process/child_process.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "tests/support/test_paths.h"
 
-namespace herdbench::gate {
+namespace herdbench::process {
 namespace {
 
 std::string Slurp(const std::string& path) {
@@ -71,4 +71,4 @@ TEST(ChildProcess, KnowsTheRunningExecutablesFolder) {
 }
 
 }  // namespace
-}  // namespace herdbench::gate
+}  // namespace herdbench::process

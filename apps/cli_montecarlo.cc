@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "bench/cli_commands.h"
-#include "bench/cli_scenario_flags.h"
+#include "apps/cli_commands.h"
+#include "apps/cli_scenario_flags.h"
 #include "sim/atomic_file.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"

@@ -1,4 +1,4 @@
-#include "bench/report/progress_reporter.h"
+#include "apps/progress_reporter.h"
 
 #include <algorithm>
 #include <string>

@@ -1,0 +1,49 @@
+# The programs: the `herdbench` command and, with HERDBENCH_BUILD_BENCHMARKS
+# (default ON), the benchmark programs herdbench-bench (the suite as a plain
+# Google Benchmark binary) and herdbench-workload (the gate's callgrind
+# workload). Each is a main and its command-line parsing over the libraries
+# of bench/ and sim/ (docs/architecture.md).
+
+add_executable(herdbench
+  cli_main.cc
+  cli_simulate.cc
+  cli_list.cc
+  cli_run.cc
+  cli_report.cc
+  cli_compare.cc
+  cli_baseline.cc
+  cli_merge.cc
+  cli_montecarlo.cc
+  cli_scenario_flags.cc
+  cli_testset.cc
+  progress_reporter.cc
+)
+target_link_libraries(herdbench PRIVATE herdbench_suite herdbench_report
+                      herdbench_gate herdbench_shard herdbench_analysis
+                      herdbench_testset herdbench_sim CLI11::CLI11)
+
+if(NOT HERDBENCH_BUILD_BENCHMARKS)
+  return()
+endif()
+
+add_executable(herdbench-bench benchmark_main.cc)
+target_link_libraries(herdbench-bench PRIVATE herdbench_suite)
+
+# Run under callgrind by `herdbench baseline` (which finds it next to
+# itself). Without valgrind's headers it still builds, with no-op
+# measurement toggles.
+find_path(HERDBENCH_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)
+add_executable(herdbench-workload workload_main.cc)
+target_link_libraries(herdbench-workload PRIVATE herdbench_gate herdbench_sim)
+target_compile_definitions(herdbench-workload PRIVATE
+  HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+if(HERDBENCH_VALGRIND_INCLUDE_DIR)
+  target_include_directories(herdbench-workload SYSTEM PRIVATE
+                             ${HERDBENCH_VALGRIND_INCLUDE_DIR})
+  target_compile_definitions(herdbench-workload PRIVATE HERDBENCH_HAVE_CALLGRIND=1)
+else()
+  target_compile_definitions(herdbench-workload PRIVATE HERDBENCH_HAVE_CALLGRIND=0)
+endif()
+# `herdbench baseline` starts these two programs.
+add_dependencies(herdbench herdbench-workload herdbench-bench)
