@@ -36,6 +36,11 @@ function(_herdbench_check_links_now target)
       continue()
     endif()
     foreach(dep IN LISTS deps)
+      # target_link_libraries() from another folder brackets its entries
+      # with ::@(folder) ... ::@ markers.
+      if(dep MATCHES "^::@")
+        continue()
+      endif()
       # $<LINK_ONLY:x> and $<BUILD_INTERFACE:x> name x.
       string(REGEX REPLACE "^\\$<(LINK_ONLY|BUILD_INTERFACE):(.*)>$" "\\2" dep "${dep}")
       if(NOT dep IN_LIST allowed)

@@ -79,7 +79,7 @@ TEST(RawJsonScanner, BadShapesThrowWithTheProblem) {
   };
   EXPECT_EQ(problem("[1]"), "expected a JSON object");
   EXPECT_EQ(problem("{\"a\": \"open"), "unterminated string");
-  EXPECT_EQ(problem("{\"a\": [1, 2}"), "unbalanced brackets");
+  EXPECT_EQ(problem("{\"a\": [1, [2]"), "unbalanced brackets");
   EXPECT_EQ(problem("{\"a\" 1}"), "expected ':'");
   EXPECT_EQ(problem("{a: 1}"), "expected a key");
   EXPECT_EQ(problem("{\"a\": 1 \"b\": 2}"), "expected ',' or '}'");

@@ -112,6 +112,8 @@ TEST_F(BaselineCli, WritesInstructionCountsThatRepeat) {
         std::string::npos);
     EXPECT_FALSE(
         j["context"]["instructions_workload"].get<std::string>().empty());
+    // The program's name, not its path on this machine.
+    EXPECT_EQ(j["context"]["executable"], "herdbench-workload");
   }
   EXPECT_EQ(counts[0], counts[1]);
 }

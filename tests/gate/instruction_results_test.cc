@@ -136,5 +136,27 @@ TEST(InstructionResults, ShapeCheckAcceptsNanTokensOnly) {
   EXPECT_THROW(CheckResultsShape("not json", "s"), ResultsShapeError);
 }
 
+TEST(InstructionResults, ReplaceContextStringChangesOnlyThatValue) {
+  const std::string suite = kSuite;
+  const std::string out =
+      ReplaceContextString(suite, "suite.json", "date", "today");
+  const std::string old_value = "\"2026-01-01T00:00:00+00:00\"";
+  std::string expected = suite;
+  expected.replace(expected.find(old_value), old_value.size(), "\"today\"");
+  EXPECT_EQ(out, expected);
+  EXPECT_THROW(ReplaceContextString(suite, "s", "absent", "x"),
+               ResultsShapeError);
+  EXPECT_THROW(ReplaceContextString(suite, "s", "load_avg", "x"),
+               ResultsShapeError);
+  try {
+    ReplaceContextString("{\"context\": [", "s.json", "date", "x");
+    ADD_FAILURE() << "no error";
+  } catch (const ResultsShapeError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "s.json: not a Google Benchmark results file: unbalanced "
+              "brackets");
+  }
+}
+
 }  // namespace
 }  // namespace herdbench::gate
