@@ -47,7 +47,7 @@ jobs="${HERDBENCH_GATE_JOBS:-$(nproc)}"
 cmake --build "$build" --target herdbench -- -j"$jobs"
 echo "gate: build took $((SECONDS - start)) s"
 
-herdbench="$build/bench/herdbench"
+herdbench="$build/apps/herdbench"
 measure_args=(--out "$out/current.json")
 if [ -n "${HERDBENCH_GATE_SOLVERS:-}" ]; then
   measure_args+=(--solvers "$HERDBENCH_GATE_SOLVERS")

@@ -56,8 +56,8 @@ configure "$slowed_build" -DHERDBENCH_BUILD_TESTS=OFF \
 cmake --build "$slowed_build" --target herdbench -- -j"$jobs"
 echo "gate-selftest: builds took $((SECONDS - start)) s"
 
-release="$build/bench/herdbench"
-slowed="$slowed_build/bench/herdbench"
+release="$build/apps/herdbench"
+slowed="$slowed_build/apps/herdbench"
 measure() {  # measure BINARY NAME
   if ! "$1" baseline --instructions-only --solvers lm --out "$out/$2.json" \
        >"$out/$2.log" 2>&1; then

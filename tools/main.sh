@@ -7,4 +7,4 @@ tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset release >/dev/null
 cmake --build --preset release -- -j"$(nproc)" >/dev/null
-exec build/release/bench/herdbench run "$@"
+exec build/release/apps/herdbench run "$@"

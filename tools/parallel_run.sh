@@ -19,13 +19,13 @@
 #   run args       passed to every `herdbench run --shard K/N`, e.g. --quick,
 #                  --filter REGEX, --results-dir DIR (default results),
 #                  --no-figures, --no-report (merge only)
-# Environment: HERDBENCH (default build/release/bench/herdbench).
+# Environment: HERDBENCH (default build/release/apps/herdbench).
 # Exit: 0 merged (and reported), 1 a shard, the merge or the report failed,
 # 2 bad usage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
-herdbench=${HERDBENCH:-$repo/build/release/bench/herdbench}
+herdbench=${HERDBENCH:-$repo/build/release/apps/herdbench}
 die() { echo "parallel_run: error: $*" >&2; exit "${2:-1}"; }
 usage() { sed -n '5,24p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 

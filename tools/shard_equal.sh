@@ -9,11 +9,11 @@
 #    `herdbench compare` passes in both directions, with a zero final-error
 #    tolerance, so no counter is worse either way.
 # Usage: tools/shard_equal.sh UNSHARDED.json MERGED.json
-# Environment: HERDBENCH (default build/release/bench/herdbench).
+# Environment: HERDBENCH (default build/release/apps/herdbench).
 # Exit 0 equal, 1 different, 2 bad usage.
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: shard_equal.sh UNSHARDED.json MERGED.json" >&2; exit 2; }
-herdbench=${HERDBENCH:-$(cd "$(dirname "$0")/.." && pwd)/build/release/bench/herdbench}
+herdbench=${HERDBENCH:-$(cd "$(dirname "$0")/.." && pwd)/build/release/apps/herdbench}
 python3 - "$1" "$2" <<'PY' || exit 1
 import json, sys
 def entries(path):

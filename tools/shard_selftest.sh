@@ -14,7 +14,7 @@ tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset release >/dev/null
 cmake --build --preset release --target herdbench -- -j"$(nproc)" >/dev/null
-export HERDBENCH=$PWD/build/release/bench/herdbench
+export HERDBENCH=$PWD/build/release/apps/herdbench
 out=${HERDBENCH_SHARD_OUT:-$(mktemp -d "${TMPDIR:-/tmp}/herdbench-shard-selftest.XXXXXX")}
 mkdir -p "$out"
 filter='^(closed_loop/table1-(inverse|exponential)/(implicit/(lm|lm-adaptive|eigen-hybrid)/warm-start/T:100|explicit/(euler|rk4)/T:10)|replay/table1-(inverse|exponential)/(lm-adaptive|eigen-hybrid)/warm-start)/'

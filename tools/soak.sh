@@ -12,7 +12,7 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 if [ -z "${HERDBENCH:-}" ]; then
   cmake --preset release >/dev/null
   cmake --build --preset release --target herdbench -- -j"$(nproc)" >/dev/null
-  HERDBENCH=build/release/bench/herdbench
+  HERDBENCH=build/release/apps/herdbench
 fi
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT

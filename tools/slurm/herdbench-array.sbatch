@@ -13,7 +13,7 @@
 # dependent job tools/slurm/herdbench-merge.sbatch joins the shards.
 # tools/slurm/submit.sh submits both with one command.
 # Environment: HERDBENCH_REPO (default: the submit folder), HERDBENCH
-# (default: $HERDBENCH_REPO/build/release/bench/herdbench).
+# (default: $HERDBENCH_REPO/build/release/apps/herdbench).
 set -euo pipefail
 die() { echo "herdbench-array: error: $*" >&2; exit 2; }
 [ $# -ge 1 ] || die "usage: sbatch --array=1-N herdbench-array.sbatch WORK_DIR [run args]"
@@ -25,7 +25,7 @@ n=${SLURM_ARRAY_TASK_COUNT:?}
 [ "${SLURM_ARRAY_TASK_MIN:-}" = 1 ] && [ "${SLURM_ARRAY_TASK_MAX:-}" = "$n" ] ||
   die "the array must be exactly 1-N (got ${SLURM_ARRAY_TASK_MIN:-?}-${SLURM_ARRAY_TASK_MAX:-?} with $n tasks)"
 repo=${HERDBENCH_REPO:-${SLURM_SUBMIT_DIR:-$PWD}}
-herdbench=${HERDBENCH:-$repo/build/release/bench/herdbench}
+herdbench=${HERDBENCH:-$repo/build/release/apps/herdbench}
 [ -x "$herdbench" ] || die "$herdbench not built on $(hostname)"
 cd "$repo"
 mkdir -p "$work"

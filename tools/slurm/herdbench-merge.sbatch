@@ -27,7 +27,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 repo=${HERDBENCH_REPO:-${SLURM_SUBMIT_DIR:-$PWD}}
-herdbench=${HERDBENCH:-$repo/build/release/bench/herdbench}
+herdbench=${HERDBENCH:-$repo/build/release/apps/herdbench}
 cd "$repo"
 shopt -s nullglob
 files=("$work"/shard-*-of-"$n".json)

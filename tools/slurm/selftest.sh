@@ -24,7 +24,7 @@ done
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset release >/dev/null
 cmake --build --preset release --target herdbench -- -j"$(nproc)" >/dev/null
-export HERDBENCH=$repo/build/release/bench/herdbench
+export HERDBENCH=$repo/build/release/apps/herdbench
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/herdbench-slurm.XXXXXX")
 pids=()
