@@ -11,6 +11,58 @@ namespace herdbench::bench_names {
 /// The settings profiles in report order (solver.profile values).
 inline const char* const kProfiles[] = {"warm-start", "library-defaults"};
 
+/// The family prefixes, for readers that select a family by name.
+inline constexpr char kClosedLoopFamily[] = "closed_loop/";
+inline constexpr char kRobotariumFamily[] = "closed_loop/robotarium/";
+inline constexpr char kReplayFamily[] = "replay/";
+inline constexpr char kJacobianFamily[] = "jacobian/";
+inline constexpr char kScalingFamily[] = "scaling/";
+inline constexpr char kDirectFamily[] = "direct/";
+inline constexpr char kWrappedFamily[] = "wrapped/";
+inline constexpr char kQpBarrierFamily[] = "qp/barrier/";
+inline constexpr char kFloorFamily[] = "floor/";
+inline constexpr char kMonteCarloFamily[] = "montecarlo/";
+inline constexpr char kTestSetFamily[] = "testset/";
+
+/// closed_loop/<scenario>/explicit/<integrator>/T:<ms>.
+inline std::string ClosedLoopExplicit(const std::string& scenario,
+                                      const std::string& integrator, int T_ms) {
+  return kClosedLoopFamily + scenario + "/explicit/" + integrator +
+         "/T:" + std::to_string(T_ms);
+}
+
+/// closed_loop/<scenario>/implicit/<solver>/T:<ms>: an implicit closed loop
+/// outside the comparison, without a profile (Fig. 4's time-varying run).
+inline std::string ClosedLoopImplicit(const std::string& scenario,
+                                      const std::string& solver, int T_ms) {
+  return kClosedLoopFamily + scenario + "/implicit/" + solver +
+         "/T:" + std::to_string(T_ms);
+}
+
+/// jacobian/<model>/<method>/m:<m>,n:<n>.
+inline std::string Jacobian(const std::string& model, const std::string& method,
+                            int m, int n) {
+  return kJacobianFamily + model + "/" + method + "/m:" + std::to_string(m) +
+         ",n:" + std::to_string(n);
+}
+
+/// scaling/<solver>/m:<m>,n:<n>.
+inline std::string Scaling(const std::string& solver, int m, int n) {
+  return kScalingFamily + solver + "/m:" + std::to_string(m) +
+         ",n:" + std::to_string(n);
+}
+
+/// direct/<backend>/<scenario> and wrapped/<backend>/<scenario>: the same
+/// solves through the library itself and through herdbench's wrapper.
+inline std::string DirectCall(const std::string& backend,
+                              const std::string& scenario) {
+  return kDirectFamily + backend + "/" + scenario;
+}
+inline std::string WrappedCall(const std::string& backend,
+                               const std::string& scenario) {
+  return kWrappedFamily + backend + "/" + scenario;
+}
+
 /// closed_loop/<scenario>/implicit/<solver>/<profile>/T:<ms>: Table II.
 inline std::string TableII(const std::string& scenario,
                            const std::string& solver,
@@ -33,8 +85,8 @@ inline std::string QpBarrier(const std::string& qp_solver, int robots) {
 /// floor/<path>/m:<m>,n:<n>: one h + J_u evaluation and one dense solve of
 /// a herd of m evaders and n herders by one linear-algebra path.
 inline std::string Floor(const std::string& path, int m, int n) {
-  return "floor/" + path + "/m:" + std::to_string(m) + ",n:" +
-         std::to_string(n);
+  return "floor/" + path + "/m:" + std::to_string(m) +
+         ",n:" + std::to_string(n);
 }
 /// The floor path that only evaluates (no solve): never the floor itself.
 inline const char kFloorEvaluationPath[] = "evaluation";
@@ -68,8 +120,8 @@ inline const char kStoppedByPrefix[] = "stopped_by:";
 inline const char kStatusPrefix[] = "status:";
 
 /// The Robotarium emulation's experiments (scenarios/robotarium/).
-inline const char* const kRobotariumExperiments[] = {"fig5a", "fig5b", "fig5c", "fig5d",
-                                                     "fig6-time-varying"};
+inline const char* const kRobotariumExperiments[] = {
+    "fig5a", "fig5b", "fig5c", "fig5d", "fig6-time-varying"};
 
 /// closed_loop/robotarium/<exp>/explicit/euler/T:33.
 inline std::string RobotariumExplicit(const std::string& experiment) {
@@ -83,5 +135,53 @@ inline std::string RobotariumImplicit(const std::string& experiment,
   return "closed_loop/robotarium/" + experiment + "/implicit/" + solver + "/" +
          profile + "/T:33";
 }
+
+/// The counters the suite writes and the report reads (docs/benchmarks.md
+/// gives their meaning per family); the gate's instruction entries carry
+/// kInstructions.
+namespace counter {
+inline constexpr char kActive[] = "active";
+inline constexpr char kApplicable[] = "applicable";
+inline constexpr char kBarrierActiveFraction[] = "barrier_active_fraction";
+inline constexpr char kChanged[] = "changed";
+inline constexpr char kConstraints[] = "constraints";
+inline constexpr char kCpuTimePerRun[] = "cpu_time_per_run";
+inline constexpr char kDeadlineMisses[] = "deadline_misses";
+inline constexpr char kEtaMean[] = "eta_mean";
+inline constexpr char kEtaStd[] = "eta_std";
+inline constexpr char kFailures[] = "failures";
+inline constexpr char kFinalErrorMax[] = "final_error_max";
+inline constexpr char kInitialisationTime[] = "initialisation_time";
+inline constexpr char kInstructions[] = "instructions";
+inline constexpr char kJacobianEvals[] = "jacobian_evals";
+inline constexpr char kKMean[] = "k_mean";
+inline constexpr char kKStd[] = "k_std";
+inline constexpr char kMaxError[] = "max_error";
+inline constexpr char kMedianFinalErrorMax[] = "median_final_error_max";
+inline constexpr char kMedianKMean[] = "median_k_mean";
+inline constexpr char kMedianSettlingTime[] = "median_settling_time";
+inline constexpr char kMedianTauMean[] = "median_tau_mean";
+inline constexpr char kNotApplicable[] = "not_applicable";
+inline constexpr char kOutsideArena[] = "outside_arena";
+inline constexpr char kQpIterations[] = "qp_iterations";
+inline constexpr char kResidualEvals[] = "residual_evals";
+inline constexpr char kRuns[] = "runs";
+inline constexpr char kSettlingTime[] = "settling_time";
+inline constexpr char kSgmIterations[] = "sgm_iterations";
+inline constexpr char kSgmTimeS[] = "sgm_time_s";
+inline constexpr char kSgmTimeSolvedS[] = "sgm_time_solved_s";
+inline constexpr char kSolved[] = "solved";
+inline constexpr char kSolverIterations[] = "solver_iterations";
+inline constexpr char kSuccess[] = "success";
+inline constexpr char kSuccessCiHigh[] = "success_ci_high";
+inline constexpr char kSuccessCiLow[] = "success_ci_low";
+inline constexpr char kSuccessRate[] = "success_rate";
+inline constexpr char kSuccesses[] = "successes";
+inline constexpr char kTauMean[] = "tau_mean";
+inline constexpr char kTauMedian[] = "tau_median";
+inline constexpr char kTauSgm[] = "tau_sgm";
+inline constexpr char kTooClose[] = "too_close";
+inline constexpr char kWheelLimit[] = "wheel_limit";
+}  // namespace counter
 
 }  // namespace herdbench::bench_names

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "bench/benchmark_names.h"
 #include "bench/compare/compare_values.h"
 
 namespace herdbench::compare {
@@ -39,7 +40,7 @@ constexpr DeterministicMetric kDeterministicMetrics[] = {
     {"final_error_max", Direction::kFinalError, false},
 };
 
-constexpr char kInstructions[] = "instructions";
+constexpr const char* kInstructions = bench_names::counter::kInstructions;
 constexpr char kDeadlineMisses[] = "deadline_misses";
 
 // ---- Rows -------------------------------------------------------------------
@@ -376,7 +377,8 @@ ComparisonResult CompareBenchmarkResults(const BenchmarkResults& baseline,
   ContextWarning(baseline, current, "iteration_cap", out);
   ContextWarning(baseline, current, "replay_stride", out);
   for (const std::string& name : matched) {
-    const Side base = MakeSide(base_index, name), cur = MakeSide(cur_index, name);
+    const Side base = MakeSide(base_index, name),
+               cur = MakeSide(cur_index, name);
     BenchmarkComparison(name, base, cur, options, out).Run();
   }
   return out;

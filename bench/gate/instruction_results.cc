@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/benchmark_names.h"
 #include "bench/results/raw_json_scanner.h"
 
 namespace herdbench::gate {
@@ -16,8 +17,8 @@ using results::RawJsonError;
 using results::RawJsonScanner;
 
 [[noreturn]] void Fail(const std::string& source, const std::string& message) {
-  throw ResultsShapeError(source + ": not a Google Benchmark results file: " +
-                          message);
+  throw ResultsShapeError(source +
+                          ": not a Google Benchmark results file: " + message);
 }
 
 // The member `key` of `object`, which must be an object ('{') or an array
@@ -92,7 +93,7 @@ std::string FormatInstructionEntry(const InstructionCount& c) {
       {"real_time", "0"},
       {"cpu_time", "0"},
       {"time_unit", "\"ns\""},
-      {"instructions", std::to_string(c.instructions)},
+      {bench_names::counter::kInstructions, std::to_string(c.instructions)},
       {"solves", std::to_string(c.solves)},
   };
   std::string out = "    {";

@@ -15,7 +15,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// floor/<path>/m:<m>,n:<n> -> path, m, n; false for other names.
 bool ParseFloorName(const std::string& name, std::string* path, int* m,
                     int* n) {
-  const std::string prefix = "floor/";
+  const std::string prefix = bench_names::kFloorFamily;
   if (name.rfind(prefix, 0) != 0) return false;
   const auto slash = name.find('/', prefix.size());
   if (slash == std::string::npos) return false;
@@ -30,7 +30,7 @@ double FloorSeconds(const ResultsIndex& index, int m, int n,
                     std::string* path) {
   double best = kNaN;
   if (path != nullptr) path->clear();
-  for (const std::string& name : index.WithPrefix("floor/")) {
+  for (const std::string& name : index.WithPrefix(bench_names::kFloorFamily)) {
     std::string p;
     int fm = 0, fn = 0;
     if (!ParseFloorName(name, &p, &fm, &fn) || fm != m || fn != n ||
@@ -50,7 +50,7 @@ double FloorSeconds(const ResultsIndex& index, int m, int n,
 std::vector<std::string> FloorPaths(const ResultsIndex& index) {
   std::vector<std::string> out;
   bool evaluation = false;
-  for (const std::string& name : index.WithPrefix("floor/")) {
+  for (const std::string& name : index.WithPrefix(bench_names::kFloorFamily)) {
     std::string p;
     int m = 0, n = 0;
     if (!ParseFloorName(name, &p, &m, &n)) continue;
@@ -68,7 +68,7 @@ std::vector<std::string> FloorPaths(const ResultsIndex& index) {
 
 std::vector<std::pair<int, int>> FloorSizes(const ResultsIndex& index) {
   std::set<std::pair<int, int>> square, wide;
-  for (const std::string& name : index.WithPrefix("floor/")) {
+  for (const std::string& name : index.WithPrefix(bench_names::kFloorFamily)) {
     std::string p;
     int m = 0, n = 0;
     if (!ParseFloorName(name, &p, &m, &n)) continue;
@@ -81,9 +81,9 @@ std::vector<std::pair<int, int>> FloorSizes(const ResultsIndex& index) {
 
 double PerIterationSeconds(const BenchmarkSummary& s) {
   if (!s.ok) return kNaN;
-  const double tau = s.Get("tau_mean");
-  double k = s.Get("k_mean");
-  if (std::isnan(k)) k = s.Get("solver_iterations");
+  const double tau = s.Get(bench_names::counter::kTauMean);
+  double k = s.Get(bench_names::counter::kKMean);
+  if (std::isnan(k)) k = s.Get(bench_names::counter::kSolverIterations);
   if (std::isnan(tau) || !(k > 0)) return kNaN;
   return tau / k;
 }

@@ -1,7 +1,5 @@
 // The closed-loop sections of REPORT.md: the environment, Table II, the
 // closed-loop summary and the Monte Carlo success rates.
-#include "bench/report/report_sections.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +9,7 @@
 #include "bench/report/floor_data.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
+#include "bench/report/report_sections.h"
 
 namespace herdbench::report {
 std::string Environment(const ResultsIndex& index, const ReportLinks& links) {
@@ -96,15 +95,15 @@ std::string TableII(const ResultsIndex& index) {
   // Both Table I scenarios are herds of 5 evaders and 5 herders.
   const double floor_5x5 = FloorSeconds(index, 5, 5);
   for (const PaperTableIIRow& row : PaperTableII()) {
-    out += "### " + ScenarioTitle(row.scenario) + ", T = " +
-           std::to_string(row.T_ms) + " ms\n\n";
+    out += "### " + ScenarioTitle(row.scenario) +
+           ", T = " + std::to_string(row.T_ms) + " ms\n\n";
     out += Header({"backend", "profile", "success", "τ̄ (µs)",
-                   "speed-up vs paper", "k̄", "σ(k)", "η̄ ·10⁻³",
-                   "σ(η) ·10⁻³", "failures", "τ̄ / k̄ (µs)", "× floor",
-                   "stopped by"});
-    out += Row({"paper (MATLAB)", "—", row.failed ? "no (marked failing)" : "yes",
-                Num(row.tau_ms * 1e3), "1×", Num(row.k_mean), Num(row.k_std),
-                Num(row.eta_mean_e3), Num(row.eta_std_e3), "", "", "", "ε"});
+                   "speed-up vs paper", "k̄", "σ(k)", "η̄ ·10⁻³", "σ(η) ·10⁻³",
+                   "failures", "τ̄ / k̄ (µs)", "× floor", "stopped by"});
+    out +=
+        Row({"paper (MATLAB)", "—", row.failed ? "no (marked failing)" : "yes",
+             Num(row.tau_ms * 1e3), "1×", Num(row.k_mean), Num(row.k_std),
+             Num(row.eta_mean_e3), Num(row.eta_std_e3), "", "", "", "ε"});
     std::string why;
     for (const std::string& solver : index.solvers()) {
       for (const std::string& profile : Profiles()) {
@@ -115,17 +114,20 @@ std::string TableII(const ResultsIndex& index) {
                       "", "", "", "", "", ""});
           continue;
         }
-        const double tau = s.Get("tau_mean"), k = s.Get("k_mean");
-        const bool success = s.Get("success") == 1;
+        const double tau = s.Get(bench_names::counter::kTauMean),
+                     k = s.Get(bench_names::counter::kKMean);
+        const bool success = s.Get(bench_names::counter::kSuccess) == 1;
         out += Row({"`" + solver + "`", profile, success ? "yes" : "**no**",
                     Us(tau), Ratio(row.tau_ms * 1e-3 / tau), Num(k),
-                    Num(s.Get("k_std")), Num(s.Get("eta_mean") * 1e3),
-                    Num(s.Get("eta_std") * 1e3), Int(s.Get("failures")),
+                    Num(s.Get(bench_names::counter::kKStd)),
+                    Num(s.Get(bench_names::counter::kEtaMean) * 1e3),
+                    Num(s.Get(bench_names::counter::kEtaStd) * 1e3),
+                    Int(s.Get(bench_names::counter::kFailures)),
                     k > 0 ? Us(tau / k) : "n/a",
                     Ratio(PerIterationSeconds(s) / floor_5x5), StoppedBy(s)});
         if (!success) {
-          why += "- `" + solver + "` (" + profile + "): " + WhyItFails(s) +
-                 ".\n";
+          why +=
+              "- `" + solver + "` (" + profile + "): " + WhyItFails(s) + ".\n";
         }
       }
     }
@@ -137,28 +139,30 @@ std::string TableII(const ResultsIndex& index) {
   std::string detail;
   const std::string warm = Profiles().front();
   for (const PaperTableIIRow& row : PaperTableII()) {
-    const double kf =
-        index.Get(TableIIName(row.scenario, "lm", warm, row.T_ms)).Get("k_mean");
+    const double kf = index.Get(TableIIName(row.scenario, "lm", warm, row.T_ms))
+                          .Get(bench_names::counter::kKMean);
     const double ka =
         index.Get(TableIIName(row.scenario, "lm-adaptive", warm, row.T_ms))
-            .Get("k_mean");
+            .Get(bench_names::counter::kKMean);
     if (std::isnan(kf) || std::isnan(ka) || kf <= 0 || ka <= 0) continue;
     ++compared;
     const double df = std::fabs(std::log(kf / row.k_mean));
     const double da = std::fabs(std::log(ka / row.k_mean));
     (df <= da ? closer_fixed : closer_adaptive) += 1;
-    detail += "- " + ScenarioTitle(row.scenario) + ", T = " +
-              std::to_string(row.T_ms) + " ms: paper k̄ = " + Num(row.k_mean) +
-              ", `lm` " + Num(kf) + ", `lm-adaptive` " + Num(ka) + " → " +
+    detail += "- " + ScenarioTitle(row.scenario) +
+              ", T = " + std::to_string(row.T_ms) +
+              " ms: paper k̄ = " + Num(row.k_mean) + ", `lm` " + Num(kf) +
+              ", `lm-adaptive` " + Num(ka) + " → " +
               (df <= da ? "`lm`" : "`lm-adaptive`") + "\n";
   }
   if (compared > 0) {
-    out += "**Which LM the paper's numbers resemble.** Comparing k̄ on a log "
-           "scale (both stopping on the residual test here, the paper's on "
-           "ε), the paper's iteration counts are closer to fixed-λ `lm` in " +
-           std::to_string(closer_fixed) + " of " + std::to_string(compared) +
-           " rows and to `lm-adaptive` in " + std::to_string(closer_adaptive) +
-           ":\n\n" + detail + "\n";
+    out +=
+        "**Which LM the paper's numbers resemble.** Comparing k̄ on a log "
+        "scale (both stopping on the residual test here, the paper's on "
+        "ε), the paper's iteration counts are closer to fixed-λ `lm` in " +
+        std::to_string(closer_fixed) + " of " + std::to_string(compared) +
+        " rows and to `lm-adaptive` in " + std::to_string(closer_adaptive) +
+        ":\n\n" + detail + "\n";
   }
   return out;
 }
@@ -176,7 +180,8 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
                  "final error max (m)", "settling (s)", "τ̄ (µs)", "k̄",
                  "failures", "deadline misses", "run (ms)", "stopped by"});
   std::string why;
-  for (const std::string& name : index.WithPrefix("closed_loop/")) {
+  for (const std::string& name :
+       index.WithPrefix(bench_names::kClosedLoopFamily)) {
     if (name.size() < 5 || name.compare(name.size() - 5, 5, "/T:10") != 0) {
       continue;
     }
@@ -195,15 +200,18 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
                   "", "", "", "", "", "", "", ""});
       continue;
     }
-    const double settle = s.Get("settling_time");
-    const bool success = s.Get("success") == 1;
+    const double settle = s.Get(bench_names::counter::kSettlingTime);
+    const bool success = s.Get(bench_names::counter::kSuccess) == 1;
     const bool implicit = parts[2] == "implicit";
     out += Row({parts[1], parts[2], "`" + parts[3] + "`", profile,
-                success ? "yes" : "**no**", Num(s.Get("final_error_max")),
-                settle < 0 ? "—" : Num(settle), Us(s.Get("tau_mean")),
-                Num(s.Get("k_mean")), Int(s.Get("failures")),
-                Int(s.Get("deadline_misses")), Ms(s.real_time_s),
-                implicit ? StoppedBy(s) : "—"});
+                success ? "yes" : "**no**",
+                Num(s.Get(bench_names::counter::kFinalErrorMax)),
+                settle < 0 ? "—" : Num(settle),
+                Us(s.Get(bench_names::counter::kTauMean)),
+                Num(s.Get(bench_names::counter::kKMean)),
+                Int(s.Get(bench_names::counter::kFailures)),
+                Int(s.Get(bench_names::counter::kDeadlineMisses)),
+                Ms(s.real_time_s), implicit ? StoppedBy(s) : "—"});
     if (!success) {
       why += "- " + parts[1] + " " + parts[2] + " `" + parts[3] + "`" +
              (parts.size() >= 5 ? " (" + profile + ")" : "") + ": " +
@@ -214,10 +222,9 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
   return out + "\n";
 }
 
-
 std::string MonteCarloSuccess(const ResultsIndex& index) {
   std::string out = "## Closed-loop success rate\n\n";
-  if (index.WithPrefix("montecarlo/").empty()) {
+  if (index.WithPrefix(bench_names::kMonteCarloFamily).empty()) {
     return out + "No Monte Carlo benchmarks in this file.\n\n";
   }
   const auto& r = index.results();
@@ -256,13 +263,15 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
                     "", "", "", ""});
         return;
       }
-      out += Row({design, "`" + method + "`", profile, Int(s.Get("runs")),
-                  Int(s.Get("successes")), RateWithInterval(s),
-                  Median(s.Get("median_final_error_max")),
-                  Median(s.Get("median_settling_time")),
-                  Median(s.Get("median_k_mean")),
-                  Median(s.Get("median_tau_mean"), 1e6),
-                  Num(s.Get("cpu_time_per_run"))});
+      out += Row({design, "`" + method + "`", profile,
+                  Int(s.Get(bench_names::counter::kRuns)),
+                  Int(s.Get(bench_names::counter::kSuccesses)),
+                  RateWithInterval(s),
+                  Median(s.Get(bench_names::counter::kMedianFinalErrorMax)),
+                  Median(s.Get(bench_names::counter::kMedianSettlingTime)),
+                  Median(s.Get(bench_names::counter::kMedianKMean)),
+                  Median(s.Get(bench_names::counter::kMedianTauMean), 1e6),
+                  Num(s.Get(bench_names::counter::kCpuTimePerRun))});
     };
     for (const std::string& solver : index.solvers()) {
       for (const std::string& profile : Profiles()) {

@@ -1,12 +1,12 @@
 #include "bench/report/report_data.h"
 
-#include "bench/benchmark_names.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
 #include <sstream>
+
+#include "bench/benchmark_names.h"
 
 namespace herdbench::report {
 namespace {
@@ -80,14 +80,13 @@ ResultsIndex::ResultsIndex(const results::BenchmarkResults& results)
     // Older or foreign files: the backends that appear in replay names.
     std::set<std::string> seen;
     for (const std::string& name : order_) {
-      if (name.rfind("replay/", 0) != 0) continue;
+      if (name.rfind(bench_names::kReplayFamily, 0) != 0) continue;
       // replay/<scenario>/<solver>[/<profile>]
-      const auto a = name.find('/', 7);
+      const auto a = name.find('/', sizeof(bench_names::kReplayFamily) - 1);
       if (a == std::string::npos) continue;
       const auto b = name.find('/', a + 1);
-      const std::string solver = name.substr(a + 1, b == std::string::npos
-                                                        ? std::string::npos
-                                                        : b - a - 1);
+      const std::string solver = name.substr(
+          a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
       if (seen.insert(solver).second) solvers_.push_back(solver);
     }
   }
@@ -177,7 +176,8 @@ std::string Percent(double share) {
 
 std::string StoppedBy(const BenchmarkSummary& run) {
   std::string out;
-  for (const auto& [share, label] : Shares(run, bench_names::kStoppedByPrefix)) {
+  for (const auto& [share, label] :
+       Shares(run, bench_names::kStoppedByPrefix)) {
     if (share < 0.005) continue;
     if (!out.empty()) out += ", ";
     out += label + " " + Percent(share);
@@ -186,9 +186,9 @@ std::string StoppedBy(const BenchmarkSummary& run) {
 }
 
 std::string WhyItFails(const BenchmarkSummary& run) {
-  if (!run.ok || run.Get("success") == 1.0) return "";
+  if (!run.ok || run.Get(bench_names::counter::kSuccess) == 1.0) return "";
   std::string out;
-  const double error = run.Get("final_error_max");
+  const double error = run.Get(bench_names::counter::kFinalErrorMax);
   char text[96];
   if (std::isfinite(error)) {
     std::snprintf(text, sizeof text,
@@ -219,8 +219,9 @@ std::string WhyItFails(const BenchmarkSummary& run) {
     }
     if (!tests.empty()) out += ", stopped by " + tests;
   } else {
-    out += "; every solve converged, so the miss comes from the closed loop "
-           "(speed saturation, the path the herd took), not from the solver";
+    out +=
+        "; every solve converged, so the miss comes from the closed loop "
+        "(speed saturation, the path the herd took), not from the solver";
   }
   return out;
 }
@@ -239,15 +240,16 @@ PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index) {
   const std::vector<std::string> entries = ProfileEntries(index);
   std::vector<std::vector<double>> cost;  // [problem][entry]
   for (const PaperTableIIRow& row : PaperTableII()) {
-    p.problems.push_back(std::string(row.scenario) + " T=" +
-                         std::to_string(row.T_ms) + " ms");
+    p.problems.push_back(std::string(row.scenario) +
+                         " T=" + std::to_string(row.T_ms) + " ms");
     std::vector<double> c;
     for (const std::string& solver : index.solvers()) {
       for (const std::string& profile : Profiles()) {
         const BenchmarkSummary& s =
             index.Get(TableIIName(row.scenario, solver, profile, row.T_ms));
-        const double tau = s.Get("tau_mean");
-        const bool solved = s.ok && s.Get("success") == 1.0 && tau > 0;
+        const double tau = s.Get(bench_names::counter::kTauMean);
+        const bool solved =
+            s.ok && s.Get(bench_names::counter::kSuccess) == 1.0 && tau > 0;
         c.push_back(solved ? tau : kInf);
       }
     }
@@ -283,8 +285,8 @@ std::string FormatProfileCsv(const PerformanceProfile& profile,
         std::snprintf(line, sizeof line, "%s,inf,%.6g\n", solver.c_str(),
                       profile.Fraction(solver, kInf));
       } else if (r[i] > 1.0) {
-        std::snprintf(line, sizeof line, "%s,%.9g,%.6g\n", solver.c_str(),
-                      r[i], profile.Fraction(solver, r[i]));
+        std::snprintf(line, sizeof line, "%s,%.9g,%.6g\n", solver.c_str(), r[i],
+                      profile.Fraction(solver, r[i]));
       } else {
         continue;
       }
@@ -296,7 +298,8 @@ std::string FormatProfileCsv(const PerformanceProfile& profile,
 
 std::vector<std::pair<int, int>> ScalingSizes(const ResultsIndex& index) {
   std::set<std::pair<int, int>> square, wide;
-  for (const std::string& name : index.WithPrefix("scaling/")) {
+  for (const std::string& name :
+       index.WithPrefix(bench_names::kScalingFamily)) {
     int m = 0, n = 0;
     const auto pos = name.rfind("/m:");
     if (pos == std::string::npos ||
@@ -315,12 +318,11 @@ std::string FormatScalingCsv(const ResultsIndex& index) {
   char line[160];
   for (const std::string& solver : index.solvers()) {
     for (const auto& [m, n] : ScalingSizes(index)) {
-      const BenchmarkSummary& s =
-          index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
-                    ",n:" + std::to_string(n));
+      const BenchmarkSummary& s = index.Get(bench_names::Scaling(solver, m, n));
       if (!s.ok) continue;
       std::snprintf(line, sizeof line, "%s,%d,%d,%.9g,%.6g\n", solver.c_str(),
-                    m, n, s.Get("tau_median"), s.Get("success_rate"));
+                    m, n, s.Get(bench_names::counter::kTauMedian),
+                    s.Get(bench_names::counter::kSuccessRate));
       out += line;
     }
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bench/benchmark_names.h"
+
 namespace herdbench::report {
 
 /// Three significant digits without exponents for everyday magnitudes.
@@ -33,8 +35,12 @@ std::string Int(double v) {
   return b;
 }
 
-std::string Us(double seconds) { return Num(seconds * 1e6); }
-std::string Ms(double seconds) { return Num(seconds * 1e3); }
+std::string Us(double seconds) {
+  return Num(seconds * 1e6);
+}
+std::string Ms(double seconds) {
+  return Num(seconds * 1e3);
+}
 
 std::string Ratio(double r) {
   if (std::isnan(r)) return "n/a";
@@ -56,8 +62,9 @@ std::string ScenarioTitle(const std::string& stem) {
 
 /// "0.62 [0.52, 0.71]": a success rate with its 95 % Wilson interval.
 std::string RateWithInterval(const BenchmarkSummary& s) {
-  return Num(s.Get("success_rate")) + " [" + Num(s.Get("success_ci_low")) +
-         ", " + Num(s.Get("success_ci_high")) + "]";
+  return Num(s.Get(bench_names::counter::kSuccessRate)) + " [" +
+         Num(s.Get(bench_names::counter::kSuccessCiLow)) + ", " +
+         Num(s.Get(bench_names::counter::kSuccessCiHigh)) + "]";
 }
 
 /// A median counter (-1 = none: never settled, or no finite value).

@@ -1,8 +1,6 @@
 // The solver sections of REPORT.md: replay speed, the performance profile,
 // the Jacobian methods, scaling against the floor, the floor, the wrapper
 // overhead.
-#include "bench/report/report_sections.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,10 +10,12 @@
 #include "bench/report/floor_data.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
+#include "bench/report/report_sections.h"
 
 namespace herdbench::report {
 std::string Replay(const ResultsIndex& index) {
-  std::string out = "## Replay: solve speed and reliability on identical inputs\n\n";
+  std::string out =
+      "## Replay: solve speed and reliability on identical inputs\n\n";
   out +=
       "Every backend solves the same recorded sequence (x_k, u_k) of the "
       "reference run (implicit `lm`, the paper's protocol), each solve "
@@ -38,8 +38,8 @@ std::string Replay(const ResultsIndex& index) {
       for (const std::string& profile : Profiles()) {
         const BenchmarkSummary& s =
             index.Get(bench_names::Replay(stem, solver, profile));
-        if (s.ok && s.Get("tau_sgm") > 0) {
-          fastest = std::min(fastest, s.Get("tau_sgm"));
+        if (s.ok && s.Get(bench_names::counter::kTauSgm) > 0) {
+          fastest = std::min(fastest, s.Get(bench_names::counter::kTauSgm));
         }
       }
     }
@@ -52,13 +52,15 @@ std::string Replay(const ResultsIndex& index) {
                       "", "", "", "", "", ""});
           continue;
         }
-        out += Row({"`" + solver + "`", profile, Us(s.Get("tau_median")),
-                    Us(s.Get("tau_sgm")), Us(s.Get("tau_mean")),
-                    Ratio(s.Get("tau_sgm") / fastest),
-                    Num(s.Get("success_rate")),
-                    Num(s.Get("solver_iterations")),
-                    Num(s.Get("residual_evals")),
-                    Num(s.Get("jacobian_evals")),
+        out += Row({"`" + solver + "`", profile,
+                    Us(s.Get(bench_names::counter::kTauMedian)),
+                    Us(s.Get(bench_names::counter::kTauSgm)),
+                    Us(s.Get(bench_names::counter::kTauMean)),
+                    Ratio(s.Get(bench_names::counter::kTauSgm) / fastest),
+                    Num(s.Get(bench_names::counter::kSuccessRate)),
+                    Num(s.Get(bench_names::counter::kSolverIterations)),
+                    Num(s.Get(bench_names::counter::kResidualEvals)),
+                    Num(s.Get(bench_names::counter::kJacobianEvals)),
                     Us(PerIterationSeconds(s)),
                     Ratio(PerIterationSeconds(s) / floor_5x5), StoppedBy(s)});
       }
@@ -71,21 +73,20 @@ std::string Replay(const ResultsIndex& index) {
 std::string Profile(const ResultsIndex& index, const ReportLinks& links) {
   const PerformanceProfile p = ComputePerformanceProfile(index);
   std::string out = "## Performance profile\n\n";
-  out +=
-      "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
-      " Table II problems (scenario, T), one entry per backend and settings "
-      "profile: cost = τ̄; a run that misses the success criterion counts as "
-      "not solved (ratio ∞). ρ(f) is the fraction of problems an entry "
-      "solves within f times the best entry's τ̄. Six single closed-loop "
-      "runs: a ranking of speed, not a verdict on reliability.\n\n";
+  out += "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
+         " Table II problems (scenario, T), one entry per backend and settings "
+         "profile: cost = τ̄; a run that misses the success criterion counts as "
+         "not solved (ratio ∞). ρ(f) is the fraction of problems an entry "
+         "solves within f times the best entry's τ̄. Six single closed-loop "
+         "runs: a ranking of speed, not a verdict on reliability.\n\n";
   const std::vector<double> factors = {1, 2, 4, 10, 100};
   std::vector<std::string> head = {"backend", "profile", "solved"};
   for (double f : factors) head.push_back("ρ(" + Int(f) + ")");
   out += Header(head);
   for (const std::string& entry : ProfileEntries(index)) {
     const auto& r = p.ratio.at(entry);
-    const long solved =
-        std::count_if(r.begin(), r.end(), [](double x) { return std::isfinite(x); });
+    const long solved = std::count_if(
+        r.begin(), r.end(), [](double x) { return std::isfinite(x); });
     const auto slash = entry.find('/');
     std::vector<std::string> row = {
         "`" + entry.substr(0, slash) + "`", entry.substr(slash + 1),
@@ -113,12 +114,14 @@ std::string Jacobians(const ResultsIndex& index) {
                  "numeric / analytic", "autodiff (µs)", "autodiff / analytic",
                  "numeric max error", "autodiff max error"});
   std::vector<std::string> seen;
-  for (const std::string& name : index.WithPrefix("jacobian/")) {
+  for (const std::string& name :
+       index.WithPrefix(bench_names::kJacobianFamily)) {
     // jacobian/<model>/<method>/m:<m>,n:<n>
-    const auto a = name.find('/', 9);
+    constexpr std::size_t kStart = sizeof(bench_names::kJacobianFamily) - 1;
+    const auto a = name.find('/', kStart);
     const auto b = name.find('/', a + 1);
     if (a == std::string::npos || b == std::string::npos) continue;
-    const std::string model = name.substr(9, a - 9);
+    const std::string model = name.substr(kStart, a - kStart);
     const std::string size = name.substr(b + 1);
     const std::string key = model + "/" + size;
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
@@ -135,7 +138,7 @@ std::string Jacobians(const ResultsIndex& index) {
       return s.ok && an.ok ? Ratio(s.real_time_s / an.real_time_s) : "n/a";
     };
     auto err = [](const BenchmarkSummary& s) {
-      return s.ok ? Num(s.Get("max_error")) : "n/a";
+      return s.ok ? Num(s.Get(bench_names::counter::kMaxError)) : "n/a";
     };
     std::string mn = size;
     std::replace(mn.begin(), mn.end(), ',', ' ');
@@ -166,9 +169,7 @@ std::string ScalingAgainstFloor(const ResultsIndex& index,
     std::vector<std::string> row = {"`" + solver + "`"};
     for (std::size_t c = 0; c < sizes.size(); ++c) {
       const auto& [m, n] = sizes[c];
-      const BenchmarkSummary& s =
-          index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
-                    ",n:" + std::to_string(n));
+      const BenchmarkSummary& s = index.Get(bench_names::Scaling(solver, m, n));
       if (!s.ok) {
         row.push_back("—");
         continue;
@@ -239,15 +240,13 @@ std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
   for (const std::string& solver : index.solvers()) {
     std::vector<std::string> row = {"`" + solver + "`"};
     for (const auto& [m, n] : sizes) {
-      const BenchmarkSummary& s =
-          index.Get("scaling/" + solver + "/m:" + std::to_string(m) +
-                    ",n:" + std::to_string(n));
+      const BenchmarkSummary& s = index.Get(bench_names::Scaling(solver, m, n));
       if (!s.ok) {
         row.push_back(NotRun(s));
         continue;
       }
-      const double rate = s.Get("success_rate");
-      row.push_back(Us(s.Get("tau_median")) +
+      const double rate = s.Get(bench_names::counter::kSuccessRate);
+      row.push_back(Us(s.Get(bench_names::counter::kTauMedian)) +
                     (rate < 1 ? " † (" + Num(rate) + ")" : ""));
     }
     out += Row(row);
@@ -264,7 +263,7 @@ std::string Scaling(const ResultsIndex& index, const ReportLinks& links) {
 
 std::string WrapperOverhead(const ResultsIndex& index) {
   std::string out = "## Wrapper overhead: direct library calls\n\n";
-  const auto names = index.WithPrefix("direct/");
+  const auto names = index.WithPrefix(bench_names::kDirectFamily);
   if (names.empty()) {
     return out + "No direct-call benchmarks in this file.\n\n";
   }
@@ -278,26 +277,29 @@ std::string WrapperOverhead(const ResultsIndex& index) {
       "halves take the same iterations per solve); a row whose iteration "
       "counts still differ is marked not comparable.\n\n";
   out += Header({"backend", "direct (ms)", "wrapped (ms)", "wrapped / direct",
-                 "iterations direct", "iterations wrapped",
-                 "success direct", "success wrapped"});
+                 "iterations direct", "iterations wrapped", "success direct",
+                 "success wrapped"});
   for (const std::string& name : names) {
-    const std::string rest = name.substr(7);  // <backend>/<scenario>
+    // <backend>/<scenario>
+    const std::string rest =
+        name.substr(std::string(bench_names::kDirectFamily).size());
     const std::string backend = rest.substr(0, rest.find('/'));
     const BenchmarkSummary& d = index.Get(name);
-    const BenchmarkSummary& w = index.Get("wrapped/" + rest);
+    const BenchmarkSummary& w = index.Get(bench_names::kWrappedFamily + rest);
     if (!d.ok || !w.ok) {
       out += Row({"`" + backend + "`", d.ok ? Ms(d.real_time_s) : NotRun(d),
                   w.ok ? Ms(w.real_time_s) : NotRun(w), "", "", "", "", ""});
       continue;
     }
-    const bool same_work =
-        d.Get("solver_iterations") == w.Get("solver_iterations");
+    const bool same_work = d.Get(bench_names::counter::kSolverIterations) ==
+                           w.Get(bench_names::counter::kSolverIterations);
     out += Row({"`" + backend + "`", Ms(d.real_time_s), Ms(w.real_time_s),
                 same_work ? Ratio(w.real_time_s / d.real_time_s)
                           : "not comparable (iterations differ)",
-                Num(d.Get("solver_iterations")),
-                Num(w.Get("solver_iterations")), Num(d.Get("success_rate")),
-                Num(w.Get("success_rate"))});
+                Num(d.Get(bench_names::counter::kSolverIterations)),
+                Num(w.Get(bench_names::counter::kSolverIterations)),
+                Num(d.Get(bench_names::counter::kSuccessRate)),
+                Num(w.Get(bench_names::counter::kSuccessRate))});
   }
   return out + "\n";
 }

@@ -6,10 +6,10 @@
 #include <map>
 
 #include "bench/benchmark_names.h"
+#include "bench/report/markdown_table.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
-#include "bench/report/markdown_table.h"
 
 namespace herdbench::report {
 namespace {
@@ -127,13 +127,13 @@ std::string TestSetSection(const ResultsIndex& index,
       continue;
     }
     out += Row({"`" + e.solver + "`", e.profile,
-                Fmt("%.0f", s.Get("solved")) + " / " +
-                    Fmt("%.0f", s.Get("applicable")),
-                Fmt("%.0f", s.Get("not_applicable")),
-                Percent(s.Get("success_rate")),
-                Fmt("%.3g", s.Get("sgm_time_s") * 1e6),
-                Fmt("%.3g", s.Get("sgm_time_solved_s") * 1e6),
-                Fmt("%.3g", s.Get("sgm_iterations"))});
+                Fmt("%.0f", s.Get(bench_names::counter::kSolved)) + " / " +
+                    Fmt("%.0f", s.Get(bench_names::counter::kApplicable)),
+                Fmt("%.0f", s.Get(bench_names::counter::kNotApplicable)),
+                Percent(s.Get(bench_names::counter::kSuccessRate)),
+                Fmt("%.3g", s.Get(bench_names::counter::kSgmTimeS) * 1e6),
+                Fmt("%.3g", s.Get(bench_names::counter::kSgmTimeSolvedS) * 1e6),
+                Fmt("%.3g", s.Get(bench_names::counter::kSgmIterations))});
   }
   out +=
       "\n### By distance class and model (success rate · SGM time in µs)\n\n";

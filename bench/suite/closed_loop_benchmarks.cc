@@ -43,23 +43,24 @@ void SetCounters(benchmark::State& state, const Scenario& s,
     jacobian_evals += rep.jacobian_evaluations;
   }
   auto& c = state.counters;
-  c["k_mean"] = m.k_mean;
-  c["k_std"] = m.k_std;
+  c[bench_names::counter::kKMean] = m.k_mean;
+  c[bench_names::counter::kKStd] = m.k_std;
   c["k_max_seen"] = m.k_max_seen;
-  c["eta_mean"] = m.eta_mean;
-  c["eta_std"] = m.eta_std;
-  c["tau_mean"] = m.tau_mean_s;
+  c[bench_names::counter::kEtaMean] = m.eta_mean;
+  c[bench_names::counter::kEtaStd] = m.eta_std;
+  c[bench_names::counter::kTauMean] = m.tau_mean_s;
   c["tau_std"] = m.tau_std_s;
-  c["success"] = m.success ? 1.0 : 0.0;
-  c["failures"] = m.failures;
-  c["deadline_misses"] = m.deadline_misses;
-  c["final_error_max"] = m.final_error_max;
+  c[bench_names::counter::kSuccess] = m.success ? 1.0 : 0.0;
+  c[bench_names::counter::kFailures] = m.failures;
+  c[bench_names::counter::kDeadlineMisses] = m.deadline_misses;
+  c[bench_names::counter::kFinalErrorMax] = m.final_error_max;
   c["final_error_norm"] = m.final_error_norm;
   // -1 when the error never settles below 5 cm (a NaN would not be JSON).
-  c["settling_time"] = m.settling_time_s ? *m.settling_time_s : -1.0;
+  c[bench_names::counter::kSettlingTime] =
+      m.settling_time_s ? *m.settling_time_s : -1.0;
   c["samples"] = r.trajectory.steps;
-  c["residual_evals"] = static_cast<double>(residual_evals);
-  c["jacobian_evals"] = static_cast<double>(jacobian_evals);
+  c[bench_names::counter::kResidualEvals] = static_cast<double>(residual_evals);
+  c[bench_names::counter::kJacobianEvals] = static_cast<double>(jacobian_evals);
   c["T"] = s.T;
   const double samples = static_cast<double>(r.trajectory.reports.size());
   std::map<std::string, double> stopped, statuses;
@@ -118,8 +119,8 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
     }
     // The explicit design with each integrator at the paper's T.
     for (const char* integrator : {"euler", "rk4", "adaptive"}) {
-      const std::string name = std::string("closed_loop/") + stem +
-                               "/explicit/" + integrator + "/T:10";
+      const std::string name =
+          bench_names::ClosedLoopExplicit(stem, integrator, 10);
       count += Register(name,
                         {std::string("paper/") + stem,
                          {{"controller.design", "explicit"},
@@ -128,17 +129,18 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
     }
   }
   // Fig. 4: the time-varying reference, 500 s, both designs.
-  count += Register("closed_loop/fig4-time-varying/implicit/lm/T:10",
-                    {"paper/fig4-time-varying",
-                     {{"controller.design", "implicit"},
-                      {"solver.name", "lm"},
-                      {"solver.k_max", cap}}},
-                    config.closed_loop_repetitions);
-  count += Register("closed_loop/fig4-time-varying/explicit/euler/T:10",
-                    {"paper/fig4-time-varying",
-                     {{"controller.design", "explicit"},
-                      {"controller.integrator", "euler"}}},
-                    config.closed_loop_repetitions);
+  count +=
+      Register(bench_names::ClosedLoopImplicit("fig4-time-varying", "lm", 10),
+               {"paper/fig4-time-varying",
+                {{"controller.design", "implicit"},
+                 {"solver.name", "lm"},
+                 {"solver.k_max", cap}}},
+               config.closed_loop_repetitions);
+  count += Register(
+      bench_names::ClosedLoopExplicit("fig4-time-varying", "euler", 10),
+      {"paper/fig4-time-varying",
+       {{"controller.design", "explicit"}, {"controller.integrator", "euler"}}},
+      config.closed_loop_repetitions);
   return count;
 }
 

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/direct_call.h"
 #include "bench/suite/direct_call_workload.h"
@@ -139,17 +140,18 @@ void RunDirect(benchmark::State& state, const Backend& backend,
 
 int RegisterDirectCallBenchmarks(const SuiteConfig& config) {
   using RunFn = void (*)(benchmark::State&, const Backend&, int);
-  const std::pair<const char*, RunFn> kinds[] = {{"direct/", &RunDirect},
-                                                 {"wrapped/", &RunWrapped}};
+  using NameFn = std::string (*)(const std::string&, const std::string&);
+  const std::pair<NameFn, RunFn> kinds[] = {
+      {&bench_names::DirectCall, &RunDirect},
+      {&bench_names::WrappedCall, &RunWrapped}};
   int count = 0;
   for (const Backend& backend : DirectCallBackends()) {
     if (std::find(config.solvers.begin(), config.solvers.end(), backend.name) ==
         config.solvers.end()) {
       continue;
     }
-    for (const auto& [prefix, run] : kinds) {
-      const std::string name =
-          std::string(prefix) + backend.name + "/" + kDirectCallScenario;
+    for (const auto& [name_of, run] : kinds) {
+      const std::string name = name_of(backend.name, kDirectCallScenario);
       benchmark::RegisterBenchmark(name.c_str(), run, backend,
                                    config.iteration_cap)
           ->UseManualTime()

@@ -5,11 +5,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <random>
 #include <string>
 
+#include <Eigen/Core>
+
+#include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
 #include "models/herd.h"
 #include "models/herd_evaluator.h"
@@ -58,7 +60,7 @@ void RunJacobian(benchmark::State& state, const JacobianCase& c) {
     benchmark::DoNotOptimize(dfdu.data());
     benchmark::ClobberMemory();
   }
-  state.counters["max_error"] =
+  state.counters[bench_names::counter::kMaxError] =
       std::max((dfdu - dfdu_ref).cwiseAbs().maxCoeff(),
                (dfdx - dfdx_ref).cwiseAbs().maxCoeff());
 }
@@ -77,10 +79,8 @@ int RegisterJacobianBenchmarks(const SuiteConfig& config) {
          {JacobianMethod::kAnalytic, JacobianMethod::kCentralDifference,
           JacobianMethod::kAutoDiff}) {
       for (const auto& [m, n] : sizes) {
-        const std::string name =
-            "jacobian/" + std::string(ToString(model)) + "/" +
-            std::string(ToString(method)) + "/m:" + std::to_string(m) +
-            ",n:" + std::to_string(n);
+        const std::string name = bench_names::Jacobian(
+            std::string(ToString(model)), std::string(ToString(method)), m, n);
         benchmark::RegisterBenchmark(name.c_str(), RunJacobian,
                                      JacobianCase{model, method, m, n})
             ->MinTime(config.min_time)

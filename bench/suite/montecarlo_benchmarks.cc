@@ -44,21 +44,24 @@ void SetCounters(benchmark::State& state, const Scenario& s,
                  const MonteCarloCase& c, const MonteCarloAggregate& a,
                  double cpu_seconds) {
   auto& k = state.counters;
-  k["runs"] = a.runs;
-  k["successes"] = a.successes;
-  k["success_rate"] = a.success_rate;
-  k["success_ci_low"] = a.success_ci95.low;
-  k["success_ci_high"] = a.success_ci95.high;
+  k[bench_names::counter::kRuns] = a.runs;
+  k[bench_names::counter::kSuccesses] = a.successes;
+  k[bench_names::counter::kSuccessRate] = a.success_rate;
+  k[bench_names::counter::kSuccessCiLow] = a.success_ci95.low;
+  k[bench_names::counter::kSuccessCiHigh] = a.success_ci95.high;
   k["settled_runs"] = a.settled_runs;
-  k["median_final_error_max"] = OrMinusOne(a.median_final_error_max);
-  k["median_settling_time"] = OrMinusOne(a.median_settling_time_s);
-  k["median_k_mean"] = OrMinusOne(a.median_k_mean);
+  k[bench_names::counter::kMedianFinalErrorMax] =
+      OrMinusOne(a.median_final_error_max);
+  k[bench_names::counter::kMedianSettlingTime] =
+      OrMinusOne(a.median_settling_time_s);
+  k[bench_names::counter::kMedianKMean] = OrMinusOne(a.median_k_mean);
   k["median_eta_mean"] = OrMinusOne(a.median_eta_mean);
-  k["median_tau_mean"] = OrMinusOne(a.median_tau_mean_s);
+  k[bench_names::counter::kMedianTauMean] = OrMinusOne(a.median_tau_mean_s);
   k["perturb"] = c.settings.perturb;
   // CPU seconds of one run (mean; all worker processes): the cost of a run,
   // little affected by other load on the machine.
-  k["cpu_time_per_run"] = a.runs > 0 ? cpu_seconds / a.runs : 0.0;
+  k[bench_names::counter::kCpuTimePerRun] =
+      a.runs > 0 ? cpu_seconds / a.runs : 0.0;
   k["T"] = s.T;
 }
 

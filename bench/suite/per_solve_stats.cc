@@ -1,9 +1,9 @@
 #include "bench/suite/per_solve_stats.h"
 
-#include "bench/benchmark_names.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "bench/benchmark_names.h"
 
 namespace herdbench::bench {
 
@@ -41,13 +41,13 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
     log_sum += std::log(t + kTauShift);
   }
   auto& c = state.counters;
-  c["solver_iterations"] = iterations_ / n;
-  c["residual_evals"] = residual_evals_ / n;
-  c["jacobian_evals"] = jacobian_evals_ / n;
-  c["success_rate"] = converged_ / n;
-  c["tau_mean"] = sum / n;
-  c["tau_median"] = median;
-  c["tau_sgm"] = std::exp(log_sum / n) - kTauShift;
+  c[bench_names::counter::kSolverIterations] = iterations_ / n;
+  c[bench_names::counter::kResidualEvals] = residual_evals_ / n;
+  c[bench_names::counter::kJacobianEvals] = jacobian_evals_ / n;
+  c[bench_names::counter::kSuccessRate] = converged_ / n;
+  c[bench_names::counter::kTauMean] = sum / n;
+  c[bench_names::counter::kTauMedian] = median;
+  c[bench_names::counter::kTauSgm] = std::exp(log_sum / n) - kTauShift;
   c["solves"] = n;
   SetShareCounters(state, bench_names::kStoppedByPrefix, stopped_by_, n);
   SetShareCounters(state, bench_names::kStatusPrefix, statuses_, n);

@@ -93,12 +93,16 @@ void RunQpBarrier(benchmark::State& state, const std::string& qp_solver,
     iterations += outcome.iterations;
   }
   const double per = count > 0 ? 1.0 / static_cast<double>(count) : 0.0;
-  state.counters["changed"] = static_cast<double>(changed) * per;
-  state.counters["success"] = static_cast<double>(optimal) * per;
-  state.counters["active"] = static_cast<double>(active) * per;
-  state.counters["qp_iterations"] = static_cast<double>(iterations) * per;
+  state.counters[bench_names::counter::kChanged] =
+      static_cast<double>(changed) * per;
+  state.counters[bench_names::counter::kSuccess] =
+      static_cast<double>(optimal) * per;
+  state.counters[bench_names::counter::kActive] =
+      static_cast<double>(active) * per;
+  state.counters[bench_names::counter::kQpIterations] =
+      static_cast<double>(iterations) * per;
   state.counters["N"] = n;
-  state.counters["constraints"] = n * (n - 1) / 2;
+  state.counters[bench_names::counter::kConstraints] = n * (n - 1) / 2;
 }
 
 }  // namespace

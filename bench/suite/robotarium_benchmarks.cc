@@ -6,8 +6,9 @@
 //   design) closed_loop/robotarium/<exp>/implicit/<solver>/<profile>/T:33
 // The implicit runs use the scenario's solver settings (k_max 20,
 // residual tolerance 1e-3 m/s) with each backend under the warm-start
-// profile (the slow backends on fig5a only). Counters: those of the closed_loop family plus the Robotarium
-// checks (samples), the barrier activity and the initialisation time.
+// profile (the slow backends on fig5a only). Counters: those of the closed_loop
+// family plus the Robotarium checks (samples), the barrier activity and the
+// initialisation time.
 
 #include <benchmark/benchmark.h>
 
@@ -33,26 +34,31 @@ void SetCounters(benchmark::State& state, const Scenario& s,
                  const ExperimentResult& r) {
   const RunMetrics& m = r.metrics;
   auto& c = state.counters;
-  c["k_mean"] = m.k_mean;
-  c["k_std"] = m.k_std;
+  c[bench_names::counter::kKMean] = m.k_mean;
+  c[bench_names::counter::kKStd] = m.k_std;
   c["k_max_seen"] = m.k_max_seen;
-  c["eta_mean"] = m.eta_mean;
-  c["tau_mean"] = m.tau_mean_s;
+  c[bench_names::counter::kEtaMean] = m.eta_mean;
+  c[bench_names::counter::kTauMean] = m.tau_mean_s;
   c["tau_std"] = m.tau_std_s;
-  c["success"] = m.success ? 1.0 : 0.0;
-  c["failures"] = m.failures;
-  c["deadline_misses"] = m.deadline_misses;
-  c["final_error_max"] = m.final_error_max;
+  c[bench_names::counter::kSuccess] = m.success ? 1.0 : 0.0;
+  c[bench_names::counter::kFailures] = m.failures;
+  c[bench_names::counter::kDeadlineMisses] = m.deadline_misses;
+  c[bench_names::counter::kFinalErrorMax] = m.final_error_max;
   c["final_error_norm"] = m.final_error_norm;
-  c["settling_time"] = m.settling_time_s ? *m.settling_time_s : -1.0;
+  c[bench_names::counter::kSettlingTime] =
+      m.settling_time_s ? *m.settling_time_s : -1.0;
   c["samples"] = r.trajectory.steps;
   c["T"] = s.T;
-  c["outside_arena"] = static_cast<double>(r.robot.checks.outside_arena);
-  c["too_close"] = static_cast<double>(r.robot.checks.too_close);
-  c["wheel_limit"] = static_cast<double>(r.robot.checks.wheel_limit);
-  c["barrier_active_fraction"] = r.robot.barrier_active_fraction;
+  c[bench_names::counter::kOutsideArena] =
+      static_cast<double>(r.robot.checks.outside_arena);
+  c[bench_names::counter::kTooClose] =
+      static_cast<double>(r.robot.checks.too_close);
+  c[bench_names::counter::kWheelLimit] =
+      static_cast<double>(r.robot.checks.wheel_limit);
+  c[bench_names::counter::kBarrierActiveFraction] =
+      r.robot.barrier_active_fraction;
   c["barrier_failures"] = static_cast<double>(r.robot.barrier_failures);
-  c["initialisation_time"] = r.robot.initialisation_time_s;
+  c[bench_names::counter::kInitialisationTime] = r.robot.initialisation_time_s;
   c["min_pair_distance"] = r.robot.min_pair_distance;
 }
 
@@ -89,7 +95,8 @@ int RegisterRobotariumBenchmarks(const SuiteConfig& config) {
     // 2000-sample fig5a run with ipopt takes 45-85 s here) run fig5a only.
     for (const std::string& solver : config.solvers) {
       if (config.quick && solver != "lm" && solver != "lm-adaptive") continue;
-      if (config.RepetitionsOf(solver, 2) == 1 && std::string(exp) != "fig5a") continue;
+      if (config.RepetitionsOf(solver, 2) == 1 && std::string(exp) != "fig5a")
+        continue;
       count += Register(bench_names::RobotariumImplicit(exp, solver, profile),
                         {exp,
                          {{"controller.design", "implicit"},

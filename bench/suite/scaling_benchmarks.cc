@@ -10,6 +10,7 @@
 #include <chrono>
 #include <string>
 
+#include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
@@ -24,8 +25,8 @@ constexpr int kInstances = 4;
 constexpr double kResidualTolerance = 1e-6;
 constexpr double kStepTolerance = 1e-10;
 
-void RunScaling(benchmark::State& state, const std::string& solver_name,
-                int m, int n, int iteration_cap) {
+void RunScaling(benchmark::State& state, const std::string& solver_name, int m,
+                int n, int iteration_cap) {
   std::vector<RandomHerdProblem> instances;
   std::unique_ptr<RootSolver> solver;
   try {
@@ -59,9 +60,9 @@ void RunScaling(benchmark::State& state, const std::string& solver_name,
       solver->ResetWarmState();
       const auto t0 = std::chrono::steady_clock::now();
       const SolveReport report = solver->Solve(residuals[i], u);
-      const double tau = std::chrono::duration<double>(
-                             std::chrono::steady_clock::now() - t0)
-                             .count();
+      const double tau =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+              .count();
       total += tau;
       stats.Add(report, tau);
     }
@@ -80,16 +81,15 @@ std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config) {
     // m = n = 100 too: its goal is checked in the quick run as well.
     return {{5, 5}, {10, 10}, {20, 20}, {100, 100}, {5, 10}, {10, 20}};
   }
-  return {{5, 5},     {10, 10}, {20, 20},  {50, 50}, {100, 100},
-          {5, 10},    {10, 20}, {20, 40},  {50, 100}};
+  return {{5, 5},  {10, 10}, {20, 20}, {50, 50}, {100, 100},
+          {5, 10}, {10, 20}, {20, 40}, {50, 100}};
 }
 
 int RegisterScalingBenchmarks(const SuiteConfig& config) {
   int count = 0;
   for (const std::string& solver : config.solvers) {
     for (const auto& [m, n] : ScalingSizes(config)) {
-      const std::string name = "scaling/" + solver + "/m:" + std::to_string(m) +
-                               ",n:" + std::to_string(n);
+      const std::string name = bench_names::Scaling(solver, m, n);
       benchmark::RegisterBenchmark(name.c_str(), RunScaling, solver, m, n,
                                    config.iteration_cap)
           ->UseManualTime()

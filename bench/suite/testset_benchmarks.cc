@@ -110,13 +110,13 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
   }
   const ClassStats all = testset::Summarise(*set, results, c.settings);
   state.counters["problems"] = all.problems;
-  state.counters["not_applicable"] = all.not_applicable;
-  state.counters["applicable"] = all.applicable;
-  state.counters["solved"] = all.solved;
-  state.counters["success_rate"] = all.success_rate;
-  state.counters["sgm_time_s"] = all.sgm_time_s;
-  state.counters["sgm_time_solved_s"] = all.sgm_time_solved_s;
-  state.counters["sgm_iterations"] = all.sgm_iterations;
+  state.counters[bench_names::counter::kNotApplicable] = all.not_applicable;
+  state.counters[bench_names::counter::kApplicable] = all.applicable;
+  state.counters[bench_names::counter::kSolved] = all.solved;
+  state.counters[bench_names::counter::kSuccessRate] = all.success_rate;
+  state.counters[bench_names::counter::kSgmTimeS] = all.sgm_time_s;
+  state.counters[bench_names::counter::kSgmTimeSolvedS] = all.sgm_time_solved_s;
+  state.counters[bench_names::counter::kSgmIterations] = all.sgm_iterations;
   state.counters["passes"] = static_cast<double>(passes.size());
   state.counters["generation_time_s"] = set->generation_time_s;
   std::vector<ClassFilter> classes;
