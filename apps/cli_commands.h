@@ -1,9 +1,10 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 // The `herdbench` command line: each subcommand registers its flags on the
 // shared CLI::App and returns the function to run when it is selected.

@@ -22,7 +22,8 @@ void ListScenarios() {
   for (auto it = fs::recursive_directory_iterator(dir, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (it->path().extension() != ".yaml") continue;
-    std::string rel = fs::relative(it->path(), dir).replace_extension().string();
+    std::string rel =
+        fs::relative(it->path(), dir).replace_extension().string();
     names.push_back(rel);
   }
   std::sort(names.begin(), names.end());
@@ -34,7 +35,8 @@ void ListScenarios() {
     } catch (const ScenarioError& e) {
       description = std::string("INVALID: ") + e.what();
     }
-    std::printf("  %-36s %s\n", Excerpt(name, 120).c_str(), Excerpt(description, 300).c_str());
+    std::printf("  %-36s %s\n", Excerpt(name, 120).c_str(),
+                Excerpt(description, 300).c_str());
   }
 }
 
@@ -45,13 +47,11 @@ void ListSolvers() {
   for (const std::string& name : RegisteredSolverNames()) {
     auto solver = MakeRootSolver(name);
     const SolverCapabilities c = solver->capabilities();
-    std::printf("  %-13s %-9s %-6s %-6s %-11s %-10s %s\n", name.c_str(),
-                solver->available() ? "yes" : "no",
-                c.wide_systems ? "yes" : "square",
-                c.thread_safe ? "safe" : "no",
-                c.allocation_free ? "yes" : "no",
-                c.needs_jacobian ? "needed" : "no",
-                solver->library_version().c_str());
+    std::printf(
+        "  %-13s %-9s %-6s %-6s %-11s %-10s %s\n", name.c_str(),
+        solver->available() ? "yes" : "no", c.wide_systems ? "yes" : "square",
+        c.thread_safe ? "safe" : "no", c.allocation_free ? "yes" : "no",
+        c.needs_jacobian ? "needed" : "no", solver->library_version().c_str());
   }
 }
 
@@ -64,13 +64,15 @@ Command AddListCommand(CLI::App& app) {
   return []() {
     ListScenarios();
     ListSolvers();
-    std::printf("\nExplicit-design integrators: euler (reference protocol), "
-                "rk4, adaptive (Dormand-Prince 5(4), Boost.Odeint)\n");
-    std::printf("Jacobian methods: analytic (default), numeric (central "
-                "differences), autodiff (Ceres Jets)%s\n",
-                IsJacobianMethodAvailable(JacobianMethod::kAutoDiff)
-                    ? ""
-                    : " [autodiff not built: HERDBENCH_WITH_CERES=OFF]");
+    std::printf(
+        "\nExplicit-design integrators: euler (reference protocol), "
+        "rk4, adaptive (Dormand-Prince 5(4), Boost.Odeint)\n");
+    std::printf(
+        "Jacobian methods: analytic (default), numeric (central "
+        "differences), autodiff (Ceres Jets)%s\n",
+        IsJacobianMethodAvailable(JacobianMethod::kAutoDiff)
+            ? ""
+            : " [autodiff not built: HERDBENCH_WITH_CERES=OFF]");
     return 0;
   };
 }

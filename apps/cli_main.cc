@@ -45,8 +45,10 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::fprintf(stderr, "herdbench: error: unknown command '%s'; expected one of: %s\n",
-                   herdbench::Excerpt(argv[1], 60).c_str(), names.c_str());
+      std::fprintf(
+          stderr,
+          "herdbench: error: unknown command '%s'; expected one of: %s\n",
+          herdbench::Excerpt(argv[1], 60).c_str(), names.c_str());
       return 2;
     }
   }

@@ -27,10 +27,12 @@ Command AddReportCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--out", args->files.report_path,
                   "report to write (default results/REPORT.md)");
-  cmd->add_option("--figures-dir", args->files.figures_dir,
-                  "folder of the PNG figures (default: <report folder>/figures)");
-  cmd->add_option("--trajectories", args->files.trajectories_dir,
-                  "figure trajectories (default: <results without .json>-trajectories)");
+  cmd->add_option(
+      "--figures-dir", args->files.figures_dir,
+      "folder of the PNG figures (default: <report folder>/figures)");
+  cmd->add_option(
+      "--trajectories", args->files.trajectories_dir,
+      "figure trajectories (default: <results without .json>-trajectories)");
   cmd->add_flag("--no-figures", args->no_figures,
                 "tables only: do not draw figures (no matplotlib needed)");
   return [args]() {

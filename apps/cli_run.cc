@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "apps/cli_commands.h"
-#include "bench/report/figure_runs.h"
 #include "apps/progress_reporter.h"
+#include "bench/report/figure_runs.h"
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/shard/shard_costs.h"

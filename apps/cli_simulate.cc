@@ -31,7 +31,8 @@ std::string Slug(const std::string& name) {
   std::string out;
   for (char c : name) {
     const unsigned char b = static_cast<unsigned char>(c);
-    const bool keep = std::isalnum(b) != 0 || c == '-' || c == '_' || c == '.' || c == '+';
+    const bool keep =
+        std::isalnum(b) != 0 || c == '-' || c == '_' || c == '.' || c == '+';
     out += keep && b < 0x80 ? c : '-';
   }
   if (out.size() > 100) out.resize(100);
@@ -42,8 +43,9 @@ std::string Slug(const std::string& name) {
 Command AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "simulate", "Run one scenario in closed loop and write its trajectory "
-                  "and summary");
+      "simulate",
+      "Run one scenario in closed loop and write its trajectory "
+      "and summary");
   cmd->add_option("SCENARIO", args->scenario,
                   "scenario file, or a name under scenarios/ such as "
                   "paper/table1-inverse")
@@ -62,18 +64,19 @@ Command AddSimulateCommand(CLI::App& app) {
             ? args->out
             : "out/" + Slug(scenario.name) + "/" +
                   Slug(scenario.controller.design + "-" +
-                       (is_explicit ? scenario.controller.integrator : scenario.solver.name));
+                       (is_explicit ? scenario.controller.integrator
+                                    : scenario.solver.name));
     // Everything that can be refused is checked before anything is created:
     // the solver options (Build), then the room the trajectory needs.
     Experiment experiment = Experiment::Build(scenario);
-    const double needed =
-        RunOutputWriter::EstimatedCsvBytes(scenario.num_evaders(), scenario.num_herders(),
-                                           scenario.steps());
+    const double needed = RunOutputWriter::EstimatedCsvBytes(
+        scenario.num_evaders(), scenario.num_herders(), scenario.steps());
     const double available = FreeBytesFor(out);
     if (available >= 0 && needed > available) {
       char message[256];
       std::snprintf(message, sizeof message,
-                    "output folder '%s': the trajectory needs up to %.3g MB, only %.3g MB are "
+                    "output folder '%s': the trajectory needs up to %.3g MB, "
+                    "only %.3g MB are "
                     "free there; shorten the run or raise T",
                     out.c_str(), needed / 1e6, available / 1e6);
       throw OutputError(message);
@@ -81,8 +84,10 @@ Command AddSimulateCommand(CLI::App& app) {
     RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders(),
                            scenario.robot.unicycle());
     RobotRunReport robot;
-    const RunMetrics metrics = RunExperimentStreamed(scenario, experiment, writer, &robot);
-    const RunIdentity identity{experiment.solver_name, experiment.solver_library,
+    const RunMetrics metrics =
+        RunExperimentStreamed(scenario, experiment, writer, &robot);
+    const RunIdentity identity{experiment.solver_name,
+                               experiment.solver_library,
                                experiment.integrator};
     writer.Commit(FormatSummaryJson(scenario, metrics, identity, &robot));
     std::string line = FormatOneLineSummary(scenario, metrics, identity);

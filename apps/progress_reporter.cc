@@ -53,9 +53,9 @@ void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
     }
     if (r.repetition_index + 1 < r.repetitions) continue;
     ++done_;
-    const double elapsed = std::chrono::duration<double>(
-                               std::chrono::steady_clock::now() - start_)
-                               .count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+            .count();
     const std::string name = r.run_name.function_name;
     if (total_ > 0) {
       std::fprintf(out_, "[%4d/%d %6.0fs] %-58s", done_, total_, elapsed,
@@ -87,9 +87,9 @@ void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
 }
 
 void ProgressReporter::Finalize() {
-  const double elapsed = std::chrono::duration<double>(
-                             std::chrono::steady_clock::now() - start_)
-                             .count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+          .count();
   std::fprintf(out_, "herdbench run: %d benchmarks in %.0f s, %d with errors\n",
                done_, elapsed, errors_);
   std::fflush(out_);

@@ -135,7 +135,8 @@ std::vector<std::string> RepeatedBenchmarks(const BenchmarkResults& r) {
   std::vector<std::string> names;
   std::set<std::string> seen;
   for (const BenchmarkEntry& e : r.entries) {
-    if (!e.is_aggregate() && seen.insert(e.base_name).second) names.push_back(e.base_name);
+    if (!e.is_aggregate() && seen.insert(e.base_name).second)
+      names.push_back(e.base_name);
   }
   if (names.empty()) {
     throw results::ResultsError(

@@ -2,7 +2,8 @@
 
 // The pieces the comparison (compare_results.cc) is built from: how it
 // prints values and changes, and one side of a matched benchmark (its
-// repetitions, the successful ones, their counters). Internal to bench/compare/.
+// repetitions, the successful ones, their counters). Internal to
+// bench/compare/.
 
 #include <map>
 #include <string>

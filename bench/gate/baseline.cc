@@ -13,9 +13,9 @@
 #include <stdexcept>
 
 #include "bench/gate/callgrind_output.h"
-#include "bench/process/child_process.h"
 #include "bench/gate/instruction_results.h"
 #include "bench/gate/instruction_workload.h"
+#include "bench/process/child_process.h"
 #include "bench/suite/benchmark_suite.h"
 #include "sim/atomic_file.h"
 #include "solvers/solver_registry.h"
@@ -183,8 +183,8 @@ std::string RunSuite(const std::string& bench, const BaselineOptions& options,
     const int entries = CheckResultsShape(text, kBenchProgram);
     // Google Benchmark records argv[0], the program's path on this
     // machine; the committed baseline names the program only.
-    text = ReplaceContextString(text, kBenchProgram, "executable",
-                                kBenchProgram);
+    text =
+        ReplaceContextString(text, kBenchProgram, "executable", kBenchProgram);
     std::printf(
         "herdbench baseline: benchmark suite done: %d entries in %.0f s\n",
         entries, SecondsSince(start));

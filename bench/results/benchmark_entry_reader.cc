@@ -75,8 +75,10 @@ class EntryReader {
   std::string Name(const char* key, const std::string& fallback) const {
     std::string text = String(key, fallback);
     if (HasUnsafeCharacters(text)) {
-      Fail(key, "expected a name without control characters, in valid UTF-8, got \"" +
-                    Excerpt(text) + "\"");
+      Fail(
+          key,
+          "expected a name without control characters, in valid UTF-8, got \"" +
+              Excerpt(text) + "\"");
     }
     return text;
   }
@@ -222,7 +224,8 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
     if (mark == std::string::npos) {
       if (KnownFields().count(key) == 0) {
         if (HasUnsafeCharacters(key)) {
-          r.Fail(Excerpt(key), "expected counter names without control characters");
+          r.Fail(Excerpt(key),
+                 "expected counter names without control characters");
         }
         e.counters[key] = r.NumberValue(value, key);
       }
@@ -234,6 +237,5 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
   }
   return e;
 }
-
 
 }  // namespace herdbench::results

@@ -245,7 +245,6 @@ class DomBuilder : public nlohmann::json_sax<Json> {
   bool too_deep_ = false;
 };
 
-
 }  // namespace
 
 Json ParseGoogleBenchmarkJson(const std::string& text,
@@ -254,9 +253,10 @@ Json ParseGoogleBenchmarkJson(const std::string& text,
   DomBuilder builder(rewritten.nulls);
   const bool parsed = Json::sax_parse(rewritten.text, &builder);
   if (builder.too_deep()) {
-    throw ResultsError(source, "",
-                       "nested deeper than " + std::to_string(kMaxDepth) +
-                           " levels; expected a Google Benchmark JSON results file");
+    throw ResultsError(
+        source, "",
+        "nested deeper than " + std::to_string(kMaxDepth) +
+            " levels; expected a Google Benchmark JSON results file");
   }
   if (!parsed) {
     const std::size_t at = OriginalOffset(rewritten, builder.error_position());

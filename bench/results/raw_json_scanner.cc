@@ -11,7 +11,9 @@ bool IsDelimiter(char c) {
   return c == ',' || c == '}' || c == ']' || IsJsonSpace(c);
 }
 
-[[noreturn]] void Fail(const std::string& what) { throw RawJsonError(what); }
+[[noreturn]] void Fail(const std::string& what) {
+  throw RawJsonError(what);
+}
 
 }  // namespace
 

@@ -13,8 +13,8 @@
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/results/raw_json_scanner.h"
-#include "sim/atomic_file.h"
 #include "bench/shard/file_names.h"
+#include "sim/atomic_file.h"
 
 namespace herdbench::bench {
 namespace {
