@@ -163,7 +163,8 @@ std::string ReplaceContextString(const std::string& results_json,
     const JsonObjectSpan top = scan.Object(0);
     const JsonSpan& ctx =
         FindContainer(results_json, top, "context", '{', source);
-    const results::JsonMember* member = scan.Object(ctx.begin).Find(key);
+    const JsonObjectSpan ctx_object = scan.Object(ctx.begin);
+    const results::JsonMember* member = ctx_object.Find(key);
     if (member == nullptr) Fail(source, "no context \"" + key + "\"");
     old = member->value;
   } catch (const RawJsonError& e) {

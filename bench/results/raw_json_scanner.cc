@@ -17,7 +17,7 @@ bool IsDelimiter(char c) {
 
 }  // namespace
 
-const JsonMember* JsonObjectSpan::Find(std::string_view key) const {
+const JsonMember* JsonObjectSpan::Find(std::string_view key) const& {
   for (const JsonMember& member : members) {
     if (member.key == key) return &member;
   }

@@ -46,8 +46,10 @@ struct JsonObjectSpan {
   std::vector<JsonMember> members;
   std::size_t close = 0;
 
-  /// The first member named `key`, or nullptr.
-  const JsonMember* Find(std::string_view key) const;
+  /// The first member named `key`, or nullptr. The pointer points into
+  /// this object, so a temporary one cannot be asked.
+  const JsonMember* Find(std::string_view key) const&;
+  const JsonMember* Find(std::string_view key) const&& = delete;
 };
 
 /// Scans one text; the text must outlive the scanner. Every function throws

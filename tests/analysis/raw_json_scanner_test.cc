@@ -31,8 +31,8 @@ TEST(RawJsonScanner, FindsTheSpansOfMembersAndElements) {
   ASSERT_EQ(top.members.size(), 2u);
   EXPECT_EQ(top.members[0].key, "context");
   EXPECT_EQ(kText[top.close], '}');
-  const JsonMember* executable =
-      scan.Object(top.Find("context")->value.begin).Find("executable");
+  const JsonObjectSpan context = scan.Object(top.Find("context")->value.begin);
+  const JsonMember* executable = context.Find("executable");
   ASSERT_NE(executable, nullptr);
   EXPECT_EQ(scan.Text(executable->value), "\"/a/b/herdbench-bench\"");
 
@@ -45,8 +45,8 @@ TEST(RawJsonScanner, FindsTheSpansOfMembersAndElements) {
   EXPECT_EQ(scan.Text(first.members[0].value), "\"x/\\\"q\\\"\"");
   EXPECT_EQ(scan.Text(first.Find("v")->value), "NaN");  // the first "v"
   EXPECT_EQ(scan.Text(first.members[2].value), "[1, {\"a\": \"]\"}]");
-  EXPECT_EQ(scan.Text(scan.Object(entries[1].begin).Find("w")->value),
-            "-Infinity");
+  const JsonObjectSpan second = scan.Object(entries[1].begin);
+  EXPECT_EQ(scan.Text(second.Find("w")->value), "-Infinity");
   EXPECT_EQ(first.Find("absent"), nullptr);
 }
 
@@ -61,7 +61,7 @@ TEST(RawJsonScanner, InsertionPointFollowsTheLastElement) {
   EXPECT_EQ(scan.InsertionPoint(top.Find("b")->value, empty),
             text.find("{  }") + 1);
   EXPECT_TRUE(empty);
-  EXPECT_TRUE(scan.ArrayElements(scan.Object(0).Find("a")->value).size() == 2);
+  EXPECT_EQ(scan.ArrayElements(top.Find("a")->value).size(), 2u);
 }
 
 TEST(RawJsonScanner, BadShapesThrowWithTheProblem) {
