@@ -100,12 +100,12 @@ void RunQpBarrier(benchmark::State& state, const std::string& qp_solver,
     benchmark::DoNotOptimize(v.data());
   }
   const double count = static_cast<double>(configurations.size());
-  state.counters["changed"] = static_cast<double>(changed) / count;
-  state.counters["success"] = static_cast<double>(optimal) / count;
-  state.counters["active"] = static_cast<double>(active) / count;
-  state.counters["qp_iterations"] = static_cast<double>(iterations) / count;
+  state.counters[bench_names::counter::kChanged] = static_cast<double>(changed) / count;
+  state.counters[bench_names::counter::kSuccess] = static_cast<double>(optimal) / count;
+  state.counters[bench_names::counter::kActive] = static_cast<double>(active) / count;
+  state.counters[bench_names::counter::kQpIterations] = static_cast<double>(iterations) / count;
   state.counters["N"] = n;
-  state.counters["constraints"] = n * (n - 1) / 2;
+  state.counters[bench_names::counter::kConstraints] = n * (n - 1) / 2;
 }
 
 }  // namespace

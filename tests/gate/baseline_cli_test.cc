@@ -10,12 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/gate/child_process.h"
+#include "bench/process/child_process.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench::gate {
 namespace {
+
+using process::ChildSpec;
+using process::FindOnPath;
+using process::RunChild;
 
 namespace fs = std::filesystem;
 
@@ -108,6 +112,8 @@ TEST_F(BaselineCli, WritesInstructionCountsThatRepeat) {
         std::string::npos);
     EXPECT_FALSE(
         j["context"]["instructions_workload"].get<std::string>().empty());
+    // The program's name, not its path on this machine.
+    EXPECT_EQ(j["context"]["executable"], "herdbench-workload");
   }
   EXPECT_EQ(counts[0], counts[1]);
 }

@@ -5,7 +5,7 @@
 #include <new>
 #include <string>
 
-#include "bench/cli_commands.h"
+#include "apps/cli_commands.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
 #include "sim/scenario_file.h"
@@ -45,8 +45,10 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::fprintf(stderr, "herdbench: error: unknown command '%s'; expected one of: %s\n",
-                   herdbench::Excerpt(argv[1], 60).c_str(), names.c_str());
+      std::fprintf(
+          stderr,
+          "herdbench: error: unknown command '%s'; expected one of: %s\n",
+          herdbench::Excerpt(argv[1], 60).c_str(), names.c_str());
       return 2;
     }
   }
