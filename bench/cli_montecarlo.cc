@@ -74,10 +74,11 @@ int Run(const MonteCarloArgs& args) {
   const std::vector<ScenarioOverride> overrides = args.flags.Overrides();
   const Scenario scenario =
       LoadScenario(ResolveScenarioPath(args.scenario), overrides);
-  const bool is_explicit = scenario.controller.design == "explicit";
+  const bool is_explicit = scenario.controller.design == ControllerDesign::kExplicit;
   const std::string method =
-      scenario.controller.design + "/" +
-      (is_explicit ? scenario.controller.integrator : scenario.solver.name);
+      std::string(ToString(scenario.controller.design)) + "/" +
+      (is_explicit ? std::string(ToString(scenario.controller.integrator))
+                   : scenario.solver.name);
   // Everything that can be refused is refused before the runs: the settings
   // above, the scenario and its solver options (Build), the output folder.
   Experiment::Build(scenario);

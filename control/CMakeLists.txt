@@ -1,6 +1,7 @@
 # Controllers: the implicit design (a RootSolver per sample) and the explicit
 # design (action dynamics and their integrators).
 add_library(herdbench_control
+  controller_choices.cc
   herding_residual.cc
   implicit_controller.cc
   explicit_controller.cc

@@ -1,8 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <string_view>
 
+#include "control/controller_choices.h"
 #include "solvers/solve_report.h"
 
 namespace herdbench {
@@ -13,11 +13,18 @@ namespace herdbench {
 ///   implicit design: v_k = (u_root - u_k) / T
 ///   explicit design: v_k = du/dt from the action dynamics (or, with rk4 /
 ///                    adaptive integration, the mean rate over the sample)
+///
+/// Sample time: a controller is built for one sample time T (its command is
+/// a rate over one sample) and is the owner of T during a run — the
+/// simulators (sim/closed_loop_simulator.h, sim/robotarium_simulator.h) and
+/// the run metrics take T from sample_time(), so the controller's T and the
+/// simulator's cannot disagree.
 class Controller {
  public:
   virtual ~Controller() = default;
-  /// "implicit" or "explicit".
-  virtual std::string_view design() const = 0;
+  virtual ControllerDesign design() const = 0;
+  /// T (s), > 0, fixed at construction.
+  virtual double sample_time() const = 0;
   /// Fills `velocity` and returns the sample's report: iterations, eta
   /// (residual_norm), tau (solve_time_s), status. Never throws.
   virtual SolveReport Compute(const Eigen::VectorXd& x,

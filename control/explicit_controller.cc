@@ -14,18 +14,6 @@
 
 namespace herdbench {
 
-std::string_view ToString(ExplicitIntegrator integrator) {
-  switch (integrator) {
-    case ExplicitIntegrator::kEuler:
-      return "euler";
-    case ExplicitIntegrator::kRk4:
-      return "rk4";
-    case ExplicitIntegrator::kAdaptive:
-      return "adaptive";
-  }
-  return "unknown";
-}
-
 ExplicitController::ExplicitController(std::unique_ptr<HerdingProblem> problem,
                                        const ExplicitControllerOptions& options)
     : problem_(std::move(problem)), options_(options) {

@@ -6,24 +6,16 @@
 #include <string_view>
 
 #include "control/controller.h"
+#include "control/controller_choices.h"
 #include "models/herding_problem.h"
 
 namespace herdbench {
-
-/// Integrator of the explicit design's action dynamics over one sample.
-enum class ExplicitIntegrator {
-  kEuler,     ///< v_k = du/dt at (x_k, u_k, t_k): the reference protocol
-  kRk4,       ///< classic RK4 of the controller's model of (x, u) over [t, t+T]
-  kAdaptive,  ///< Dormand-Prince 5(4), error-controlled (Boost.Odeint)
-};
-
-std::string_view ToString(ExplicitIntegrator integrator);
 
 struct ExplicitControllerOptions {
   double k_h = 50.0;        ///< K_h (times I)
   double mu = 1e-3;         ///< damping of the right pseudo-inverse, >= 0
   ExplicitIntegrator integrator = ExplicitIntegrator::kEuler;
-  double sample_time = 0.01;
+  double sample_time = 0.01;  ///< T (s), > 0; the controller owns it (Controller)
   double v_max = 0.4;       ///< saturation used in the controller's model
   double abs_tol = 1e-8;    ///< adaptive integrator
   double rel_tol = 1e-6;
@@ -60,7 +52,8 @@ class ExplicitController final : public Controller {
   ExplicitController(std::unique_ptr<HerdingProblem> problem,
                      const ExplicitControllerOptions& options);
 
-  std::string_view design() const override { return "explicit"; }
+  ControllerDesign design() const override { return ControllerDesign::kExplicit; }
+  double sample_time() const override { return options_.sample_time; }
   SolveReport Compute(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                       double t, Eigen::Ref<Eigen::VectorXd> velocity) override;
 

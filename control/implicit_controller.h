@@ -3,17 +3,12 @@
 #include <memory>
 
 #include "control/controller.h"
+#include "control/controller_choices.h"
 #include "control/herding_residual.h"
 #include "models/herding_problem.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
-
-/// Where each implicit solve starts.
-enum class WarmStart {
-  kHerderPositions,   ///< u_k, the current herder positions (reference protocol)
-  kPreviousSolution,  ///< the last root found (differs when saturation bites)
-};
 
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
 /// any RootSolver and command v_k = (u_root - u_k) / T.
@@ -27,12 +22,16 @@ enum class WarmStart {
 /// which is applied, exactly as the paper's LM with k_max does.
 class ImplicitController final : public Controller {
  public:
-  /// `solver` must be set up for this problem's sizes.
+  /// `solver` must be set up for this problem's sizes; `sample_time` is T
+  /// (> 0), which this controller owns for the run (Controller). Throws
+  /// std::invalid_argument otherwise.
   ImplicitController(std::unique_ptr<HerdingProblem> problem,
                      std::unique_ptr<RootSolver> solver, double sample_time,
                      WarmStart warm_start = WarmStart::kHerderPositions);
 
-  std::string_view design() const override { return "implicit"; }
+  ControllerDesign design() const override { return ControllerDesign::kImplicit; }
+  double sample_time() const override { return sample_time_; }
+  WarmStart warm_start() const { return warm_start_; }
   SolveReport Compute(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                       double t, Eigen::Ref<Eigen::VectorXd> velocity) override;
 

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/named_choice.h"
+
 namespace herdbench {
 
 UnicycleCommand ProjectionDynamics(const Eigen::Vector2d& si_velocity,
@@ -42,15 +44,11 @@ Eigen::Vector2d NearIdentityToSingleIntegrator(const UnicycleCommand& command,
   return {c * command.v - s * w, s * command.v + c * w};
 }
 
-SiToUnicycleMethod ParseSiToUnicycleMethod(std::string_view name) {
-  if (name == "projection") return SiToUnicycleMethod::kProjection;
-  if (name == "near-identity") return SiToUnicycleMethod::kNearIdentity;
-  throw std::invalid_argument(
-      "unknown single-integrator to unicycle mapping '" + std::string(name) +
-      "' (expected 'projection' or 'near-identity')");
+std::optional<SiToUnicycleMethod> ParseSiToUnicycleMethod(std::string_view name) {
+  return ParseByName(kSiToUnicycleMethods, name);
 }
 
-std::string_view SiToUnicycleMethodName(SiToUnicycleMethod method) {
+std::string_view ToString(SiToUnicycleMethod method) {
   switch (method) {
     case SiToUnicycleMethod::kProjection:
       return "projection";

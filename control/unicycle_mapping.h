@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -49,11 +51,13 @@ enum class SiToUnicycleMethod {
   kProjection,    ///< ProjectionDynamics with default gains (1, pi)
   kNearIdentity,  ///< NearIdentityToUnicycle with d = 0.05 m
 };
+inline constexpr std::array<SiToUnicycleMethod, 2> kSiToUnicycleMethods = {
+    SiToUnicycleMethod::kProjection, SiToUnicycleMethod::kNearIdentity};
 
-/// "projection" | "near-identity"; throws std::invalid_argument naming the
-/// expected values otherwise.
-SiToUnicycleMethod ParseSiToUnicycleMethod(std::string_view name);
-std::string_view SiToUnicycleMethodName(SiToUnicycleMethod method);
+/// "projection" | "near-identity" (the scenario field robot.mapping).
+std::string_view ToString(SiToUnicycleMethod method);
+/// Inverse of ToString; nullopt for any other text.
+std::optional<SiToUnicycleMethod> ParseSiToUnicycleMethod(std::string_view name);
 
 /// Default projection distance of the near-identity mapping [m].
 inline constexpr double kNearIdentityProjectionDistance = 0.05;

@@ -12,10 +12,16 @@ add_library(herdbench_sim
   robotarium_simulator.cc
   run_outputs.cc
   scenario.cc
+  scenario_choices.cc
+  scenario_field.cc
   scenario_file.cc
+  scenario_overrides.cc
+  scenario_reference_schema.cc
+  scenario_schema.cc
   text_safety.cc
   trajectory.cc
   worker_processes.cc
+  yaml_document.cc
   ${PROJECT_BINARY_DIR}/generated/build_info.cc
 )
 target_link_libraries(herdbench_sim PUBLIC herdbench_control

@@ -43,7 +43,7 @@ ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
   const int m = plant.num_evaders();
   const int n = static_cast<int>(u0.size()) / kDim;
   const int steps = settings.steps;
-  const double T = settings.sample_time;
+  const double T = controller.sample_time();
   ClosedLoopOutcome outcome;
   outcome.steps = steps;
 
@@ -91,7 +91,7 @@ Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
   Trajectory traj;
   traj.num_evaders = m;
   traj.num_herders = n;
-  traj.sample_time = settings.sample_time;
+  traj.sample_time = controller.sample_time();
   TrajectoryRecorder recorder(traj, m, n, settings.steps);
   const ClosedLoopOutcome outcome =
       RunClosedLoop(controller, plant, reference, x0, u0, settings, recorder);

@@ -10,10 +10,12 @@
 
 namespace herdbench {
 
+/// What a run needs besides its controller. There is no sample time here:
+/// the controller owns T (Controller::sample_time()) and the simulator steps
+/// at the controller's T, so the two cannot disagree.
 struct SimulationSettings {
-  double sample_time = 0.01;  ///< T
-  int steps = 2000;           ///< samples simulated
-  double v_max = 0.4;         ///< saturation of every agent's speed
+  int steps = 2000;    ///< samples simulated
+  double v_max = 0.4;  ///< saturation of every agent's speed
 };
 
 /// One recorded column of a run: sample k with the controller's report, or
@@ -59,7 +61,8 @@ struct ClosedLoopOutcome {
 ///   2. x_{k+1} = x_k + T sat(f_plant(x_k, u_k)) — the plant's own herd,
 ///      which may differ from the controller's model;
 ///   3. u_{k+1} = u_k + T sat(v_k).
-/// t_k = k T is computed from k (no accumulated rounding). A non-finite
+/// T = controller.sample_time(); t_k = k T is computed from k (no
+/// accumulated rounding). A non-finite
 /// x_{k+1} or u_{k+1} ends the run (see ClosedLoopOutcome).
 ///
 /// `plant` is the true evader dynamics, `reference` only recorded here (the

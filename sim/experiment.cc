@@ -55,11 +55,8 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   e.solver_name = s.solver.name;
   e.solver_library = solver->library_version();
   e.integrator = "none";
-  const WarmStart warm = s.controller.warm_start == "previous"
-                             ? WarmStart::kPreviousSolution
-                             : WarmStart::kHerderPositions;
-  return std::make_unique<ImplicitController>(std::move(problem),
-                                              std::move(solver), s.T, warm);
+  return std::make_unique<ImplicitController>(std::move(problem), std::move(solver), s.T,
+                                              s.controller.warm_start);
 }
 
 std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {
@@ -70,20 +67,10 @@ std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {
   o.v_max = s.v_max;
   o.abs_tol = s.controller.integrator_abs_tol;
   o.rel_tol = s.controller.integrator_rel_tol;
-  const std::string& name = s.controller.integrator;
-  if (name == "euler") {
-    o.integrator = ExplicitIntegrator::kEuler;
-  } else if (name == "rk4") {
-    o.integrator = ExplicitIntegrator::kRk4;
-  } else if (name == "adaptive") {
-    o.integrator = ExplicitIntegrator::kAdaptive;
-  } else {
-    throw ScenarioError(s.source_file, "controller.integrator",
-                        "expected euler, rk4 or adaptive, got '" + name + "'");
-  }
+  o.integrator = s.controller.integrator;
   e.solver_name = "none";
   e.solver_library = "none";
-  e.integrator = name;
+  e.integrator = std::string(ToString(o.integrator));
   return std::make_unique<ExplicitController>(MakeProblem(s), o);
 }
 
@@ -103,9 +90,13 @@ Herd MakeModelHerd(const Scenario& s) {
 
 std::shared_ptr<const Reference> MakeReference(const Scenario& s) {
   const ScenarioReference& r = s.reference;
-  if (r.type == "sinusoid") return std::make_shared<SinusoidReference>(r.tracks);
-  if (r.type == "waypoints") {
-    return std::make_shared<WaypointReference>(r.waypoints);
+  switch (r.type) {
+    case ReferenceKind::kSinusoid:
+      return std::make_shared<SinusoidReference>(r.tracks);
+    case ReferenceKind::kWaypoints:
+      return std::make_shared<WaypointReference>(r.waypoints);
+    case ReferenceKind::kStatic:
+      break;
   }
   return std::make_shared<StaticReference>(r.targets);
 }
@@ -123,8 +114,8 @@ Experiment Experiment::Build(const Scenario& s) {
     for (int c = 0; c < kDim; ++c) e.u0[kDim * i + c] = s.herders[i][c];
   }
   try {
-    e.controller = s.controller.design == "explicit" ? MakeExplicit(s, e)
-                                                     : MakeImplicit(s, e);
+    e.controller = s.controller.design == ControllerDesign::kExplicit ? MakeExplicit(s, e)
+                                                                      : MakeImplicit(s, e);
   } catch (const ScenarioError&) {
     throw;
   } catch (const std::invalid_argument& error) {
@@ -137,7 +128,6 @@ namespace {
 
 SimulationSettings SettingsOf(const Scenario& s) {
   SimulationSettings settings;
-  settings.sample_time = s.T;
   settings.steps = s.steps();
   settings.v_max = s.v_max;
   return settings;
@@ -161,7 +151,7 @@ class Tee : public ClosedLoopObserver {
 
 RunMetrics RunExperimentStreamed(const Scenario& s, Experiment& e, ClosedLoopObserver& observer,
                                  RobotRunReport* robot) {
-  RunMetricsAccumulator metrics(s.T, s.success_radius);
+  RunMetricsAccumulator metrics(e.controller->sample_time(), s.success_radius);
   Tee both(metrics, observer);
   const ClosedLoopOutcome outcome =
       NeedsRobotLoop(s)

@@ -16,7 +16,9 @@ namespace herdbench {
 
 /// A scenario turned into runnable parts. Build() throws ScenarioError
 /// naming the scenario field when a part cannot be built (e.g. an option the
-/// solver rejects -> "solver.options.lambda").
+/// solver rejects -> "solver.options.lambda"). The controller is built with
+/// the scenario's T and owns it from then on (control/controller.h): the
+/// runs below step at controller->sample_time().
 struct Experiment {
   Herd plant;                              ///< true evader dynamics
   std::shared_ptr<const Reference> reference;

@@ -59,12 +59,12 @@ Json AggregateJson(const MonteCarloAggregate& a) {
 }
 
 Json SettingsJson(const Scenario& s) {
-  const bool implicit = s.controller.design != "explicit";
+  const bool implicit = s.controller.design != ControllerDesign::kExplicit;
   Json j;
-  j["controller"] = s.controller.design;
+  j["controller"] = std::string(ToString(s.controller.design));
   j["solver"] = implicit ? s.solver.name : "none";
   j["profile"] = implicit ? std::string(ToString(s.solver.profile)) : "none";
-  j["integrator"] = implicit ? "none" : s.controller.integrator;
+  j["integrator"] = implicit ? "none" : std::string(ToString(s.controller.integrator));
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["T"] = s.T;
   j["duration"] = s.duration;
@@ -73,7 +73,7 @@ Json SettingsJson(const Scenario& s) {
   j["success_radius"] = s.success_radius;
   j["K_f"] = s.controller.k_f;
   if (implicit) {
-    j["warm_start"] = s.controller.warm_start;
+    j["warm_start"] = std::string(ToString(s.controller.warm_start));
     j["k_max"] = s.solver.k_max;
     j["residual_tolerance"] = s.solver.residual_tolerance;
     j["step_tolerance"] = s.solver.step_tolerance;

@@ -2,15 +2,18 @@
 
 #include <string>
 
+#include "control/unicycle_mapping.h"
+#include "sim/scenario_choices.h"
+
 namespace herdbench {
 
 /// The robots the agents are (scenario section `robot`, docs/scenarios.md).
 /// The default is the point-mass world of the paper's simulations: every
 /// agent a single integrator whose velocity is applied directly.
 struct ScenarioRobot {
-  std::string model = "single-integrator";  ///< single-integrator | unicycle
+  RobotModel model = RobotModel::kSingleIntegrator;
   /// unicycle: how a single-integrator velocity becomes (v, omega).
-  std::string mapping = "projection";  ///< projection | near-identity
+  SiToUnicycleMethod mapping = SiToUnicycleMethod::kProjection;
   double linear_gain = 1.0;            ///< projection: k_v
   double angular_limit = 3.14159265358979323846;  ///< projection: omega_lim
   double projection_distance = 0.05;              ///< near-identity: d (m)
@@ -32,7 +35,7 @@ struct ScenarioRobot {
   /// run), as the authors' experiment scripts stop at their threshold.
   bool stop_when_herded = false;
 
-  bool unicycle() const { return model == "unicycle"; }
+  bool unicycle() const { return model == RobotModel::kUnicycle; }
 };
 
 /// The arena (section `arena`): the area the robots must stay in and the
@@ -51,7 +54,7 @@ struct ScenarioBarrier {
   /// Which certificates run: the single-integrator one on the velocities,
   /// the unicycle one on the (v, omega) commands (unicycle robots only), or
   /// both.
-  std::string certificate = "both";   ///< single-integrator | unicycle | both
+  BarrierCertificates certificate = BarrierCertificates::kBoth;
   double safety_radius = 0.14;        ///< D_s (m)
   double gain = 30.0;                 ///< gamma_b
   double projection_distance = 0.05;  ///< unicycle certificate: d (m)
@@ -61,11 +64,12 @@ struct ScenarioBarrier {
   std::string qp_solver = "active-set";
 
   bool single_integrator() const {
-    return enabled &&
-           (certificate == "single-integrator" || certificate == "both");
+    return enabled && (certificate == BarrierCertificates::kSingleIntegrator ||
+                       certificate == BarrierCertificates::kBoth);
   }
   bool unicycle() const {
-    return enabled && (certificate == "unicycle" || certificate == "both");
+    return enabled && (certificate == BarrierCertificates::kUnicycle ||
+                       certificate == BarrierCertificates::kBoth);
   }
 };
 

@@ -3,12 +3,16 @@
 #include "sim/robot_scenario_file.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "control/target_assignment.h"
+#include "control/unicycle_mapping.h"
 #include "models/dimension.h"
 #include "sim/scenario_file.h"
 #include "solvers/qp/dense_qp.h"
@@ -103,6 +107,16 @@ class Cursor {
     }
     return value;
   }
+  /// One of an enum's `values`, spelled as their ToString, turned into the
+  /// value by `parse` (the enum's Parse); `fallback` when absent.
+  template <typename Enum, std::size_t N>
+  Enum Choice(const std::array<Enum, N>& values,
+              std::optional<Enum> (*parse)(std::string_view), Enum fallback) const {
+    if (!present()) return fallback;
+    Names names;
+    for (const Enum value : values) names.emplace_back(ToString(value));
+    return *parse(Choice(names, ""));
+  }
   bool Flag(bool fallback) const {
     if (!present()) return fallback;
     bool value = false;
@@ -157,9 +171,9 @@ const Names& BarrierFields() {
 void ReadRobot(const Cursor& c, ScenarioRobot& r) {
   if (c.empty_section()) return;
   c.ExpectMapOf(RobotFields());
-  r.model = c.At("model").Choice({"single-integrator", "unicycle"}, r.model);
-  r.mapping =
-      c.At("mapping").Choice({"projection", "near-identity"}, r.mapping);
+  r.model = c.At("model").Choice(kRobotModels, ParseRobotModel, r.model);
+  r.mapping = c.At("mapping").Choice(kSiToUnicycleMethods, ParseSiToUnicycleMethod,
+                                     r.mapping);
   r.linear_gain = c.At("linear_gain").Number(r.linear_gain, 0.0, true);
   r.angular_limit = c.At("angular_limit").Number(r.angular_limit, 0.0, true);
   r.projection_distance =
@@ -205,9 +219,8 @@ void ReadBarrier(const Cursor& c, ScenarioBarrier& b) {
   if (c.empty_section()) return;
   c.ExpectMapOf(BarrierFields());
   b.enabled = c.At("enabled").Flag(true);
-  b.certificate =
-      c.At("certificate")
-          .Choice({"single-integrator", "unicycle", "both"}, b.certificate);
+  b.certificate = c.At("certificate")
+                      .Choice(kBarrierCertificates, ParseBarrierCertificates, b.certificate);
   b.safety_radius = c.At("safety_radius").Number(b.safety_radius, 0.0, true);
   b.gain = c.At("gain").Number(b.gain, 0.0, true);
   b.projection_distance =
@@ -248,13 +261,17 @@ void CheckStartsInArena(const std::string& source, const Scenario& s) {
 /// The reference's position of evader j at t = 0 in the file's order.
 std::array<double, kDim> InitialTarget(const ScenarioReference& r, int j) {
   std::array<double, kDim> p{};
-  for (int c = 0; c < kDim; ++c) {
-    if (r.type == "static") p[c] = r.targets[kDim * j + c];
-    if (r.type == "waypoints") p[c] = r.waypoints.front().targets[kDim * j + c];
-  }
-  if (r.type == "sinusoid") {
-    p[0] = r.tracks[j].start[0];
-    p[1] = r.tracks[j].start[1];
+  switch (r.type) {
+    case ReferenceKind::kStatic:
+      for (int c = 0; c < kDim; ++c) p[c] = r.targets[kDim * j + c];
+      break;
+    case ReferenceKind::kWaypoints:
+      for (int c = 0; c < kDim; ++c) p[c] = r.waypoints.front().targets[kDim * j + c];
+      break;
+    case ReferenceKind::kSinusoid:
+      p[0] = r.tracks[j].start[0];
+      p[1] = r.tracks[j].start[1];
+      break;
   }
   return p;
 }
@@ -282,13 +299,14 @@ void ReadRobotSections(const YAML::Node& root, const std::string& source,
   ReadRobot(Cursor(root["robot"], "robot", source), s.robot);
   ReadArena(Cursor(root["arena"], "arena", source), s.arena);
   ReadBarrier(Cursor(root["barrier"], "barrier", source), s.barrier);
-  if (s.barrier.enabled && s.barrier.certificate != "single-integrator" &&
+  if (s.barrier.enabled &&
+      s.barrier.certificate != BarrierCertificates::kSingleIntegrator &&
       !s.robot.unicycle()) {
     throw ScenarioError(
         source, "barrier.certificate",
-        "the '" + s.barrier.certificate +
+        "the '" + std::string(ToString(s.barrier.certificate)) +
             "' certificate acts on unicycle commands, but robot.model is '" +
-            s.robot.model +
+            std::string(ToString(s.robot.model)) +
             "'; use single-integrator or set robot.model: unicycle");
   }
   CheckStartsInArena(source, s);
@@ -299,11 +317,12 @@ void ReadAndApplyAssignment(const YAML::Node& root, const std::string& source,
   const Cursor field(root["reference"]["assignment"], "reference.assignment",
                      source);
   ScenarioReference& r = s.reference;
-  r.assignment = field.Choice({"given", "hungarian"}, r.assignment);
+  r.assignment = field.Choice(kReferenceAssignments, ParseReferenceAssignment,
+                              r.assignment);
   const int m = s.num_evaders();
   r.assigned.resize(m);
   for (int j = 0; j < m; ++j) r.assigned[j] = j;
-  if (r.assignment != "hungarian") return;
+  if (r.assignment != ReferenceAssignment::kHungarian) return;
   if (!TargetAssignmentAvailable()) {
     field.Fail(
         "hungarian assignment is not built into this binary (it needs dlib); "
@@ -323,9 +342,10 @@ void ReadAndApplyAssignment(const YAML::Node& root, const std::string& source,
   } catch (const std::exception& error) {
     field.Fail(error.what());
   }
-  if (r.type == "static")
+  if (r.type == ReferenceKind::kStatic)
     r.targets = PermuteBlocks(r.targets, r.assigned, kDim);
-  if (r.type == "sinusoid") r.tracks = PermuteBlocks(r.tracks, r.assigned, 1);
+  if (r.type == ReferenceKind::kSinusoid)
+    r.tracks = PermuteBlocks(r.tracks, r.assigned, 1);
   for (auto& w : r.waypoints)
     w.targets = PermuteBlocks(w.targets, r.assigned, kDim);
 }

@@ -15,12 +15,13 @@ nlohmann::ordered_json Checks(const RobotariumChecks& c) {
 
 void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
                      nlohmann::ordered_json& j) {
-  j["robot_model"] = s.robot.model;
-  j["si_to_unicycle"] =
-      s.robot.unicycle() ? s.robot.mapping : std::string("none");
+  j["robot_model"] = std::string(ToString(s.robot.model));
+  j["si_to_unicycle"] = s.robot.unicycle()
+                            ? std::string(ToString(s.robot.mapping))
+                            : std::string("none");
   j["arena"] = s.arena.enabled;
-  j["barrier"] =
-      s.barrier.enabled ? s.barrier.certificate : std::string("none");
+  j["barrier"] = s.barrier.enabled ? std::string(ToString(s.barrier.certificate))
+                                   : std::string("none");
   j["robotarium_checks"] = Checks(r.checks);
   j["barrier_active_fraction"] = r.barrier_active_fraction;
   j["barrier_failures"] = r.barrier_failures;
@@ -34,7 +35,7 @@ void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
   init["reached"] = r.initialisation_reached;
   init["checks"] = Checks(r.initialisation_checks);
   j["initialisation"] = init;
-  j["assignment"] = s.reference.assignment;
+  j["assignment"] = std::string(ToString(s.reference.assignment));
   j["assigned"] = s.reference.assigned;
 }
 

@@ -108,7 +108,7 @@ class RobotPipeline {
       o.magnitude_limit = b.magnitude_limit;
       uni_barrier_.emplace(o, MakeQpSolverOrThrow(b.qp_solver));
     }
-    mapping_ = ParseSiToUnicycleMethod(s.robot.mapping);
+    mapping_ = s.robot.mapping;
     projection_.linear_velocity_gain = s.robot.linear_gain;
     projection_.angular_velocity_limit = s.robot.angular_limit;
     positions_.resize(kDim * robots);
@@ -274,8 +274,17 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
   const int m = plant.num_evaders();
   const int n = static_cast<int>(u0.size()) / kDim;
   const int robots = m + n;
+  const double T = controller.sample_time();
+  if (T != s.T) {
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  "robot loop: the controller's sample time (%.17g s) differs "
+                  "from the scenario's T (%.17g s); build the controller from "
+                  "the scenario (Experiment::Build)",
+                  T, s.T);
+    throw std::invalid_argument(message);
+  }
   const int steps = s.steps();
-  const double T = s.T;
   RobotRunReport report;
   report.used = true;
   RobotPipeline pipeline(s, robots);
@@ -399,7 +408,7 @@ Trajectory SimulateRobotLoop(Controller& controller, const Herd& plant,
   Trajectory traj;
   traj.num_evaders = plant.num_evaders();
   traj.num_herders = static_cast<int>(u0.size()) / kDim;
-  traj.sample_time = s.T;
+  traj.sample_time = controller.sample_time();
   Recorder recorder(traj);
   const ClosedLoopOutcome outcome =
       RunRobotLoop(controller, plant, reference, x0, u0, s, recorder, report);

@@ -67,8 +67,10 @@ bool NeedsRobotLoop(const Scenario& scenario);
 ///      certificate, the checks, wheel saturation, one Euler step at T;
 ///      point robots: the checks (no wheels), position += T velocity.
 /// The observer gets every sample with headings and applied (v, omega)
-/// (unicycle robots). Throws std::invalid_argument when a certificate
-/// cannot be built.
+/// (unicycle robots). T is the controller's (Controller::sample_time()),
+/// which must equal scenario.T (the scenario also sets the number of
+/// samples and the initialisation's steps). Throws std::invalid_argument
+/// when they differ or when a certificate cannot be built.
 ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
                                const Reference& reference,
                                const Eigen::VectorXd& x0,

@@ -223,7 +223,7 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunI
                               const RobotRunReport* robot) {
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
-  j["controller"] = s.controller.design;
+  j["controller"] = std::string(ToString(s.controller.design));
   j["solver"] = id.solver_name;
   j["integrator"] = id.integrator;
   j["T"] = s.T;
@@ -254,7 +254,7 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m, const RunI
   j["status_counts"] = m.status_counts;
   j["run_status"] = m.non_finite_state ? "non_finite_state" : "completed";
   j["stopped_by"] = m.stopped_by;
-  j["profile"] = s.controller.design == "implicit"
+  j["profile"] = s.controller.design == ControllerDesign::kImplicit
                      ? std::string(ToString(s.solver.profile))
                      : std::string("none");
   j["seed"] = s.seed;
@@ -454,9 +454,9 @@ std::string FormatOneLineSummary(const Scenario& s, const RunMetrics& m, const R
   std::snprintf(line, sizeof line,
                 "%s: %s/%s %s final_error_max=%.4g m k_mean=%.3g "
                 "eta_mean=%.3g tau_mean=%.3g us failures=%d",
-                s.name.c_str(), s.controller.design.c_str(),
-                s.controller.design == "explicit" ? id.integrator.c_str()
-                                                  : id.solver_name.c_str(),
+                s.name.c_str(), std::string(ToString(s.controller.design)).c_str(),
+                s.controller.design == ControllerDesign::kExplicit ? id.integrator.c_str()
+                                                                   : id.solver_name.c_str(),
                 m.success ? "success" : "FAILED", m.final_error_max, m.k_mean,
                 m.eta_mean, m.tau_mean_s * 1e6, m.failures);
   std::string out = line;

@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "control/controller_choices.h"
 #include "models/dimension.h"
 #include "models/evader_parameters.h"
 #include "models/jacobian_method.h"
 #include "models/sinusoid_reference.h"
 #include "models/waypoint_reference.h"
 #include "sim/robot_scenario.h"
+#include "sim/scenario_choices.h"
 #include "solvers/solver_options.h"
 
 namespace herdbench {
@@ -29,30 +31,30 @@ struct ScenarioEvader {
 
 /// The desired positions: exactly one of the three kinds is used.
 struct ScenarioReference {
-  std::string type = "static";             ///< static | sinusoid | waypoints
+  ReferenceKind type = ReferenceKind::kStatic;
   std::vector<double> targets;             ///< static: kDim*m
   std::vector<SinusoidReference::Track> tracks;        ///< sinusoid
   std::vector<WaypointReference::Waypoint> waypoints;  ///< waypoints
   /// given: entry j is evader j's; hungarian: the entries were reordered at
   /// load time by a minimum-cost assignment (`assigned` says how).
-  std::string assignment = "given";
+  ReferenceAssignment assignment = ReferenceAssignment::kGiven;
   /// assigned[j] = index in the file's list of the entry evader j got.
   std::vector<int> assigned;
 };
 
 /// Controller settings (docs/mathematics.md §4-§5; fields in docs/scenarios.md).
 struct ScenarioController {
-  std::string design = "implicit";  ///< implicit | explicit
+  ControllerDesign design = ControllerDesign::kImplicit;
   double k_f = 0.25;                ///< K_f (times I)
   double k_h = 50.0;                ///< K_h (times I), explicit design
   double mu = 1e-3;                 ///< damping of the right pseudo-inverse
-  std::string integrator = "euler";  ///< euler | rk4 | adaptive (explicit)
+  ExplicitIntegrator integrator = ExplicitIntegrator::kEuler;  ///< explicit design
   double integrator_abs_tol = 1e-8;  ///< adaptive integrator tolerances
   double integrator_rel_tol = 1e-6;
   JacobianMethod jacobian = JacobianMethod::kAnalytic;
-  /// implicit: where each solve starts. "herders" = the current herder
-  /// positions u_k (the reference protocol); "previous" = the last root found.
-  std::string warm_start = "herders";
+  /// implicit: where each solve starts: the current herder positions u_k
+  /// (the reference protocol) or the last root found.
+  WarmStart warm_start = WarmStart::kHerderPositions;
 };
 
 /// Root-solver settings of the implicit design.
@@ -76,7 +78,15 @@ struct ScenarioSolver {
   }
 };
 
-/// A complete closed-loop experiment, as read from a scenario file.
+/// A complete closed-loop experiment, as read from a scenario file. Every
+/// closed set of words in the file is an enum here, parsed once when the
+/// file (and its --set overrides) is read; ToString gives the spelling back
+/// for outputs.
+///
+/// Sample time: `T` is the value the file gives. Experiment::Build hands it
+/// to the controller, which owns it for the run (control/controller.h); the
+/// simulators and metrics read the controller's sample_time(), never T
+/// again, so the two cannot disagree.
 struct Scenario {
   std::string name;          ///< e.g. "paper/table1-inverse"
   std::string description;

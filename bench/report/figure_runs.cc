@@ -69,8 +69,8 @@ void WriteRobotariumFigureTrajectories(const std::string& directory) {
     ReducedCsv csv(TrajectoryCsvHeader(s.num_evaders(), s.num_herders(), s.robot.unicycle()),
                    std::max(1, s.steps() / 1500));
     RunExperimentStreamed(s, e, csv);
-    WriteFileAtomically(directory + "/trajectory-robotarium-" + stem + "-" + s.controller.design +
-                            ".csv",
+    WriteFileAtomically(directory + "/trajectory-robotarium-" + stem + "-" +
+                            std::string(ToString(s.controller.design)) + ".csv",
                         csv.text());
     for (int j = 0; j < s.num_evaders(); ++j) {
       models += stem + "," + std::to_string(j + 1) + "," +

@@ -54,7 +54,7 @@ std::optional<Scenario> LoadRunnableScenario(
     const std::vector<ScenarioOverride>& overrides) {
   try {
     Scenario scenario = LoadScenario(ResolveScenarioPath(path), overrides);
-    if (scenario.controller.design == "implicit") {
+    if (scenario.controller.design == ControllerDesign::kImplicit) {
       const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
       const std::string reason = CannotRunReason(
           *solver, scenario.num_evaders(), scenario.num_herders());

@@ -260,8 +260,7 @@ void CollectSnapshots(const std::vector<EvaderParameters>& herd, int n,
   lm->Setup({kDim * n, kDim * m}, loop_options);
   ImplicitController controller(std::move(model), std::move(lm),
                                 kLoopSampleTime);
-  SimulationSettings settings;
-  settings.sample_time = kLoopSampleTime;
+  SimulationSettings settings;  // T is the controller's
   settings.steps = kLoopSteps;
   settings.v_max = kLoopVMax;
   const Trajectory tr =

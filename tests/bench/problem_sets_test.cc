@@ -136,7 +136,7 @@ TEST(ReferenceSequence, TableOneInverseStartsAtTheScenarioState) {
   const ReferenceSequence& seq = GetReferenceSequence("table1-inverse");
   ASSERT_EQ(seq.samples.size(), 2000u);
   const Scenario& s = seq.scenario;
-  EXPECT_EQ(s.controller.design, "implicit");
+  EXPECT_EQ(s.controller.design, ControllerDesign::kImplicit);
   EXPECT_EQ(s.solver.name, "lm");
   EXPECT_EQ(s.solver.k_max, 20);  // the paper's protocol, k_max kept
   const RecordedSample& first = seq.samples.front();

@@ -82,8 +82,8 @@ TEST(SiToUnicycleMethodTest, ParseAndDispatch) {
             SiToUnicycleMethod::kProjection);
   EXPECT_EQ(ParseSiToUnicycleMethod("near-identity"),
             SiToUnicycleMethod::kNearIdentity);
-  EXPECT_THROW(ParseSiToUnicycleMethod("diffeo"), std::invalid_argument);
-  EXPECT_EQ(SiToUnicycleMethodName(SiToUnicycleMethod::kNearIdentity),
+  EXPECT_EQ(ParseSiToUnicycleMethod("diffeo"), std::nullopt);
+  EXPECT_EQ(ToString(SiToUnicycleMethod::kNearIdentity),
             "near-identity");
   const UnicyclePose pose{0, 0, 0.0};
   const UnicycleCommand a =

@@ -207,7 +207,8 @@ TEST(MetricsHardening, NaNStateIsNeitherSettledNorSuccessful) {
 /// A controller that commands NaN from sample 3 on.
 class NaNController : public Controller {
  public:
-  std::string_view design() const override { return "test"; }
+  ControllerDesign design() const override { return ControllerDesign::kExplicit; }
+  double sample_time() const override { return 0.01; }
   SolveReport Compute(const Eigen::VectorXd&, const Eigen::VectorXd&, double,
                       Eigen::Ref<Eigen::VectorXd> velocity) override {
     velocity.setConstant(calls_++ >= 3 ? std::numeric_limits<double>::quiet_NaN() : 0.1);

@@ -54,10 +54,10 @@ void ExpectError(const std::string& text, const std::string& field,
 
 TEST(RobotScenarioFile, DefaultsArePointRobotsWithoutArenaOrBarrier) {
   const Scenario s = Parse(Base());
-  EXPECT_EQ(s.robot.model, "single-integrator");
+  EXPECT_EQ(s.robot.model, RobotModel::kSingleIntegrator);
   EXPECT_FALSE(s.arena.enabled);
   EXPECT_FALSE(s.barrier.enabled);
-  EXPECT_EQ(s.reference.assignment, "given");
+  EXPECT_EQ(s.reference.assignment, ReferenceAssignment::kGiven);
   EXPECT_EQ(s.reference.assigned, (std::vector<int>{0, 1}));
 }
 
@@ -72,7 +72,7 @@ arena: {width: 3.0, height: 1.8, margin_x: 1.4, margin_y: 0.8}
 barrier: {certificate: unicycle, safety_radius: 0.17, gain: 100}
 )"));
   EXPECT_TRUE(s.robot.unicycle());
-  EXPECT_EQ(s.robot.mapping, "near-identity");
+  EXPECT_EQ(s.robot.mapping, SiToUnicycleMethod::kNearIdentity);
   EXPECT_DOUBLE_EQ(s.robot.projection_distance, 0.04);
   EXPECT_DOUBLE_EQ(s.robot.start_heading, 1.0);
   EXPECT_FALSE(s.robot.initialise);

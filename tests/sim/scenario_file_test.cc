@@ -159,19 +159,19 @@ solver:
   EXPECT_DOUBLE_EQ(e1.model.alpha, 0.9);  // no estimate: model == plant
 
   EXPECT_DOUBLE_EQ(s.herders[2][0], 3.0);
-  EXPECT_EQ(s.reference.type, "static");
+  EXPECT_EQ(s.reference.type, ReferenceKind::kStatic);
   EXPECT_EQ(s.reference.targets, (std::vector<double>{1.3, 0.5, -1.5, -0.9}));
 
   const ScenarioController& c = s.controller;
-  EXPECT_EQ(c.design, "explicit");
+  EXPECT_EQ(c.design, ControllerDesign::kExplicit);
   EXPECT_DOUBLE_EQ(c.k_f, 0.5);
   EXPECT_DOUBLE_EQ(c.k_h, 40.0);
   EXPECT_DOUBLE_EQ(c.mu, 0.0);
-  EXPECT_EQ(c.integrator, "adaptive");
+  EXPECT_EQ(c.integrator, ExplicitIntegrator::kAdaptive);
   EXPECT_DOUBLE_EQ(c.integrator_abs_tol, 1e-9);
   EXPECT_DOUBLE_EQ(c.integrator_rel_tol, 1e-7);
   EXPECT_EQ(c.jacobian, JacobianMethod::kCentralDifference);
-  EXPECT_EQ(c.warm_start, "previous");
+  EXPECT_EQ(c.warm_start, WarmStart::kPreviousSolution);
 
   EXPECT_EQ(s.solver.name, "lm-adaptive");
   EXPECT_EQ(s.solver.k_max, 10000);
@@ -206,7 +206,7 @@ TEST(ScenarioFileTest, MinimalFileKeepsDefaults) {
 
 TEST(ScenarioFileTest, EmptyOptionalSectionsKeepDefaults) {
   const Scenario s = Parse(Minimal() + "controller:\nsolver:\ndefaults:\n");
-  EXPECT_EQ(s.controller.design, "implicit");
+  EXPECT_EQ(s.controller.design, ControllerDesign::kImplicit);
   EXPECT_EQ(s.solver.name, "lm");
 }
 
@@ -248,7 +248,7 @@ TEST(ScenarioFileTest, SinusoidReference) {
       phase: 1
 )");
   const Scenario s = Parse(text);
-  EXPECT_EQ(s.reference.type, "sinusoid");
+  EXPECT_EQ(s.reference.type, ReferenceKind::kSinusoid);
   ASSERT_EQ(s.reference.tracks.size(), 2u);
   const auto& t0 = s.reference.tracks[0];
   EXPECT_DOUBLE_EQ(t0.start[0], 1.3);
@@ -275,7 +275,7 @@ TEST(ScenarioFileTest, WaypointsReference) {
   const Scenario s = Parse(Waypoints(R"(    - {time: 0, targets: [[1, 1], [2, 2]]}
     - {time: 0.5, targets: [[3, 3], [4, 4]]}
 )"));
-  EXPECT_EQ(s.reference.type, "waypoints");
+  EXPECT_EQ(s.reference.type, ReferenceKind::kWaypoints);
   ASSERT_EQ(s.reference.waypoints.size(), 2u);
   EXPECT_DOUBLE_EQ(s.reference.waypoints[1].time, 0.5);
   EXPECT_EQ(s.reference.waypoints[1].targets, (std::vector<double>{3, 3, 4, 4}));
@@ -557,7 +557,7 @@ TEST(ScenarioFileTest, OverridesChangeTheTree) {
 
 TEST(ScenarioFileTest, OverrideIntoAnEmptySection) {
   const Scenario s = Parse(Minimal() + "controller:\n", {ParseOverride("controller.design=explicit")});
-  EXPECT_EQ(s.controller.design, "explicit");
+  EXPECT_EQ(s.controller.design, ControllerDesign::kExplicit);
 }
 
 TEST(ScenarioFileTest, OverrideCreatingAnUnknownField) {

@@ -1,0 +1,52 @@
+#include "control/controller_choices.h"
+
+#include "control/named_choice.h"
+
+namespace herdbench {
+
+std::string_view ToString(ControllerDesign design) {
+  switch (design) {
+    case ControllerDesign::kImplicit:
+      return "implicit";
+    case ControllerDesign::kExplicit:
+      return "explicit";
+  }
+  return "unknown";
+}
+
+std::optional<ControllerDesign> ParseControllerDesign(std::string_view name) {
+  return ParseByName(kControllerDesigns, name);
+}
+
+std::string_view ToString(ExplicitIntegrator integrator) {
+  switch (integrator) {
+    case ExplicitIntegrator::kEuler:
+      return "euler";
+    case ExplicitIntegrator::kRk4:
+      return "rk4";
+    case ExplicitIntegrator::kAdaptive:
+      return "adaptive";
+  }
+  return "unknown";
+}
+
+std::optional<ExplicitIntegrator> ParseExplicitIntegrator(
+    std::string_view name) {
+  return ParseByName(kExplicitIntegrators, name);
+}
+
+std::string_view ToString(WarmStart warm_start) {
+  switch (warm_start) {
+    case WarmStart::kHerderPositions:
+      return "herders";
+    case WarmStart::kPreviousSolution:
+      return "previous";
+  }
+  return "unknown";
+}
+
+std::optional<WarmStart> ParseWarmStart(std::string_view name) {
+  return ParseByName(kWarmStarts, name);
+}
+
+}  // namespace herdbench

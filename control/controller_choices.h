@@ -1,0 +1,53 @@
+#pragma once
+
+// The closed sets of words that choose how a controller works. Each enum has
+// one ToString — the spelling in scenario files and in every output
+// (summary.json, Monte Carlo files, benchmark labels) — and one Parse, its
+// inverse, used only where text is read (sim/scenario_schema.cc).
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace herdbench {
+
+/// The two controller designs (docs/mathematics.md §4-§5).
+enum class ControllerDesign {
+  kImplicit,  ///< a root solve of h(x, u, t) = 0 per sample
+  kExplicit,  ///< the action dynamics du/dt, integrated over the sample
+};
+inline constexpr std::array<ControllerDesign, 2> kControllerDesigns = {
+    ControllerDesign::kImplicit, ControllerDesign::kExplicit};
+/// "implicit" | "explicit".
+std::string_view ToString(ControllerDesign design);
+/// Inverse of ToString; nullopt for any other text.
+std::optional<ControllerDesign> ParseControllerDesign(std::string_view name);
+
+/// Integrator of the explicit design's action dynamics over one sample.
+enum class ExplicitIntegrator {
+  kEuler,     ///< v_k = du/dt at (x_k, u_k, t_k): the reference protocol
+  kRk4,       ///< classic RK4 of the controller's model of (x, u) over [t, t+T]
+  kAdaptive,  ///< Dormand-Prince 5(4), error-controlled (Boost.Odeint)
+};
+inline constexpr std::array<ExplicitIntegrator, 3> kExplicitIntegrators = {
+    ExplicitIntegrator::kEuler, ExplicitIntegrator::kRk4,
+    ExplicitIntegrator::kAdaptive};
+/// "euler" | "rk4" | "adaptive".
+std::string_view ToString(ExplicitIntegrator integrator);
+/// Inverse of ToString; nullopt for any other text.
+std::optional<ExplicitIntegrator> ParseExplicitIntegrator(
+    std::string_view name);
+
+/// Where each implicit solve starts.
+enum class WarmStart {
+  kHerderPositions,  ///< u_k, the current herder positions (reference protocol)
+  kPreviousSolution,  ///< the last root found (differs when saturation bites)
+};
+inline constexpr std::array<WarmStart, 2> kWarmStarts = {
+    WarmStart::kHerderPositions, WarmStart::kPreviousSolution};
+/// "herders" | "previous".
+std::string_view ToString(WarmStart warm_start);
+/// Inverse of ToString; nullopt for any other text.
+std::optional<WarmStart> ParseWarmStart(std::string_view name);
+
+}  // namespace herdbench
