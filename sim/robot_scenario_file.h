@@ -1,7 +1,8 @@
 #pragma once
 
 // The scenario sections of robot experiments (`robot`, `arena`, `barrier`)
-// and `reference.assignment`, read for sim/scenario_file.cc. Every problem
+// and `reference.assignment`, read for sim/scenario_schema.cc through the
+// scenario cursor (sim/scenario_field.h). Every problem
 // is a ScenarioError naming the file and the dotted field; unknown fields
 // are errors listing the allowed names. Fields in docs/scenarios.md.
 

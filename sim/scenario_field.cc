@@ -207,8 +207,7 @@ void Field::AllowOnly(const Names& allowed, const std::string& where) const {
   });
 }
 
-double Field::Number(Bound bound) const {
-  const std::string expected = "expected " + Expected(bound) + ", got ";
+double Field::ParsedNumber(const std::string& expected) const {
   if (!IsPlainScalar(node_)) Fail(expected + Describe(node_));
   const std::string& text = node_.Scalar();
   double value = 0.0;
@@ -223,7 +222,33 @@ double Field::Number(Bound bound) const {
       Fail(expected + "'" + Quote(text) +
            "', which is outside the range of a double");
   }
-  if (!InBounds(value, bound)) Fail(expected + Quote(text));
+  return value;
+}
+
+double Field::Number(Bound bound) const {
+  const std::string expected = "expected " + Expected(bound) + ", got ";
+  const double value = ParsedNumber(expected);
+  if (!InBounds(value, bound)) Fail(expected + Quote(node_.Scalar()));
+  return value;
+}
+
+double Field::Number(double lower, bool strict, double upper) const {
+  const std::string expected =
+      "expected a finite number " + std::string(strict ? "> " : ">= ") +
+      FormatNumber(lower) +
+      (upper < HUGE_VAL ? " and <= " + FormatNumber(upper) : "") + ", got ";
+  const double value = ParsedNumber(expected);
+  const bool above = strict ? value > lower : value >= lower;
+  if (!above || value > upper) Fail(expected + Describe(node_));
+  return value;
+}
+
+bool Field::Flag() const {
+  bool value = false;
+  if (!present() || !node_.IsScalar() || node_.Tag() == "!" ||
+      !YAML::convert<bool>::decode(node_, value)) {
+    Fail("expected true or false, got " + Describe(node_));
+  }
   return value;
 }
 

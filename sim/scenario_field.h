@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -87,6 +88,11 @@ class Field {
 
   /// A plain (unquoted, untagged) finite number within `bound`.
   double Number(Bound bound) const;
+  /// A plain finite number with lower < value (lower <= value unless
+  /// `strict`) and value <= upper.
+  double Number(double lower, bool strict, double upper = HUGE_VAL) const;
+  /// true or false (YAML's spellings of a boolean, not quoted).
+  bool Flag() const;
   /// A whole number in [min, max]; integral floats such as 1e4 are accepted.
   std::uint64_t WholeNumber(std::uint64_t min, std::uint64_t max) const;
   /// Any scalar, as text: valid UTF-8 without control characters (it
@@ -108,6 +114,8 @@ class Field {
 
  private:
   [[noreturn]] void FailKey(const YAML::Node& key) const;
+  /// The node as a finite double; fails with `expected` + what it got.
+  double ParsedNumber(const std::string& expected) const;
 
   YAML::Node node_;
   std::string path_;

@@ -148,7 +148,7 @@ TEST(ScenarioChoices, BadWordsNameTheFieldAndTheAllowedSpellings) {
       {"robot.model", "bicycle",
        "choices.yaml: field 'robot.model': expected one of: single-integrator, "
        "unicycle; got "
-       "'bicycle' (from --set robot.model=bicycle)"},
+       "'bicycle'; did you mean 'unicycle'? (from --set robot.model=bicycle)"},
       {"robot.mapping", "identity",
        "choices.yaml: field 'robot.mapping': expected one of: projection, "
        "near-identity; got "
