@@ -74,7 +74,8 @@ int Run(const MonteCarloArgs& args) {
   const std::vector<ScenarioOverride> overrides = args.flags.Overrides();
   const Scenario scenario =
       LoadScenario(ResolveScenarioPath(args.scenario), overrides);
-  const bool is_explicit = scenario.controller.design == ControllerDesign::kExplicit;
+  const bool is_explicit =
+      scenario.controller.design == ControllerDesign::kExplicit;
   const std::string method =
       std::string(ToString(scenario.controller.design)) + "/" +
       (is_explicit ? std::string(ToString(scenario.controller.integrator))

@@ -56,13 +56,15 @@ Command AddSimulateCommand(CLI::App& app) {
     const std::vector<ScenarioOverride> overrides = args->flags.Overrides();
     const std::string path = ResolveScenarioPath(args->scenario);
     const Scenario scenario = LoadScenario(path, overrides);
-    const bool is_explicit = scenario.controller.design == ControllerDesign::kExplicit;
+    const bool is_explicit =
+        scenario.controller.design == ControllerDesign::kExplicit;
     const std::string out =
         !args->out.empty()
             ? args->out
             : "out/" + Slug(scenario.name) + "/" +
                   Slug(std::string(ToString(scenario.controller.design)) + "-" +
-                       (is_explicit ? std::string(ToString(scenario.controller.integrator))
+                       (is_explicit ? std::string(ToString(
+                                          scenario.controller.integrator))
                                     : scenario.solver.name));
     // Everything that can be refused is checked before anything is created:
     // the solver options (Build), then the room the trajectory needs.

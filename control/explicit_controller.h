@@ -1,9 +1,10 @@
 #pragma once
 
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
 #include <memory>
 #include <string_view>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 
 #include "control/controller.h"
 #include "control/controller_choices.h"
@@ -15,7 +16,8 @@ struct ExplicitControllerOptions {
   double k_h = 50.0;        ///< K_h (times I)
   double mu = 1e-3;         ///< damping of the right pseudo-inverse, >= 0
   ExplicitIntegrator integrator = ExplicitIntegrator::kEuler;
-  double sample_time = 0.01;  ///< T (s), > 0; the controller owns it (Controller)
+  /// T (s), > 0; the controller owns it for the run (Controller).
+  double sample_time = 0.01;
   double v_max = 0.4;       ///< saturation used in the controller's model
   double abs_tol = 1e-8;    ///< adaptive integrator
   double rel_tol = 1e-6;
@@ -52,7 +54,9 @@ class ExplicitController final : public Controller {
   ExplicitController(std::unique_ptr<HerdingProblem> problem,
                      const ExplicitControllerOptions& options);
 
-  ControllerDesign design() const override { return ControllerDesign::kExplicit; }
+  ControllerDesign design() const override {
+    return ControllerDesign::kExplicit;
+  }
   double sample_time() const override { return options_.sample_time; }
   SolveReport Compute(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                       double t, Eigen::Ref<Eigen::VectorXd> velocity) override;

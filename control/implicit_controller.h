@@ -29,7 +29,9 @@ class ImplicitController final : public Controller {
                      std::unique_ptr<RootSolver> solver, double sample_time,
                      WarmStart warm_start = WarmStart::kHerderPositions);
 
-  ControllerDesign design() const override { return ControllerDesign::kImplicit; }
+  ControllerDesign design() const override {
+    return ControllerDesign::kImplicit;
+  }
   double sample_time() const override { return sample_time_; }
   WarmStart warm_start() const { return warm_start_; }
   SolveReport Compute(const Eigen::VectorXd& x, const Eigen::VectorXd& u,

@@ -44,7 +44,8 @@ Eigen::Vector2d NearIdentityToSingleIntegrator(const UnicycleCommand& command,
   return {c * command.v - s * w, s * command.v + c * w};
 }
 
-std::optional<SiToUnicycleMethod> ParseSiToUnicycleMethod(std::string_view name) {
+std::optional<SiToUnicycleMethod> ParseSiToUnicycleMethod(
+    std::string_view name) {
   return ParseByName(kSiToUnicycleMethods, name);
 }
 

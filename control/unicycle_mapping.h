@@ -57,7 +57,8 @@ inline constexpr std::array<SiToUnicycleMethod, 2> kSiToUnicycleMethods = {
 /// "projection" | "near-identity" (the scenario field robot.mapping).
 std::string_view ToString(SiToUnicycleMethod method);
 /// Inverse of ToString; nullopt for any other text.
-std::optional<SiToUnicycleMethod> ParseSiToUnicycleMethod(std::string_view name);
+std::optional<SiToUnicycleMethod> ParseSiToUnicycleMethod(
+    std::string_view name);
 
 /// Default projection distance of the near-identity mapping [m].
 inline constexpr double kNearIdentityProjectionDistance = 0.05;

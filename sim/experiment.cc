@@ -55,8 +55,8 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   e.solver_name = s.solver.name;
   e.solver_library = solver->library_version();
   e.integrator = "none";
-  return std::make_unique<ImplicitController>(std::move(problem), std::move(solver), s.T,
-                                              s.controller.warm_start);
+  return std::make_unique<ImplicitController>(
+      std::move(problem), std::move(solver), s.T, s.controller.warm_start);
 }
 
 std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {
@@ -114,8 +114,9 @@ Experiment Experiment::Build(const Scenario& s) {
     for (int c = 0; c < kDim; ++c) e.u0[kDim * i + c] = s.herders[i][c];
   }
   try {
-    e.controller = s.controller.design == ControllerDesign::kExplicit ? MakeExplicit(s, e)
-                                                                      : MakeImplicit(s, e);
+    e.controller = s.controller.design == ControllerDesign::kExplicit
+                       ? MakeExplicit(s, e)
+                       : MakeImplicit(s, e);
   } catch (const ScenarioError&) {
     throw;
   } catch (const std::invalid_argument& error) {

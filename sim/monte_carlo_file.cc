@@ -64,7 +64,8 @@ Json SettingsJson(const Scenario& s) {
   j["controller"] = std::string(ToString(s.controller.design));
   j["solver"] = implicit ? s.solver.name : "none";
   j["profile"] = implicit ? std::string(ToString(s.solver.profile)) : "none";
-  j["integrator"] = implicit ? "none" : std::string(ToString(s.controller.integrator));
+  j["integrator"] =
+      implicit ? "none" : std::string(ToString(s.controller.integrator));
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["T"] = s.T;
   j["duration"] = s.duration;

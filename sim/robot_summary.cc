@@ -20,8 +20,9 @@ void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
                             ? std::string(ToString(s.robot.mapping))
                             : std::string("none");
   j["arena"] = s.arena.enabled;
-  j["barrier"] = s.barrier.enabled ? std::string(ToString(s.barrier.certificate))
-                                   : std::string("none");
+  j["barrier"] = s.barrier.enabled
+                     ? std::string(ToString(s.barrier.certificate))
+                     : std::string("none");
   j["robotarium_checks"] = Checks(r.checks);
   j["barrier_active_fraction"] = r.barrier_active_fraction;
   j["barrier_failures"] = r.barrier_failures;

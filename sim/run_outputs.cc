@@ -454,9 +454,11 @@ std::string FormatOneLineSummary(const Scenario& s, const RunMetrics& m, const R
   std::snprintf(line, sizeof line,
                 "%s: %s/%s %s final_error_max=%.4g m k_mean=%.3g "
                 "eta_mean=%.3g tau_mean=%.3g us failures=%d",
-                s.name.c_str(), std::string(ToString(s.controller.design)).c_str(),
-                s.controller.design == ControllerDesign::kExplicit ? id.integrator.c_str()
-                                                                   : id.solver_name.c_str(),
+                s.name.c_str(),
+                std::string(ToString(s.controller.design)).c_str(),
+                s.controller.design == ControllerDesign::kExplicit
+                    ? id.integrator.c_str()
+                    : id.solver_name.c_str(),
                 m.success ? "success" : "FAILED", m.final_error_max, m.k_mean,
                 m.eta_mean, m.tau_mean_s * 1e6, m.failures);
   std::string out = line;

@@ -48,7 +48,8 @@ struct ScenarioController {
   double k_f = 0.25;                ///< K_f (times I)
   double k_h = 50.0;                ///< K_h (times I), explicit design
   double mu = 1e-3;                 ///< damping of the right pseudo-inverse
-  ExplicitIntegrator integrator = ExplicitIntegrator::kEuler;  ///< explicit design
+  ExplicitIntegrator integrator =
+      ExplicitIntegrator::kEuler;    ///< explicit design
   double integrator_abs_tol = 1e-8;  ///< adaptive integrator tolerances
   double integrator_rel_tol = 1e-6;
   JacobianMethod jacobian = JacobianMethod::kAnalytic;

@@ -83,8 +83,7 @@ TEST(SiToUnicycleMethodTest, ParseAndDispatch) {
   EXPECT_EQ(ParseSiToUnicycleMethod("near-identity"),
             SiToUnicycleMethod::kNearIdentity);
   EXPECT_EQ(ParseSiToUnicycleMethod("diffeo"), std::nullopt);
-  EXPECT_EQ(ToString(SiToUnicycleMethod::kNearIdentity),
-            "near-identity");
+  EXPECT_EQ(ToString(SiToUnicycleMethod::kNearIdentity), "near-identity");
   const UnicyclePose pose{0, 0, 0.0};
   const UnicycleCommand a =
       SiToUnicycle(SiToUnicycleMethod::kNearIdentity, {0.1, 0.1}, pose);

@@ -207,7 +207,9 @@ TEST(MetricsHardening, NaNStateIsNeitherSettledNorSuccessful) {
 /// A controller that commands NaN from sample 3 on.
 class NaNController : public Controller {
  public:
-  ControllerDesign design() const override { return ControllerDesign::kExplicit; }
+  ControllerDesign design() const override {
+    return ControllerDesign::kExplicit;
+  }
   double sample_time() const override { return 0.01; }
   SolveReport Compute(const Eigen::VectorXd&, const Eigen::VectorXd&, double,
                       Eigen::Ref<Eigen::VectorXd> velocity) override {
