@@ -3,7 +3,8 @@
 // The closed sets of words that choose how a controller works. Each enum has
 // one ToString — the spelling in scenario files and in every output
 // (summary.json, Monte Carlo files, benchmark labels) — and one Parse, its
-// inverse, used only where text is read (sim/scenario_schema.cc).
+// inverse, used only where text is read (the scenario reader:
+// sim/scenario_schema.cc, sim/robot_scenario_file.cc).
 
 #include <array>
 #include <optional>

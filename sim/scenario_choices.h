@@ -6,7 +6,8 @@
 // SiToUnicycleMethod in control/unicycle_mapping.h). Each has one
 // ToString, which is the spelling in scenario files and in every output
 // (summary.json, Monte Carlo files), and one Parse, its inverse, used only
-// where text is read (sim/scenario_schema.cc).
+// where text is read (the scenario reader: sim/scenario_schema.cc,
+// sim/robot_scenario_file.cc).
 
 #include <array>
 #include <optional>
