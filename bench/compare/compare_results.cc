@@ -41,6 +41,8 @@ constexpr DeterministicMetric kDeterministicMetrics[] = {
 };
 
 constexpr const char* kInstructions = bench_names::counter::kInstructions;
+// Results decided by a per-solve wall-time limit (testset/): not gated.
+constexpr const char* kTimeLimited = bench_names::counter::kTimeLimited;
 constexpr char kDeadlineMisses[] = "deadline_misses";
 
 // ---- Rows -------------------------------------------------------------------
@@ -221,9 +223,32 @@ class BenchmarkComparison {
         break;
       }
     }
+    if (verdict != Verdict::kUnchanged && TimeLimited()) {
+      // A solve the wall-time limit stopped would have had another verdict
+      // on a faster or quieter machine: the counter is not deterministic.
+      verdict = Verdict::kWarning;
+      note = "a per-solve time limit decided " +
+             FormatValue(MaxOf(base_, kTimeLimited)) + " (baseline) / " +
+             FormatValue(MaxOf(cur_, kTimeLimited)) +
+             " (current) results: depends on the machine's load, not gated";
+    }
     if (verdict != Verdict::kUnchanged) {
       Add(m.name, Gate::kDeterministic, verdict, b, c, note);
     }
+  }
+
+  /// The largest value of `counter` over a side's repetitions (0 if none).
+  static double MaxOf(const Side& side, const char* counter) {
+    double most = 0;
+    for (double v : side.Values(counter)) {
+      if (v > most) most = v;
+    }
+    return most;
+  }
+
+  /// Whether a time limit decided any result of either side.
+  bool TimeLimited() const {
+    return MaxOf(base_, kTimeLimited) > 0 || MaxOf(cur_, kTimeLimited) > 0;
   }
 
   void Instructions() {

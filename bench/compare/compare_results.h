@@ -19,7 +19,10 @@
 //    jacobian_evals, k_mean, success_rate), equal within a relative 1e-9.
 //    Repetitions of one side that disagree on one of these counters give a
 //    warning row. A counter in the baseline but missing in current gives a
-//    warning row; one new in current is ignored.
+//    warning row; one new in current is ignored. A benchmark whose counter
+//    "time_limited" is > 0 on either side (results a per-solve wall-time
+//    limit decided, the testset/ family) gets warning rows instead of
+//    regressions or improvements for these counters.
 //  - instructions: counter "instructions" (median of the successful
 //    repetitions): worse when current > baseline (1 + threshold), better when
 //    current < baseline (1 - threshold).

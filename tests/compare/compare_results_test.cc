@@ -151,6 +151,23 @@ TEST_P(LowerIsWorse, LessRegressesMoreImproves) {
 INSTANTIATE_TEST_SUITE_P(Counters, LowerIsWorse,
                          ::testing::Values("success", "success_rate"));
 
+TEST(Compare, ResultsATimeLimitDecidedWarnInsteadOfFailing) {
+  // testset/: the success rate moved because a 1 s limit stopped a solve.
+  const std::string name = "testset/ipopt/warm-start";
+  const ComparisonResult r = Compare(OneBenchmark(
+      "\"success_rate\": 0.6, \"time_limited\": 0",
+      "\"success_rate\": 0.55, \"time_limited\": 3", name));
+  EXPECT_FALSE(r.failed());
+  const ComparisonRow row = OnlyRow(r, "success_rate");
+  EXPECT_EQ(row.verdict, Verdict::kWarning);
+  EXPECT_NE(row.note.find("time limit"), std::string::npos) << row.note;
+  // Without a time-limited solve on either side it is a regression.
+  EXPECT_TRUE(Compare(OneBenchmark("\"success_rate\": 0.6, \"time_limited\": 0",
+                                   "\"success_rate\": 0.55, \"time_limited\": 0",
+                                   name))
+                  .failed());
+}
+
 TEST(Compare, SuccessLostIsARegression) {
   const ComparisonResult r =
       Compare(OneBenchmark(ClosedLoopCounters(),
