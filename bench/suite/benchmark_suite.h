@@ -107,6 +107,9 @@ struct SuiteConfig {
       {"table1-inverse", "lm", "warm-start", 50, 4},             // 1.5 s
       {"table1-inverse", "lm", "library-defaults", 50, 4},       // 1.4 s
       {"table1-inverse", "nlopt-slsqp", "warm-start", 20, 4},    // 3.0 s
+      // Runs 0-19 take 0.05 s each, but run 43 alone over 100 s (NLopt's
+      // defaults have no step or value test: each sample runs to the cap).
+      {"table1-inverse", "nlopt-slsqp", "library-defaults", 20, 10},
       {"table1-inverse", "nlopt-lsq", "library-defaults", 50, 4},  // 1.5 s
       {"table1-inverse", "kinsol", "library-defaults", 20, 4},   // 2.1 s
       {"table1-inverse", "ipopt", "warm-start", 4, 0},           // 33 s
