@@ -14,9 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string TempName(const fs::path& path) {
-  return (path.parent_path() /
-          ("." + path.filename().string() + ".tmp." +
-           std::to_string(static_cast<long>(::getpid()))))
+  return (path.parent_path() / ("." + path.filename().string() + ".tmp." +
+                                std::to_string(static_cast<long>(::getpid()))))
       .string();
 }
 

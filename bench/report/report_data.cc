@@ -255,8 +255,8 @@ PerformanceProfile ComputePerformanceProfile(const ResultsIndex& index) {
     }
     // A problem of a filtered run that nothing ran on is not a problem.
     if (std::find(ran.begin(), ran.end(), true) == ran.end()) continue;
-    p.problems.push_back(std::string(row.scenario) + " T=" +
-                         std::to_string(row.T_ms) + " ms");
+    p.problems.push_back(std::string(row.scenario) +
+                         " T=" + std::to_string(row.T_ms) + " ms");
     for (std::size_t k = 0; k < entries.size() && k < ran.size(); ++k) {
       p.not_run[entries[k]] += ran[k] ? 0 : 1;
     }

@@ -82,7 +82,8 @@ std::string Profile(const ResultsIndex& index, const ReportLinks& links) {
       "profile: cost = τ̄; a run that misses the success criterion, or that "
       "was not run in this mode (counted in brackets), counts as not solved "
       "(ratio ∞). ρ(f) is the fraction of problems an entry solves within f "
-      "times the best entry's τ̄. " + std::to_string(p.problems.size()) +
+      "times the best entry's τ̄. " +
+      std::to_string(p.problems.size()) +
       " single closed-loop runs per entry: a ranking of speed, not a verdict "
       "on reliability.\n\n";
   const std::vector<double> factors = {1, 2, 4, 10, 100};

@@ -104,25 +104,25 @@ struct SuiteConfig {
     int full_runs, quick_runs;
   };
   std::vector<MonteCarloRunCount> montecarlo_reduced_runs = {
-      {"table1-inverse", "lm", "warm-start", 50, 4},             // 1.5 s
-      {"table1-inverse", "lm", "library-defaults", 50, 4},       // 1.4 s
-      {"table1-inverse", "nlopt-slsqp", "warm-start", 20, 4},    // 3.0 s
+      {"table1-inverse", "lm", "warm-start", 50, 4},           // 1.5 s
+      {"table1-inverse", "lm", "library-defaults", 50, 4},     // 1.4 s
+      {"table1-inverse", "nlopt-slsqp", "warm-start", 20, 4},  // 3.0 s
       // Runs 0-19 take 0.05 s each, but run 43 alone over 100 s (NLopt's
       // defaults have no step or value test: each sample runs to the cap).
       {"table1-inverse", "nlopt-slsqp", "library-defaults", 20, 10},
       {"table1-inverse", "nlopt-lsq", "library-defaults", 50, 4},  // 1.5 s
-      {"table1-inverse", "kinsol", "library-defaults", 20, 4},   // 2.1 s
-      {"table1-inverse", "ipopt", "warm-start", 4, 0},           // 33 s
-      {"table1-inverse", "ipopt", "library-defaults", 2, 0},     // ~200 s
-      {"table1-exponential", "lm", "warm-start", 50, 4},         // 1.3 s
-      {"table1-exponential", "lm", "library-defaults", 50, 4},   // 1.1 s
+      {"table1-inverse", "kinsol", "library-defaults", 20, 4},     // 2.1 s
+      {"table1-inverse", "ipopt", "warm-start", 4, 0},             // 33 s
+      {"table1-inverse", "ipopt", "library-defaults", 2, 0},       // ~200 s
+      {"table1-exponential", "lm", "warm-start", 50, 4},           // 1.3 s
+      {"table1-exponential", "lm", "library-defaults", 50, 4},     // 1.1 s
       {"table1-exponential", "nlopt-slsqp", "warm-start", 20, 4},  // 2.0 s
       {"table1-exponential", "nlopt-slsqp", "library-defaults", 4, 0},  // >35 s
       // 2.6-3.2 s for the unperturbed Table II run:
       {"table1-exponential", "nlopt-lsq", "library-defaults", 20, 4},
       {"table1-exponential", "kinsol", "warm-start", 20, 4},
       {"table1-exponential", "kinsol", "library-defaults", 20, 4},
-      {"table1-exponential", "ipopt", "warm-start", 2, 0},       // ~50 s
+      {"table1-exponential", "ipopt", "warm-start", 2, 0},        // ~50 s
       {"table1-exponential", "ipopt", "library-defaults", 2, 0},  // ~90 s
   };
   /// Table II closed loops not run in --quick (registered, reported as not
@@ -151,7 +151,8 @@ struct SuiteConfig {
   int MonteCarloRunsOf(const std::string& scenario, const std::string& solver,
                        const std::string& profile) const {
     for (const MonteCarloRunCount& c : montecarlo_reduced_runs) {
-      if (scenario == c.scenario && solver == c.solver && profile == c.profile) {
+      if (scenario == c.scenario && solver == c.solver &&
+          profile == c.profile) {
         return quick ? c.quick_runs : c.full_runs;
       }
     }

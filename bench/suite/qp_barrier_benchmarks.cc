@@ -100,10 +100,14 @@ void RunQpBarrier(benchmark::State& state, const std::string& qp_solver,
     benchmark::DoNotOptimize(v.data());
   }
   const double count = static_cast<double>(configurations.size());
-  state.counters[bench_names::counter::kChanged] = static_cast<double>(changed) / count;
-  state.counters[bench_names::counter::kSuccess] = static_cast<double>(optimal) / count;
-  state.counters[bench_names::counter::kActive] = static_cast<double>(active) / count;
-  state.counters[bench_names::counter::kQpIterations] = static_cast<double>(iterations) / count;
+  state.counters[bench_names::counter::kChanged] =
+      static_cast<double>(changed) / count;
+  state.counters[bench_names::counter::kSuccess] =
+      static_cast<double>(optimal) / count;
+  state.counters[bench_names::counter::kActive] =
+      static_cast<double>(active) / count;
+  state.counters[bench_names::counter::kQpIterations] =
+      static_cast<double>(iterations) / count;
   state.counters["N"] = n;
   state.counters[bench_names::counter::kConstraints] = n * (n - 1) / 2;
 }

@@ -120,10 +120,9 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
   // Problems whose verdict the per-solve time limit decided (first pass):
   // the regression gate does not compare a benchmark's verdicts exactly
   // when either side has any.
-  state.counters[bench_names::counter::kTimeLimited] =
-      static_cast<double>(std::count_if(
-          results.begin(), results.end(),
-          [](const ProblemResult& r) { return r.time_limited; }));
+  state.counters[bench_names::counter::kTimeLimited] = static_cast<double>(
+      std::count_if(results.begin(), results.end(),
+                    [](const ProblemResult& r) { return r.time_limited; }));
   state.counters["passes"] = static_cast<double>(passes.size());
   state.counters["generation_time_s"] = set->generation_time_s;
   std::vector<ClassFilter> classes;

@@ -71,11 +71,11 @@ ComparisonRow OnlyRow(const ComparisonResult& r, const std::string& metric) {
 }
 
 TEST(Compare, IdenticalInputsPass) {
-  const std::string text =
-      ResultsFile(Concat({Repetitions(kClosed, 3, ClosedLoopCounters()),
-                          Repetitions(kReplay, 3,
-                                      "\"solver_iterations\": 4.5, \"success_rate\": "
-                                      "1, \"residual_evals\": 5.5")}));
+  const std::string text = ResultsFile(
+      Concat({Repetitions(kClosed, 3, ClosedLoopCounters()),
+              Repetitions(kReplay, 3,
+                          "\"solver_iterations\": 4.5, \"success_rate\": "
+                          "1, \"residual_evals\": 5.5")}));
   const ComparisonResult r = Compare({text, text});
   EXPECT_FALSE(r.failed());
   EXPECT_EQ(r.matched, 2);
@@ -127,9 +127,9 @@ TEST_P(HigherIsWorse, MoreRegressesLessImproves) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Counters, HigherIsWorse,
-                         ::testing::Values("solver_iterations", "residual_evals",
-                                           "jacobian_evals", "k_mean",
-                                           "k_max_seen", "failures"));
+                         ::testing::Values("solver_iterations",
+                                           "residual_evals", "jacobian_evals",
+                                           "k_mean", "k_max_seen", "failures"));
 
 class LowerIsWorse : public ::testing::TestWithParam<const char*> {};
 
@@ -154,18 +154,18 @@ INSTANTIATE_TEST_SUITE_P(Counters, LowerIsWorse,
 TEST(Compare, ResultsATimeLimitDecidedWarnInsteadOfFailing) {
   // testset/: the success rate moved because a 1 s limit stopped a solve.
   const std::string name = "testset/ipopt/warm-start";
-  const ComparisonResult r = Compare(OneBenchmark(
-      "\"success_rate\": 0.6, \"time_limited\": 0",
-      "\"success_rate\": 0.55, \"time_limited\": 3", name));
+  const ComparisonResult r = Compare(
+      OneBenchmark("\"success_rate\": 0.6, \"time_limited\": 0",
+                   "\"success_rate\": 0.55, \"time_limited\": 3", name));
   EXPECT_FALSE(r.failed());
   const ComparisonRow row = OnlyRow(r, "success_rate");
   EXPECT_EQ(row.verdict, Verdict::kWarning);
   EXPECT_NE(row.note.find("time limit"), std::string::npos) << row.note;
   // Without a time-limited solve on either side it is a regression.
-  EXPECT_TRUE(Compare(OneBenchmark("\"success_rate\": 0.6, \"time_limited\": 0",
-                                   "\"success_rate\": 0.55, \"time_limited\": 0",
-                                   name))
-                  .failed());
+  EXPECT_TRUE(
+      Compare(OneBenchmark("\"success_rate\": 0.6, \"time_limited\": 0",
+                           "\"success_rate\": 0.55, \"time_limited\": 0", name))
+          .failed());
 }
 
 TEST(Compare, SuccessLostIsARegression) {
@@ -246,16 +246,17 @@ TEST(Compare, ARegressedCurrentRepetitionIsARegression) {
   // Current repetitions (or pooled entries of one name without a
   // repetition_index) that disagree: the worst one is gated, so a
   // regressed copy cannot pass behind a good first one.
-  const Files f = {ResultsFile(Repetitions(kClosed, 3, "\"k_max_seen\": 7")),
-                   ResultsFile({Repetition(kClosed, 0, 10, "\"k_max_seen\": 7"),
-                                Repetition(kClosed, 1, 10, "\"k_max_seen\": 9"),
-                                Repetition(kClosed, 2, 10, "\"k_max_seen\": 7")})};
+  const Files f = {
+      ResultsFile(Repetitions(kClosed, 3, "\"k_max_seen\": 7")),
+      ResultsFile({Repetition(kClosed, 0, 10, "\"k_max_seen\": 7"),
+                   Repetition(kClosed, 1, 10, "\"k_max_seen\": 9"),
+                   Repetition(kClosed, 2, 10, "\"k_max_seen\": 7")})};
   const ComparisonResult r = Compare(f);
   EXPECT_TRUE(r.failed());
   bool regression = false;
   for (const ComparisonRow& row : RowsFor(r, "k_max_seen")) {
-    regression |= row.verdict == Verdict::kRegression &&
-                  row.current_value == 9.0;
+    regression |=
+        row.verdict == Verdict::kRegression && row.current_value == 9.0;
   }
   EXPECT_TRUE(regression);
 }
@@ -349,11 +350,12 @@ TEST(Compare, ErroredToOkIsNewDataAndErroredTwiceIsUnchanged) {
 
 TEST(Compare, NewAndRemovedBenchmarksAreListedNotFailed) {
   const Files f = {
+      ResultsFile(Concat(
+          {Repetitions(kClosed, 3, ClosedLoopCounters()),
+           Repetitions("replay/s/gone", 3, "\"solver_iterations\": 3")})),
       ResultsFile(
-          Concat({Repetitions(kClosed, 3, ClosedLoopCounters()),
-                  Repetitions("replay/s/gone", 3, "\"solver_iterations\": 3")})),
-      ResultsFile(Concat({Repetitions("replay/s/fresh", 3, "\"solver_iterations\": 9"),
-                          Repetitions(kClosed, 3, ClosedLoopCounters())}))};
+          Concat({Repetitions("replay/s/fresh", 3, "\"solver_iterations\": 9"),
+                  Repetitions(kClosed, 3, ClosedLoopCounters())}))};
   const ComparisonResult r = Compare(f);
   EXPECT_FALSE(r.failed());
   EXPECT_EQ(r.added, std::vector<std::string>{"replay/s/fresh"});

@@ -48,7 +48,8 @@ std::string Aggregate(const std::string& run_name, const std::string& which,
   return "{\"name\": \"" + run_name + "_" + which + "\", \"run_name\": \"" +
          run_name +
          "\", \"run_type\": \"aggregate\", \"repetitions\": 3, \"threads\": 1, "
-         "\"aggregate_name\": \"" + which +
+         "\"aggregate_name\": \"" +
+         which +
          "\", \"aggregate_unit\": \"time\", \"iterations\": 3, "
          "\"real_time\": 999, \"cpu_time\": 999, \"time_unit\": \"ms\", " +
          counters + "}";
@@ -123,8 +124,8 @@ TEST(ResultsIndex, AllRepetitionsErroredIsNotOk) {
 TEST(ResultsIndex, MissingNamesAreNotPresent) {
   const Indexed f(FoldingFile(true));
   for (const char* name :
-       {"replay/table1-inverse/ipopt", "replay/table1-inverse/lm/min_time:0.200",
-        "", "replay/"}) {
+       {"replay/table1-inverse/ipopt",
+        "replay/table1-inverse/lm/min_time:0.200", "", "replay/"}) {
     const BenchmarkSummary& s = f.index.Get(name);
     EXPECT_FALSE(s.present) << name;
     EXPECT_FALSE(s.ok) << name;
@@ -157,7 +158,8 @@ TEST(ResultsIndex, WithPrefixKeepsFileOrder) {
 
 std::string TableII(const std::string& stem, const std::string& solver,
                     int T_ms) {
-  return TableIIName(stem, solver, "warm-start", T_ms) + "/iterations:1/repeats:3";
+  return TableIIName(stem, solver, "warm-start", T_ms) +
+         "/iterations:1/repeats:3";
 }
 
 /// Counters of a successful run with mean solve time `tau` (JSON text).
@@ -200,12 +202,11 @@ std::string ProfileFile() {
 TEST(PerformanceProfile, ProblemsAreTheTableTwoRows) {
   const Indexed f(ProfileFile());
   const PerformanceProfile p = ComputePerformanceProfile(f.index);
-  EXPECT_EQ(p.problems, (std::vector<std::string>{
-                            "table1-inverse T=10 ms", "table1-inverse T=100 ms",
-                            "table1-inverse T=500 ms",
-                            "table1-exponential T=10 ms",
-                            "table1-exponential T=100 ms",
-                            "table1-exponential T=500 ms"}));
+  EXPECT_EQ(p.problems,
+            (std::vector<std::string>{
+                "table1-inverse T=10 ms", "table1-inverse T=100 ms",
+                "table1-inverse T=500 ms", "table1-exponential T=10 ms",
+                "table1-exponential T=100 ms", "table1-exponential T=500 ms"}));
   EXPECT_EQ(p.ratio.size(), 4u);  // two backends x two profiles
   for (double r : p.ratio.at("alpha/library-defaults")) EXPECT_EQ(r, kInf);
 }
@@ -248,9 +249,9 @@ TEST(PerformanceProfile, FractionWithinAFactor) {
 }
 
 TEST(PerformanceProfile, MissingBackendIsNeverSolved) {
-  const Indexed f(ResultsFile(Repetitions(TableII("table1-inverse", "alpha", 10),
-                                          1, Solved("1e-6")),
-                              "\"solvers\": \"alpha,ghost\""));
+  const Indexed f(ResultsFile(
+      Repetitions(TableII("table1-inverse", "alpha", 10), 1, Solved("1e-6")),
+      "\"solvers\": \"alpha,ghost\""));
   const PerformanceProfile p = ComputePerformanceProfile(f.index);
   EXPECT_DOUBLE_EQ(p.ratio.at("alpha/warm-start")[0], 1.0);
   for (double r : p.ratio.at("ghost/warm-start")) EXPECT_EQ(r, kInf);
@@ -280,7 +281,8 @@ TEST(PerformanceProfile, ProblemsNothingRanOnAreLeftOutAndNotRunIsCounted) {
 TEST(FormatProfileCsv, OnePointPerDistinctFiniteRatio) {
   const Indexed f(ProfileFile());
   const std::string csv =
-      FormatProfileCsv(ComputePerformanceProfile(f.index), {"alpha/warm-start", "beta/warm-start"});
+      FormatProfileCsv(ComputePerformanceProfile(f.index),
+                       {"alpha/warm-start", "beta/warm-start"});
   // The finite step points (the "inf" rows are checked below).
   std::string finite;
   for (std::size_t at = 0, end; at < csv.size(); at = end + 1) {
@@ -301,7 +303,8 @@ TEST(FormatProfileCsv, InfinityPointHoldsTheFractionSolved) {
   // legend shows as "% solved", must be the fraction of problems solved.
   const Indexed f(ProfileFile());
   const std::string csv =
-      FormatProfileCsv(ComputePerformanceProfile(f.index), {"alpha/warm-start", "beta/warm-start"});
+      FormatProfileCsv(ComputePerformanceProfile(f.index),
+                       {"alpha/warm-start", "beta/warm-start"});
   EXPECT_EQ(csv,
             "solver,factor,fraction\n"
             "alpha/warm-start,1,0.333333\n"
@@ -314,9 +317,11 @@ TEST(FormatProfileCsv, InfinityPointHoldsTheFractionSolved) {
 
 TEST(FormatProfileCsv, FollowsTheGivenSolverOrderAndSkipsUnknown) {
   const Indexed f(ProfileFile());
-  const std::string csv = FormatProfileCsv(ComputePerformanceProfile(f.index),
-                                           {"beta/warm-start", "ghost/warm-start", "alpha/warm-start"});
-  const auto beta = csv.find("\nbeta/warm-start,1,"), alpha = csv.find("\nalpha/warm-start,1,");
+  const std::string csv = FormatProfileCsv(
+      ComputePerformanceProfile(f.index),
+      {"beta/warm-start", "ghost/warm-start", "alpha/warm-start"});
+  const auto beta = csv.find("\nbeta/warm-start,1,"),
+             alpha = csv.find("\nalpha/warm-start,1,");
   ASSERT_NE(beta, std::string::npos) << csv;
   ASSERT_NE(alpha, std::string::npos) << csv;
   EXPECT_LT(beta, alpha);
@@ -360,7 +365,8 @@ TEST(ScalingSizes, SquareThenWideEachAscending) {
 TEST(ScalingSizes, NoneWithoutScalingRuns) {
   const Indexed f(FoldingFile(true));
   EXPECT_TRUE(ScalingSizes(f.index).empty());
-  EXPECT_EQ(FormatScalingCsv(f.index), "solver,m,n,tau_median_s,success_rate\n");
+  EXPECT_EQ(FormatScalingCsv(f.index),
+            "solver,m,n,tau_median_s,success_rate\n");
 }
 
 TEST(FormatScalingCsv, OneRowPerRunThatRan) {

@@ -62,8 +62,8 @@ std::string CraftedFile() {
         "\"success_rate\": 1, \"solver_iterations\": 4.5, "
         "\"residual_evals\": 6, \"jacobian_evals\": 5"));
   }
-  parts.push_back({ErroredRepetition(Replay("table1-inverse", "lm-adaptive"),
-                                     0, "replay failed")});
+  parts.push_back({ErroredRepetition(Replay("table1-inverse", "lm-adaptive"), 0,
+                                     "replay failed")});
   const std::string ok = "\"tau_median\": 2.5e-05, \"success_rate\": 1";
   parts.push_back(Repetitions(Scaling("lm", 5, 5), 3, ok));
   parts.push_back(Repetitions(Scaling("lm", 5, 10), 3, ok));
@@ -73,10 +73,10 @@ std::string CraftedFile() {
   // evaluation alone (0.1 us) is never the floor.
   parts.push_back({Repetition(
       "floor/evaluation/m:5,n:5/min_time:0.050/repeats:3", 0, 1e-4)});
-  parts.push_back({Repetition("floor/lu/m:5,n:5/min_time:0.050/repeats:3", 0,
-                              8e-4)});
-  parts.push_back({Repetition(
-      "floor/kernel/m:5,n:5/min_time:0.050/repeats:3", 0, 5e-4)});
+  parts.push_back(
+      {Repetition("floor/lu/m:5,n:5/min_time:0.050/repeats:3", 0, 8e-4)});
+  parts.push_back(
+      {Repetition("floor/kernel/m:5,n:5/min_time:0.050/repeats:3", 0, 5e-4)});
   parts.push_back({Repetition(
       "closed_loop/table1-inverse/explicit/euler/T:10/iterations:1/repeats:3",
       0, 50,
@@ -155,9 +155,10 @@ std::vector<std::string> TableIIHeadings() {
 TEST(FormatReport, EveryBackendAppearsInEveryPerBackendTable) {
   const std::string text = Report(true);
   std::vector<std::string> tables;
-  for (const std::string& h : TableIIHeadings()) tables.push_back(Section(text, h));
-  const std::string replay =
-      Section(text, "## Replay: solve speed and reliability on identical inputs");
+  for (const std::string& h : TableIIHeadings())
+    tables.push_back(Section(text, h));
+  const std::string replay = Section(
+      text, "## Replay: solve speed and reliability on identical inputs");
   tables.push_back(Section(replay, "### Inverse"));
   tables.push_back(Section(replay, "### Exponential"));
   tables.push_back(Section(text, "## Scaling with herd size"));
@@ -169,7 +170,8 @@ TEST(FormatReport, EveryBackendAppearsInEveryPerBackendTable) {
     const std::size_t rows = t == 8 ? 2u : Profiles().size();
     for (const std::string& solver : kSolvers) {
       EXPECT_EQ(BackendRows(tables[t], solver).size(), rows)
-          << "table " << t << ", backend " << solver << ":\n" << tables[t];
+          << "table " << t << ", backend " << solver << ":\n"
+          << tables[t];
     }
   }
 }
@@ -209,19 +211,23 @@ TEST(FormatReport, TableTwoRowOfARun) {
 
 TEST(FormatReport, ShowsThePaperTableTwoValues) {
   const std::string text = Report(false);
-  EXPECT_TRUE(Contains(Section(text, "### Inverse, T = 10 ms"),
-                       "| paper (MATLAB) | — | yes | 1800 | 1× | 2.40 | 5.40 | 0.7 "
-                       "| 0.6 |"));
-  EXPECT_TRUE(Contains(Section(text, "### Inverse, T = 100 ms"),
-                       "| paper (MATLAB) | — | yes | 3900 | 1× | 8.20 | 28.9 |"));
-  EXPECT_TRUE(Contains(Section(text, "### Exponential, T = 500 ms"),
-                       "| paper (MATLAB) | — | no (marked failing) | 279400 | 1× "
-                       "| 930 | 276 | 1141 | 634 |"));
+  EXPECT_TRUE(
+      Contains(Section(text, "### Inverse, T = 10 ms"),
+               "| paper (MATLAB) | — | yes | 1800 | 1× | 2.40 | 5.40 | 0.7 "
+               "| 0.6 |"));
+  EXPECT_TRUE(
+      Contains(Section(text, "### Inverse, T = 100 ms"),
+               "| paper (MATLAB) | — | yes | 3900 | 1× | 8.20 | 28.9 |"));
+  EXPECT_TRUE(
+      Contains(Section(text, "### Exponential, T = 500 ms"),
+               "| paper (MATLAB) | — | no (marked failing) | 279400 | 1× "
+               "| 930 | 276 | 1141 | 634 |"));
 }
 
 TEST(FormatReport, ReplayMarksMissingAndErroredRuns) {
   const std::string replay =
-      Section(Report(false), "## Replay: solve speed and reliability on identical inputs");
+      Section(Report(false),
+              "## Replay: solve speed and reliability on identical inputs");
   const std::string inverse = Section(replay, "### Inverse");
   const auto lm = BackendRows(inverse, "lm");
   ASSERT_EQ(lm.size(), 2u);
@@ -243,7 +249,8 @@ TEST(FormatReport, ReplayMarksMissingAndErroredRuns) {
 }
 
 TEST(FormatReport, ScalingMarksMissingRuns) {
-  const std::string scaling = Section(Report(false), "## Scaling with herd size");
+  const std::string scaling =
+      Section(Report(false), "## Scaling with herd size");
   EXPECT_TRUE(Contains(scaling, "| backend | m=5 n=5 | m=5 n=10 |")) << scaling;
   // The time table, then the per-iteration table (no floor in the file,
   // no tau_mean in the scaling counters: n/a).
@@ -263,7 +270,8 @@ TEST(FormatReport, ScalingMarksMissingRuns) {
 
 TEST(FormatReport, ScalingMarksErroredRunsAsNotRun) {
   // Like every other per-backend table: "not run: <message>".
-  const std::string scaling = Section(Report(false), "## Scaling with herd size");
+  const std::string scaling =
+      Section(Report(false), "## Scaling with herd size");
   EXPECT_EQ(BackendRows(scaling, "lm-adaptive"),
             (std::vector<std::string>{
                 "| `lm-adaptive` | missing | not run: lm-adaptive: square "
@@ -288,9 +296,10 @@ TEST(FormatReport, GoalsSetThePerIterationCostAgainstTheFloor) {
                        "| `lm` τ̄ / k̄ ≤ 0.45 µs per iteration (same run) | "
                        "0.667 µs (1.33× floor) | missed by 1.48× |"))
       << goals;
-  EXPECT_TRUE(Contains(goals, "| explicit `euler` τ̄ ≤ 0.8 µs per sample "
-                              "(table1-inverse, T = 10 ms) | 1.00 µs | "
-                              "missed by 1.25× |"))
+  EXPECT_TRUE(Contains(goals,
+                       "| explicit `euler` τ̄ ≤ 0.8 µs per sample "
+                       "(table1-inverse, T = 10 ms) | 1.00 µs | "
+                       "missed by 1.25× |"))
       << goals;
   EXPECT_TRUE(Contains(goals, "not measured in this file")) << goals;
 }
@@ -317,10 +326,12 @@ TEST(FormatReport, ListsTheRunsThatDidNotRun) {
       Section(Report(false), "## Benchmarks that did not run");
   EXPECT_TRUE(Contains(
       errors,
-      "- `closed_loop/table1-inverse/implicit/lm-adaptive/warm-start/T:10`: lm-adaptive: "
+      "- `closed_loop/table1-inverse/implicit/lm-adaptive/warm-start/T:10`: "
+      "lm-adaptive: "
       "boom\n"));
-  EXPECT_TRUE(Contains(errors,
-                       "- `replay/table1-inverse/lm-adaptive/warm-start`: replay failed\n"));
+  EXPECT_TRUE(Contains(
+      errors,
+      "- `replay/table1-inverse/lm-adaptive/warm-start`: replay failed\n"));
   EXPECT_TRUE(Contains(errors,
                        "- `scaling/lm-adaptive/m:5,n:10`: lm-adaptive: square "
                        "systems only\n"));
@@ -338,8 +349,9 @@ TEST(FormatReport, NamesTheSourceAndEnvironment) {
   EXPECT_TRUE(Contains(env, "| herdbench commit | `abc123` |"));
   EXPECT_TRUE(Contains(env, "| backend `lm` | `built-in` |"));
   EXPECT_TRUE(Contains(env, "| iteration cap (k_max removed) | `1000` |"));
-  EXPECT_TRUE(Contains(Section(text, "## Table II for every backend and settings profile"),
-                       "safety cap: 1000 iterations"));
+  EXPECT_TRUE(Contains(
+      Section(text, "## Table II for every backend and settings profile"),
+      "safety cap: 1000 iterations"));
 }
 
 TEST(FormatReport, SameInputGivesTheSameText) {
@@ -366,8 +378,9 @@ TEST(FormatReport, FigureLinksOnlyWithFigures) {
   EXPECT_FALSE(Contains(without, ".png"));
   EXPECT_FALSE(Contains(without, "\n## Figures\n"));
   // Everything else is the same.
-  EXPECT_EQ(Section(without, "## Table II for every backend and settings profile"),
-            Section(with, "## Table II for every backend and settings profile"));
+  EXPECT_EQ(
+      Section(without, "## Table II for every backend and settings profile"),
+      Section(with, "## Table II for every backend and settings profile"));
 }
 
 TEST(FormatReport, FileWithoutBenchmarksStillFormats) {
@@ -399,11 +412,11 @@ TEST(FormatReport, BarrierCertificateQpTableAndGoal) {
       "\"qp_iterations\": 9.5, \"N\": 8, \"constraints\": 28";
   // active-set at N = 8: 0.015 ms per certificate (the goal is 20 µs).
   const results::BenchmarkResults results = results::ParseBenchmarkResults(
-      testing::ResultsFile(testing::Concat(
-          {testing::Repetitions("qp/barrier/active-set/N:8", 3, counters,
-                                0.015, 0.0),
-           testing::Repetitions("qp/barrier/nlopt-slsqp/N:8", 3, counters,
-                                0.060, 0.0)})),
+      testing::ResultsFile(
+          testing::Concat({testing::Repetitions("qp/barrier/active-set/N:8", 3,
+                                                counters, 0.015, 0.0),
+                           testing::Repetitions("qp/barrier/nlopt-slsqp/N:8", 3,
+                                                counters, 0.060, 0.0)})),
       "qp.json");
   const ResultsIndex index(results);
   ReportLinks links;
@@ -421,19 +434,19 @@ TEST(FormatReport, BarrierCertificateQpTableAndGoal) {
       << text;
 }
 
-
 TEST(FormatReport, FilteredRunLinksOnlyTheFiguresItHasDataFor) {
   // Only QP benchmarks: no scaling points and no Table II closed loops, so
   // plot_figures.py draws neither figure and the report links neither.
   const results::BenchmarkResults results = results::ParseBenchmarkResults(
-      testing::ResultsFile(testing::Repetitions(
-          "qp/barrier/active-set/N:8", 1, "\"success\": 1", 0.015, 0.0)),
+      testing::ResultsFile(testing::Repetitions("qp/barrier/active-set/N:8", 1,
+                                                "\"success\": 1", 0.015, 0.0)),
       "qp.json");
   const ResultsIndex index(results);
   const std::string text = FormatReport(index, Links(true));
   EXPECT_FALSE(Contains(text, "scaling.png")) << text;
   EXPECT_FALSE(Contains(text, "performance-profile.png")) << text;
-  EXPECT_TRUE(Contains(text, "No Table II closed-loop benchmarks in this file."));
+  EXPECT_TRUE(
+      Contains(text, "No Table II closed-loop benchmarks in this file."));
   // The trajectory figures come from the run's own figure runs: still linked.
   EXPECT_TRUE(Contains(text, "](figures/fig2-trajectories.png)"));
 }
