@@ -9,17 +9,12 @@
 #include <cstring>
 #include <random>
 
+#include "tests/support/random_matrix.h"
+
 namespace herdbench {
 namespace {
 
-Eigen::MatrixXd RandomMatrix(int rows, int cols, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd m(rows, cols);
-  for (int c = 0; c < cols; ++c) {
-    for (int r = 0; r < rows; ++r) m(r, c) = u(rng);
-  }
-  return m;
-}
+using ::herdbench::testing::RandomMatrix;
 
 void ExpectSameLower(const Eigen::MatrixXd& a, const Eigen::MatrixXd& full,
                      double upper_marker) {

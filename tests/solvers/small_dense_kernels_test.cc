@@ -16,17 +16,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "tests/support/random_matrix.h"
+
 namespace herdbench::small_dense {
 namespace {
 
-Eigen::MatrixXd RandomMatrix(int rows, int cols, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd m(rows, cols);
-  for (int c = 0; c < cols; ++c) {
-    for (int r = 0; r < rows; ++r) m(r, c) = u(rng);
-  }
-  return m;
-}
+using ::herdbench::testing::RandomMatrix;
 
 template <int N>
 void CheckSquareStep(std::mt19937& rng) {
