@@ -26,6 +26,7 @@ struct MonteCarloArgs {
   std::string seed;
   double perturb = 0.3;
   std::string shard = "1/1";
+  int run_cpu_limit_s = 0;
   int jobs = DefaultMonteCarloJobs();
   ScenarioFlags flags;
   std::string out;
@@ -66,6 +67,7 @@ int Run(const MonteCarloArgs& args) {
   settings.seed = ParseSeed(args.seed);
   settings.perturb = args.perturb;
   settings.shard = ParseMonteCarloShard(args.shard);
+  settings.run_cpu_limit_s = args.run_cpu_limit_s;
   ValidateMonteCarloSettings(settings);
   if (args.jobs < 1) {
     throw MonteCarloError("--jobs: expected a whole number >= 1, got " +
@@ -96,7 +98,15 @@ int Run(const MonteCarloArgs& args) {
                settings.shard.index, settings.shard.count,
                static_cast<unsigned long long>(settings.seed),
                Number(settings.perturb).c_str(), jobs,
-               jobs == 1 ? " (this process)" : " processes");
+               jobs == 1 && settings.run_cpu_limit_s == 0 ? " (this process)"
+               : jobs == 1                                ? " process"
+                                                          : " processes");
+  if (settings.run_cpu_limit_s > 0) {
+    std::fprintf(stderr,
+                 "herdbench montecarlo: a run that uses %d CPU s is stopped "
+                 "and counted as failed\n",
+                 settings.run_cpu_limit_s);
+  }
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&start]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -110,7 +120,9 @@ int Run(const MonteCarloArgs& args) {
                      "[%4d/%d %6.0fs] run %-5d %-7s final_error_max=%s m "
                      "settling=%s k_mean=%s failures=%d\n",
                      done, total, elapsed(), row.run,
-                     row.success ? "success" : "FAILED",
+                     row.success       ? "success"
+                     : row.cpu_limited ? "CPU-LIMIT"
+                                       : "FAILED",
                      Number(row.final_error_max).c_str(),
                      OptionalNumber(row.settling_time_s, "s", "never").c_str(),
                      Number(row.k_mean).c_str(), row.failures);
@@ -160,6 +172,11 @@ Command AddMonteCarloCommand(CLI::App& app) {
   cmd->add_option("--shard", args->shard,
                   "run only the K-th of N contiguous blocks of the runs, "
                   "K/N (default 1/1); join the files with herdbench merge");
+  cmd->add_option("--run-cpu-limit", args->run_cpu_limit_s,
+                  "CPU seconds a run may use; a run that reaches it is "
+                  "stopped and counted as failed (cpu_limited in its row), "
+                  "for libraries that can loop inside one call (default 0: "
+                  "no limit)");
   cmd->add_option("--jobs", args->jobs,
                   "worker processes (default: the number of CPUs); the file "
                   "does not depend on it");

@@ -145,6 +145,7 @@ inline constexpr char kApplicable[] = "applicable";
 inline constexpr char kBarrierActiveFraction[] = "barrier_active_fraction";
 inline constexpr char kChanged[] = "changed";
 inline constexpr char kConstraints[] = "constraints";
+inline constexpr char kCpuLimitedRuns[] = "cpu_limited_runs";
 inline constexpr char kCpuTimePerRun[] = "cpu_time_per_run";
 inline constexpr char kDeadlineMisses[] = "deadline_misses";
 inline constexpr char kEtaMean[] = "eta_mean";

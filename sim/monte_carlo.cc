@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -137,6 +138,12 @@ void ValidateMonteCarloSettings(const MonteCarloSettings& s) {
     throw MonteCarloError(
         std::string("--perturb: expected a finite radius >= 0 m, got ") + text);
   }
+  if (s.run_cpu_limit_s < 0) {
+    throw MonteCarloError(
+        "--run-cpu-limit: expected whole CPU seconds >= 0 (0: no limit), "
+        "got " +
+        std::to_string(s.run_cpu_limit_s));
+  }
   const MonteCarloShard& k = s.shard;
   if (k.count < 1 || k.index < 1 || k.index > k.count) {
     throw MonteCarloError("--shard: expected K/N with 1 <= K <= N, got " +
@@ -221,6 +228,19 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
   result.rows.resize(static_cast<std::size_t>(range.size()));
   int done = 0;
   const double cpu_start = CpuSeconds();
+  WorkerTaskLimit limit;
+  limit.cpu_seconds = settings.run_cpu_limit_s;
+  limit.on_limit = [&](int task) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    MonteCarloRow row;
+    row.run = range.first + task;
+    row.seed = MonteCarloRunSeed(settings.seed, row.run);
+    row.final_error_max = row.k_mean = row.eta_mean = row.tau_mean_s = nan;
+    row.cpu_limited = true;
+    result.rows[static_cast<std::size_t>(task)] = row;
+    ++done;
+    if (progress) progress(row, done, range.size());
+  };
   RunTasksInWorkerProcesses(
       range.size(), jobs,
       [&](int task) {
@@ -236,7 +256,8 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
         result.rows[static_cast<std::size_t>(task)] = row;
         ++done;
         if (progress) progress(row, done, range.size());
-      });
+      },
+      limit);
   result.cpu_seconds = CpuSeconds() - cpu_start;
   return result;
 }

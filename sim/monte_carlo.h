@@ -50,10 +50,15 @@ struct MonteCarloSettings {
   std::uint64_t seed = 0;  ///< the experiment's seed
   double perturb = 0.3;    ///< radius of the position perturbation (m), >= 0
   MonteCarloShard shard;   ///< which runs this invocation does; N <= runs
+  /// CPU seconds one run may use before it is stopped and recorded as
+  /// failed (MonteCarloRow::cpu_limited); 0: no limit. For libraries that
+  /// can loop inside one call without returning, which no solver time
+  /// limit stops. Whole seconds, >= 0.
+  int run_cpu_limit_s = 0;
 };
 
 /// Throws MonteCarloError when runs < 1, perturb is negative or not finite,
-/// or the shard is not 1 <= K <= N <= runs.
+/// run_cpu_limit_s is negative, or the shard is not 1 <= K <= N <= runs.
 void ValidateMonteCarloSettings(const MonteCarloSettings& settings);
 
 /// Runs [first, end) of an experiment.
@@ -101,7 +106,8 @@ using MonteCarloProgress =
     std::function<void(const MonteCarloRow& row, int done, int total)>;
 
 /// Runs the shard's runs of the experiment in up to `jobs` worker processes
-/// (sim/worker_processes.h; jobs <= 1: in this process). The rows are the
+/// (sim/worker_processes.h; jobs <= 1: in this process, unless a CPU limit
+/// per run is set, which needs one worker process). The rows are the
 /// same whatever `jobs` (every value crosses from a worker as an exact
 /// hexadecimal float). Validates the settings (MonteCarloError) and builds
 /// the unperturbed scenario once before any run (ScenarioError), so bad

@@ -51,6 +51,7 @@ MonteCarloAggregate AggregateMonteCarlo(
   for (const MonteCarloRow& r : rows) {
     a.successes += r.success ? 1 : 0;
     a.settled_runs += r.settling_time_s ? 1 : 0;
+    a.cpu_limited_runs += r.cpu_limited ? 1 : 0;
     error.push_back(r.final_error_max);
     settle.push_back(r.settling_time_s ? *r.settling_time_s : never);
     k.push_back(r.k_mean);

@@ -40,6 +40,7 @@ struct MonteCarloAggregate {
   double success_rate = 0.0;        ///< successes / runs (0 when no rows)
   ProportionInterval success_ci95;  ///< Wilson95(successes, runs)
   int settled_runs = 0;             ///< rows with a settling time
+  int cpu_limited_runs = 0;         ///< rows stopped by the CPU limit
   // MedianWorstLast over the rows; empty = null in the file.
   std::optional<double> median_final_error_max;
   std::optional<double> median_settling_time_s;  ///< never settled = +∞

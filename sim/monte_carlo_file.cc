@@ -40,6 +40,7 @@ Json RowJson(const MonteCarloRow& r) {
   j["eta_mean"] = r.eta_mean;
   j["tau_mean_s"] = r.tau_mean_s;
   j["failures"] = r.failures;
+  j["cpu_limited"] = r.cpu_limited;
   return j;
 }
 
@@ -50,6 +51,7 @@ Json AggregateJson(const MonteCarloAggregate& a) {
   j["success_rate"] = a.success_rate;
   j["success_ci95"] = Json::array({a.success_ci95.low, a.success_ci95.high});
   j["settled_runs"] = a.settled_runs;
+  j["cpu_limited_runs"] = a.cpu_limited_runs;
   j["median_final_error_max"] = Optional(a.median_final_error_max);
   j["median_settling_time_s"] = Optional(a.median_settling_time_s);
   j["median_k_mean"] = Optional(a.median_k_mean);
@@ -257,6 +259,13 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
     r.eta_mean = Real(path, row, "eta_mean", where);
     r.tau_mean_s = Real(path, row, "tau_mean_s", where);
     r.failures = static_cast<int>(Integer(path, row, "failures", where));
+    if (row.is_object() && row.contains("cpu_limited")) {  // absent: false
+      const Json& limited = row.at("cpu_limited");
+      if (!limited.is_boolean()) {
+        Fail(path, "field '" + where + "cpu_limited': expected true or false");
+      }
+      r.cpu_limited = limited.get<bool>();
+    }
     out->rows.push_back(r);
   }
   return j;
@@ -316,6 +325,7 @@ std::string FormatMonteCarloJson(const Scenario& scenario,
   Json identity;
   identity["scenario"] = scenario.name;
   identity["settings"] = SettingsJson(scenario);
+  identity["settings"]["run_cpu_limit_s"] = settings.run_cpu_limit_s;
   identity["overrides"] = Json::array();
   for (const ScenarioOverride& o : overrides) {
     identity["overrides"].push_back(o.path + "=" + o.value);

@@ -18,6 +18,10 @@ struct MonteCarloRow {
   double eta_mean = 0.0;
   double tau_mean_s = 0.0;  ///< a wall-clock time: varies from run to run
   int failures = 0;         ///< samples whose status is not converged
+  /// The run reached the CPU-time limit per run (MonteCarloSettings::
+  /// run_cpu_limit_s) and was stopped: not a success, final_error_max,
+  /// k_mean, eta_mean and tau_mean_s NaN, no settling time, failures 0.
+  bool cpu_limited = false;
 };
 
 }  // namespace herdbench

@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -50,8 +51,45 @@ ssize_t ReadSome(int fd, std::string& buffer) {
   }
 }
 
+/// How a worker ends when its task reached the CPU limit (its SIGXCPU
+/// handler's exit status; no core file, unlike the signal's default).
+constexpr int kCpuLimitExitStatus = 124;
+
+extern "C" void ExitOnCpuLimit(int) {
+  ::_exit(kCpuLimitExitStatus);
+}
+
+/// Whole CPU seconds (user + system) this process has used, rounded up.
+rlim_t CpuSecondsUsed() {
+  rusage usage{};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  const long long micro =
+      (static_cast<long long>(usage.ru_utime.tv_sec) + usage.ru_stime.tv_sec) *
+          1000000LL +
+      usage.ru_utime.tv_usec + usage.ru_stime.tv_usec;
+  return static_cast<rlim_t>((micro + 999999) / 1000000);
+}
+
+/// Soft RLIMIT_CPU = used + seconds (the hard limit as it is).
+void LimitNextTask(int seconds) {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_CPU, &limit) != 0) ::_exit(1);
+  limit.rlim_cur = CpuSecondsUsed() + static_cast<rlim_t>(seconds);
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_cur > limit.rlim_max) {
+    limit.rlim_cur = limit.rlim_max;
+  }
+  if (::setrlimit(RLIMIT_CPU, &limit) != 0) ::_exit(1);
+}
+
 [[noreturn]] void WorkerLoop(int in_fd, int out_fd,
-                             const std::function<std::string(int)>& task) {
+                             const std::function<std::string(int)>& task,
+                             int cpu_seconds) {
+  if (cpu_seconds > 0) {
+    struct sigaction on_limit {};
+    on_limit.sa_handler = ExitOnCpuLimit;
+    sigemptyset(&on_limit.sa_mask);
+    ::sigaction(SIGXCPU, &on_limit, nullptr);
+  }
   std::string buffer;
   for (;;) {
     std::size_t eol;
@@ -60,6 +98,7 @@ ssize_t ReadSome(int fd, std::string& buffer) {
     }
     const int i = std::atoi(buffer.substr(0, eol).c_str());
     buffer.erase(0, eol + 1);
+    if (cpu_seconds > 0) LimitNextTask(cpu_seconds);
     std::string message;
     bool ok = false;
     try {
@@ -121,45 +160,54 @@ class WorkerSet {
   WorkerSet(const WorkerSet&) = delete;
   WorkerSet& operator=(const WorkerSet&) = delete;
 
-  void Start(int jobs, const std::function<std::string(int)>& task) {
-    std::fflush(nullptr);  // the children must not inherit unwritten output
+  void Start(int jobs, const std::function<std::string(int)>& task,
+             int cpu_seconds) {
     workers_.reserve(static_cast<std::size_t>(jobs));
     for (int k = 0; k < jobs; ++k) {
-      int to[2], from[2];
-      if (::pipe(to) != 0) throw WorkerError(Reason("pipe"));
-      if (::pipe(from) != 0) {
-        ::close(to[0]);
-        ::close(to[1]);
-        throw WorkerError(Reason("pipe"));
-      }
-      const pid_t parent = ::getpid();
-      const pid_t pid = ::fork();
-      if (pid < 0) {
-        for (int fd : {to[0], to[1], from[0], from[1]}) ::close(fd);
-        throw WorkerError(Reason("fork"));
-      }
-      if (pid == 0) {
-        // A worker never outlives the process that started it (killed,
-        // interrupted): the kernel ends it with SIGKILL then.
-        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (::getppid() != parent) ::_exit(1);
-        ::close(to[1]);
-        ::close(from[0]);
-        // Only its own pipes: the others' ends would hide their EOFs.
-        for (const Worker& w : workers_) {
-          ::close(w.to_fd);
-          ::close(w.from_fd);
-        }
-        WorkerLoop(to[0], from[1], task);
-      }
-      ::close(to[0]);
-      ::close(from[1]);
-      Worker w;
-      w.pid = pid;
-      w.to_fd = to[1];
-      w.from_fd = from[0];
-      workers_.push_back(std::move(w));
+      workers_.push_back(Worker());
+      Restart(workers_.back(), task, cpu_seconds);
     }
+  }
+
+  /// Forks a new worker process into `slot` (whose old process, if any, is
+  /// reaped and whose pipes are closed).
+  void Restart(Worker& slot, const std::function<std::string(int)>& task,
+               int cpu_seconds) {
+    std::fflush(nullptr);  // the children must not inherit unwritten output
+    int to[2], from[2];
+    if (::pipe(to) != 0) throw WorkerError(Reason("pipe"));
+    if (::pipe(from) != 0) {
+      ::close(to[0]);
+      ::close(to[1]);
+      throw WorkerError(Reason("pipe"));
+    }
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      for (int fd : {to[0], to[1], from[0], from[1]}) ::close(fd);
+      throw WorkerError(Reason("fork"));
+    }
+    if (pid == 0) {
+      // A worker never outlives the process that started it (killed,
+      // interrupted): the kernel ends it with SIGKILL then.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(1);
+      ::close(to[1]);
+      ::close(from[0]);
+      // Only its own pipes: the others' ends would hide their EOFs.
+      for (const Worker& w : workers_) {
+        if (w.to_fd >= 0) ::close(w.to_fd);
+        if (w.from_fd >= 0) ::close(w.from_fd);
+      }
+      WorkerLoop(to[0], from[1], task, cpu_seconds);
+    }
+    ::close(to[0]);
+    ::close(from[1]);
+    slot.pid = pid;
+    slot.to_fd = to[1];
+    slot.from_fd = from[0];
+    slot.buffer.clear();
+    slot.task = -1;
   }
 
   std::vector<Worker>& workers() { return workers_; }
@@ -177,12 +225,15 @@ class WorkerSet {
     }
   }
 
-  /// Why worker `w` is gone (reaps it).
-  std::string Died(Worker& w) {
+  /// Why worker `w` is gone (reaps it; its wait status into *status).
+  std::string Died(Worker& w, int* status_out = nullptr) {
     int status = 0;
     while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
     w.pid = -1;
+    CloseFd(w.to_fd);
+    CloseFd(w.from_fd);
+    if (status_out != nullptr) *status_out = status;
     return DescribeStatus(status);
   }
 
@@ -254,15 +305,17 @@ void HandleLines(
 
 void RunTasksInWorkerProcesses(
     int count, int jobs, const std::function<std::string(int)>& task,
-    const std::function<void(int, const std::string&)>& on_result) {
+    const std::function<void(int, const std::string&)>& on_result,
+    const WorkerTaskLimit& limit) {
   if (count <= 0) return;
-  jobs = std::min(jobs, count);
-  if (jobs <= 1) {
+  jobs = std::max(1, std::min(jobs, count));
+  const int cpu_seconds = std::max(0, limit.cpu_seconds);
+  if (jobs <= 1 && cpu_seconds == 0) {
     for (int i = 0; i < count; ++i) on_result(i, task(i));
     return;
   }
   WorkerSet set;
-  set.Start(jobs, task);
+  set.Start(jobs, task, cpu_seconds);
   int next = 0;
   for (Worker& w : set.workers()) set.Assign(w, next++);
   for (;;) {
@@ -283,10 +336,27 @@ void RunTasksInWorkerProcesses(
       Worker& w = *busy[k];
       const ssize_t n = ReadSome(w.from_fd, w.buffer);
       if (n <= 0) {
-        const std::string task_text = std::to_string(w.task);
+        const int task_index = w.task;
         const pid_t pid = w.pid;
-        throw WorkerError("worker process " + std::to_string(pid) +
-                          " running task " + task_text + " " + set.Died(w));
+        int status = 0;
+        const std::string why = set.Died(w, &status);
+        const bool hit_limit =
+            cpu_seconds > 0 &&
+            ((WIFEXITED(status) &&
+              WEXITSTATUS(status) == kCpuLimitExitStatus) ||
+             (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU));
+        if (!hit_limit) {
+          throw WorkerError("worker process " + std::to_string(pid) +
+                            " running task " + std::to_string(task_index) +
+                            " " + why);
+        }
+        if (limit.on_limit) limit.on_limit(task_index);
+        w.task = -1;
+        if (next < count) {
+          set.Restart(w, task, cpu_seconds);
+          set.Assign(w, next++);
+        }
+        continue;
       }
       HandleLines(set, w, next, count, on_result);
     }

@@ -31,6 +31,24 @@
 
 namespace herdbench {
 
+/// A CPU-time budget per task, for tasks that may never return (a library
+/// that loops inside one call without calling back, where no time limit of
+/// its own can stop it).
+///
+/// Contract: with cpu_seconds > 0 every task runs in a worker process (also
+/// for jobs <= 1: then one worker). Before each task the worker sets its
+/// soft RLIMIT_CPU to the CPU time it has used plus cpu_seconds (whole
+/// seconds, as the kernel counts them); a task that reaches the limit ends
+/// its worker (SIGXCPU), on_limit(task) is called in the calling process
+/// instead of on_result, and a fresh worker takes the remaining tasks. CPU
+/// time, unlike wall time, hardly depends on the load of the machine, so
+/// which tasks reach a limit well above their normal cost does not either.
+/// cpu_seconds = 0: no limit (on_limit unused).
+struct WorkerTaskLimit {
+  int cpu_seconds = 0;
+  std::function<void(int task)> on_limit;
+};
+
 /// A task failed in, or killed, its worker process.
 class WorkerError : public std::runtime_error {
  public:
@@ -39,6 +57,7 @@ class WorkerError : public std::runtime_error {
 
 void RunTasksInWorkerProcesses(
     int count, int jobs, const std::function<std::string(int)>& task,
-    const std::function<void(int, const std::string&)>& on_result);
+    const std::function<void(int, const std::string&)>& on_result,
+    const WorkerTaskLimit& limit = {});
 
 }  // namespace herdbench

@@ -78,6 +78,7 @@ void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
   h_.resize(m);
   h_trial_.resize(m);
   J_.resize(m, n);
+  J_trial_.resize(m, n);
   normal_.setZero(k, k);  // the dynamic path fills only the lower triangle
   damped_.setZero(k, k);
   g_.resize(n);
@@ -105,10 +106,8 @@ void LmAdaptiveRootSolver::FormNormalEquations() {
                                              g_.data());
       } else {  // J^T J: the rows of J are the updates
         small_dense::Transpose<K>(J_.data(), K, transposed_.data());
-        small_dense::SymmetricProductLower<K>(transposed_.data(), K,
-                                              normal_.data());
-        small_dense::ProductWithVector<K>(transposed_.data(), K, h_.data(),
-                                          g_.data());
+        small_dense::SymmetricProductLowerAndVector<K>(
+            transposed_.data(), K, h_.data(), normal_.data(), g_.data());
       }
     });
     return;
@@ -130,7 +129,15 @@ bool LmAdaptiveRootSolver::ComputeStep() {
           constexpr int K = decltype(size)::value;
           double* a = damped_.data();
           const double* src = normal_.data();
-          for (int e = 0; e < K * K; ++e) a[e] = src[e];
+      // The pairs CholeskyLower reads: rows (j & ~1)..K-1 of column j.
+#pragma GCC unroll 16
+          for (int j = 0; j < K; ++j) {
+#pragma GCC unroll 16
+            for (int i = j & ~1; i < K; i += 2) {
+              small_dense::StorePair(a + j * K + i,
+                                     small_dense::LoadPair(src + j * K + i));
+            }
+          }
           small_dense::AddToDiagonal<K>(lambda_, a);
           if (!small_dense::CholeskyLower<K>(a)) return;
           if (use_dual_form_) {
@@ -211,7 +218,13 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
     double cost_trial = 0.0;
     if (step_ok) {
       u_trial_ = u - delta_;
-      if (EvaluateFinite(problem, u_trial_.data(), h_trial_, nullptr)) {
+      // h and J together: the herd's evaluation computes h on the way to J,
+      // so J costs little more here and nothing after an accepted trial.
+      // A trial is judged by h alone; a non-finite J fails the solve only
+      // once the trial is accepted, as a separate J evaluation would.
+      if (problem.Evaluate(u_trial_.data(), h_trial_.data(), J_trial_.data()) &&
+          small_dense::AllFinite(h_trial_.data(),
+                                 static_cast<int>(h_trial_.size()))) {
         cost_trial = 0.5 * h_trial_.squaredNorm();
         // Predicted decrease of the linear model: 1/2 D^T (lambda D + J^T h).
         const double predicted = 0.5 * delta_.dot(lambda_ * delta_ + g_);
@@ -228,8 +241,8 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
       ++accepted_;
       if (cost <= cost_target) return Finish(report, 0);
       if (step2 <= eps2) return Finish(report, 1);
-      if (!problem.Evaluate(u.data(), nullptr, J_.data()) ||
-          !small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
+      J_.swap(J_trial_);
+      if (!small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
         return Finish(report, 5);
       }
       FormNormalEquations();

@@ -103,6 +103,7 @@ class LmAdaptiveRootSolver final : public RootSolver {
   Eigen::VectorXd h_;        // h at the current u
   Eigen::VectorXd h_trial_;  // h at the trial point
   Eigen::MatrixXd J_;        // J at the current u (column-major, m x n)
+  Eigen::MatrixXd J_trial_;  // J at the trial point (swapped in on accept)
   Eigen::MatrixXd normal_;   // J^T J (n x n) or J J^T (m x m), undamped
   Eigen::MatrixXd damped_;   // normal_ + lambda I
   Eigen::VectorXd g_;        // J^T h

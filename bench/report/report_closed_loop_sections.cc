@@ -222,6 +222,16 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
   return out + "\n";
 }
 
+/// "successes", with "(k stopped at the CPU limit)" when runs were.
+std::string Successes(const BenchmarkSummary& s) {
+  std::string text = Int(s.Get(bench_names::counter::kSuccesses));
+  const double stopped = s.Get(bench_names::counter::kCpuLimitedRuns);
+  if (stopped > 0) {
+    text += " (" + Int(stopped) + " stopped at the CPU limit)";
+  }
+  return text;
+}
+
 std::string MonteCarloSuccess(const ResultsIndex& index) {
   std::string out = "## Closed-loop success rate\n\n";
   if (index.WithPrefix(bench_names::kMonteCarloFamily).empty()) {
@@ -248,7 +258,11 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
       "table: " +
       r.Context("montecarlo_reduced_runs", "none") +
       "). CPU per run: user + system time of one run, which measures its "
-      "cost even on a loaded machine.\n\n";
+      "cost even on a loaded machine. A run that uses " +
+      r.Context("montecarlo_run_cpu_limit_s", "?") +
+      " CPU s is stopped and counted as a failure (\"stopped\" in the "
+      "successes column): some library calls loop without returning, and "
+      "no solver time limit ends them.\n\n";
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     out += "### " + ScenarioTitle(stem) + "\n\n";
     out += Header({"design", "method", "profile", "N", "successes",
@@ -264,8 +278,7 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
         return;
       }
       out += Row({design, "`" + method + "`", profile,
-                  Int(s.Get(bench_names::counter::kRuns)),
-                  Int(s.Get(bench_names::counter::kSuccesses)),
+                  Int(s.Get(bench_names::counter::kRuns)), Successes(s),
                   RateWithInterval(s),
                   Median(s.Get(bench_names::counter::kMedianFinalErrorMax)),
                   Median(s.Get(bench_names::counter::kMedianSettlingTime)),

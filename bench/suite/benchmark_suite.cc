@@ -7,8 +7,8 @@
 #include <fstream>
 #include <thread>
 
-#include "solvers/solver_registry.h"
 #include "sim/build_info.h"
+#include "solvers/solver_registry.h"
 
 #ifndef HERDBENCH_COMPILER
 #define HERDBENCH_COMPILER "unknown"
@@ -94,7 +94,9 @@ std::string MachineSlug() {
   return slug + "-" + std::to_string(cores == 0 ? 1 : cores) + "c";
 }
 
-std::string GitCommit() { return BuildCommit(); }
+std::string GitCommit() {
+  return BuildCommit();
+}
 
 std::string FormatMilliseconds(double seconds) {
   char text[32];
@@ -158,6 +160,9 @@ void AddSuiteContext(const SuiteConfig& config) {
                std::to_string(config.quick ? c.quick_runs : c.full_runs);
   }
   benchmark::AddCustomContext("montecarlo_reduced_runs", reduced);
+  benchmark::AddCustomContext(
+      "montecarlo_run_cpu_limit_s",
+      std::to_string(config.montecarlo_run_cpu_limit_s));
 }
 
 }  // namespace herdbench::bench

@@ -91,6 +91,14 @@ struct SuiteConfig {
   double montecarlo_perturb = 0.3;
   unsigned long long montecarlo_seed = 1;
   int montecarlo_jobs = 0;
+  /// CPU seconds one Monte Carlo run may use before it is stopped and
+  /// counted as failed (MonteCarloSettings::run_cpu_limit_s): NLopt 2.7.1's
+  /// SLSQP under its library defaults can loop inside one call without
+  /// calling back (seen under gdb on the Exponential herd: no callback for
+  /// minutes), which no time limit of the solver stops. The slowest runs
+  /// that return (Ipopt) used under 100 CPU s each on the reference
+  /// machine.
+  int montecarlo_run_cpu_limit_s = 240;
   /// Fewer Monte Carlo runs where one perturbed closed-loop run costs over
   /// a second of CPU (measured with this family's quick run on the
   /// reference machine: cpu_time_per_run). A fixed table, so the run count

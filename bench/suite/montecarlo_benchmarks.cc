@@ -50,6 +50,8 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   k[bench_names::counter::kSuccessCiLow] = a.success_ci95.low;
   k[bench_names::counter::kSuccessCiHigh] = a.success_ci95.high;
   k["settled_runs"] = a.settled_runs;
+  k[bench_names::counter::kCpuLimitedRuns] = a.cpu_limited_runs;
+  k["run_cpu_limit_s"] = c.settings.run_cpu_limit_s;
   k[bench_names::counter::kMedianFinalErrorMax] =
       OrMinusOne(a.median_final_error_max);
   k[bench_names::counter::kMedianSettlingTime] =
@@ -108,6 +110,7 @@ MonteCarloCase MakeCase(const SuiteConfig& config, const std::string& stem,
   c.settings.runs = runs;
   c.settings.seed = config.montecarlo_seed;
   c.settings.perturb = config.montecarlo_perturb;
+  c.settings.run_cpu_limit_s = config.montecarlo_run_cpu_limit_s;
   c.jobs = config.montecarlo_jobs > 0 ? config.montecarlo_jobs
                                       : DefaultMonteCarloJobs();
   if (runs <= 0) {

@@ -55,6 +55,14 @@ MonteCarloResult Rows(std::uint64_t seed, int runs,
     r.eta_mean = 1e-3 / (run + 1);
     r.tau_mean_s = 1e-5 * (run + 1) / 11.0;
     r.failures = run * 7;
+    if (run == 7) {  // stopped at the CPU limit
+      r = MonteCarloRow{};
+      r.run = run;
+      r.seed = MonteCarloRunSeed(seed, run);
+      r.final_error_max = r.k_mean = r.eta_mean = r.tau_mean_s =
+          std::numeric_limits<double>::quiet_NaN();
+      r.cpu_limited = true;
+    }
     result.rows.push_back(r);
   }
   return result;
@@ -135,19 +143,24 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
   ASSERT_EQ(j["rows"].size(), 10u);
   std::vector<std::string> row_keys;
   for (const auto& [key, value] : j["rows"][0].items()) row_keys.push_back(key);
-  EXPECT_EQ(row_keys,
-            (std::vector<std::string>{
-                "run", "seed", "success", "final_error_max", "settling_time_s",
-                "k_mean", "eta_mean", "tau_mean_s", "failures"}));
+  EXPECT_EQ(row_keys, (std::vector<std::string>{
+                          "run", "seed", "success", "final_error_max",
+                          "settling_time_s", "k_mean", "eta_mean", "tau_mean_s",
+                          "failures", "cpu_limited"}));
   EXPECT_TRUE(j["rows"][2]["settling_time_s"].is_null());  // never settles
   EXPECT_TRUE(j["rows"][4]["final_error_max"].is_null());  // NaN
+  EXPECT_EQ(j["rows"][6]["cpu_limited"], false);
+  EXPECT_EQ(j["rows"][7]["cpu_limited"], true);
+  EXPECT_TRUE(j["rows"][7]["k_mean"].is_null());
+  EXPECT_EQ(j["settings"]["run_cpu_limit_s"], 0);
   const Json& a = j["aggregate"];
   EXPECT_EQ(a["runs"], 10);
-  EXPECT_EQ(a["successes"], 6);  // runs 0, 3, 6, 9 fail
-  EXPECT_DOUBLE_EQ(a["success_rate"].get<double>(), 0.6);
-  const ProportionInterval ci = Wilson95(6, 10);
+  EXPECT_EQ(a["successes"], 5);  // runs 0, 3, 6, 9 fail; 7 was stopped
+  EXPECT_DOUBLE_EQ(a["success_rate"].get<double>(), 0.5);
+  const ProportionInterval ci = Wilson95(5, 10);
   EXPECT_EQ(a["success_ci95"], Json::array({ci.low, ci.high}));
-  EXPECT_EQ(a["settled_runs"], 8);
+  EXPECT_EQ(a["settled_runs"], 8);  // 2 and 7 never settle
+  EXPECT_EQ(a["cpu_limited_runs"], 1);
   for (const char* key :
        {"median_final_error_max", "median_settling_time_s", "median_k_mean",
         "median_eta_mean", "median_tau_mean_s"}) {
@@ -207,8 +220,9 @@ TEST_F(MonteCarloFile, DifferentExperimentsAreRefused) {
   const Scenario other = LoadScenario(
       testing::SourcePath("scenarios/paper/table1-exponential.yaml"),
       {{"solver.name", "lm-adaptive"}});
-  ExpectRefused({a, Write("solver.json", {2, 2}, 5, 10, &other)},
-                {"solver.json", "'settings.solver'", "\"lm-adaptive\"", "\"lm\""});
+  ExpectRefused(
+      {a, Write("solver.json", {2, 2}, 5, 10, &other)},
+      {"solver.json", "'settings.solver'", "\"lm-adaptive\"", "\"lm\""});
   // Same settings reached with other flags: the overrides differ.
   overrides_ = {{"T", "0.01"}, {"solver.name", "lm"}};
   ExpectRefused({a, Write("order.json", {2, 2})}, {"'overrides'"});

@@ -318,6 +318,32 @@ TEST(WorkerProcesses, AFailingOrCrashingTaskStopsTheRunWithItsReason) {
       std::invalid_argument);
 }
 
+TEST(WorkerProcesses, ATaskThatNeverReturnsIsStoppedAtItsCpuLimit) {
+  for (int jobs : {1, 2}) {
+    std::vector<int> results(5, 0), stopped(5, 0);
+    WorkerTaskLimit limit;
+    limit.cpu_seconds = 1;
+    limit.on_limit = [&](int i) { ++stopped[i]; };
+    RunTasksInWorkerProcesses(
+        5, jobs,
+        [](int i) -> std::string {
+          if (i == 2) {
+            volatile double x = 1.0;
+            for (;;) x = x * 1.0000001 + 1e-9;  // a call that never returns
+          }
+          return "done\n" + std::to_string(i);
+        },
+        [&](int i, const std::string& text) {
+          ++results[i];
+          // Even with one job the tasks ran in a worker process.
+          EXPECT_EQ(text, "done " + std::to_string(i));
+        },
+        limit);
+    EXPECT_EQ(stopped, (std::vector<int>{0, 0, 1, 0, 0})) << "jobs " << jobs;
+    EXPECT_EQ(results, (std::vector<int>{1, 1, 0, 1, 1})) << "jobs " << jobs;
+  }
+}
+
 // ---- Runs --------------------------------------------------------------
 
 void ExpectSameRow(const MonteCarloRow& a, const MonteCarloRow& b) {
@@ -371,6 +397,15 @@ TEST(RunMonteCarlo, RowsDoNotDependOnJobsShardOrNumberOfRuns) {
     ExpectSameRow(a.rows[i], one.rows[i]);
     ExpectSameRow(b.rows[i], one.rows[3 + i]);
   }
+  // A CPU limit no run reaches changes nothing (one job: a worker process).
+  MonteCarloSettings limited = settings;
+  limited.run_cpu_limit_s = 600;
+  const MonteCarloResult l = RunMonteCarlo(s, limited, 1);
+  ASSERT_EQ(l.rows.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    ExpectSameRow(l.rows[i], one.rows[i]);
+    EXPECT_FALSE(l.rows[i].cpu_limited);
+  }
   // Run 4 alone, and as part of a longer experiment.
   ExpectSameRow(RunMonteCarloRun(s, 0.3, 42, 4), one.rows[4]);
   MonteCarloSettings longer = settings;
@@ -389,6 +424,15 @@ TEST(RunMonteCarlo, RefusesBadInputBeforeAnyRun) {
   settings.runs = 0;
   EXPECT_THROW(RunMonteCarlo(s, settings, 2), MonteCarloError);
   settings.runs = 2;
+  settings.run_cpu_limit_s = -1;
+  try {
+    RunMonteCarlo(s, settings, 2);
+    ADD_FAILURE() << "accepted";
+  } catch (const MonteCarloError& e) {
+    EXPECT_NE(std::string(e.what()).find("--run-cpu-limit"), std::string::npos)
+        << e.what();
+  }
+  settings.run_cpu_limit_s = 0;
   // An option the solver rejects is a ScenarioError naming the field.
   const Scenario bad = Exponential({{"solver.options.lm.lambda", "-1"}});
   try {
