@@ -15,6 +15,11 @@ class HerdingResidual final : public ResidualFunction {
   int num_unknowns() const override { return problem_.action_size(); }
   int num_equations() const override { return problem_.state_size(); }
   bool Evaluate(const double* u, double* h, double* J) override;
+  /// The analytic Jacobian shares the herd evaluation's distances and
+  /// gains; finite differences cost extra evaluations.
+  bool JacobianComesWithResidual() const override {
+    return problem_.jacobian_method() == JacobianMethod::kAnalytic;
+  }
 
  private:
   HerdingProblem& problem_;

@@ -203,6 +203,7 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
   nu_ = 2.0;
   accepted_ = 0;
   report.iterations = 0;
+  const bool fused = problem.JacobianComesWithResidual();
   if (!EvaluateFinite(problem, u.data(), h_, &J_)) return Finish(report, 5);
   double cost = 0.5 * h_.squaredNorm();
   const double cost_target =
@@ -218,11 +219,13 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
     double cost_trial = 0.0;
     if (step_ok) {
       u_trial_ = u - delta_;
-      // h and J together: the herd's evaluation computes h on the way to J,
-      // so J costs little more here and nothing after an accepted trial.
-      // A trial is judged by h alone; a non-finite J fails the solve only
-      // once the trial is accepted, as a separate J evaluation would.
-      if (problem.Evaluate(u_trial_.data(), h_trial_.data(), J_trial_.data()) &&
+      // With a Jacobian that comes with the residual (an analytic one), h
+      // and J together: J costs little more here and needs no evaluation
+      // after an accepted trial. A trial is judged by h alone; a
+      // non-finite J fails the solve only once the trial is accepted, as a
+      // separate J evaluation would.
+      if (problem.Evaluate(u_trial_.data(), h_trial_.data(),
+                           fused ? J_trial_.data() : nullptr) &&
           small_dense::AllFinite(h_trial_.data(),
                                  static_cast<int>(h_trial_.size()))) {
         cost_trial = 0.5 * h_trial_.squaredNorm();
@@ -241,7 +244,11 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
       ++accepted_;
       if (cost <= cost_target) return Finish(report, 0);
       if (step2 <= eps2) return Finish(report, 1);
-      J_.swap(J_trial_);
+      if (fused) {
+        J_.swap(J_trial_);
+      } else if (!problem.Evaluate(u.data(), nullptr, J_.data())) {
+        return Finish(report, 5);
+      }
       if (!small_dense::AllFinite(J_.data(), static_cast<int>(J_.size()))) {
         return Finish(report, 5);
       }

@@ -9,7 +9,8 @@ namespace herdbench {
 ///
 /// Contract:
 ///  - Sizes are fixed for the lifetime of the object: num_equations() = m,
-///    num_unknowns() = n, with 1 <= m <= n (square when m == n, wide when m < n).
+///    num_unknowns() = n, with 1 <= m <= n (square when m == n, wide when m <
+///    n).
 ///  - Evaluate(u, h, J): u has n entries. When h is non-null it receives the m
 ///    residuals; when J is non-null it receives the m x n Jacobian in
 ///    column-major order (leading dimension m, so Eigen::Map<MatrixXd>(J, m, n)
@@ -25,6 +26,12 @@ class ResidualFunction {
   virtual int num_unknowns() const = 0;
   virtual int num_equations() const = 0;
   virtual bool Evaluate(const double* u, double* h, double* J) = 0;
+  /// True when Evaluate(u, h, J) costs little more than Evaluate(u, h,
+  /// nullptr): J comes from the residual's own intermediate values (an
+  /// analytic Jacobian), not from extra evaluations (finite differences).
+  /// A solver may then ask for J at every trial point instead of
+  /// evaluating again once a trial is accepted. Default false.
+  virtual bool JacobianComesWithResidual() const { return false; }
 };
 
 }  // namespace herdbench

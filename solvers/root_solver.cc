@@ -16,6 +16,9 @@ class CountingResidual final : public ResidualFunction {
   explicit CountingResidual(ResidualFunction& inner) : inner_(inner) {}
   int num_unknowns() const override { return inner_.num_unknowns(); }
   int num_equations() const override { return inner_.num_equations(); }
+  bool JacobianComesWithResidual() const override {
+    return inner_.JacobianComesWithResidual();
+  }
   bool Evaluate(const double* u, double* h, double* J) override {
     if (h != nullptr) ++residual_evaluations;
     if (J != nullptr) ++jacobian_evaluations;
@@ -57,8 +60,8 @@ std::string RootSolver::CannotSolve(const ProblemSize& size) const {
     return who + ": problem sizes must be positive";
   }
   if (size.num_equations > size.num_unknowns) {
-    return who + ": " + std::to_string(size.num_equations) +
-           " equations in " + std::to_string(size.num_unknowns) +
+    return who + ": " + std::to_string(size.num_equations) + " equations in " +
+           std::to_string(size.num_unknowns) +
            " unknowns is overdetermined; root solvers need m <= n";
   }
   if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
@@ -131,8 +134,8 @@ SolveReport RootSolver::Solve(ResidualFunction& problem,
   } catch (...) {
     evaluated = false;  // a throwing residual is treated as a failed one
   }
-  report.residual_norm = evaluated ? residual_.norm()
-                                   : std::numeric_limits<double>::quiet_NaN();
+  report.residual_norm =
+      evaluated ? residual_.norm() : std::numeric_limits<double>::quiet_NaN();
   const bool small = evaluated && std::isfinite(report.residual_norm) &&
                      report.residual_norm <= common_.residual_tolerance;
   if (small) {
