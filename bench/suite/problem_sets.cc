@@ -52,8 +52,10 @@ std::string CannotRunReason(const RootSolver& solver, int m, int n) {
 std::optional<Scenario> LoadRunnableScenario(
     benchmark::State& state, const std::string& path,
     const std::vector<ScenarioOverride>& overrides) {
+  std::string resolved;
   try {
-    Scenario scenario = LoadScenario(ResolveScenarioPath(path), overrides);
+    resolved = ResolveScenarioPath(path);
+    Scenario scenario = LoadScenario(resolved, overrides);
     if (scenario.controller.design == ControllerDesign::kImplicit) {
       const auto solver = MakeRootSolverOrThrow(scenario.solver.name);
       const std::string reason = CannotRunReason(
@@ -65,7 +67,16 @@ std::optional<Scenario> LoadRunnableScenario(
     }
     return scenario;
   } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
+    // Results files are shared: name the scenario file from the repository
+    // root (scenarios/...), never by this machine's absolute path.
+    std::string message = e.what();
+    const std::size_t root = resolved.rfind("/scenarios/");
+    const std::size_t at = resolved.empty() ? std::string::npos
+                                            : message.find(resolved);
+    if (root != std::string::npos && at != std::string::npos) {
+      message.replace(at, resolved.size(), resolved.substr(root + 1));
+    }
+    state.SkipWithError(message.c_str());
     return std::nullopt;
   }
 }
