@@ -94,10 +94,10 @@ struct SuiteConfig {
   /// CPU seconds one Monte Carlo run may use before it is stopped and
   /// counted as failed (MonteCarloSettings::run_cpu_limit_s): NLopt 2.7.1's
   /// SLSQP under its library defaults can loop inside one call without
-  /// calling back (seen under gdb on the Exponential herd: no callback for
-  /// minutes), which no time limit of the solver stops. The slowest runs
-  /// that return (Ipopt) used under 100 CPU s each on the reference
-  /// machine.
+  /// calling back (seen under gdb on the Exponential herd: no callback in
+  /// 20 s of a run minutes old), which no time limit of the solver stops.
+  /// The slowest rows whose runs return (Ipopt) averaged 22-78 CPU s per
+  /// run on the reference machine.
   int montecarlo_run_cpu_limit_s = 240;
   /// Fewer Monte Carlo runs where one perturbed closed-loop run costs over
   /// a second of CPU (measured with this family's quick run on the
