@@ -169,8 +169,8 @@ class WorkerSet {
     }
   }
 
-  /// Forks a new worker process into `slot` (whose old process, if any, is
-  /// reaped and whose pipes are closed).
+  /// Forks a new worker process into `slot`, which must hold no live one
+  /// (never started, or reaped by Died, which closes its pipes).
   void Restart(Worker& slot, const std::function<std::string(int)>& task,
                int cpu_seconds) {
     std::fflush(nullptr);  // the children must not inherit unwritten output
