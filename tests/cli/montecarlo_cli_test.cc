@@ -230,6 +230,10 @@ TEST_F(MonteCarloCli, BadInputExitsTwoAndWritesNothing) {
   ExpectBadInput(s + "--runs 4 --seed 1 --shard 5/5",
                  {"--shard", "5 shards for 4 runs"});
   ExpectBadInput(s + "--runs 4 --seed 1 --jobs 0", {"--jobs"});
+  ExpectBadInput(s + "--runs 4 --seed 1 --run-cpu-limit -1",
+                 {"--run-cpu-limit", ">= 0"});
+  ExpectBadInput(s + "--runs 4 --seed 1 --run-cpu-limit soon",
+                 {"--run-cpu-limit"});
   ExpectBadInput("paper/no-such-scenario --runs 4 --seed 1",
                  {"paper/no-such-scenario"});
   ExpectBadInput(s + "--runs 4 --seed 1 --solver no-such-solver",
