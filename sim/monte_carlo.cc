@@ -227,6 +227,11 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
   const MonteCarloRunRange range = ShardRunRange(settings.runs, settings.shard);
   result.rows.resize(static_cast<std::size_t>(range.size()));
   int done = 0;
+  const auto store = [&](int task, const MonteCarloRow& row) {
+    result.rows[static_cast<std::size_t>(task)] = row;
+    ++done;
+    if (progress) progress(row, done, range.size());
+  };
   const double cpu_start = CpuSeconds();
   WorkerTaskLimit limit;
   limit.cpu_seconds = settings.run_cpu_limit_s;
@@ -237,9 +242,7 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
     row.seed = MonteCarloRunSeed(settings.seed, row.run);
     row.final_error_max = row.k_mean = row.eta_mean = row.tau_mean_s = nan;
     row.cpu_limited = true;
-    result.rows[static_cast<std::size_t>(task)] = row;
-    ++done;
-    if (progress) progress(row, done, range.size());
+    store(task, row);
   };
   RunTasksInWorkerProcesses(
       range.size(), jobs,
@@ -253,9 +256,7 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
           throw WorkerError("a worker returned run " + std::to_string(row.run) +
                             " for run " + std::to_string(range.first + task));
         }
-        result.rows[static_cast<std::size_t>(task)] = row;
-        ++done;
-        if (progress) progress(row, done, range.size());
+        store(task, row);
       },
       limit);
   result.cpu_seconds = CpuSeconds() - cpu_start;

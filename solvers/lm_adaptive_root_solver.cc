@@ -129,7 +129,8 @@ bool LmAdaptiveRootSolver::ComputeStep() {
           constexpr int K = decltype(size)::value;
           double* a = damped_.data();
           const double* src = normal_.data();
-      // The pairs CholeskyLower reads: rows (j & ~1)..K-1 of column j.
+      // Copy the pairs CholeskyLower reads: rows (j & ~1)..K-1 of
+      // column j.
 #pragma GCC unroll 16
           for (int j = 0; j < K; ++j) {
 #pragma GCC unroll 16
