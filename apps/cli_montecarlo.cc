@@ -117,12 +117,10 @@ int Run(const MonteCarloArgs& args) {
       scenario, settings, jobs,
       [&](const MonteCarloRow& row, int done, int total) {
         std::fprintf(stderr,
-                     "[%4d/%d %6.0fs] run %-5d %-7s final_error_max=%s m "
+                     "[%4d/%d %6.0fs] run %-5d %-11s final_error_max=%s m "
                      "settling=%s k_mean=%s failures=%d\n",
                      done, total, elapsed(), row.run,
-                     row.success       ? "success"
-                     : row.cpu_limited ? "CPU-LIMIT"
-                                       : "FAILED",
+                     std::string(ToString(row.failure_class)).c_str(),
                      Number(row.final_error_max).c_str(),
                      OptionalNumber(row.settling_time_s, "s", "never").c_str(),
                      Number(row.k_mean).c_str(), row.failures);
@@ -135,11 +133,12 @@ int Run(const MonteCarloArgs& args) {
                "herdbench montecarlo: %d runs in %.0f s (%.3g CPU s per run)\n",
                a.runs, elapsed(), result.cpu_seconds / a.runs);
   std::printf(
-      "%s: %s success %d/%d = %s (95 %% Wilson interval %s-%s) median "
-      "final_error_max=%s settling=%s k_mean=%s -> %s\n",
+      "%s: %s success %d/%d = %s (95 %% Wilson interval %s-%s), settled "
+      "and stayed %d/%d, median final_error_max=%s settling=%s k_mean=%s "
+      "-> %s\n",
       Excerpt(scenario.name, 100).c_str(), method.c_str(), a.successes, a.runs,
       Number(a.success_rate).c_str(), Number(a.success_ci95.low).c_str(),
-      Number(a.success_ci95.high).c_str(),
+      Number(a.success_ci95.high).c_str(), a.stayed_successes, a.runs,
       OptionalNumber(a.median_final_error_max, "m", "n/a").c_str(),
       OptionalNumber(a.median_settling_time_s, "s", "never").c_str(),
       OptionalNumber(a.median_k_mean, "", "n/a").c_str(), path.c_str());

@@ -179,6 +179,13 @@ inline constexpr char kSuccessCiHigh[] = "success_ci_high";
 inline constexpr char kSuccessCiLow[] = "success_ci_low";
 inline constexpr char kSuccessRate[] = "success_rate";
 inline constexpr char kSuccesses[] = "successes";
+inline constexpr char kStayedSuccesses[] = "stayed_successes";
+inline constexpr char kStayedSuccessRate[] = "stayed_success_rate";
+inline constexpr char kStayedCiLow[] = "stayed_ci_low";
+inline constexpr char kStayedCiHigh[] = "stayed_ci_high";
+/// Monte Carlo runs per failure class: this prefix + the class's name
+/// (runs_near_miss, runs_lost_herd, ...; sim/failure_class.h).
+inline constexpr char kRunsOfClassPrefix[] = "runs_";
 inline constexpr char kTauMean[] = "tau_mean";
 inline constexpr char kTauMedian[] = "tau_median";
 inline constexpr char kTauSgm[] = "tau_sgm";

@@ -8,6 +8,7 @@ add_library(herdbench_sim
   atomic_file.cc
   closed_loop_simulator.cc
   experiment.cc
+  failure_class.cc
   monte_carlo.cc
   monte_carlo_aggregate.cc
   monte_carlo_file.cc

@@ -49,10 +49,11 @@ std::string EncodeRow(const MonteCarloRow& r) {
     std::snprintf(settle, sizeof settle, "%a", *r.settling_time_s);
   }
   char text[512];
-  std::snprintf(text, sizeof text, "%d %llu %d %a %s %a %a %a %d", r.run,
+  std::snprintf(text, sizeof text, "%d %llu %d %a %s %a %a %a %d %d %d", r.run,
                 static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_max, settle, r.k_mean, r.eta_mean, r.tau_mean_s,
-                r.failures);
+                r.failures, static_cast<int>(r.failure_class),
+                r.settled_and_stayed ? 1 : 0);
   return text;
 }
 
@@ -91,6 +92,12 @@ MonteCarloRow DecodeRow(const std::string& text) {
   r.eta_mean = real();
   r.tau_mean_s = real();
   r.failures = static_cast<int>(integer());
+  const long long failure_class = integer();
+  ok = ok && failure_class >= 0 &&
+       failure_class < static_cast<long long>(kFailureClasses.size());
+  if (ok)
+    r.failure_class = kFailureClasses[static_cast<std::size_t>(failure_class)];
+  r.settled_and_stayed = integer() == 1;
   if (!ok || *p != '\0') {
     throw WorkerError("malformed result from a worker: '" + text + "'");
   }
@@ -205,6 +212,8 @@ MonteCarloRow RunMonteCarloRun(const Scenario& scenario, double perturb,
   row.eta_mean = m.eta_mean;
   row.tau_mean_s = m.tau_mean_s;
   row.failures = m.failures;
+  row.failure_class = ClassifyRun(m, s.success_radius);
+  row.settled_and_stayed = m.settled_and_stayed;
   return row;
 }
 
@@ -242,6 +251,7 @@ MonteCarloResult RunMonteCarlo(const Scenario& scenario,
     row.seed = MonteCarloRunSeed(settings.seed, row.run);
     row.final_error_max = row.k_mean = row.eta_mean = row.tau_mean_s = nan;
     row.cpu_limited = true;
+    row.failure_class = FailureClass::kCpuLimited;
     store(task, row);
   };
   RunTasksInWorkerProcesses(

@@ -50,6 +50,8 @@ MonteCarloAggregate AggregateMonteCarlo(
   std::vector<double> error, settle, k, eta, tau;
   for (const MonteCarloRow& r : rows) {
     a.successes += r.success ? 1 : 0;
+    a.stayed_successes += r.settled_and_stayed ? 1 : 0;
+    ++a.failure_classes[static_cast<std::size_t>(r.failure_class)];
     a.settled_runs += r.settling_time_s ? 1 : 0;
     a.cpu_limited_runs += r.cpu_limited ? 1 : 0;
     error.push_back(r.final_error_max);
@@ -60,6 +62,9 @@ MonteCarloAggregate AggregateMonteCarlo(
   }
   a.success_rate = a.runs > 0 ? static_cast<double>(a.successes) / a.runs : 0.0;
   a.success_ci95 = Wilson95(a.successes, a.runs);
+  a.stayed_success_rate =
+      a.runs > 0 ? static_cast<double>(a.stayed_successes) / a.runs : 0.0;
+  a.stayed_success_ci95 = Wilson95(a.stayed_successes, a.runs);
   a.median_final_error_max = MedianWorstLast(std::move(error));
   a.median_settling_time_s = MedianWorstLast(std::move(settle));
   a.median_k_mean = MedianWorstLast(std::move(k));

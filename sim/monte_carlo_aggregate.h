@@ -3,6 +3,7 @@
 // The statistics of a Monte Carlo experiment over its rows: success rate with
 // a Wilson score interval, and medians (docs/contracts.md, montecarlo.json).
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -39,8 +40,15 @@ struct MonteCarloAggregate {
   int successes = 0;                ///< rows with success
   double success_rate = 0.0;        ///< successes / runs (0 when no rows)
   ProportionInterval success_ci95;  ///< Wilson95(successes, runs)
-  int settled_runs = 0;             ///< rows with a settling time
-  int cpu_limited_runs = 0;         ///< rows stopped by the CPU limit
+  /// Rows with settled_and_stayed, their share and its Wilson95 interval:
+  /// the stricter success (stayed within the radius, not only at the end).
+  int stayed_successes = 0;
+  double stayed_success_rate = 0.0;
+  ProportionInterval stayed_success_ci95;
+  /// Rows per FailureClass, indexed as kFailureClasses.
+  std::array<int, kFailureClasses.size()> failure_classes{};
+  int settled_runs = 0;      ///< rows with a settling time
+  int cpu_limited_runs = 0;  ///< rows stopped by the CPU limit
   // MedianWorstLast over the rows; empty = null in the file.
   std::optional<double> median_final_error_max;
   std::optional<double> median_settling_time_s;  ///< never settled = +∞

@@ -41,6 +41,8 @@ Json RowJson(const MonteCarloRow& r) {
   j["tau_mean_s"] = r.tau_mean_s;
   j["failures"] = r.failures;
   j["cpu_limited"] = r.cpu_limited;
+  j["failure_class"] = std::string(ToString(r.failure_class));
+  j["settled_and_stayed"] = r.settled_and_stayed;
   return j;
 }
 
@@ -50,6 +52,16 @@ Json AggregateJson(const MonteCarloAggregate& a) {
   j["successes"] = a.successes;
   j["success_rate"] = a.success_rate;
   j["success_ci95"] = Json::array({a.success_ci95.low, a.success_ci95.high});
+  j["stayed_successes"] = a.stayed_successes;
+  j["stayed_success_rate"] = a.stayed_success_rate;
+  j["stayed_success_ci95"] =
+      Json::array({a.stayed_success_ci95.low, a.stayed_success_ci95.high});
+  Json classes = Json::object();
+  for (FailureClass c : kFailureClasses) {
+    classes[std::string(ToString(c))] =
+        a.failure_classes[static_cast<std::size_t>(c)];
+  }
+  j["failure_classes"] = std::move(classes);
   j["settled_runs"] = a.settled_runs;
   j["cpu_limited_runs"] = a.cpu_limited_runs;
   j["median_final_error_max"] = Optional(a.median_final_error_max);
@@ -266,6 +278,27 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
       }
       r.cpu_limited = limited.get<bool>();
     }
+    const Json& cls = Field(path, row, "failure_class", where);
+    const std::optional<FailureClass> parsed =
+        cls.is_string() ? ParseFailureClass(cls.get<std::string>())
+                        : std::nullopt;
+    if (!parsed || (*parsed == FailureClass::kCpuLimited) != r.cpu_limited ||
+        (*parsed == FailureClass::kSuccess) != r.success) {
+      Fail(path,
+           "field '" + where +
+               "failure_class': expected one of success, near_miss, "
+               "stalled, lost_herd, cpu_limited (success exactly when "
+               "'success', cpu_limited exactly when 'cpu_limited'), got " +
+               Excerpt(cls));
+    }
+    r.failure_class = *parsed;
+    const Json& stayed = Field(path, row, "settled_and_stayed", where);
+    if (!stayed.is_boolean() || (stayed.get<bool>() && !r.success)) {
+      Fail(path, "field '" + where +
+                     "settled_and_stayed': expected true or false (true only "
+                     "for a success)");
+    }
+    r.settled_and_stayed = stayed.get<bool>();
     out->rows.push_back(r);
   }
   return j;

@@ -28,7 +28,8 @@
 namespace herdbench {
 
 /// The format version written in `format_version`.
-inline constexpr int kMonteCarloFormatVersion = 1;
+/// 2: rows' failure_class and settled_and_stayed, and their aggregates.
+inline constexpr int kMonteCarloFormatVersion = 2;
 
 /// The keys whose values are timings and may differ between two runs of
 /// the same command ("rows.tau_mean_s": that key of every row).

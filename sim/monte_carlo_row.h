@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "sim/failure_class.h"
+
 namespace herdbench {
 
 /// One closed-loop run of a Monte Carlo experiment (a row of
@@ -22,6 +24,11 @@ struct MonteCarloRow {
   /// run_cpu_limit_s) and was stopped: not a success, final_error_max,
   /// k_mean, eta_mean and tau_mean_s NaN, no settling time, failures 0.
   bool cpu_limited = false;
+  /// How the run ended (sim/failure_class.h); kCpuLimited with cpu_limited.
+  FailureClass failure_class = FailureClass::kLostHerd;
+  /// RunMetrics::settled_and_stayed: a success that stayed within the
+  /// radius for at least the last quarter of the run.
+  bool settled_and_stayed = false;
 };
 
 }  // namespace herdbench

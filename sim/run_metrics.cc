@@ -13,7 +13,8 @@ void RunMetricsAccumulator::Moments::Add(double value) {
   m2 += delta * (value - mean);
 }
 
-void RunMetricsAccumulator::Moments::Get(double* mean_out, double* std_out) const {
+void RunMetricsAccumulator::Moments::Get(double* mean_out,
+                                         double* std_out) const {
   if (count == 0) {
     *mean_out = *std_out = 0.0;
     return;
@@ -23,8 +24,10 @@ void RunMetricsAccumulator::Moments::Get(double* mean_out, double* std_out) cons
   if (std::isnan(m2)) *std_out = m2;
 }
 
-RunMetricsAccumulator::RunMetricsAccumulator(double sample_time, double success_radius,
-                                             double settle_threshold, int error_at_every_s)
+RunMetricsAccumulator::RunMetricsAccumulator(double sample_time,
+                                             double success_radius,
+                                             double settle_threshold,
+                                             int error_at_every_s)
     : sample_time_(sample_time),
       success_radius_(success_radius),
       settle_threshold_(settle_threshold),
@@ -47,25 +50,31 @@ void RunMetricsAccumulator::ScheduleErrorAt(int after_k) {
 
 void RunMetricsAccumulator::OnSample(const ClosedLoopSample& sample) {
   const double norm = ErrorNorm(*sample.x, *sample.reference);
-  Add(sample.k, sample.t, norm, sample.report);
+  const double max = ErrorMax(*sample.x, *sample.reference);
+  Add(sample.k, sample.t, norm, max, sample.report);
   if (sample.report == nullptr) {
     ended_ = true;
     out_.final_p.assign(sample.x->data(), sample.x->data() + sample.x->size());
     out_.final_h.assign(sample.u->data(), sample.u->data() + sample.u->size());
     out_.final_error_norm = norm;
-    out_.final_error_max = ErrorMax(*sample.x, *sample.reference);
+    out_.final_error_max = max;
   }
 }
 
-void RunMetricsAccumulator::Add(int k, double t, double error_norm, const SolveReport* report) {
+void RunMetricsAccumulator::Add(int k, double t, double error_norm,
+                                double error_max, const SolveReport* report) {
   if (k == next_error_at_k_) {
     // Whole seconds fit an int: durations are at most 1e9 s (validation).
-    if (next_error_at_s_ <= 2e9) out_.error_at[static_cast<int>(next_error_at_s_)] = error_norm;
+    if (next_error_at_s_ <= 2e9)
+      out_.error_at[static_cast<int>(next_error_at_s_)] = error_norm;
     ScheduleErrorAt(k);
   }
   const bool missed = !(error_norm < settle_threshold_);  // NaN misses
   if (!missed && last_missed_) settle_candidate_t_ = t;
   last_missed_ = missed;
+  const bool outside = !(error_max <= success_radius_);  // NaN is outside
+  if (!outside && last_outside_) in_radius_candidate_t_ = t;
+  last_outside_ = outside;
   if (report == nullptr) return;
   k_.Add(static_cast<double>(report->iterations));
   eta_.Add(report->residual_norm);
@@ -79,7 +88,8 @@ void RunMetricsAccumulator::Add(int k, double t, double error_norm, const SolveR
   }
 }
 
-RunMetrics RunMetricsAccumulator::Finish(const ClosedLoopOutcome& outcome) const {
+RunMetrics RunMetricsAccumulator::Finish(
+    const ClosedLoopOutcome& outcome) const {
   RunMetrics out = out_;
   out.steps = outcome.steps;
   out.non_finite_state = outcome.non_finite_state;
@@ -89,7 +99,13 @@ RunMetrics RunMetricsAccumulator::Finish(const ClosedLoopOutcome& outcome) const
     it = it->first > duration + 1e-9 ? out.error_at.erase(it) : std::next(it);
   }
   if (ended_ && !last_missed_) out.settling_time_s = settle_candidate_t_;
-  out.success = ended_ && !outcome.non_finite_state && out.final_error_max <= success_radius_;
+  out.success = ended_ && !outcome.non_finite_state &&
+                out.final_error_max <= success_radius_;
+  if (out.success && !last_outside_) {
+    out.in_radius_since_s = in_radius_candidate_t_;
+    out.settled_and_stayed =
+        in_radius_candidate_t_ <= (1.0 - kStayedFraction) * duration + 1e-9;
+  }
   k_.Get(&out.k_mean, &out.k_std);
   eta_.Get(&out.eta_mean, &out.eta_std);
   tau_.Get(&out.tau_mean_s, &out.tau_std_s);
@@ -98,8 +114,8 @@ RunMetrics RunMetricsAccumulator::Finish(const ClosedLoopOutcome& outcome) const
 
 RunMetrics ComputeRunMetrics(const Trajectory& tr, double success_radius,
                              double settle_threshold, int error_at_every_s) {
-  RunMetricsAccumulator accumulator(tr.sample_time, success_radius, settle_threshold,
-                                    error_at_every_s);
+  RunMetricsAccumulator accumulator(tr.sample_time, success_radius,
+                                    settle_threshold, error_at_every_s);
   ForEachRecordedSample(tr, 1, [&](const ClosedLoopSample& sample) {
     accumulator.OnSample(sample);
   });

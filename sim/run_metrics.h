@@ -10,6 +10,10 @@
 
 namespace herdbench {
 
+/// The share of a run's duration at its end for which a settled-and-stayed
+/// run must have every evader within the success radius.
+inline constexpr double kStayedFraction = 0.25;
+
 /// The per-run metrics of docs/contracts.md (Metrics; summary.json).
 struct RunMetrics {
   int steps = 0;                  ///< samples run
@@ -26,6 +30,16 @@ struct RunMetrics {
   std::optional<double> settling_time_s;
   /// Every evader within success_radius at the end, and the run completed.
   bool success = false;
+  /// The time of the first sample from which every evader stayed within
+  /// success_radius of its reference up to and including the final column;
+  /// empty when the final column is outside (or the run did not complete).
+  std::optional<double> in_radius_since_s;
+  /// Settled and stayed: a success whose evaders stayed within
+  /// success_radius for at least the last kStayedFraction of the run's
+  /// duration (in_radius_since_s <= (1 - kStayedFraction) * duration). A
+  /// run that only passes through the targets at the final time is a
+  /// success but not settled_and_stayed.
+  bool settled_and_stayed = false;
   /// The state stopped being finite (the run ended early, a failure).
   bool non_finite_state = false;
   double k_mean = 0, k_std = 0;
@@ -59,7 +73,8 @@ class RunMetricsAccumulator : public ClosedLoopObserver {
     void Add(double value);
     void Get(double* mean_out, double* std_out) const;
   };
-  void Add(int k, double t, double error_norm, const SolveReport* report);
+  void Add(int k, double t, double error_norm, double error_max,
+           const SolveReport* report);
   void ScheduleErrorAt(int after_k);
 
   double sample_time_, success_radius_, settle_threshold_;
@@ -70,6 +85,8 @@ class RunMetricsAccumulator : public ClosedLoopObserver {
   long long next_error_at_k_ = 0;
   double settle_candidate_t_ = 0;  // t of the column after the last miss
   bool last_missed_ = true;        // the previous column missed the threshold
+  double in_radius_candidate_t_ = 0;  // as settle_candidate_t_, for the radius
+  bool last_outside_ = true;  // the previous column had an evader outside
   bool ended_ = false;
 };
 

@@ -1,15 +1,16 @@
 #include "solvers/ipopt_root_solver.h"
 
-#include <IpIpoptApplication.hpp>
-#include <IpIpoptCalculatedQuantities.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <IpoptConfig.h>
 
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
 
 #include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
@@ -32,10 +33,22 @@ class RootTnlp final : public Ipopt::TNLP {
  public:
   RootTnlp(int m, int n, bool exact_hessian, double fd_step,
            double box_half_width, double residual_tolerance)
-      : m_(m), n_(n), wide_(m < n), exact_hessian_(exact_hessian),
-        fd_step_(fd_step), box_half_width_(box_half_width),
-        residual_tolerance_(residual_tolerance), start_point_(n), anchor_(n), x_out_(n),
-        last_good_(n), J0_(m, n), Jp_(m, n), xp_(n), g0_(n), H_(n, n) {}
+      : m_(m),
+        n_(n),
+        wide_(m < n),
+        exact_hessian_(exact_hessian),
+        fd_step_(fd_step),
+        box_half_width_(box_half_width),
+        residual_tolerance_(residual_tolerance),
+        start_point_(n),
+        anchor_(n),
+        x_out_(n),
+        last_good_(n),
+        J0_(m, n),
+        Jp_(m, n),
+        xp_(n),
+        g0_(n),
+        H_(n, n) {}
 
   /// Prepares one solve from the warm start u.
   void Begin(ResidualFunction& problem, const Eigen::VectorXd& u,
@@ -68,7 +81,7 @@ class RootTnlp final : public Ipopt::TNLP {
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
                        Number* g_u) override {
     for (int j = 0; j < n_; ++j) {
-      if (box_half_width_ > 0) {  // warm-start: u_k +- half width
+      if (box_half_width_ > 0) {  // asked for: u_k +- half width
         x_l[j] = anchor_[j] - box_half_width_;
         x_u[j] = anchor_[j] + box_half_width_;
       } else {
@@ -150,9 +163,9 @@ class RootTnlp final : public Ipopt::TNLP {
     if (x != nullptr) x_out_ = Map(x);
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number,
                              Number, Number, Number, Number, Number, Number,
-                             Number, Index, const Ipopt::IpoptData*,
+                             Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities* cq) override {
     // The comparison's convergence test on the current iterate, before
     // Ipopt's own tests at the same iterate (the callback runs first). The
@@ -164,9 +177,9 @@ class RootTnlp final : public Ipopt::TNLP {
       return false;
     }
     if (time_limit_s_ <= 0) return true;
-    const double elapsed = std::chrono::duration<double>(
-                               std::chrono::steady_clock::now() - start_)
-                               .count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+            .count();
     timed_out_ = elapsed > time_limit_s_;
     return !timed_out_;
   }
@@ -220,7 +233,7 @@ class RootTnlp final : public Ipopt::TNLP {
   const int m_, n_;
   const bool wide_, exact_hessian_;
   const double fd_step_;
-  const double box_half_width_;     // 0: no bounds
+  const double box_half_width_;  // 0: no bounds
   const double residual_tolerance_;
   bool residual_reached_ = false;
   ResidualFunction* problem_ = nullptr;
@@ -241,7 +254,8 @@ struct Verdict {
 Verdict MapStatus(Ipopt::ApplicationReturnStatus status) {
   using S = SolveStatus;
   switch (status) {
-    case Ipopt::Solve_Succeeded: return {S::kConverged, "Solve_Succeeded"};
+    case Ipopt::Solve_Succeeded:
+      return {S::kConverged, "Solve_Succeeded"};
     case Ipopt::Solved_To_Acceptable_Level:
       return {S::kConverged, "Solved_To_Acceptable_Level"};
     case Ipopt::Feasible_Point_Found:
@@ -266,7 +280,8 @@ Verdict MapStatus(Ipopt::ApplicationReturnStatus status) {
       return {S::kNumericalFailure, "Not_Enough_Degrees_Of_Freedom"};
     case Ipopt::Invalid_Problem_Definition:
       return {S::kNumericalFailure, "Invalid_Problem_Definition"};
-    case Ipopt::Invalid_Option: return {S::kNumericalFailure, "Invalid_Option"};
+    case Ipopt::Invalid_Option:
+      return {S::kNumericalFailure, "Invalid_Option"};
     case Ipopt::Invalid_Number_Detected:
       return {S::kNumericalFailure, "Invalid_Number_Detected"};
     case Ipopt::Unrecoverable_Exception:
@@ -275,18 +290,24 @@ Verdict MapStatus(Ipopt::ApplicationReturnStatus status) {
       return {S::kNumericalFailure, "NonIpopt_Exception_Thrown"};
     case Ipopt::Insufficient_Memory:
       return {S::kNumericalFailure, "Insufficient_Memory"};
-    case Ipopt::Internal_Error: return {S::kNumericalFailure, "Internal_Error"};
+    case Ipopt::Internal_Error:
+      return {S::kNumericalFailure, "Internal_Error"};
   }
   return {S::kNumericalFailure, "unknown ApplicationReturnStatus"};
 }
 
 StopTest StopTestOf(SolveStatus status) {
   switch (status) {
-    case SolveStatus::kMaxIterations: return StopTest::kMaxIterations;
-    case SolveStatus::kTimeLimit: return StopTest::kTimeLimit;
-    case SolveStatus::kStalled: return StopTest::kLibrary;
-    case SolveStatus::kConverged: return StopTest::kLibrary;
-    default: return StopTest::kFailure;
+    case SolveStatus::kMaxIterations:
+      return StopTest::kMaxIterations;
+    case SolveStatus::kTimeLimit:
+      return StopTest::kTimeLimit;
+    case SolveStatus::kStalled:
+      return StopTest::kLibrary;
+    case SolveStatus::kConverged:
+      return StopTest::kLibrary;
+    default:
+      return StopTest::kFailure;
   }
 }
 
@@ -333,30 +354,30 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
                               const CommonOptions& common,
                               BackendOptions& options) {
   const bool warm = common.profile == SettingsProfile::kWarmStart;
-  const std::string hessian = options.GetChoice(
-      "hessian", "exact", {"exact", "limited-memory"});
+  const std::string hessian =
+      options.GetChoice("hessian", "exact", {"exact", "limited-memory"});
   const double fd_step = options.GetDouble("fd_step", 1e-7, 1e-12, 1e-2);
   // Ipopt's default is 1000; warm-start 100 (same iterates, no 2 MB
   // allocation per factorization; see the header).
   const int mumps_mem_percent =
       options.GetInt("mumps_mem_percent",
                      warm ? IpoptWarmStart::kMumpsMemPercent : 1000, 1, 100000);
-  // warm-start: bounds u_k +- 1 m keep the iterates (and the restoration
-  // phase) near the warm start; 0 = no bounds, as Ipopt's problem has none.
-  const double box = options.GetDouble(
-      "box_half_width", warm ? IpoptWarmStart::kBoxHalfWidth : 0.0, 0.0, 1e9);
+  // Bounds u_k +- half width only when asked for (0 = none, the default of
+  // both profiles: every backend solves the same unbounded problem).
+  const double box = options.GetDouble("box_half_width", 0.0, 0.0, 1e9);
   // Infeasible_Problem_Detected ends the restoration phase at a local
   // minimiser of the constraint violation. Without bounds that point can be
   // anywhere (traced at 1e3-1e14 m here), so it is discarded (status
-  // diverged, the warm start is kept). Inside the box u_k +- half width it is
-  // a bounded best effort, used like any stalled iterate (not a root).
+  // diverged, the warm start is kept). Inside a box u_k +- half width it is
+  // a bounded best effort, used like any stalled iterate (not a root). The
+  // same rule under both profiles: a profile changes library settings, never
+  // which point the harness applies.
   const std::string infeasible = options.GetChoice(
-      "infeasible_point", warm ? "use_if_bounded" : "discard",
-      {"discard", "use_if_bounded"});
+      "infeasible_point", "use_if_bounded", {"discard", "use_if_bounded"});
   native_infeasible_usable_ = infeasible == "use_if_bounded" && box > 0;
-  const std::string scaling = options.GetChoice(
-      "nlp_scaling_method", warm ? "none" : "gradient-based",
-      {"none", "gradient-based"});
+  const std::string scaling =
+      options.GetChoice("nlp_scaling_method", warm ? "none" : "gradient-based",
+                        {"none", "gradient-based"});
   const int m = size.num_equations;
   auto native = std::make_unique<Native>();
   native->app = IpoptApplicationFactory();
@@ -384,8 +405,8 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
   // Workspace only (see the header): Ipopt retries a factorization that
   // runs out of it with twice the value, so the iterates do not change.
   SetOption(app, "mumps_mem_percent", mumps_mem_percent);
-  native->tnlp = new RootTnlp(m, size.num_unknowns, hessian == "exact",
-                              fd_step, box, common.residual_tolerance);
+  native->tnlp = new RootTnlp(m, size.num_unknowns, hessian == "exact", fd_step,
+                              box, common.residual_tolerance);
   native->u_in.resize(size.num_unknowns);
   native_ = std::move(native);
 }

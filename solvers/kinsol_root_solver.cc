@@ -46,8 +46,8 @@ struct KinsolCallbacks {
     return static_cast<KinsolRootSolver*>(data)->EvaluateResidual(
         N_VGetArrayPointer(u), N_VGetArrayPointer(h));
   }
-  static int Jacobian(N_Vector u, N_Vector, SUNMatrix J, void* data,
-                      N_Vector, N_Vector) {
+  static int Jacobian(N_Vector u, N_Vector, SUNMatrix J, void* data, N_Vector,
+                      N_Vector) {
     return static_cast<KinsolRootSolver*>(data)->EvaluateJacobian(
         N_VGetArrayPointer(u), SUNDenseMatrix_Data(J));
   }
@@ -109,12 +109,14 @@ Verdict MapFlag(int flag) {
       return {SolveStatus::kNumericalFailure, "KIN_LSOLVE_FAIL"};
     case KIN_LINIT_FAIL:
       return {SolveStatus::kNumericalFailure, "KIN_LINIT_FAIL"};
-    case KIN_MEM_FAIL: return {SolveStatus::kNumericalFailure, "KIN_MEM_FAIL"};
+    case KIN_MEM_FAIL:
+      return {SolveStatus::kNumericalFailure, "KIN_MEM_FAIL"};
     case KIN_ILL_INPUT:
       return {SolveStatus::kNumericalFailure, "KIN_ILL_INPUT"};
     case KIN_VECTOROP_ERR:
       return {SolveStatus::kNumericalFailure, "KIN_VECTOROP_ERR"};
-    default: return {SolveStatus::kNumericalFailure, "unknown KINSOL flag"};
+    default:
+      return {SolveStatus::kNumericalFailure, "unknown KINSOL flag"};
   }
 }
 
@@ -139,13 +141,15 @@ void KinsolRootSolver::DoSetup(const ProblemSize& size,
       "max_setup_calls", warm ? KinsolWarmStart::kMaxSetupCalls : 10, 1, 1000);
   // 0 = KINSOL's default, 1000 ||u_0|| (kilometres here); warm-start: 1 m,
   // the most a warm-started root moves in one sample.
-  const double max_newton_step =
-      options.GetDouble(
+  const double max_newton_step = options.GetDouble(
       "max_newton_step", warm ? KinsolWarmStart::kMaxNewtonStep : 0.0, 0.0,
       1e300);
-  const std::string on_5x =
-      options.GetChoice("max_newton_5x", warm ? "improved_iterate" : "failure",
-                        {"failure", "improved_iterate"});
+  // KIN_MXNEWT_5X_EXCEEDED (five steps of max_newton_step in a row) returns
+  // KINSOL's latest iterate. The harness uses it as a stalled, non-root
+  // iterate under both profiles (a profile changes library settings only,
+  // never which point is applied); "failure" discards it (diverged).
+  const std::string on_5x = options.GetChoice(
+      "max_newton_5x", "improved_iterate", {"failure", "improved_iterate"});
   mxnewt_5x_usable_ = on_5x == "improved_iterate";
   // KINSOL's default scsteptol is uround^(2/3); warm-start: epsilon.
   const double step_tolerance =
@@ -172,8 +176,9 @@ void KinsolRootSolver::DoSetup(const ProblemSize& size,
   Check(KINSetJacFn(mem, &KinsolCallbacks::Jacobian), "KINSetJacFn");
   Check(KINSetMaxSetupCalls(mem, msbset), "KINSetMaxSetupCalls");
   Check(KINSetMaxNewtonStep(mem, max_newton_step), "KINSetMaxNewtonStep");
-  Check(KINSetFuncNormTol(mem, common.residual_tolerance / std::sqrt(double(n))),
-        "KINSetFuncNormTol");
+  Check(
+      KINSetFuncNormTol(mem, common.residual_tolerance / std::sqrt(double(n))),
+      "KINSetFuncNormTol");
   Check(KINSetScaledStepTol(mem, step_tolerance), "KINSetScaledStepTol");
   Check(KINSetNumMaxIters(mem, common.max_iterations), "KINSetNumMaxIters");
   native_ = std::move(native);

@@ -1,6 +1,7 @@
 #include "solvers/nlopt_lsq_root_solver.h"
 
 #include <cmath>
+
 #include <nlopt.hpp>
 
 #include "solvers/backend_factories.h"
@@ -38,8 +39,8 @@ void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
   const int vector_storage = options.GetInt("vector_storage", 20, 1, 10000);
   // warm-start: bounds u_k +- 1 m and the step test in units of u; NLopt's
   // defaults have neither.
-  box_half_width_ = options.GetDouble(
-      "box_half_width", warm ? NloptWarmStart::kBoxHalfWidth : 0.0, 0.0, 1e9);
+  box_half_width_ = options.GetDouble("box_half_width", 0.0, 0.0,
+                                      1e9);  // no bounds in either profile
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
   const int m = size.num_equations;
@@ -105,8 +106,8 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
   nlopt_internal::SetBoxAround(*opt_, u, box_half_width_, lower_, upper_);
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
-  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_,
-                              last_good_, u, report);
+  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_, last_good_,
+                              u, report);
 }
 
 std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {

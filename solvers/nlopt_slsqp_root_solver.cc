@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <nlopt.hpp>
 #include <string>
+
+#include <nlopt.hpp>
 
 #include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
@@ -67,8 +68,8 @@ int RunOptimize(nlopt::opt& opt, std::vector<double>& x) noexcept {
 std::string LibraryVersion() {
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
-  return "NLopt " + std::to_string(major) + "." + std::to_string(minor) +
-         "." + std::to_string(bugfix);
+  return "NLopt " + std::to_string(major) + "." + std::to_string(minor) + "." +
+         std::to_string(bugfix);
 }
 
 bool AllFinite(const double* values, long count) {
@@ -79,8 +80,8 @@ bool AllFinite(const double* values, long count) {
 }
 
 void SetBoxAround(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
-                  double half_width,
-                  std::vector<double>& lower, std::vector<double>& upper) {
+                  double half_width, std::vector<double>& lower,
+                  std::vector<double>& upper) {
   if (!(half_width > 0)) return;
   for (int j = 0; j < u.size(); ++j) {
     lower[j] = u[j] - half_width;
@@ -162,8 +163,8 @@ void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
       options.GetInt("max_evaluations", 0, 0, 1000000000);
   // warm-start: bounds u_k +- 1 m (SLSQP takes bounds natively) and the
   // step test in units of u; NLopt's defaults have neither.
-  box_half_width_ = options.GetDouble(
-      "box_half_width", warm ? NloptWarmStart::kBoxHalfWidth : 0.0, 0.0, 1e9);
+  box_half_width_ = options.GetDouble("box_half_width", 0.0, 0.0,
+                                      1e9);  // no bounds in either profile
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
   const int m = size.num_equations;
@@ -208,11 +209,10 @@ void NloptSlsqpRootSolver::Constraints(unsigned m, double* result, unsigned n,
   try {
     // A residual whose norm overflows counts as failed too: SLSQP's
     // subproblem then loops on infinities without calling back.
-    ok = !self->evaluation_failed_ &&
-         self->problem_->Evaluate(x, result, J) &&
+    ok = !self->evaluation_failed_ && self->problem_->Evaluate(x, result, J) &&
          nlopt_internal::AllFinite(result, m) &&
-         std::isfinite(Eigen::Map<const Eigen::VectorXd>(result, m)
-                           .squaredNorm()) &&
+         std::isfinite(
+             Eigen::Map<const Eigen::VectorXd>(result, m).squaredNorm()) &&
          (J == nullptr || self->J_.allFinite());
   } catch (...) {
     ok = false;
@@ -224,9 +224,8 @@ void NloptSlsqpRootSolver::Constraints(unsigned m, double* result, unsigned n,
     return;
   }
   self->last_good_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-  if (self->tests_.Check(
-          x, Eigen::Map<const Eigen::VectorXd>(result, m).norm(),
-          grad != nullptr)) {
+  if (self->tests_.Check(x, Eigen::Map<const Eigen::VectorXd>(result, m).norm(),
+                         grad != nullptr)) {
     self->opt_->force_stop();
   }
   if (grad != nullptr) {
@@ -248,8 +247,8 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
   nlopt_internal::SetBoxAround(*opt_, u, box_half_width_, lower_, upper_);
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
-  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_,
-                              last_good_, u, report);
+  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_, last_good_,
+                              u, report);
 }
 
 std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {

@@ -25,14 +25,13 @@ struct CeresTinyWarmStart {
   static constexpr double kGradientTolerance = 1e-14;
 };
 
-/// `nlopt-slsqp` and `nlopt-lsq`: bounds u_k +- kBoxHalfWidth (m).
-struct NloptWarmStart {
-  static constexpr double kBoxHalfWidth = 1.0;
-};
+// No profile bounds the unknowns: every backend solves the same problem,
+// h(u) = 0 over all of R^{2n}, under both profiles. Bounds are a
+// formulation a scenario asks for explicitly (the `box_half_width` option of
+// nlopt-slsqp, nlopt-lsq and ipopt, default 0 = none, under both profiles).
 
-/// `ipopt`: bounds u_k +- kBoxHalfWidth (m) and MUMPS' workspace.
+/// `ipopt`: MUMPS' workspace.
 struct IpoptWarmStart {
-  static constexpr double kBoxHalfWidth = 1.0;
   static constexpr int kMumpsMemPercent = 100;
 };
 

@@ -37,6 +37,7 @@ constexpr DeterministicMetric kDeterministicMetrics[] = {
     {"failures", Direction::kHigherIsWorse, false},
     {"success", Direction::kLowerIsWorse, false},
     {"success_rate", Direction::kLowerIsWorse, true},
+    {"stayed_success_rate", Direction::kLowerIsWorse, true},
     {"final_error_max", Direction::kFinalError, false},
 };
 

@@ -10,6 +10,7 @@
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
 #include "bench/report/report_sections.h"
+#include "sim/failure_class.h"
 
 namespace herdbench::report {
 std::string Environment(const ResultsIndex& index, const ReportLinks& links) {
@@ -232,6 +233,23 @@ std::string Successes(const BenchmarkSummary& s) {
   return text;
 }
 
+/// "near n, stalled n, lost n" over the failure classes of the row's runs
+/// ("n/a" for a file without them).
+std::string FailureClasses(const BenchmarkSummary& s) {
+  std::string text;
+  for (FailureClass fc : kFailureClasses) {
+    if (fc == FailureClass::kSuccess) continue;
+    const double n =
+        s.Get(std::string(bench_names::counter::kRunsOfClassPrefix) +
+              std::string(ToString(fc)));
+    if (std::isnan(n)) return "n/a";
+    if (n == 0) continue;
+    if (!text.empty()) text += ", ";
+    text += std::string(ToString(fc)) + " " + Int(n);
+  }
+  return text.empty() ? "—" : text;
+}
+
 std::string MonteCarloSuccess(const ResultsIndex& index) {
   std::string out = "## Closed-loop success rate\n\n";
   if (index.WithPrefix(bench_names::kMonteCarloFamily).empty()) {
@@ -248,8 +266,15 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
       ", i)). Implicit rows use Table II's protocol at T = 10 ms (same "
       "tolerances, k_max removed, same cap), explicit rows the scenario file "
       "as written. Success = every evader within 5 cm of its target at the "
-      "end of the run; the interval is the 95 % Wilson score interval, which "
-      "stays honest for small N and for rates of 0 or 1. Medians are over "
+      "end of the run; settled and stayed = a success whose evaders were "
+      "within 5 cm for at least the last quarter of the run (a herd that "
+      "only passes through its targets at the final time is the first but "
+      "not the second). Intervals are 95 % Wilson score intervals, which "
+      "stay honest for small N and for rates of 0 or 1. Every failed run "
+      "has one class: lost_herd (an evader ends more than 1 m from its "
+      "target, or the state became non-finite), stalled (most samples did "
+      "not converge, or the herd stopped more than 2 radii short), "
+      "near_miss (within 2 radii), cpu_limited. Medians are over "
       "the N runs: settling counts a run that never settles as later than "
       "any that does (— when at least half never settle); τ̄ is each run's "
       "mean solve time. N = " +
@@ -266,20 +291,22 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     out += "### " + ScenarioTitle(stem) + "\n\n";
     out += Header({"design", "method", "profile", "N", "successes",
-                   "success rate [95 % interval]", "median final error max (m)",
-                   "median settling (s)", "median k̄", "median τ̄ (µs)",
-                   "CPU per run (s)"});
+                   "success rate [95 % interval]",
+                   "settled and stayed [95 % interval]", "failures by class",
+                   "median final error max (m)", "median settling (s)",
+                   "median k̄", "median τ̄ (µs)", "CPU per run (s)"});
     auto row = [&](const std::string& design, const std::string& method,
                    const std::string& profile, const std::string& name) {
       const BenchmarkSummary& s = index.Get(name);
       if (!s.ok) {
         out += Row({design, "`" + method + "`", profile, NotRun(s), "", "", "",
-                    "", "", "", ""});
+                    "", "", "", "", "", ""});
         return;
       }
       out += Row({design, "`" + method + "`", profile,
                   Int(s.Get(bench_names::counter::kRuns)), Successes(s),
-                  RateWithInterval(s),
+                  RateWithInterval(s), StayedRateWithInterval(s),
+                  FailureClasses(s),
                   Median(s.Get(bench_names::counter::kMedianFinalErrorMax)),
                   Median(s.Get(bench_names::counter::kMedianSettlingTime)),
                   Median(s.Get(bench_names::counter::kMedianKMean)),

@@ -67,6 +67,13 @@ std::string RateWithInterval(const BenchmarkSummary& s) {
          Num(s.Get(bench_names::counter::kSuccessCiHigh)) + "]";
 }
 
+std::string StayedRateWithInterval(const BenchmarkSummary& s) {
+  const double rate = s.Get(bench_names::counter::kStayedSuccessRate);
+  if (std::isnan(rate)) return "n/a";
+  return Num(rate) + " [" + Num(s.Get(bench_names::counter::kStayedCiLow)) +
+         ", " + Num(s.Get(bench_names::counter::kStayedCiHigh)) + "]";
+}
+
 /// A median counter (-1 = none: never settled, or no finite value).
 std::string Median(double v, double scale) {
   if (std::isnan(v)) return "n/a";

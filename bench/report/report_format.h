@@ -25,6 +25,9 @@ std::string NotRun(const BenchmarkSummary& s);
 std::string ScenarioTitle(const std::string& stem);
 /// "0.62 [0.52, 0.71]": a success rate with its 95 % Wilson interval.
 std::string RateWithInterval(const BenchmarkSummary& s);
+/// The same for the settled-and-stayed successes (Monte Carlo rows); "n/a"
+/// for a results file written before those counters existed.
+std::string StayedRateWithInterval(const BenchmarkSummary& s);
 /// A median counter times `scale` ("—" for -1 = none: never settled, or no
 /// finite value).
 std::string Median(double v, double scale = 1.0);

@@ -37,7 +37,8 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 constexpr double kFdStep = 1e-7;  // the backend's default fd_step
-constexpr double kBoxHalfWidth = IpoptWarmStart::kBoxHalfWidth;
+// No bounds (as the backend under both profiles): Ipopt's infinity.
+constexpr double kNoBound = 2e19;  // |bound| >= 1e19 means none
 
 /// h(u) = 0 as a TNLP (dense Jacobian, dense lower-triangle Hessian).
 class HerdingTnlp final : public Ipopt::TNLP {
@@ -72,8 +73,8 @@ class HerdingTnlp final : public Ipopt::TNLP {
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
                        Number* g_u) override {
     for (int j = 0; j < n_; ++j) {
-      x_l[j] = start_[j] - kBoxHalfWidth;
-      x_u[j] = start_[j] + kBoxHalfWidth;
+      x_l[j] = -kNoBound;
+      x_u[j] = kNoBound;
     }
     std::fill(g_l, g_l + m_, 0.0);
     std::fill(g_u, g_u + m_, 0.0);

@@ -22,15 +22,12 @@
 #include <vector>
 
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal::CallbackTests
-#include "solvers/warm_start_settings.h"
 #endif
 
 namespace herdbench::bench {
 
 #if HERDBENCH_HAVE_NLOPT
 namespace {
-
-constexpr double kBoxHalfWidth = NloptWarmStart::kBoxHalfWidth;
 
 /// Owns an nlopt_opt; the derived classes add the objective and constraints.
 class DirectNlopt : public DirectSolver {
@@ -39,8 +36,6 @@ class DirectNlopt : public DirectSolver {
       : DirectSolver(residual),
         opt_(nlopt_create(NLOPT_LD_SLSQP, residual.num_unknowns())),
         x_(residual.num_unknowns()),
-        lower_(residual.num_unknowns()),
-        upper_(residual.num_unknowns()),
         J_(residual.num_equations(), residual.num_unknowns()) {
     if (opt_ == nullptr) throw std::runtime_error("nlopt_create failed");
     if (common.step_tolerance > 0) {
@@ -55,12 +50,6 @@ class DirectNlopt : public DirectSolver {
     residual_.ResetCounts();
     tests_.Begin();
     BeginSolve(u);
-    for (int j = 0; j < u.size(); ++j) {
-      lower_[j] = u[j] - kBoxHalfWidth;
-      upper_[j] = u[j] + kBoxHalfWidth;
-    }
-    nlopt_set_lower_bounds(opt_, lower_.data());
-    nlopt_set_upper_bounds(opt_, upper_.data());
     Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
     double f = 0.0;
     nlopt_optimize(opt_, x_.data(), &f);
@@ -90,7 +79,7 @@ class DirectNlopt : public DirectSolver {
   }
 
   nlopt_opt opt_;
-  std::vector<double> x_, lower_, upper_;
+  std::vector<double> x_;
   Eigen::MatrixXd J_;  // column-major m x n scratch
   nlopt_internal::CallbackTests tests_;
 };

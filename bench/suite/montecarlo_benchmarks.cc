@@ -49,6 +49,16 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   k[bench_names::counter::kSuccessRate] = a.success_rate;
   k[bench_names::counter::kSuccessCiLow] = a.success_ci95.low;
   k[bench_names::counter::kSuccessCiHigh] = a.success_ci95.high;
+  k[bench_names::counter::kStayedSuccesses] = a.stayed_successes;
+  k[bench_names::counter::kStayedSuccessRate] = a.stayed_success_rate;
+  k[bench_names::counter::kStayedCiLow] = a.stayed_success_ci95.low;
+  k[bench_names::counter::kStayedCiHigh] = a.stayed_success_ci95.high;
+  for (FailureClass fc : kFailureClasses) {
+    if (fc == FailureClass::kSuccess) continue;  // = successes
+    k[std::string(bench_names::counter::kRunsOfClassPrefix) +
+      std::string(ToString(fc))] =
+        a.failure_classes[static_cast<std::size_t>(fc)];
+  }
   k["settled_runs"] = a.settled_runs;
   k[bench_names::counter::kCpuLimitedRuns] = a.cpu_limited_runs;
   k["run_cpu_limit_s"] = c.settings.run_cpu_limit_s;

@@ -55,6 +55,11 @@ MonteCarloResult Rows(std::uint64_t seed, int runs,
     r.eta_mean = 1e-3 / (run + 1);
     r.tau_mean_s = 1e-5 * (run + 1) / 11.0;
     r.failures = run * 7;
+    r.failure_class = r.success      ? FailureClass::kSuccess
+                      : run == 0     ? FailureClass::kLostHerd
+                      : run % 2 == 0 ? FailureClass::kNearMiss
+                                     : FailureClass::kStalled;
+    r.settled_and_stayed = r.success && run % 4 != 1;
     if (run == 7) {  // stopped at the CPU limit
       r = MonteCarloRow{};
       r.run = run;
@@ -62,6 +67,7 @@ MonteCarloResult Rows(std::uint64_t seed, int runs,
       r.final_error_max = r.k_mean = r.eta_mean = r.tau_mean_s =
           std::numeric_limits<double>::quiet_NaN();
       r.cpu_limited = true;
+      r.failure_class = FailureClass::kCpuLimited;
     }
     result.rows.push_back(r);
   }
@@ -143,10 +149,18 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
   ASSERT_EQ(j["rows"].size(), 10u);
   std::vector<std::string> row_keys;
   for (const auto& [key, value] : j["rows"][0].items()) row_keys.push_back(key);
-  EXPECT_EQ(row_keys, (std::vector<std::string>{
-                          "run", "seed", "success", "final_error_max",
-                          "settling_time_s", "k_mean", "eta_mean", "tau_mean_s",
-                          "failures", "cpu_limited"}));
+  EXPECT_EQ(row_keys,
+            (std::vector<std::string>{
+                "run", "seed", "success", "final_error_max", "settling_time_s",
+                "k_mean", "eta_mean", "tau_mean_s", "failures", "cpu_limited",
+                "failure_class", "settled_and_stayed"}));
+  EXPECT_EQ(j["rows"][0]["failure_class"], "lost_herd");
+  EXPECT_EQ(j["rows"][3]["failure_class"], "stalled");
+  EXPECT_EQ(j["rows"][6]["failure_class"], "near_miss");
+  EXPECT_EQ(j["rows"][7]["failure_class"], "cpu_limited");
+  EXPECT_EQ(j["rows"][1]["failure_class"], "success");
+  EXPECT_EQ(j["rows"][2]["settled_and_stayed"], true);
+  EXPECT_EQ(j["rows"][5]["settled_and_stayed"], false);
   EXPECT_TRUE(j["rows"][2]["settling_time_s"].is_null());  // never settles
   EXPECT_TRUE(j["rows"][4]["final_error_max"].is_null());  // NaN
   EXPECT_EQ(j["rows"][6]["cpu_limited"], false);
@@ -161,6 +175,17 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
   EXPECT_EQ(a["success_ci95"], Json::array({ci.low, ci.high}));
   EXPECT_EQ(a["settled_runs"], 8);  // 2 and 7 never settle
   EXPECT_EQ(a["cpu_limited_runs"], 1);
+  // Successes 1, 2, 4, 5, 8; stayed all but 1 and 5. Failures 0 (lost),
+  // 3 and 9 (stalled), 6 (near miss), 7 (CPU limit).
+  EXPECT_EQ(a["stayed_successes"], 3);
+  EXPECT_DOUBLE_EQ(a["stayed_success_rate"].get<double>(), 0.3);
+  const ProportionInterval stayed = Wilson95(3, 10);
+  EXPECT_EQ(a["stayed_success_ci95"], Json::array({stayed.low, stayed.high}));
+  EXPECT_EQ(a["failure_classes"], (Json{{"success", 5},
+                                        {"near_miss", 1},
+                                        {"stalled", 2},
+                                        {"lost_herd", 1},
+                                        {"cpu_limited", 1}}));
   for (const char* key :
        {"median_final_error_max", "median_settling_time_s", "median_k_mean",
         "median_eta_mean", "median_tau_mean_s"}) {
@@ -258,8 +283,17 @@ TEST_F(MonteCarloFile, DamagedFilesAreRefusedWithTheirField) {
     WriteText(dir_ + "/edited.json", j.dump(2));
     return dir_ + "/edited.json";
   };
-  ExpectRefused({a, edited([](Json& j) { j["format_version"] = 2; })},
-                {"'format_version'", "version 1"});
+  ExpectRefused({a, edited([](Json& j) { j["format_version"] = 1; })},
+                {"'format_version'", "version 2"});
+  ExpectRefused(
+      {a, edited([](Json& j) { j["rows"][0]["failure_class"] = "lost"; })},
+      {"'rows.0.failure_class'", "near_miss"});
+  ExpectRefused(
+      {a, edited([](Json& j) { j["rows"][1]["failure_class"] = "success"; })},
+      {"'rows.1.failure_class'"});  // run 6 failed
+  ExpectRefused(
+      {a, edited([](Json& j) { j["rows"][1]["settled_and_stayed"] = true; })},
+      {"'rows.1.settled_and_stayed'", "only for a success"});
   ExpectRefused({a, edited([](Json& j) { j["rows"].erase(0); })},
                 {"edited.json", "'rows'", "expected 5 rows"});
   ExpectRefused({a, edited([](Json& j) { j["rows"][1]["seed"] = 12345; })},

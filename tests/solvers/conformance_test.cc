@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <random>
@@ -63,8 +63,8 @@ class Conformance : public ::testing::TestWithParam<std::string> {
     solver_ = MakeRootSolver(GetParam());
     ASSERT_NE(solver_, nullptr) << GetParam();
     if (!solver_->available()) {
-      GTEST_SKIP() << GetParam() << " not available: "
-                   << solver_->library_version();
+      GTEST_SKIP() << GetParam()
+                   << " not available: " << solver_->library_version();
     }
   }
 
@@ -95,8 +95,8 @@ class Conformance : public ::testing::TestWithParam<std::string> {
     EXPECT_TRUE(std::isfinite(r.step_norm));
     // The harness's residual, recomputed here independently.
     Eigen::VectorXd h(problem.num_equations());
-    const bool ok = problem.Evaluate(u.data(), h.data(), nullptr) &&
-                    h.allFinite();
+    const bool ok =
+        problem.Evaluate(u.data(), h.data(), nullptr) && h.allFinite();
     if (ok) {
       EXPECT_NEAR(r.residual_norm, h.norm(), 1e-15 + 1e-12 * h.norm());
     } else {
@@ -153,8 +153,8 @@ class Conformance : public ::testing::TestWithParam<std::string> {
       CheckReport(r, problem, u, common.residual_tolerance);
       EXPECT_EQ(r.status, SolveStatus::kConverged)
           << ToString(r.status) << " native " << r.native_code << " '"
-          << r.native_message << "' ||h|| = " << r.residual_norm
-          << " after " << r.iterations << " iterations";
+          << r.native_message << "' ||h|| = " << r.residual_norm << " after "
+          << r.iterations << " iterations";
       if (m == n) {
         // sigma_min(J) >= ~0.4 near the root, so ||u - u*|| <= ~3 ||h||.
         EXPECT_LT((u - problem.root()).norm(),
@@ -175,13 +175,27 @@ class Conformance : public ::testing::TestWithParam<std::string> {
 
 // ---- Planted roots ----------------------------------------------------------
 
-TEST_P(Conformance, PlantedSquare2x2) { RunPlanted(2, 2); }
-TEST_P(Conformance, PlantedSquare10x10) { RunPlanted(10, 10); }
-TEST_P(Conformance, PlantedSquare40x40) { RunPlanted(40, 40); }
-TEST_P(Conformance, PlantedSquare100x100) { RunPlanted(100, 100); }
-TEST_P(Conformance, PlantedWide4x8) { RunPlanted(4, 8); }
-TEST_P(Conformance, PlantedWide10x20) { RunPlanted(10, 20); }
-TEST_P(Conformance, PlantedWide50x100) { RunPlanted(50, 100); }
+TEST_P(Conformance, PlantedSquare2x2) {
+  RunPlanted(2, 2);
+}
+TEST_P(Conformance, PlantedSquare10x10) {
+  RunPlanted(10, 10);
+}
+TEST_P(Conformance, PlantedSquare40x40) {
+  RunPlanted(40, 40);
+}
+TEST_P(Conformance, PlantedSquare100x100) {
+  RunPlanted(100, 100);
+}
+TEST_P(Conformance, PlantedWide4x8) {
+  RunPlanted(4, 8);
+}
+TEST_P(Conformance, PlantedWide10x20) {
+  RunPlanted(10, 20);
+}
+TEST_P(Conformance, PlantedWide50x100) {
+  RunPlanted(50, 100);
+}
 
 // ---- Herding snapshots ------------------------------------------------------
 
@@ -231,8 +245,7 @@ const std::vector<SnapshotSample>& CertifiedSamples(const std::string& path) {
         !solver->capabilities().wide_systems) {
       continue;
     }
-    solver->Setup({residual.num_unknowns(), residual.num_equations()},
-                  common);
+    solver->Setup({residual.num_unknowns(), residual.num_equations()}, common);
     certifiers.push_back(std::move(solver));
   }
   std::vector<SnapshotSample> samples;
@@ -351,10 +364,9 @@ TEST_P(Conformance, SingularJacobianAtTheRoot) {
   Eigen::VectorXd u = problem.StartAtDistance(0.5, 3);
   const SolveReport r = solver_->Solve(problem, u);
   CheckReport(r, problem, u, common.residual_tolerance);
-  EXPECT_TRUE(IsOneOf(r.status,
-                      {SolveStatus::kConverged, SolveStatus::kStalled,
-                       SolveStatus::kMaxIterations,
-                       SolveStatus::kNumericalFailure}))
+  EXPECT_TRUE(IsOneOf(
+      r.status, {SolveStatus::kConverged, SolveStatus::kStalled,
+                 SolveStatus::kMaxIterations, SolveStatus::kNumericalFailure}))
       << ToString(r.status);
 }
 
@@ -366,10 +378,9 @@ TEST_P(Conformance, NearSingularJacobian) {
   Eigen::VectorXd u = problem.StartAtDistance(0.1, 4);
   const SolveReport r = solver_->Solve(problem, u);
   CheckReport(r, problem, u, common.residual_tolerance);
-  EXPECT_TRUE(IsOneOf(r.status,
-                      {SolveStatus::kConverged, SolveStatus::kStalled,
-                       SolveStatus::kMaxIterations,
-                       SolveStatus::kNumericalFailure}))
+  EXPECT_TRUE(IsOneOf(
+      r.status, {SolveStatus::kConverged, SolveStatus::kStalled,
+                 SolveStatus::kMaxIterations, SolveStatus::kNumericalFailure}))
       << ToString(r.status);
 }
 
@@ -440,7 +451,6 @@ TEST_P(Conformance, OneIterationIsNotEnough) {
   EXPECT_LE(r.iterations, 1);
 }
 
-
 // ---- One convergence test, k_max in iterations (the fair comparison) -------
 
 /// Forwards to a problem and records every point where h was evaluated.
@@ -454,7 +464,8 @@ class RecordingProblem final : public ResidualFunction {
     if (ok && h != nullptr) {
       const Eigen::Map<const Eigen::VectorXd> x(u, num_unknowns());
       points.emplace_back(x);
-      norms.push_back(Eigen::Map<const Eigen::VectorXd>(h, num_equations()).norm());
+      norms.push_back(
+          Eigen::Map<const Eigen::VectorXd>(h, num_equations()).norm());
     }
     return ok;
   }
@@ -556,8 +567,8 @@ TEST_P(Conformance, IterationBudgetCountsIterations) {
 // scared switch makes h discontinuous; the closed loop gets past it as the
 // herd moves.)
 TEST_P(Conformance, TableOneExponentialFromThreeMetres) {
-  const Scenario s =
-      LoadScenario(testing::SourcePath("scenarios/paper/table1-exponential.yaml"));
+  const Scenario s = LoadScenario(
+      testing::SourcePath("scenarios/paper/table1-exponential.yaml"));
   auto problem = MakeHerdingProblem(s);
   HerdingResidual residual(*problem);
   Eigen::VectorXd x(2 * s.num_evaders()), u0(2 * s.num_herders());
@@ -628,8 +639,8 @@ TEST_P(Conformance, FlaggedIterateIsNeverReturned) {
 }
 
 // KINSOL: five steps at the step bound in a row (MXNEWT_5X) leave an
-// improved iterate; warm-start uses it, library-defaults treats it as KINSOL
-// documents it (an error: not used).
+// improved iterate; `improved_iterate` (the default of both profiles) uses
+// it, `failure` treats it as KINSOL documents it (an error: not used).
 TEST_P(Conformance, KinsolMaxNewtonStepFiveTimes) {
   if (name() != "kinsol") GTEST_SKIP() << "KINSOL only";
   PlantedProblem problem(6, 6, 54);
@@ -660,23 +671,78 @@ TEST_P(Conformance, KinsolMaxNewtonStepFiveTimes) {
   }
 }
 
+// A profile changes library settings only, never the problem: no backend
+// is bounded under either profile, so a root 3 m from the warm start is
+// reachable by the backends that take bounds (they had u_k +- 1 m under
+// warm-start once) exactly as by the others.
+TEST_P(Conformance, NoProfileBoundsTheUnknowns) {
+  if (name() != "nlopt-slsqp" && name() != "nlopt-lsq" && name() != "ipopt") {
+    GTEST_SKIP() << "only the backends with a box option";
+  }
+  PlantedProblem problem(4, 4, 56);
+  for (SettingsProfile profile :
+       {SettingsProfile::kLibraryDefaults, SettingsProfile::kWarmStart}) {
+    SCOPED_TRACE(ToString(profile));
+    CommonOptions common;
+    common.residual_tolerance = 1e-8;
+    common.max_iterations = 200;
+    common.profile = profile;
+    BackendOptions none;
+    solver_->Setup({4, 4}, common, none);
+    Eigen::VectorXd u = problem.StartAtDistance(3.0, 13);
+    const SolveReport r = solver_->Solve(problem, u);
+    CheckReport(r, problem, u, common.residual_tolerance);
+    EXPECT_EQ(r.status, SolveStatus::kConverged) << StopLabel(r);
+    EXPECT_GT(r.step_norm, 2.0);
+  }
+}
+
+// KINSOL's MXNEWT_5X iterate is handled by one rule under both profiles.
+TEST_P(Conformance, KinsolFiveMaxStepsSameRuleInBothProfiles) {
+  if (name() != "kinsol") GTEST_SKIP() << "KINSOL only";
+  PlantedProblem problem(6, 6, 54);
+  const Eigen::VectorXd start = problem.StartAtDistance(20.0, 11);
+  for (SettingsProfile profile :
+       {SettingsProfile::kLibraryDefaults, SettingsProfile::kWarmStart}) {
+    SCOPED_TRACE(ToString(profile));
+    CommonOptions common;
+    common.residual_tolerance = 1e-8;
+    common.max_iterations = 200;
+    common.profile = profile;
+    BackendOptions options;
+    options.Set("max_newton_step", "1");
+    options.Set("max_setup_calls", "1");
+    solver_->Setup({6, 6}, common, options);
+    Eigen::VectorXd u = start;
+    const SolveReport r = solver_->Solve(problem, u);
+    CheckReport(r, problem, u, common.residual_tolerance);
+    ASSERT_EQ(std::string(r.native_message), "KIN_MXNEWT_5X_EXCEEDED");
+    EXPECT_EQ(r.status, SolveStatus::kStalled);
+    EXPECT_NE(u, start);
+  }
+}
+
 // Both profiles set up; every option the warm-start settings use can be set
 // explicitly (a scenario may override any of them).
 TEST_P(Conformance, ProfilesAndTheirOptions) {
   const std::map<std::string, std::map<std::string, std::string>> knobs = {
-      {"ceres", {{"initial_trust_region_radius", "1"},
-                 {"linear_solver", "dense_qr"},
-                 {"function_tolerance", "1e-15"},
-                 {"gradient_tolerance", "1e-16"}}},
-      {"ceres-tiny", {{"initial_trust_region_radius", "1"},
-                      {"function_tolerance", "0"}}},
+      {"ceres",
+       {{"initial_trust_region_radius", "1"},
+        {"linear_solver", "dense_qr"},
+        {"function_tolerance", "1e-15"},
+        {"gradient_tolerance", "1e-16"}}},
+      {"ceres-tiny",
+       {{"initial_trust_region_radius", "1"}, {"function_tolerance", "0"}}},
       {"eigen-hybrid", {{"factor", "0.1"}}},
-      {"kinsol", {{"max_newton_step", "1"},
-                  {"max_newton_5x", "improved_iterate"},
-                  {"max_setup_calls", "1"}}},
-      {"ipopt", {{"box_half_width", "1"}, {"mumps_mem_percent", "100"},
-                 {"nlp_scaling_method", "none"},
-                 {"infeasible_point", "use_if_bounded"}}},
+      {"kinsol",
+       {{"max_newton_step", "1"},
+        {"max_newton_5x", "improved_iterate"},
+        {"max_setup_calls", "1"}}},
+      {"ipopt",
+       {{"box_half_width", "1"},
+        {"mumps_mem_percent", "100"},
+        {"nlp_scaling_method", "none"},
+        {"infeasible_point", "use_if_bounded"}}},
       {"nlopt-slsqp", {{"box_half_width", "1"}, {"xtol_abs", "1e-6"}}},
       {"nlopt-lsq", {{"box_half_width", "1"}, {"xtol_abs", "1e-6"}}},
       {"lm", {{"stop_on_residual", "true"}}},
@@ -787,8 +853,8 @@ TEST(SolverRegistry, EveryNameCreatesASolverOfThatName) {
     EXPECT_NE(again.get(), solver.get());  // a fresh instance each time
   }
   for (const char* expected :
-       {"lm", "lm-adaptive", "ceres-tiny", "ceres", "nlopt-slsqp",
-        "nlopt-lsq", "ipopt", "kinsol", "eigen-hybrid"}) {
+       {"lm", "lm-adaptive", "ceres-tiny", "ceres", "nlopt-slsqp", "nlopt-lsq",
+        "ipopt", "kinsol", "eigen-hybrid"}) {
     const auto& names = RegisteredSolverNames();
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end())
         << expected;

@@ -8,6 +8,7 @@
 
 #include "bench/testset/portable_random.h"
 #include "bench/testset/test_set.h"
+#include "bench/testset/test_set_layout.h"
 
 namespace herdbench::testset {
 namespace {
@@ -113,6 +114,24 @@ TEST(TestSetGenerator, Composition) {
   EXPECT_EQ(combos.size(), 9u * 3 * 2 * 3);
   for (const auto& [key, count] : combos) EXPECT_EQ(count, 2) << key;
   EXPECT_THROW(GenerateTestSet("herd-v2", 1), std::invalid_argument);
+}
+
+// The report splits results by class from problem indices alone.
+TEST(TestSetGenerator, LayoutGivesEveryProblemsClassFromItsIndex) {
+  const TestSet& set = DefaultTestSet();
+  for (const TestProblem& p : set.problems) {
+    const std::optional<ProblemClass> c = HerdV1Class(p.index);
+    ASSERT_TRUE(c.has_value()) << p.id;
+    EXPECT_EQ(c->num_evaders, p.num_evaders()) << p.id;
+    EXPECT_EQ(c->num_herders, p.num_herders) << p.id;
+    EXPECT_EQ(c->model, p.model) << p.id;
+    EXPECT_EQ(c->origin, p.origin) << p.id;
+    EXPECT_EQ(c->distance, p.distance_class) << p.id;
+    EXPECT_EQ(c->instance, p.instance) << p.id;
+    EXPECT_EQ(c->wide(), p.wide()) << p.id;
+  }
+  EXPECT_FALSE(HerdV1Class(static_cast<int>(set.problems.size())).has_value());
+  EXPECT_FALSE(HerdV1Class(-1).has_value());
 }
 
 TEST(TestSetGenerator, EveryStoredRootIsARoot) {
