@@ -136,6 +136,10 @@ inline std::string RobotariumImplicit(const std::string& experiment,
          profile + "/T:33";
 }
 
+/// Context keys "settings:<backend>:<profile>" with "option=value;..."
+/// (the backend options each profile runs with).
+inline constexpr char kSettingsContextPrefix[] = "settings:";
+
 /// The counters the suite writes and the report reads (docs/benchmarks.md
 /// gives their meaning per family); the gate's instruction entries carry
 /// kInstructions.

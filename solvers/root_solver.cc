@@ -82,6 +82,7 @@ void RootSolver::Setup(const ProblemSize& size, const CommonOptions& common,
   ValidateCommonOptions(common);
   DoSetup(size, common, backend_options);
   backend_options.RejectUnknown(std::string(name()));
+  effective_options_ = backend_options.effective();
   size_ = size;
   common_ = common;
   u_in_.resize(size.num_unknowns);

@@ -1,8 +1,10 @@
 #pragma once
 
-#include <Eigen/Core>
+#include <map>
 #include <string>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "solvers/residual_function.h"
 #include "solvers/solve_report.h"
@@ -73,6 +75,11 @@ class RootSolver {
   bool is_set_up() const { return set_up_; }
   const ProblemSize& size() const { return size_; }
   const CommonOptions& common_options() const { return common_; }
+  /// The backend options the last successful Setup ran with, given or
+  /// defaulted (BackendOptions::effective): what a profile actually sets.
+  const std::map<std::string, std::string>& effective_options() const {
+    return effective_options_;
+  }
 
  protected:
   RootSolver() = default;
@@ -87,8 +94,7 @@ class RootSolver {
   /// Backend solve. `problem` counts evaluations; the backend fills status
   /// (its own verdict), native code/message and iterations. It must not throw
   /// (the base catches anything that escapes and reports kNumericalFailure).
-  virtual void DoSolve(ResidualFunction& problem,
-                       Eigen::Ref<Eigen::VectorXd> u,
+  virtual void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                        SolveReport& report) = 0;
 
   virtual void DoResetWarmState() {}
@@ -96,8 +102,9 @@ class RootSolver {
   bool set_up_ = false;
   ProblemSize size_;
   CommonOptions common_;
-  Eigen::VectorXd u_in_;       // copy of the warm start
-  Eigen::VectorXd residual_;   // scratch for the harness's residual check
+  Eigen::VectorXd u_in_;      // copy of the warm start
+  Eigen::VectorXd residual_;  // scratch for the harness's residual check
+  std::map<std::string, std::string> effective_options_;
 };
 
 }  // namespace herdbench

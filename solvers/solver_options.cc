@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -11,7 +12,9 @@
 namespace herdbench {
 namespace {
 
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
+std::string Quote(const std::string& s) {
+  return "'" + s + "'";
+}
 
 [[noreturn]] void Fail(const std::string& name, const std::string& value,
                        const std::string& expected) {
@@ -47,8 +50,8 @@ bool ParseSettingsProfile(const std::string& name, SettingsProfile* profile) {
 void ValidateCommonOptions(const CommonOptions& o) {
   auto check = [](bool ok, const char* field, const char* expected) {
     if (!ok) {
-      throw OptionError(field, std::string("option '") + field +
-                                   "': expected " + expected);
+      throw OptionError(
+          field, std::string("option '") + field + "': expected " + expected);
     }
   };
   check(std::isfinite(o.residual_tolerance) && o.residual_tolerance > 0,
@@ -71,8 +74,49 @@ bool BackendOptions::Has(const std::string& name) const {
   return values_.count(name) != 0;
 }
 
+namespace {
+
+std::string ShortestText(double v) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
+  return text;
+}
+
+}  // namespace
+
 double BackendOptions::GetDouble(const std::string& name, double default_value,
                                  double min_value, double max_value) {
+  const double v = ReadDouble(name, default_value, min_value, max_value);
+  effective_[name] = ShortestText(v);
+  return v;
+}
+
+int BackendOptions::GetInt(const std::string& name, int default_value,
+                           int min_value, int max_value) {
+  const int v = ReadInt(name, default_value, min_value, max_value);
+  effective_[name] = std::to_string(v);
+  return v;
+}
+
+bool BackendOptions::GetBool(const std::string& name, bool default_value) {
+  const bool v = ReadBool(name, default_value);
+  effective_[name] = v ? "true" : "false";
+  return v;
+}
+
+std::string BackendOptions::GetChoice(const std::string& name,
+                                      const std::string& default_value,
+                                      const std::vector<std::string>& choices) {
+  std::string v = ReadChoice(name, default_value, choices);
+  effective_[name] = v;
+  return v;
+}
+
+double BackendOptions::ReadDouble(const std::string& name, double default_value,
+                                  double min_value, double max_value) {
   known_.insert(name);
   auto it = values_.find(name);
   if (it == values_.end()) return default_value;
@@ -90,8 +134,8 @@ double BackendOptions::GetDouble(const std::string& name, double default_value,
   return v;
 }
 
-int BackendOptions::GetInt(const std::string& name, int default_value,
-                           int min_value, int max_value) {
+int BackendOptions::ReadInt(const std::string& name, int default_value,
+                            int min_value, int max_value) {
   known_.insert(name);
   auto it = values_.find(name);
   if (it == values_.end()) return default_value;
@@ -108,7 +152,7 @@ int BackendOptions::GetInt(const std::string& name, int default_value,
   return static_cast<int>(v);
 }
 
-bool BackendOptions::GetBool(const std::string& name, bool default_value) {
+bool BackendOptions::ReadBool(const std::string& name, bool default_value) {
   known_.insert(name);
   auto it = values_.find(name);
   if (it == values_.end()) return default_value;
@@ -118,9 +162,9 @@ bool BackendOptions::GetBool(const std::string& name, bool default_value) {
   Fail(name, t, "true or false");
 }
 
-std::string BackendOptions::GetChoice(const std::string& name,
-                                      const std::string& default_value,
-                                      const std::vector<std::string>& choices) {
+std::string BackendOptions::ReadChoice(
+    const std::string& name, const std::string& default_value,
+    const std::vector<std::string>& choices) {
   known_.insert(name);
   auto it = values_.find(name);
   if (it == values_.end()) return default_value;
@@ -137,10 +181,10 @@ void BackendOptions::RejectUnknown(const std::string& backend_name) const {
     if (known_.count(name) != 0) continue;
     std::string list;
     for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-    throw OptionError(name, "option '" + name +
-                                "': unknown option for solver '" +
-                                backend_name + "' (known: " +
-                                (list.empty() ? "none" : list) + ")");
+    throw OptionError(
+        name, "option '" + name + "': unknown option for solver '" +
+                  backend_name + "' (known: " + (list.empty() ? "none" : list) +
+                  ")");
   }
 }
 

@@ -73,9 +73,26 @@ class BackendOptions {
   /// Throws OptionError for the first option not read by a getter.
   void RejectUnknown(const std::string& backend_name) const;
 
+  /// Every option a getter read, with the value it returned as text (the
+  /// given value, or the default the backend passed: what the backend runs
+  /// with). Doubles as the shortest text that reads back to the same value.
+  const std::map<std::string, std::string>& effective() const {
+    return effective_;
+  }
+
  private:
   std::map<std::string, std::string> values_;
   std::set<std::string> known_;
+  std::map<std::string, std::string> effective_;
+
+  double ReadDouble(const std::string& name, double default_value,
+                    double min_value, double max_value);
+  int ReadInt(const std::string& name, int default_value, int min_value,
+              int max_value);
+  bool ReadBool(const std::string& name, bool default_value);
+  std::string ReadChoice(const std::string& name,
+                         const std::string& default_value,
+                         const std::vector<std::string>& choices);
 };
 
 }  // namespace herdbench

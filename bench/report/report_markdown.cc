@@ -13,8 +13,11 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          r.Context("herdbench_commit", "unknown") + "`, " +
          r.Context("date", "date unknown") +
          "). Regenerating from the same file gives this same text.\n\n";
+  out += WhichBackend(index);
+  out += KnownLimitations(index);
   out +=
-      "Contents: environment · Table II for every backend and profile · "
+      "Contents: which backend · known limitations · environment · settings "
+      "per backend and profile · Table II for every backend and profile · "
       "closed-loop "
       "summary · closed-loop success rate · replay speed · performance profile "
       "· Jacobian methods · "
@@ -22,6 +25,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
       "Robotarium emulation · "
       "figures.\n\n";
   out += Environment(index, links);
+  out += SettingsTable(index);
   out += TableII(index);
   out += ClosedLoopSummary(index);
   out += MonteCarloSuccess(index);

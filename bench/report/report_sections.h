@@ -25,6 +25,12 @@ std::string Scaling(const ResultsIndex& index, const ReportLinks& links);
 std::string Floor(const ResultsIndex& index);
 std::string WrapperOverhead(const ResultsIndex& index);
 
+// verdict_sections.cc
+std::string WhichBackend(const ResultsIndex& index);
+std::string TestSetRankings(const ResultsIndex& index);
+std::string KnownLimitations(const ResultsIndex& index);
+std::string SettingsTable(const ResultsIndex& index);
+
 // report_summary_sections.cc
 std::string Goals(const ResultsIndex& index);
 std::string RobotariumEmulation(const ResultsIndex& index);

@@ -7,6 +7,7 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/report/markdown_table.h"
+#include "bench/report/report_sections.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
@@ -56,7 +57,7 @@ std::string ClassCell(const BenchmarkSummary& s, const std::string& prefix) {
 PerformanceProfile ComputeTestSetProfile(const ResultsIndex& index) {
   PerformanceProfile p;
   std::map<std::string, std::map<int, double>> cost;  // entry -> index -> s
-  std::map<int, int> present;                         // index -> entries
+  std::map<int, int> present;  // index -> entries that can take it
   int entries = 0;
   for (const Entry& e : TestSetEntries(index)) {
     if (!e.summary->ok) continue;
@@ -67,7 +68,7 @@ PerformanceProfile ComputeTestSetProfile(const ResultsIndex& index) {
     auto& c = cost[e.solver + "/" + e.profile];
     for (const testset::ProblemResult& r : lr.results) {
       c[r.index] = r.applicable && r.solved ? std::max(r.time_s, 1e-9) : kInf;
-      ++present[r.index];
+      if (r.applicable) ++present[r.index];
     }
   }
   std::vector<int> problems;
@@ -171,13 +172,15 @@ std::string TestSetSection(const ResultsIndex& index,
     }
     out += Row(row);
   }
+  out += "\n" + TestSetRankings(index);
   const PerformanceProfile p = ComputeTestSetProfile(index);
-  out += "\n### Performance profile over the test set\n\n";
-  out +=
-      "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
-      " problems every entry ran: cost = the problem's solve time, an "
-      "unsolved or n/a problem has ratio ∞; ρ(f) = fraction of the "
-      "problems an entry solves within f times the fastest entry's time.\n\n";
+  out += "### Performance profile over the test set\n\n";
+  out += "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +
+         " problems every entry ran and can take (the square ones when a "
+         "square-only backend is among the entries; wide herds are left out, "
+         "never counted as failures): cost = the problem's solve time, an "
+         "unsolved problem has ratio ∞; ρ(f) = fraction of the problems an "
+         "entry solves within f times the fastest entry's time.\n\n";
   const std::vector<double> factors = {1, 2, 4, 10, 100};
   head = {"backend", "profile"};
   for (double f : factors) head.push_back("ρ(" + Fmt("%.0f", f) + ")");

@@ -13,8 +13,9 @@
 namespace herdbench::report {
 
 /// Dolan-More profile over the test-set problems that every entry
-/// ("<solver>/<profile>" with a testset benchmark) ran: cost = the
-/// problem's solve time; unsolved or not applicable = ratio +inf.
+/// ("<solver>/<profile>" with a testset benchmark) ran and can take (a
+/// problem some entry cannot take is left out, never a failure): cost = the
+/// problem's solve time; unsolved = ratio +inf.
 PerformanceProfile ComputeTestSetProfile(const ResultsIndex& index);
 
 /// "## Test set" (empty when the file has no testset/ benchmark).

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <thread>
 
+#include "bench/benchmark_names.h"
 #include "sim/build_info.h"
 #include "solvers/solver_registry.h"
 
@@ -104,6 +105,33 @@ std::string FormatMilliseconds(double seconds) {
   return text;
 }
 
+namespace {
+
+/// "settings:<backend>:<profile>" = "option=value;..." for both profiles:
+/// the backend options each profile runs with (given none, on a 4 x 4
+/// system), for the report's settings table.
+void AddSettingsContext(const std::string& name, RootSolver& solver) {
+  if (!solver.available()) return;
+  for (const char* profile : bench_names::kProfiles) {
+    CommonOptions common;
+    if (!ParseSettingsProfile(profile, &common.profile)) continue;
+    try {
+      solver.Setup({4, 4}, common);
+    } catch (const std::exception&) {
+      continue;
+    }
+    std::string text;
+    for (const auto& [option, value] : solver.effective_options()) {
+      text += (text.empty() ? "" : ";") + option + "=" + value;
+    }
+    benchmark::AddCustomContext(
+        std::string(bench_names::kSettingsContextPrefix) + name + ":" + profile,
+        text);
+  }
+}
+
+}  // namespace
+
 void AddSuiteContext(const SuiteConfig& config) {
   benchmark::AddCustomContext("herdbench_commit", BuildCommit());
   benchmark::AddCustomContext("compiler", HERDBENCH_COMPILER);
@@ -143,6 +171,7 @@ void AddSuiteContext(const SuiteConfig& config) {
       benchmark::AddCustomContext(
           "library:" + name,
           solver->available() ? solver->library_version() : "not built in");
+      AddSettingsContext(name, *solver);
     }
   }
   benchmark::AddCustomContext("solvers", solvers);

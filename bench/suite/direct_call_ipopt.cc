@@ -226,7 +226,12 @@ class DirectIpopt final : public DirectSolver {
         reoptimize_ ? app_->ReOptimizeTNLP(tnlp_owner_)
                     : app_->OptimizeTNLP(tnlp_owner_);
     reoptimize_ = status >= Ipopt::Maximum_CpuTime_Exceeded;
-    u = tnlp_->solution();
+    // Ipopt flagged its point (no bounds: it can lie anywhere): the start
+    // is kept, as the backend's harness does.
+    const bool flagged = status == Ipopt::Infeasible_Problem_Detected ||
+                         status == Ipopt::Restoration_Failed ||
+                         status == Ipopt::Diverging_Iterates;
+    if (!flagged) u = tnlp_->solution();
     const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics();
     report.iterations = IsValid(stats) ? stats->IterationCount() : 0;
     ReportCounts(report);

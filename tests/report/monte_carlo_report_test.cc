@@ -56,7 +56,11 @@ std::string File() {
           Counters(100, 50, 0.4038, 0.5962, -1)),
       MonteCarlo(bench_names::MonteCarloImplicit("table1-inverse",
                                                  "lm-adaptive", "warm-start"),
-                 Counters(20, 19, 0.7639, 0.9911, 14.25)),
+                 Counters(20, 19, 0.7639, 0.9911, 14.25) +
+                     ", \"stayed_successes\": 15, \"stayed_success_rate\": "
+                     "0.75, \"stayed_ci_low\": 0.5313, \"stayed_ci_high\": "
+                     "0.8881, \"runs_near_miss\": 1, \"runs_stalled\": 0, "
+                     "\"runs_lost_herd\": 0, \"runs_cpu_limited\": 0"),
       ErroredRepetition(bench_names::MonteCarloImplicit(
                             "table1-inverse", "kinsol", "warm-start") +
                             "/iterations:1/repeats:1",
@@ -104,11 +108,13 @@ TEST(MonteCarloReport, SectionListsRatesIntervalsAndMedians) {
       Between(section, "### Inverse", "### Exponential");
   EXPECT_TRUE(Contains(inverse,
                        "| implicit | `lm` | warm-start | 100 | 50 | 0.5 "
-                       "[0.404, 0.596] | 0.0125 | — | 4.50 | 3.50 | 0.25 |"))
+                       "[0.404, 0.596] | n/a | n/a | 0.0125 | — | 4.50 | "
+                       "3.50 | 0.25 |"))
       << inverse;
   EXPECT_TRUE(Contains(inverse,
                        "| implicit | `lm-adaptive` | warm-start | 20 | 19 | "
-                       "0.95 [0.764, 0.991] | 0.0125 | 14.2 |"))
+                       "0.95 [0.764, 0.991] | 0.75 [0.531, 0.888] | "
+                       "near_miss 1 | 0.0125 | 14.2 |"))
       << inverse;
   EXPECT_TRUE(Contains(inverse,
                        "| implicit | `kinsol` | warm-start | not run: not run "

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "bench/report/report_sections.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "tests/compare/results_json.h"
@@ -56,14 +57,15 @@ TEST(TestSetReport, SectionAndProfileFromCountersAndLabels) {
   const results::BenchmarkResults results = ::herdbench::testing::Parse(file);
   const ResultsIndex index(results);
 
+  // Problem 2 is n/a for kinsol: left out of the profile, not a failure.
   const PerformanceProfile p = ComputeTestSetProfile(index);
-  ASSERT_EQ(p.problems.size(), 3u);
+  ASSERT_EQ(p.problems.size(), 2u);
   EXPECT_DOUBLE_EQ(p.ratio.at("lm/warm-start")[0], 1.0);
   EXPECT_DOUBLE_EQ(p.ratio.at("kinsol/warm-start")[0], 2.0);
   EXPECT_TRUE(std::isinf(p.ratio.at("lm/warm-start")[1]));
   EXPECT_DOUBLE_EQ(p.ratio.at("kinsol/warm-start")[1], 1.0);
-  EXPECT_TRUE(std::isinf(p.ratio.at("kinsol/warm-start")[2]));  // n/a
-  EXPECT_NEAR(p.Fraction("kinsol/warm-start", 2.0), 2.0 / 3, 1e-12);
+  EXPECT_NEAR(p.Fraction("kinsol/warm-start", 2.0), 1.0, 1e-12);
+  EXPECT_NEAR(p.Fraction("lm/warm-start", 2.0), 0.5, 1e-12);
 
   ReportLinks links;
   links.figures = true;
@@ -80,6 +82,23 @@ TEST(TestSetReport, SectionAndProfileFromCountersAndLabels) {
       << text;
   EXPECT_NE(text.find("33 % · 1e+04"), std::string::npos);  // near class
   EXPECT_NE(text.find("](figures/testset-profile.png)"), std::string::npos);
+  // Rankings on common denominators: kinsol cannot take problem 2 and is
+  // left out of the square ranking, not scored lower.
+  EXPECT_NE(text.find("#### Square problems (3)"), std::string::npos) << text;
+  EXPECT_NE(text.find("Not ranked here (cannot take these problems): "
+                      "`kinsol/warm-start`"),
+            std::string::npos)
+      << text;
+  // Problems 0 and 1 (square, Inverse, near): kinsol solves both, lm one;
+  // one discordant pair is no evidence, so the answer is a tie.
+  const std::string answer = WhichBackend(index);
+  EXPECT_NE(answer.find("| square · Inverse · near | no significant "
+                        "difference between `kinsol/warm-start` and "
+                        "`lm/warm-start` | 2/2 = 1.00 [0.342, 1.00] |"),
+            std::string::npos)
+      << answer;
+  EXPECT_NE(answer.find("success p = 1 (1 vs 0 discordant)"), std::string::npos)
+      << answer;
   // A file without testset/ benchmarks: no section.
   const results::BenchmarkResults none = ::herdbench::testing::Parse(
       ::herdbench::testing::ResultsFile({::herdbench::testing::Repetition(
