@@ -4,7 +4,7 @@
 # (GNU time's "Maximum resident set size"). The trajectory is streamed to
 # disk, so the peak should stay flat; fails when the 1e6-sample run needs
 # more than SOAK_LIMIT_MB (default 50). Release build. Not part of the test
-# suite (it takes minutes); figures in docs/performance.md.
+# suite (it takes minutes); methods in docs/performance.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 limit_mb="${SOAK_LIMIT_MB:-50}"
