@@ -104,6 +104,13 @@ inline std::string MonteCarloExplicit(const std::string& scenario,
   return "montecarlo/" + scenario + "/explicit/" + integrator;
 }
 
+/// A Monte Carlo row at another perturbation radius than the family's
+/// default: the row's name + "/perturb:<radius in m>" (e.g. "perturb:0.05").
+inline std::string AtPerturbation(const std::string& row_name,
+                                  const std::string& radius_text) {
+  return row_name + "/perturb:" + radius_text;
+}
+
 /// The explicit design's integrators in report order.
 inline const char* const kIntegrators[] = {"euler", "rk4", "adaptive"};
 /// testset/<solver>/<profile>: the herd-v1 test set (docs/testset.md).

@@ -88,6 +88,7 @@ from plotting.profiles import (  # noqa: E402
     figure_profile,
     figure_scaling,
     figure_testset_profile)
+from plotting.montecarlo import figure_montecarlo_sweep  # noqa: E402
 from plotting.robotarium import figure5_robotarium, figure6_robotarium  # noqa: E402
 
 
@@ -140,6 +141,7 @@ def main(argv=None):
         lambda: figure5_robotarium(data, args.out),
         lambda: figure6_robotarium(data, args.out),
         lambda: figure_testset_profile(data, args.out),
+        lambda: figure_montecarlo_sweep(data, args.out),
     ]
     reported = set()
     failed = False

@@ -8,6 +8,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/floor_data.h"
 #include "bench/report/markdown_table.h"
+#include "bench/report/montecarlo_sweep.h"
 #include "bench/report/report_format.h"
 #include "bench/report/report_sections.h"
 #include "sim/failure_class.h"
@@ -250,7 +251,8 @@ std::string FailureClasses(const BenchmarkSummary& s) {
   return text.empty() ? "—" : text;
 }
 
-std::string MonteCarloSuccess(const ResultsIndex& index) {
+std::string MonteCarloSuccess(const ResultsIndex& index,
+                              const ReportLinks& links) {
   std::string out = "## Closed-loop success rate\n\n";
   if (index.WithPrefix(bench_names::kMonteCarloFamily).empty()) {
     return out + "No Monte Carlo benchmarks in this file.\n\n";
@@ -279,10 +281,13 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
       "any that does (— when at least half never settle); τ̄ is each run's "
       "mean solve time. N = " +
       r.Context("montecarlo_runs", "?") +
-      " per row, fewer for the backends whose one run costs seconds (a fixed "
-      "table: " +
-      r.Context("montecarlo_reduced_runs", "none") +
-      "). CPU per run: user + system time of one run, which measures its "
+      " in every row, with the same seeds, so rows compare on the same "
+      "starts; rows whose runs cost far more than the family's budget are "
+      "not run (" +
+      r.Context("montecarlo_not_run",
+                r.Context("montecarlo_reduced_runs", "none")) +
+      ") rather than run at a smaller N. CPU per run: user + system time of "
+      "one run, which measures its "
       "cost even on a loaded machine. A run that uses " +
       r.Context("montecarlo_run_cpu_limit_s", "?") +
       " CPU s is stopped and counted as a failure (\"stopped\" in the "
@@ -325,6 +330,7 @@ std::string MonteCarloSuccess(const ResultsIndex& index) {
     }
     out += "\n";
   }
+  out += MonteCarloSweepTable(index, links.figures ? links.figures_dir : "");
   return out;
 }
 

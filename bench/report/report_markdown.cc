@@ -28,7 +28,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
   out += SettingsTable(index);
   out += TableII(index);
   out += ClosedLoopSummary(index);
-  out += MonteCarloSuccess(index);
+  out += MonteCarloSuccess(index, links);
   out += Replay(index);
   out += Profile(index, links);
   out += Jacobians(index);

@@ -15,7 +15,8 @@ namespace herdbench::report {
 std::string Environment(const ResultsIndex& index, const ReportLinks& links);
 std::string TableII(const ResultsIndex& index);
 std::string ClosedLoopSummary(const ResultsIndex& index);
-std::string MonteCarloSuccess(const ResultsIndex& index);
+std::string MonteCarloSuccess(const ResultsIndex& index,
+                              const ReportLinks& links);
 
 // report_solver_sections.cc
 std::string Replay(const ResultsIndex& index);

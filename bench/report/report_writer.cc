@@ -1,12 +1,12 @@
 #include "bench/report/report_writer.h"
 
-
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
 #include "bench/process/child_process.h"
+#include "bench/report/montecarlo_sweep.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
 #include "bench/report/testset_report.h"
@@ -79,10 +79,11 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
       }
     }
     WriteFileAtomically(data + "/scaling.csv", FormatScalingCsv(index));
-    WriteFileAtomically(
-        data + "/profile.csv",
-        FormatProfileCsv(ComputePerformanceProfile(index),
-                         ProfileEntries(index)));
+    WriteFileAtomically(data + "/profile.csv",
+                        FormatProfileCsv(ComputePerformanceProfile(index),
+                                         ProfileEntries(index)));
+    WriteFileAtomically(data + "/montecarlo-sweep.csv",
+                        FormatMonteCarloSweepCsv(MonteCarloSweep(index)));
     WriteFileAtomically(
         data + "/testset-profile.csv",
         FormatProfileCsv(ComputeTestSetProfile(index), ProfileEntries(index)));
@@ -153,9 +154,9 @@ void WriteReport(const ReportFiles& given) {
   }
   const fs::path report_dir = fs::path(files.report_path).parent_path();
   if (files.figures_dir.empty()) {
-    files.figures_dir = (report_dir.empty() ? fs::path("figures")
-                                            : report_dir / "figures")
-                            .string();
+    files.figures_dir =
+        (report_dir.empty() ? fs::path("figures") : report_dir / "figures")
+            .string();
   }
   if (files.figures) FindPlotInterpreter();  // fail before any work
   const results::BenchmarkResults results =

@@ -35,7 +35,7 @@ SuiteConfig DefaultSuiteConfig(bool quick) {
   c.min_time = quick ? 0.05 : 0.2;
   c.iteration_cap = 1000;
   c.solvers = RegisteredSolverNames();
-  c.montecarlo_runs = quick ? 10 : 100;
+  c.montecarlo_runs = quick ? 10 : 50;
   return c;
 }
 
@@ -181,14 +181,18 @@ void AddSuiteContext(const SuiteConfig& config) {
   benchmark::AddCustomContext("montecarlo_perturb", text);
   benchmark::AddCustomContext("montecarlo_seed",
                               std::to_string(config.montecarlo_seed));
-  std::string reduced;
-  for (const SuiteConfig::MonteCarloRunCount& c :
-       config.montecarlo_reduced_runs) {
-    reduced += (reduced.empty() ? "" : ",") + std::string(c.scenario) + "/" +
-               c.solver + "/" + c.profile + ":" +
-               std::to_string(config.quick ? c.quick_runs : c.full_runs);
+  std::string not_run;
+  for (const SuiteConfig::MonteCarloNotRun& c : config.montecarlo_not_run) {
+    not_run += (not_run.empty() ? "" : ",") + std::string(c.solver) +
+               (*c.profile ? std::string("/") + c.profile : "");
   }
-  benchmark::AddCustomContext("montecarlo_reduced_runs", reduced);
+  benchmark::AddCustomContext("montecarlo_not_run", not_run);
+  std::string radii;
+  for (double r : config.montecarlo_sweep_radii) {
+    std::snprintf(text, sizeof text, "%g", r);
+    radii += (radii.empty() ? "" : ",") + std::string(text);
+  }
+  benchmark::AddCustomContext("montecarlo_sweep_radii", radii);
   benchmark::AddCustomContext(
       "montecarlo_run_cpu_limit_s",
       std::to_string(config.montecarlo_run_cpu_limit_s));

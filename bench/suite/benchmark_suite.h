@@ -84,10 +84,10 @@ struct SuiteConfig {
   /// deterministic counters are the same in every repetition.
   std::vector<std::string> single_repetition_solvers = {"ipopt"};
 
-  /// montecarlo/: runs per benchmark (100 full, 10 quick), the radius of
+  /// montecarlo/: runs of every row (50 full, 10 quick), the radius of
   /// the initial-position perturbation (m), the experiment's seed and the
   /// worker processes (0: one per CPU).
-  int montecarlo_runs = 100;
+  int montecarlo_runs = 50;
   double montecarlo_perturb = 0.3;
   unsigned long long montecarlo_seed = 1;
   int montecarlo_jobs = 0;
@@ -99,40 +99,44 @@ struct SuiteConfig {
   /// The slowest rows whose runs return (Ipopt) averaged 22-78 CPU s per
   /// run on the reference machine.
   int montecarlo_run_cpu_limit_s = 240;
-  /// Fewer Monte Carlo runs where one perturbed closed-loop run costs over
-  /// a second of CPU (measured with this family's quick run on the
-  /// reference machine: cpu_time_per_run). A fixed table, so the run count
-  /// never depends on timing: 1-2 s a run: 50 (quick 4); 2-5 s: 20 (quick
-  /// 4); over 30 s (Ipopt, SLSQP's defaults on the Exponential herd): 2-4,
-  /// none in --quick (quick_runs = 0: reported as not run).
-  struct MonteCarloRunCount {
-    const char* scenario;  ///< file stem
+  /// Monte Carlo rows not run: every row of the family has the same N and
+  /// the same seeds (runs 0..N-1 of montecarlo_seed), so a row whose runs
+  /// cost far more than the family's budget is left out (reported as not
+  /// run, with the reason) instead of run at a smaller N. solver "ipopt":
+  /// one perturbed Table I run costs tens to hundreds of CPU seconds
+  /// (measured with the family's cpu_time_per_run); NLopt's SLSQP under its
+  /// library defaults has runs that loop inside one library call until the
+  /// CPU limit stops them.
+  struct MonteCarloNotRun {
     const char* solver;
-    const char* profile;
-    int full_runs, quick_runs;
+    const char* profile;  ///< "" = both profiles
+    const char* reason;
   };
-  std::vector<MonteCarloRunCount> montecarlo_reduced_runs = {
-      {"table1-inverse", "lm", "warm-start", 50, 4},           // 1.5 s
-      {"table1-inverse", "lm", "library-defaults", 50, 4},     // 1.4 s
-      {"table1-inverse", "nlopt-slsqp", "warm-start", 20, 4},  // 3.0 s
-      // Runs 0-19 take 0.05 s each, but run 43 alone over 100 s (NLopt's
-      // defaults have no step or value test: each sample runs to the cap).
-      {"table1-inverse", "nlopt-slsqp", "library-defaults", 20, 10},
-      {"table1-inverse", "nlopt-lsq", "library-defaults", 50, 4},  // 1.5 s
-      {"table1-inverse", "kinsol", "library-defaults", 20, 4},     // 2.1 s
-      {"table1-inverse", "ipopt", "warm-start", 4, 0},             // 33 s
-      {"table1-inverse", "ipopt", "library-defaults", 2, 0},       // ~200 s
-      {"table1-exponential", "lm", "warm-start", 50, 4},           // 1.3 s
-      {"table1-exponential", "lm", "library-defaults", 50, 4},     // 1.1 s
-      {"table1-exponential", "nlopt-slsqp", "warm-start", 20, 4},  // 2.0 s
-      {"table1-exponential", "nlopt-slsqp", "library-defaults", 4, 0},  // >35 s
-      // 2.6-3.2 s for the unperturbed Table II run:
-      {"table1-exponential", "nlopt-lsq", "library-defaults", 20, 4},
-      {"table1-exponential", "kinsol", "warm-start", 20, 4},
-      {"table1-exponential", "kinsol", "library-defaults", 20, 4},
-      {"table1-exponential", "ipopt", "warm-start", 2, 0},        // ~50 s
-      {"table1-exponential", "ipopt", "library-defaults", 2, 0},  // ~90 s
+  std::vector<MonteCarloNotRun> montecarlo_not_run = {
+      {"ipopt", "",
+       "one perturbed run costs tens to hundreds of CPU seconds: N runs "
+       "exceed the family's time budget"},
+      {"nlopt-slsqp", "library-defaults",
+       "some runs loop inside one NLopt call until the CPU limit per run "
+       "stops them: N runs exceed the family's time budget"},
   };
+  /// The reason a row is not run, or "" when it runs.
+  std::string MonteCarloNotRunReason(const std::string& solver,
+                                     const std::string& profile) const {
+    for (const MonteCarloNotRun& c : montecarlo_not_run) {
+      if (solver == c.solver && (*c.profile == 0 || profile == c.profile)) {
+        return c.reason;
+      }
+    }
+    return "";
+  }
+  /// The success rate against the perturbation radius: these radii (m,
+  /// besides montecarlo_perturb), for the explicit design (euler) and the
+  /// three fastest implicit backends of the committed replay (warm-start
+  /// SGM time on the Inverse herd), warm-start, same N and seeds.
+  std::vector<double> montecarlo_sweep_radii = {0.05, 0.1, 0.2};
+  std::vector<std::string> montecarlo_sweep_solvers = {"lm-adaptive", "kinsol",
+                                                       "ceres-tiny"};
   /// Table II closed loops not run in --quick (registered, reported as not
   /// run with the reason): one Ipopt closed loop at T = 10 ms took 9-95 s on
   /// the reference machine (2000 solves; 94 s under library-defaults on the
@@ -152,19 +156,6 @@ struct SuiteConfig {
       if (solver == c.solver && T_ms == c.T_ms) return true;
     }
     return false;
-  }
-
-  /// Runs of montecarlo/<scenario>/implicit/<solver>/<profile> (explicit
-  /// runs: solver = the integrator, profile "").
-  int MonteCarloRunsOf(const std::string& scenario, const std::string& solver,
-                       const std::string& profile) const {
-    for (const MonteCarloRunCount& c : montecarlo_reduced_runs) {
-      if (scenario == c.scenario && solver == c.solver &&
-          profile == c.profile) {
-        return quick ? c.quick_runs : c.full_runs;
-      }
-    }
-    return montecarlo_runs;
   }
 
   /// Repetitions of a closed-loop or replay benchmark of `solver`.

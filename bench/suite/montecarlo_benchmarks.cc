@@ -6,11 +6,14 @@
 // montecarlo/<scenario>/implicit/<solver>/<profile>: Table II's protocol at
 // T = 10 ms (ComparisonOverrides). montecarlo/<scenario>/explicit/
 // <integrator>: the scenario file as written, as closed_loop/'s explicit
-// runs. N = SuiteConfig::MonteCarloRunsOf (a fixed table: 100 full, 10
-// quick, fewer for the slow backends; 0 = skipped in this mode).
+// runs. Every row has the same N (SuiteConfig::montecarlo_runs) and the same
+// seeds; the rows of SuiteConfig::montecarlo_not_run are registered but not
+// run. .../perturb:<r>: the same at the sweep's other radii
+// (SuiteConfig::montecarlo_sweep_radii) for euler and the sweep's solvers.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -113,30 +116,34 @@ int Register(const std::string& name, MonteCarloCase c) {
 }
 
 MonteCarloCase MakeCase(const SuiteConfig& config, const std::string& stem,
-                        std::vector<ScenarioOverride> overrides, int runs) {
+                        std::vector<ScenarioOverride> overrides,
+                        const std::string& not_run_reason, double perturb) {
   MonteCarloCase c;
   c.scenario_path = "paper/" + stem;
   c.overrides = std::move(overrides);
-  c.settings.runs = runs;
+  c.settings.runs = config.montecarlo_runs;
   c.settings.seed = config.montecarlo_seed;
-  c.settings.perturb = config.montecarlo_perturb;
+  c.settings.perturb = perturb;
   c.settings.run_cpu_limit_s = config.montecarlo_run_cpu_limit_s;
   c.jobs = config.montecarlo_jobs > 0 ? config.montecarlo_jobs
                                       : DefaultMonteCarloJobs();
-  if (runs <= 0) {
-    c.settings.runs = 1;  // never run; keeps the settings valid
-    c.skip_reason =
-        std::string("not run in --") + (config.quick ? "quick" : "full") +
-        " mode: one closed-loop run of this backend takes tens of seconds "
-        "or more (SuiteConfig::montecarlo_reduced_runs)";
+  if (!not_run_reason.empty()) {
+    c.skip_reason = not_run_reason + " (SuiteConfig::montecarlo_not_run)";
   }
   return c;
+}
+
+std::string RadiusText(double r) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", r);
+  return text;
 }
 
 }  // namespace
 
 int RegisterMonteCarloBenchmarks(const SuiteConfig& config) {
   int count = 0;
+  const double radius = config.montecarlo_perturb;
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     for (const std::string& solver : config.solvers) {
       for (const char* profile : bench_names::kProfiles) {
@@ -144,16 +151,38 @@ int RegisterMonteCarloBenchmarks(const SuiteConfig& config) {
             bench_names::MonteCarloImplicit(stem, solver, profile),
             MakeCase(config, stem,
                      ComparisonOverrides(config, solver, profile, 0.01),
-                     config.MonteCarloRunsOf(stem, solver, profile)));
+                     config.MonteCarloNotRunReason(solver, profile), radius));
       }
     }
     for (const char* integrator : bench_names::kIntegrators) {
-      count +=
-          Register(bench_names::MonteCarloExplicit(stem, integrator),
-                   MakeCase(config, stem,
-                            {{"controller.design", "explicit"},
-                             {"controller.integrator", integrator}},
-                            config.MonteCarloRunsOf(stem, integrator, "")));
+      count += Register(bench_names::MonteCarloExplicit(stem, integrator),
+                        MakeCase(config, stem,
+                                 {{"controller.design", "explicit"},
+                                  {"controller.integrator", integrator}},
+                                 "", radius));
+    }
+    // The success rate against the perturbation radius.
+    for (const double r : config.montecarlo_sweep_radii) {
+      count += Register(
+          bench_names::AtPerturbation(
+              bench_names::MonteCarloExplicit(stem, "euler"), RadiusText(r)),
+          MakeCase(config, stem,
+                   {{"controller.design", "explicit"},
+                    {"controller.integrator", "euler"}},
+                   "", r));
+      for (const std::string& solver : config.montecarlo_sweep_solvers) {
+        if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
+            config.solvers.end()) {
+          continue;
+        }
+        count += Register(
+            bench_names::AtPerturbation(
+                bench_names::MonteCarloImplicit(stem, solver, "warm-start"),
+                RadiusText(r)),
+            MakeCase(config, stem,
+                     ComparisonOverrides(config, solver, "warm-start", 0.01),
+                     config.MonteCarloNotRunReason(solver, "warm-start"), r));
+      }
     }
   }
   return count;

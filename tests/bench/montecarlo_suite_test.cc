@@ -43,6 +43,9 @@ TEST(MonteCarloSuite, EveryBackendProfileAndIntegratorHasABenchmark) {
       ++count;
     }
   }
+  const SuiteConfig quick = DefaultSuiteConfig(true);
+  count += 2 * static_cast<int>(quick.montecarlo_sweep_radii.size() *
+                                (1 + quick.montecarlo_sweep_solvers.size()));
   std::size_t listed = 0;
   for (std::size_t at = r.out.find("montecarlo/"); at != std::string::npos;
        at = r.out.find("montecarlo/", at + 1)) {
@@ -51,27 +54,32 @@ TEST(MonteCarloSuite, EveryBackendProfileAndIntegratorHasABenchmark) {
   EXPECT_EQ(listed, static_cast<std::size_t>(count));
 }
 
-TEST(MonteCarloSuite, RunCountsComeFromTheFixedTable) {
+TEST(MonteCarloSuite, EveryRowHasTheSameRunsOrIsNotRun) {
   const SuiteConfig full = DefaultSuiteConfig(false);
   const SuiteConfig quick = DefaultSuiteConfig(true);
-  EXPECT_EQ(
-      full.MonteCarloRunsOf("table1-inverse", "eigen-hybrid", "warm-start"),
-      100);
-  EXPECT_EQ(
-      quick.MonteCarloRunsOf("table1-inverse", "eigen-hybrid", "warm-start"),
-      10);
-  EXPECT_EQ(full.MonteCarloRunsOf("table1-inverse", "euler", ""), 100);
-  for (const auto& c : full.montecarlo_reduced_runs) {
-    EXPECT_EQ(full.MonteCarloRunsOf(c.scenario, c.solver, c.profile),
-              c.full_runs);
-    EXPECT_EQ(quick.MonteCarloRunsOf(c.scenario, c.solver, c.profile),
-              c.quick_runs);
-    EXPECT_GE(c.full_runs, 2) << c.solver;  // a rate, not one run
-    EXPECT_LT(c.full_runs, 100);
+  EXPECT_EQ(full.montecarlo_runs, 50);
+  EXPECT_EQ(quick.montecarlo_runs, 10);
+  EXPECT_EQ(full.MonteCarloNotRunReason("eigen-hybrid", "warm-start"), "");
+  EXPECT_NE(full.MonteCarloNotRunReason("ipopt", "warm-start"), "");
+  EXPECT_NE(full.MonteCarloNotRunReason("ipopt", "library-defaults"), "");
+  EXPECT_NE(full.MonteCarloNotRunReason("nlopt-slsqp", "library-defaults"), "");
+  EXPECT_EQ(full.MonteCarloNotRunReason("nlopt-slsqp", "warm-start"), "");
+  // The sweep: euler and the sweep's solvers at every other radius.
+  const CommandResult r = RunBench({"--benchmark_list_tests", "--quick"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    for (const char* radius : {"0.05", "0.1", "0.2"}) {
+      const std::string euler = bench_names::AtPerturbation(
+          bench_names::MonteCarloExplicit(stem, "euler"), radius);
+      EXPECT_NE(r.out.find(euler + "/"), std::string::npos) << euler;
+      for (const std::string& solver : full.montecarlo_sweep_solvers) {
+        const std::string name = bench_names::AtPerturbation(
+            bench_names::MonteCarloImplicit(stem, solver, "warm-start"),
+            radius);
+        EXPECT_NE(r.out.find(name + "/"), std::string::npos) << name;
+      }
+    }
   }
-  EXPECT_EQ(
-      quick.MonteCarloRunsOf("table1-exponential", "ipopt", "library-defaults"),
-      0);
 }
 
 TEST(MonteCarloSuite, QuickRunReportsTheRateItsIntervalAndMedians) {
@@ -101,7 +109,7 @@ TEST(MonteCarloSuite, QuickRunReportsTheRateItsIntervalAndMedians) {
   EXPECT_EQ(results.Context("montecarlo_seed"), "1");
 }
 
-TEST(MonteCarloSuite, ABackendSkippedInQuickModeSaysWhy) {
+TEST(MonteCarloSuite, ARowNotRunSaysWhy) {
   const std::string name = bench_names::MonteCarloImplicit(
       "table1-inverse", "ipopt", "library-defaults");
   const CommandResult r =
@@ -113,7 +121,7 @@ TEST(MonteCarloSuite, ABackendSkippedInQuickModeSaysWhy) {
   const auto reps = results.Repetitions(name);
   ASSERT_EQ(reps.size(), 1u);
   EXPECT_TRUE(reps[0]->error_occurred);
-  EXPECT_NE(reps[0]->error_message.find("not run in --quick"),
+  EXPECT_NE(reps[0]->error_message.find("montecarlo_not_run"),
             std::string::npos)
       << reps[0]->error_message;
 }

@@ -147,6 +147,26 @@ def read_profile(path):
     return curves
 
 
+def read_montecarlo_sweep(path):
+    """Read montecarlo-sweep.csv into {scenario: {method: [(radius, rate,
+    low, high)]}} in file order."""
+    columns = ["scenario", "method", "radius", "rate", "ci_low", "ci_high"]
+    header, rows = read_csv(path, columns)
+    col = {c: header.index(c) for c in columns}
+    out = {}
+    for k, row in enumerate(rows):
+        line = k + 2
+        values = [to_float(path, line, c, row[col[c]])
+                  for c in ("radius", "rate", "ci_low", "ci_high")]
+        if not (values[0] >= 0 and all(0 <= v <= 1 for v in values[1:])):
+            raise InputError(path, f"line {line}: expected a radius >= 0 and "
+                             "rates in [0, 1]")
+        scenario = row[col["scenario"]].strip()
+        method = row[col["method"]].strip()
+        out.setdefault(scenario, {}).setdefault(method, []).append(tuple(values))
+    return out
+
+
 class DataDir:
     """Reads each input file once and remembers the result or the error."""
 
@@ -190,6 +210,12 @@ class DataDir:
         if self.header_only("profile.csv"):
             return None
         return self._get("profile.csv", read_profile)
+
+    def montecarlo_sweep(self):
+        """The success rate per radius, or None without sweep rows."""
+        if self.header_only("montecarlo-sweep.csv"):
+            return None
+        return self._get("montecarlo-sweep.csv", read_montecarlo_sweep)
 
     def testset_profile(self):
         """The test-set profile, or None when the run had no testset/ entries."""

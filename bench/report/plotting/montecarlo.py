@@ -1,0 +1,40 @@
+"""The Monte Carlo success rate against the perturbation radius."""
+
+import matplotlib.pyplot as plt
+
+from plotting.common import save, solver_styles
+
+TITLES = {"table1-inverse": "Inverse herd (Table I)",
+          "table1-exponential": "Exponential herd (Table I)"}
+
+
+def figure_montecarlo_sweep(data, out_dir):
+    """Success rate with its 95 % Wilson interval against the radius of the
+    start perturbation, one panel per scenario (None: no sweep rows)."""
+    sweep = data.montecarlo_sweep()
+    if sweep is None:
+        return None
+    scenarios = list(sweep)
+    methods = list(dict.fromkeys(m for s in scenarios for m in sweep[s]))
+    styles = solver_styles([m.split(" ")[0] for m in methods])
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(5.2 * len(scenarios), 4.2),
+                             layout="constrained", squeeze=False, sharey=True)
+    for ax, scenario in zip(axes[0], scenarios):
+        for k, method in enumerate(methods):
+            points = sorted(sweep[scenario].get(method, []))
+            if not points:
+                continue
+            st = styles[method.split(" ")[0]]
+            # A small sideways shift per method keeps the error bars apart.
+            x = [p[0] * (1 + 0.03 * (k - len(methods) / 2)) for p in points]
+            y = [p[1] for p in points]
+            err = [[p[1] - p[2] for p in points], [p[3] - p[1] for p in points]]
+            ax.errorbar(x, y, yerr=err, marker=st["marker"], color=st["color"],
+                        capsize=3, lw=1.3, label=method)
+        ax.set_title(TITLES.get(scenario, scenario), fontsize=11)
+        ax.set_xlabel("radius of the start perturbation (m)")
+        ax.set_ylim(-0.03, 1.03)
+        ax.grid(True, alpha=0.3)
+    axes[0][0].set_ylabel("success rate (95 % Wilson interval)")
+    axes[0][-1].legend(loc="lower left", fontsize=9, frameon=False)
+    return save(fig, out_dir, "montecarlo-sweep.png")
