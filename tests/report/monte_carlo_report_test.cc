@@ -67,6 +67,12 @@ std::string File() {
                         0, "not run in --quick mode"),
       MonteCarlo(bench_names::MonteCarloExplicit("table1-exponential", "rk4"),
                  Counters(10, 10, 0.7225, 1, 12.5)),
+      MonteCarlo(bench_names::MonteCarloExplicit("table1-inverse", "euler"),
+                 Counters(10, 7, 0.3968, 0.8922, 12.5)),
+      MonteCarlo(bench_names::AtPerturbation(
+                     bench_names::MonteCarloExplicit("table1-inverse", "euler"),
+                     "0.1"),
+                 Counters(10, 10, 0.7225, 1, 12.5)),
   };
   return ResultsFile(
       entries,
@@ -128,6 +134,17 @@ TEST(MonteCarloReport, SectionListsRatesIntervalsAndMedians) {
       exponential, "| explicit | `rk4` | — | 10 | 10 | 1.00 [0.723, 1.00] |"))
       << exponential;
   EXPECT_TRUE(Contains(text, "closed-loop success rate · replay speed"));
+}
+
+TEST(MonteCarloReport, SuccessAgainstThePerturbationRadius) {
+  const std::string sweep = Between(
+      Report(File()), "### Success rate against the perturbation", "\n\n\n");
+  EXPECT_TRUE(Contains(sweep, "| scenario | method | 0.1 m | 0.3 m |"))
+      << sweep;
+  EXPECT_TRUE(Contains(sweep,
+                       "| Inverse | `euler (explicit)` | 1.00 [0.723, 1.00] / "
+                       "n/a | 0.7 [0.397, 0.892] / n/a |"))
+      << sweep;
 }
 
 TEST(MonteCarloReport, TheSpeedGoalCountsOnlyReliableBackends) {

@@ -36,5 +36,11 @@ def figure_montecarlo_sweep(data, out_dir):
         ax.set_ylim(-0.03, 1.03)
         ax.grid(True, alpha=0.3)
     axes[0][0].set_ylabel("success rate (95 % Wilson interval)")
-    axes[0][-1].legend(loc="lower left", fontsize=9, frameon=False)
+    handles = {}
+    for ax in axes[0]:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    axes[0][-1].legend(list(handles.values()), list(handles.keys()),
+                       loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                       fontsize=9, frameon=False)
     return save(fig, out_dir, "montecarlo-sweep.png")
