@@ -113,10 +113,24 @@ inline std::string AtPerturbation(const std::string& row_name,
 
 /// The explicit design's integrators in report order.
 inline const char* const kIntegrators[] = {"euler", "rk4", "adaptive"};
-/// testset/<solver>/<profile>: the herd-v1 test set (docs/testset.md).
+/// The accuracy levels of the test set: the convergence test ||h||_2 <=
+/// residual_tolerance (m/s) with the step tolerance (m) that keeps it the
+/// binding test. "mid" is the comparison's protocol of every other family.
+struct AccuracyLevel {
+  const char* name;
+  double residual_tolerance;
+  double step_tolerance;
+};
+inline constexpr AccuracyLevel kAccuracyLevels[] = {
+    {"low", 1e-2, 1e-4}, {"mid", 1e-3, 1e-6}, {"high", 1e-6, 1e-9}};
+inline constexpr char kDefaultLevel[] = "mid";
+
+/// testset/<solver>/<profile>/<level>: the herd-v1 test set
+/// (docs/testset.md) at one accuracy level.
 inline std::string TestSet(const std::string& solver,
-                           const std::string& profile) {
-  return "testset/" + solver + "/" + profile;
+                           const std::string& profile,
+                           const std::string& level = kDefaultLevel) {
+  return "testset/" + solver + "/" + profile + "/" + level;
 }
 
 /// Counter prefix of the share of solves each stopping test ended

@@ -7,12 +7,13 @@
 
 namespace herdbench::report {
 
-std::vector<EntryOutcomes> ReadTestSetOutcomes(const ResultsIndex& index) {
+std::vector<EntryOutcomes> ReadTestSetOutcomes(const ResultsIndex& index,
+                                               const std::string& level) {
   std::vector<EntryOutcomes> out;
   for (const std::string& profile : Profiles()) {
     for (const std::string& solver : index.solvers()) {
       const BenchmarkSummary& s =
-          index.Get(bench_names::TestSet(solver, profile));
+          index.Get(bench_names::TestSet(solver, profile, level));
       if (!s.present || !s.ok) continue;
       testset::LabelledResults lr;
       std::string error;

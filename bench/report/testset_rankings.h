@@ -25,9 +25,10 @@ struct EntryOutcomes {
   std::map<int, testset::ProblemResult> results;
 };
 
-/// Every testset/<solver>/<profile> benchmark that ran and whose label
-/// parses, in report order (profiles, then solvers).
-std::vector<EntryOutcomes> ReadTestSetOutcomes(const ResultsIndex& index);
+/// Every testset/<solver>/<profile>/<level> benchmark of the level that ran
+/// and whose label parses, in report order (profiles, then solvers).
+std::vector<EntryOutcomes> ReadTestSetOutcomes(
+    const ResultsIndex& index, const std::string& level = "mid");
 
 struct ClassRanking {
   std::string title;          ///< e.g. "square, inverse, far"

@@ -186,9 +186,8 @@ std::string WhichBackend(const ResultsIndex& index) {
 }
 
 std::string TestSetRankings(const ResultsIndex& index) {
-  const std::vector<EntryOutcomes> entries = ReadTestSetOutcomes(index);
-  if (entries.empty()) return "";
-  std::string out = "### Rankings with ties\n\n";
+  if (ReadTestSetOutcomes(index).empty()) return "";
+  std::string out = "### Rankings with ties, per accuracy level\n\n";
   out +=
       "Two rankings on common denominators: the square problems (m = n), "
       "which every backend takes, and the wide ones (n = 2m), which only "
@@ -197,17 +196,28 @@ std::string TestSetRankings(const ResultsIndex& index) {
       "comparisons with that leader) cannot tell apart from it form group "
       "1; the rest is ranked the same way. Within a group the entries are "
       "ordered by SGM time and compared with the group's fastest by a "
-      "Wilcoxon signed-rank test on the problems both solved.\n\n";
+      "Wilcoxon signed-rank test on the problems both solved. Accuracy "
+      "levels: a solve is a success when ‖h‖₂ ≤ the level's tolerance, with "
+      "the step tolerance set so the residual test binds.\n\n";
   const std::pair<bool, const char*> shapes[] = {{false, "Square problems"},
                                                  {true, "Wide problems"}};
-  for (const auto& [wide, title] : shapes) {
-    const ClassRanking cr = RankTestSetClass(
-        entries, title,
-        [wide = wide](const ProblemClass& c) { return c.wide() == wide; },
-        TestSetTimeLimit());
-    out += "#### " + std::string(title) + " (" +
-           std::to_string(cr.problems.size()) + ")\n\n";
-    out += RankingTable(cr) + "\n";
+  for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+    const std::vector<EntryOutcomes> entries =
+        ReadTestSetOutcomes(index, level.name);
+    if (entries.empty()) continue;
+    char tolerances[96];
+    std::snprintf(tolerances, sizeof tolerances, "‖h‖₂ ≤ %g m/s, ε = %g m",
+                  level.residual_tolerance, level.step_tolerance);
+    for (const auto& [wide, title] : shapes) {
+      const ClassRanking cr = RankTestSetClass(
+          entries, title,
+          [wide = wide](const ProblemClass& c) { return c.wide() == wide; },
+          TestSetTimeLimit());
+      out += "#### " + std::string(title) + " (" +
+             std::to_string(cr.problems.size()) + "), `" + level.name + "` (" +
+             tolerances + ")\n\n";
+      out += RankingTable(cr) + "\n";
+    }
   }
   return out;
 }

@@ -1,9 +1,11 @@
-// testset/<solver>/<profile>: every backend under each settings profile on
-// the problems of the herd-v1 test set (bench/testset/, docs/testset.md).
+// testset/<solver>/<profile>/<level>: every backend under each settings
+// profile on the problems of the herd-v1 test set (bench/testset/,
+// docs/testset.md) at each accuracy level (bench_names::kAccuracyLevels:
+// low ||h|| <= 1e-2 with epsilon 1e-4, mid 1e-3 / 1e-6, high 1e-6 / 1e-9).
 // One benchmark iteration is one pass: every selected problem solved once,
 // cold (ResetWarmState) from its stored warm start u0, with the comparison's
-// protocol (TestSetRunner: ||h||_2 <= 1e-3, epsilon 1e-6, k_max removed
-// (iteration cap), 1 s per solve). The manual time is the summed solve time
+// protocol at the level's tolerances (TestSetRunner; k_max removed:
+// iteration cap, 1 s per solve). The manual time is the summed solve time
 // of the pass. One pass and one repetition per benchmark in both modes: the
 // verdicts and iteration counts are deterministic, and the SGM over hundreds
 // of problems averages the timing noise of single solves (a pass of a slow
@@ -153,29 +155,31 @@ int RegisterTestSetBenchmarks(const SuiteConfig& config) {
                      " seed=" + std::to_string(testset::kDefaultSeed) +
                      " generator=" + testset::kGeneratorVersion);
   int count = 0;
-  for (const std::string& solver : config.solvers) {
-    for (const char* profile : bench_names::kProfiles) {
-      TestSetCase c;
-      c.solver = solver;
-      c.profile = profile;
-      c.settings.solver = solver;
-      if (!ParseSettingsProfile(profile, &c.settings.profile)) {
-        throw std::logic_error(std::string("unknown profile ") + profile);
+  for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+    for (const std::string& solver : config.solvers) {
+      for (const char* profile : bench_names::kProfiles) {
+        TestSetCase c;
+        c.solver = solver;
+        c.profile = profile;
+        c.settings.solver = solver;
+        if (!ParseSettingsProfile(profile, &c.settings.profile)) {
+          throw std::logic_error(std::string("unknown profile ") + profile);
+        }
+        c.settings.residual_tolerance = level.residual_tolerance;
+        c.settings.step_tolerance = level.step_tolerance;
+        c.settings.iteration_cap = config.iteration_cap;
+        c.passes = kPasses;
+        c.half = config.quick;
+        const int passes = c.passes;
+        benchmark::RegisterBenchmark(
+            bench_names::TestSet(solver, profile, level.name).c_str(),
+            RunTestSet, std::move(c))
+            ->UseManualTime()
+            ->Iterations(passes)
+            ->Repetitions(1)
+            ->Unit(benchmark::kMillisecond);
+        ++count;
       }
-      c.settings.residual_tolerance = config.residual_tolerance;
-      c.settings.step_tolerance = config.step_tolerance;
-      c.settings.iteration_cap = config.iteration_cap;
-      c.passes = kPasses;
-      c.half = config.quick;
-      const int passes = c.passes;
-      benchmark::RegisterBenchmark(
-          bench_names::TestSet(solver, profile).c_str(), RunTestSet,
-          std::move(c))
-          ->UseManualTime()
-          ->Iterations(passes)
-          ->Repetitions(1)
-          ->Unit(benchmark::kMillisecond);
-      ++count;
     }
   }
   return count;

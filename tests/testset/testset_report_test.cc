@@ -18,8 +18,9 @@ namespace {
 std::string Entry(const std::string& solver, const std::string& label,
                   const std::string& counters) {
   std::string e = ::herdbench::testing::Repetition(
-      "testset/" + solver + "/warm-start/iterations:1/repeats:1/manual_time", 0,
-      10, counters);
+      "testset/" + solver +
+          "/warm-start/mid/iterations:1/repeats:1/manual_time",
+      0, 10, counters);
   e.pop_back();  // the closing brace
   return e + ", \"label\": \"" + label + "\"}";
 }

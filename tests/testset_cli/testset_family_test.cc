@@ -16,8 +16,23 @@ namespace {
 using ::herdbench::testing::CommandResult;
 using ::herdbench::testing::RunCommand;
 
+TEST(TestSetFamily, EveryEntryAtEveryAccuracyLevel) {
+  const CommandResult r = RunCommand(::herdbench::testing::BenchBinaryPath(),
+                                     {"--benchmark_list_tests", "--quick"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* level : {"low", "mid", "high"}) {
+    for (const char* profile : {"warm-start", "library-defaults"}) {
+      const std::string name =
+          std::string("testset/lm-adaptive/") + profile + "/" + level + "/";
+      EXPECT_NE(r.out.find(name), std::string::npos) << name;
+    }
+  }
+  EXPECT_EQ(r.out.find("testset/lm-adaptive/warm-start/iterations"),
+            std::string::npos);  // no name without a level
+}
+
 TEST(TestSetFamily, TinyRunReportsTheCountersAndPerProblemResults) {
-  const std::string name = "testset/lm/warm-start";
+  const std::string name = "testset/lm/warm-start/mid";
   const CommandResult r =
       RunCommand(::herdbench::testing::BenchBinaryPath(),
                  {"--quick", "--benchmark_filter=^" + name + "/",
