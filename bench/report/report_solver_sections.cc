@@ -24,8 +24,9 @@ std::string Replay(const ResultsIndex& index) {
       "both settings profiles. Identical inputs make this the place to "
       "compare solvers; the closed loops above add each backend's own "
       "trajectory. Only the solve call is timed. SGM: shifted geometric mean "
-      "exp(mean(log(τ + 1 µs))) − 1 µs; ratio: SGM over the fastest SGM of "
-      "the scenario.\n\n";
+      "exp(mean(log(τ + 10 µs))) − 10 µs, an unconverged solve counted at "
+      "1 s (the one failure cost of every family, so failing fast does not "
+      "look fast); ratio: SGM over the fastest SGM of the scenario.\n\n";
   const double floor_5x5 = FloorSeconds(index, 5, 5);  // both are 5 x 5
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     out += "### " + ScenarioTitle(stem) + "\n\n";

@@ -46,6 +46,6 @@ ClassRanking RankTestSetClass(
     double time_limit_s);
 
 /// The shift of every shifted geometric mean of time in the report (s).
-inline constexpr double kSgmShiftS = 1e-5;
+inline constexpr double kSgmShiftS = testset::kTimeShift;
 
 }  // namespace herdbench::report

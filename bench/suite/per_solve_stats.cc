@@ -9,6 +9,8 @@ namespace herdbench::bench {
 
 void PerSolveStats::Add(const SolveReport& report, double tau) {
   tau_.push_back(tau);
+  sgm_tau_.push_back(
+      report.status == SolveStatus::kConverged ? tau : testset::kUnsolvedTime);
   iterations_ += report.iterations;
   residual_evals_ += report.residual_evaluations;
   jacobian_evals_ += report.jacobian_evaluations;
@@ -36,10 +38,8 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
                             ? sorted[mid]
                             : 0.5 * (sorted[mid - 1] + sorted[mid]);
   double sum = 0, log_sum = 0;
-  for (double t : tau_) {
-    sum += t;
-    log_sum += std::log(t + kTauShift);
-  }
+  for (double t : tau_) sum += t;
+  for (double t : sgm_tau_) log_sum += std::log(t + testset::kTimeShift);
   auto& c = state.counters;
   c[bench_names::counter::kSolverIterations] = iterations_ / n;
   c[bench_names::counter::kResidualEvals] = residual_evals_ / n;
@@ -47,7 +47,8 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
   c[bench_names::counter::kSuccessRate] = converged_ / n;
   c[bench_names::counter::kTauMean] = sum / n;
   c[bench_names::counter::kTauMedian] = median;
-  c[bench_names::counter::kTauSgm] = std::exp(log_sum / n) - kTauShift;
+  c[bench_names::counter::kTauSgm] =
+      std::exp(log_sum / n) - testset::kTimeShift;
   c["solves"] = n;
   SetShareCounters(state, bench_names::kStoppedByPrefix, stopped_by_, n);
   SetShareCounters(state, bench_names::kStatusPrefix, statuses_, n);

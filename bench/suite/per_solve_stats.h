@@ -10,14 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "bench/testset/test_set_runner.h"
 #include "solvers/solve_report.h"
 
 namespace herdbench::bench {
 
-/// Shift of the shifted geometric mean of tau (seconds). The shifted
-/// geometric mean exp(mean(log(tau + s))) - s damps the weight of the very
-/// fastest solves; s = 1 us is below every backend's typical solve here.
-inline constexpr double kTauShift = 1e-6;
+/// tau_sgm is the shifted geometric mean exp(mean(log(tau + s))) - s with
+/// the test set's shift and failure cost (testset::kTimeShift, 10 us;
+/// a solve that did not converge counts at testset::kUnsolvedTime, 1 s):
+/// one failure cost for every family.
 
 class PerSolveStats {
  public:
@@ -33,6 +34,7 @@ class PerSolveStats {
 
  private:
   std::vector<double> tau_;
+  std::vector<double> sgm_tau_;  ///< tau, or the failure cost when unsolved
   double iterations_ = 0, residual_evals_ = 0, jacobian_evals_ = 0;
   double converged_ = 0;
   std::map<std::string, double> stopped_by_, statuses_;

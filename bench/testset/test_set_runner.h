@@ -24,8 +24,12 @@
 namespace herdbench::testset {
 
 /// Shifts of the shifted geometric means exp(mean(log(v + s))) - s:
-/// 10 us for times (as in Mittelmann's benchmarks) and 1 iteration.
+/// 10 us for times (as in Mittelmann's benchmarks) and 1 iteration. Every
+/// family that reports a shifted geometric mean of time uses kTimeShift and
+/// counts an unsolved problem at kUnsolvedTime (the test set's per-solve
+/// limit), so a backend that fails fast does not look fast.
 inline constexpr double kTimeShift = 1e-5;
+inline constexpr double kUnsolvedTime = 1.0;
 inline constexpr double kIterationShift = 1.0;
 
 struct RunSettings {
@@ -35,7 +39,7 @@ struct RunSettings {
   double step_tolerance = 1e-6;
   int iteration_cap = 1000;
   /// Per-solve limit; a failed solve enters the time means at this value.
-  double time_limit_s = 1.0;
+  double time_limit_s = kUnsolvedTime;
 };
 
 struct ProblemResult {

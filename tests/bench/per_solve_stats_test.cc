@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <utility>
@@ -63,8 +64,10 @@ SolveReport MakeReport(const Solve& s) {
 std::map<std::string, double> CountersOfReports(
     const std::vector<SolveReport>& reports) {
   static int next_id = 0;
-  const std::string name = "per_solve_reports_test_" + std::to_string(next_id++);
-  benchmark::RegisterBenchmark(name.c_str(), [reports](benchmark::State& state) {
+  const std::string name =
+      "per_solve_reports_test_" + std::to_string(next_id++);
+  benchmark::RegisterBenchmark(name.c_str(), [reports](
+                                                 benchmark::State& state) {
     PerSolveStats stats;
     for (auto _ : state) {
       for (const SolveReport& r : reports) stats.Add(r, 1e-6);
@@ -130,9 +133,11 @@ TEST(PerSolveStats, MeansPerSolveAndSuccessRate) {
   EXPECT_NEAR(At(c, "tau_mean"), 11.0 / 3.0 * kUs, 1e-18);
   // Odd count, given unsorted: the middle one.
   EXPECT_DOUBLE_EQ(At(c, "tau_median"), 3 * kUs);
-  // exp(mean(log(tau + 1 us))) - 1 us: the shifted times 2, 8, 4 us have
-  // geometric mean 4 us.
-  EXPECT_NEAR(At(c, "tau_sgm"), 3 * kUs, 1e-15);
+  // exp(mean(log(tau + 10 us))) - 10 us, the unconverged solve at the 1 s
+  // failure cost: shifted times 11 us, 1 s + 10 us, 13 us.
+  const double expected =
+      std::cbrt(11 * kUs * (1.0 + 10 * kUs) * 13 * kUs) - 10 * kUs;
+  EXPECT_NEAR(At(c, "tau_sgm"), expected, 1e-12);
 }
 
 TEST(PerSolveStats, SetsExactlyTheDocumentedCounters) {
@@ -175,15 +180,30 @@ TEST(PerSolveStats, MedianOfAnEvenCountAveragesTheMiddlePair) {
 }
 
 TEST(PerSolveStats, ShiftedGeometricMeanDampsTheFastestSolves) {
-  // Shifted times 1 us and 4 us: geometric mean 2 us, so SGM = 1 us, below
-  // the 1.5 us mean.
+  // Shifted times 10 us and 40 us: geometric mean 20 us, so SGM = 10 us,
+  // below the 15 us mean.
   const auto c = CountersAfter({
       {SolveStatus::kConverged, 1, 1, 1, 0.0},
-      {SolveStatus::kConverged, 1, 1, 1, 3 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 30 * kUs},
   });
-  EXPECT_NEAR(At(c, "tau_sgm"), 1 * kUs, 1e-15);
-  EXPECT_DOUBLE_EQ(At(c, "tau_mean"), 1.5 * kUs);
-  EXPECT_DOUBLE_EQ(At(c, "tau_median"), 1.5 * kUs);
+  EXPECT_NEAR(At(c, "tau_sgm"), 10 * kUs, 1e-15);
+  EXPECT_DOUBLE_EQ(At(c, "tau_mean"), 15 * kUs);
+  EXPECT_DOUBLE_EQ(At(c, "tau_median"), 15 * kUs);
+}
+
+TEST(PerSolveStats, AFastFailureCountsAtTheFailureCost) {
+  // A backend that gives up after 1 us is not faster than one that solves
+  // in 100 us: the failure counts at 1 s.
+  const auto fails_fast = CountersAfter({
+      {SolveStatus::kStalled, 1, 1, 1, 1 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 1 * kUs},
+  });
+  const auto solves = CountersAfter({
+      {SolveStatus::kConverged, 1, 1, 1, 100 * kUs},
+      {SolveStatus::kConverged, 1, 1, 1, 100 * kUs},
+  });
+  EXPECT_GT(At(fails_fast, "tau_sgm"), At(solves, "tau_sgm"));
+  EXPECT_DOUBLE_EQ(At(fails_fast, "tau_median"), 1 * kUs);  // raw times kept
 }
 
 TEST(PerSolveStats, ShiftedGeometricMeanOfEqualTimesIsThatTime) {
