@@ -18,6 +18,7 @@ add_library(herdbench_sim
   run_outputs.cc
   scenario.cc
   scenario_choices.cc
+  scenario_cost.cc
   scenario_field.cc
   scenario_file.cc
   scenario_overrides.cc

@@ -278,6 +278,16 @@ std::uint64_t Field::WholeNumber(std::uint64_t min, std::uint64_t max) const {
 std::string Field::Text(const std::string& what) const {
   if (!present() || !node_.IsScalar())
     Fail("expected " + what + ", got " + Describe(node_));
+  // Text is taken as written: a tag such as !!binary would ask for a
+  // decoding the reader does not do, so only the tags that mean "text"
+  // pass (none, the quoted '!', !!str).
+  const std::string& tag = node_.Tag();
+  if (tag != "?" && tag != "!" && !tag.empty() &&
+      tag != "tag:yaml.org,2002:str") {
+    Fail("expected " + what + " without a tag, got " + Describe(node_) +
+         "; text fields are read as written, so tags such as !!binary are "
+         "not decoded");
+  }
   const std::string& text = node_.Scalar();
   if (!IsValidUtf8(text)) {
     Fail("expected " + what + " in valid UTF-8, got '" + Quote(text) +

@@ -4,8 +4,10 @@
 // (sim/scenario_schema.h, through the cursor of sim/scenario_field.h).
 #include "sim/scenario_file.h"
 
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +42,36 @@ std::string ComposeWhat(const std::string& file, const std::string& field,
   return where + ": field '" + Excerpt(field, 120) + "': " + message;
 }
 
+/// What `path` is when it exists (or is a link) but is not a regular file
+/// one can read a scenario from, following symbolic links; "" for a
+/// regular file and for nothing at all.
+std::string NotAFile(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISREG(st.st_mode)) return "";
+    if (S_ISDIR(st.st_mode)) return "is a folder, not a scenario file";
+    if (S_ISFIFO(st.st_mode)) {
+      return "is a FIFO (a named pipe, or /dev/stdin fed by a pipe), not a "
+             "scenario file; save the scenario to a file";
+    }
+    if (S_ISCHR(st.st_mode))
+      return "is a character device, not a scenario file";
+    if (S_ISBLK(st.st_mode)) return "is a block device, not a scenario file";
+    if (S_ISSOCK(st.st_mode)) return "is a socket, not a scenario file";
+    return "is not a regular file";
+  }
+  const int error = errno;
+  if (error == ELOOP) {
+    return "is a symbolic link that loops (too many levels of symbolic "
+           "links), not a scenario file";
+  }
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode))
+    return "is a symbolic link to nothing (a dangling link)";
+  if (error == EACCES) return "cannot be reached: permission denied";
+  return "";
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(std::string file, std::string field,
@@ -70,22 +102,28 @@ std::string ResolveScenarioPath(const std::string& argument) {
   for (const fs::path& candidate : {by_name, with_extension}) {
     if (fs::is_regular_file(candidate, ec)) return candidate.string();
   }
-  std::string message = fs::is_directory(argument, ec)
-                            ? "is a folder, not a scenario file"
-                            : "no such scenario file";
-  message += " (looked for '" + argument + "', '" + by_name.string() +
-             "' and '" + with_extension.string() +
-             "'); run `herdbench list` to see the scenarios";
-  throw ScenarioError(argument, "", message);
+  // Something is there but it is not a file: say what it is.
+  for (const std::string& candidate :
+       {argument, with_extension.string(), by_name.string()}) {
+    const std::string what = NotAFile(candidate);
+    if (!what.empty()) throw ScenarioError(candidate, "", what);
+  }
+  throw ScenarioError(argument, "",
+                      "no such scenario file (looked for '" + argument +
+                          "', '" + by_name.string() + "' and '" +
+                          with_extension.string() +
+                          "'); run `herdbench list` to see the scenarios");
 }
 
 Scenario LoadScenario(const std::string& path,
                       const std::vector<ScenarioOverride>& overrides) {
+  // Only a regular file is opened: a FIFO would wait for a writer, a
+  // device never end.
+  const std::string what = NotAFile(path);
+  if (!what.empty()) throw ScenarioError(path, "", what);
   std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw ScenarioError(path, "", "no such file");
-  if (fs::is_directory(status))
-    throw ScenarioError(path, "", "is a folder, not a scenario file");
+  if (!fs::is_regular_file(path, ec))
+    throw ScenarioError(path, "", "no such file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, "", "cannot open the file for reading");
   // Read at most one byte more than a scenario may have (LoadDocument

@@ -65,12 +65,51 @@ YAML::Node LoadOverrideValue(const ScenarioOverride& o) {
   }
 }
 
+/// `container` (a map or a list) rebuilt as a new node whose slot `part`
+/// (list: `index`) holds `child`; every other entry is the same node as in
+/// `container`. A map without the key gets it appended. Nothing of
+/// `container` is written to: a node an alias shares (`*h0`) stays as the
+/// file wrote it, so an override changes exactly the element it names.
+YAML::Node WithChild(const YAML::Node& container, const std::string& part,
+                     std::optional<std::size_t> index,
+                     const YAML::Node& child) {
+  if (container.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    std::size_t k = 0;
+    for (auto it = container.begin(); it != container.end(); ++it, ++k) {
+      const YAML::Node element = *it;
+      out.push_back(index && k == *index ? child : element);
+    }
+    out.SetTag(container.Tag());
+    return out;
+  }
+  YAML::Node out(YAML::NodeType::Map);
+  bool replaced = false;
+  for (auto it = container.begin(); it != container.end(); ++it) {
+    const bool match =
+        !replaced && it->first.IsScalar() && it->first.Scalar() == part;
+    // force_insert keeps a key given twice twice, so the schema still
+    // reports it.
+    out.force_insert(it->first, match ? child : it->second);
+    replaced = replaced || match;
+  }
+  if (!replaced) out.force_insert(part, child);
+  out.SetTag(container.Tag());
+  return out;
+}
+
 /// Writes one override into the tree. List indices must exist; missing map
-/// keys are created (validation then rejects names the format lacks).
+/// keys are created (validation then rejects names the format lacks). The
+/// containers on the path are rebuilt from the bottom up (WithChild) rather
+/// than written to, and `root` is pointed at the new top.
 void ApplyOverride(YAML::Node& root, const ScenarioOverride& o,
                    const std::string& source) {
   const YAML::Node value = LoadOverrideValue(o);
   const std::vector<std::string> parts = SplitPath(o.path);
+  // The containers along the path, top first, and the list index of each
+  // step (none for a map).
+  std::vector<YAML::Node> chain;
+  std::vector<std::optional<std::size_t>> indices;
   YAML::Node current = root;
   std::string here;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -79,6 +118,8 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o,
         here.empty() ? "the top level" : "'" + here + "'";
     const std::string next = JoinPath(here, part);
     const bool last = k + 1 == parts.size();
+    const YAML::Node& lookup = current;
+    YAML::Node child;
     if (current.IsSequence()) {
       const std::optional<std::size_t> index = ParseIndex(part);
       const std::size_t size = current.size();
@@ -96,31 +137,33 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o,
                 " has " + std::to_string(size) + " element(s)" +
                 (size ? " (0 to " + std::to_string(size - 1) + ")" : ""));
       }
-      if (last) {
-        current[*index] = value;
-        return;
-      }
-      YAML::Node child = current[*index];
-      current.reset(child);
+      indices.push_back(index);
+      if (!last) child.reset(lookup[*index]);
     } else if (current.IsMap()) {
-      if (last) {
-        current[part] = value;
-        return;
+      indices.push_back(std::nullopt);
+      if (!last) {
+        // A missing key is an invalid node, which reset() refuses.
+        const YAML::Node existing = lookup[part];
+        child.reset(!existing.IsDefined() || existing.IsNull()
+                        ? YAML::Node(YAML::NodeType::Map)
+                        : existing);
       }
-      const YAML::Node& lookup = current;
-      const YAML::Node existing = lookup[part];
-      if (!existing.IsDefined() || existing.IsNull())
-        current[part] = YAML::Node(YAML::NodeType::Map);
-      YAML::Node child = current[part];
-      current.reset(child);
     } else {
       throw ScenarioError(source, here,
                           SetText(o) + ": " + parent +
                               " holds a single value, not fields or a list, " +
                               "so it has no '" + part + "'");
     }
+    chain.push_back(current);
+    current.reset(child);
     here = next;
   }
+  // reset(), never operator=: assigning to a YAML::Node writes into the
+  // node it refers to, which may be shared.
+  YAML::Node replacement = value;
+  for (std::size_t k = chain.size(); k-- > 0;)
+    replacement.reset(WithChild(chain[k], parts[k], indices[k], replacement));
+  root.reset(replacement);
 }
 
 bool IsPathPrefix(const std::string& prefix, const std::string& path) {

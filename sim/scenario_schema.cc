@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "sim/robot_scenario_file.h"
+#include "sim/scenario_cost.h"
 #include "sim/scenario_field.h"
 #include "solvers/solver_registry.h"
 
@@ -25,7 +26,6 @@ constexpr double kMinHerderEvaderDistance = 1e-6;  // metres
 
 // Size limits (docs/scenarios.md, "Limits"): refused at validation rather
 // than found out by running out of memory or time.
-constexpr double kMaxSamples = 1e8;              // duration / T
 constexpr std::size_t kMaxAgents = 256;          // evaders, herders
 constexpr double kMaxDuration = 1e9;             // seconds
 constexpr double kMinRelativeTolerance = 1e-14;  // adaptive integrator
@@ -396,6 +396,7 @@ Scenario BuildScenario(const YAML::Node& root, const std::string& source) {
   CheckSolverFitsHerd(top, s);
   ReadRobotSections(root, source, s);
   ReadAndApplyAssignment(root, source, s);
+  CheckRunCost(s, source);
   return s;
 }
 

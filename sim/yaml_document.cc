@@ -66,6 +66,48 @@ class DocumentCounter : public YAML::EventHandler {
   YAML::Mark last_ = YAML::Mark::null_mark();
 };
 
+/// "line L, column C" of byte `at` of `text` (lines end at '\n').
+std::string Position(const std::string& text, std::size_t at) {
+  std::size_t line = 1, line_start = 0;
+  for (std::size_t k = 0; k < at; ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      line_start = k + 1;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " +
+         std::to_string(at - line_start + 1);
+}
+
+/// Refuses the two things yaml-cpp 0.7.0 misreports: a NUL byte (it reads
+/// on and complains about a later escape) and a carriage return not
+/// followed by a line feed (it does not take CR alone as a line break, so a
+/// file with CR-only line endings is one long line).
+void CheckPlainText(const std::string& text, const std::string& source) {
+  const std::size_t nul = text.find('\0');
+  const std::size_t cr = [&text] {
+    for (std::size_t k = text.find('\r'); k != std::string::npos;
+         k = text.find('\r', k + 1)) {
+      if (k + 1 == text.size() || text[k + 1] != '\n') return k;
+    }
+    return std::string::npos;
+  }();
+  if (nul != std::string::npos && (cr == std::string::npos || nul < cr)) {
+    throw ScenarioError(source, "",
+                        Position(text, nul) +
+                            ": the text holds a NUL byte (\\x00); a "
+                            "scenario is YAML text, which has none");
+  }
+  if (cr != std::string::npos) {
+    throw ScenarioError(
+        source, "",
+        Position(text, cr) +
+            ": a carriage return (CR, \\r) without a line feed after it: "
+            "CR-only line endings are not supported; save the file with LF "
+            "(or CR LF) line endings");
+  }
+}
+
 }  // namespace
 
 /// One YAML document, bounded: the text size is checked first, documents
@@ -77,6 +119,7 @@ YAML::Node LoadDocument(const std::string& text, const std::string& source) {
                             std::to_string(kMaxScenarioFileBytes) +
                             " bytes, the most a scenario file may have");
   }
+  CheckPlainText(text, source);
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
