@@ -1,5 +1,7 @@
 // `herdbench simulate SCENARIO ...`: one closed-loop run, written to
 // DIR/trajectory.csv and DIR/summary.json, summarised on one line.
+#include <unistd.h>
+
 #include <cctype>
 #include <cstdio>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "sim/experiment.h"
 #include "sim/robotarium_simulator.h"
 #include "sim/run_outputs.h"
+#include "sim/run_progress.h"
 #include "sim/scenario_file.h"
 
 namespace herdbench::cli {
@@ -86,8 +89,14 @@ Command AddSimulateCommand(CLI::App& app) {
     RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders(),
                            scenario.robot.unicycle());
     RobotRunReport robot;
+    // A progress line on stderr for runs of more than a few seconds, only
+    // when stderr is a terminal (logs and pipes get the one result line).
+    RunProgress progress(writer, scenario.steps(),
+                         ::isatty(STDERR_FILENO) ? stderr : nullptr,
+                         RunProgress::SteadySeconds);
     const RunMetrics metrics =
-        RunExperimentStreamed(scenario, experiment, writer, &robot);
+        RunExperimentStreamed(scenario, experiment, progress, &robot);
+    progress.Finish();
     const RunIdentity identity{experiment.solver_name,
                                experiment.solver_library,
                                experiment.integrator};

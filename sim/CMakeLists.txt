@@ -16,6 +16,7 @@ add_library(herdbench_sim
   robot_summary.cc
   robotarium_simulator.cc
   run_outputs.cc
+  run_progress.cc
   scenario.cc
   scenario_choices.cc
   scenario_cost.cc
