@@ -15,6 +15,7 @@ add_executable(herdbench
   cli_merge.cc
   cli_montecarlo.cc
   cli_scenario_flags.cc
+  cli_seed.cc
   cli_testset.cc
   progress_reporter.cc
 )

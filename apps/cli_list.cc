@@ -22,8 +22,10 @@ void ListScenarios() {
   for (auto it = fs::recursive_directory_iterator(dir, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (it->path().extension() != ".yaml") continue;
+    // Lexically: fs::relative follows links and throws on a link that
+    // loops, which must be listed as INVALID like any other bad entry.
     std::string rel =
-        fs::relative(it->path(), dir).replace_extension().string();
+        it->path().lexically_relative(dir).replace_extension().string();
     names.push_back(rel);
   }
   std::sort(names.begin(), names.end());
@@ -34,6 +36,10 @@ void ListScenarios() {
       description = LoadScenario(ResolveScenarioPath(name)).description;
     } catch (const ScenarioError& e) {
       description = std::string("INVALID: ") + e.what();
+    } catch (const std::exception& e) {
+      // Anything else about one entry (a file system error) is that
+      // entry's problem too; the listing goes on.
+      description = std::string("INVALID: ") + name + ": " + e.what();
     }
     std::printf("  %-36s %s\n", Excerpt(name, 120).c_str(),
                 Excerpt(description, 300).c_str());

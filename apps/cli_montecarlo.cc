@@ -1,7 +1,6 @@
 // `herdbench montecarlo SCENARIO --runs N --seed S ... --out DIR`: N
 // closed-loop runs of a scenario from perturbed initial positions, in worker
 // processes, written to DIR/montecarlo.json (docs/contracts.md).
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +9,7 @@
 
 #include "apps/cli_commands.h"
 #include "apps/cli_scenario_flags.h"
+#include "apps/cli_seed.h"
 #include "sim/atomic_file.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
@@ -45,20 +45,10 @@ std::string OptionalNumber(const std::optional<double>& v, const char* unit,
   return *unit != '\0' ? Number(*v) + " " + unit : Number(*v);
 }
 
-/// A whole number 0 <= seed < 2^64, digits only (CLI11 would wrap "-1").
 std::uint64_t ParseSeed(const std::string& text) {
-  const bool digits = !text.empty() && text.size() <= 20 &&
-                      text.find_first_not_of("0123456789") == std::string::npos;
-  errno = 0;
-  const unsigned long long value =
-      digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
-  if (!digits || errno == ERANGE) {
-    throw MonteCarloError(
-        "--seed: expected a whole number from 0 to 18446744073709551615, got "
-        "'" +
-        Excerpt(text, 40) + "'");
-  }
-  return value;
+  const std::optional<std::uint64_t> seed = ParseSeedText(text);
+  if (!seed) throw MonteCarloError(SeedErrorMessage(text));
+  return *seed;
 }
 
 int Run(const MonteCarloArgs& args) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "apps/cli_commands.h"
+#include "apps/cli_seed.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_json.h"
 #include "sim/atomic_file.h"
@@ -13,7 +14,7 @@ namespace herdbench::cli {
 namespace {
 
 struct TestSetArgs {
-  std::uint64_t seed = testset::kDefaultSeed;
+  std::string seed = std::to_string(testset::kDefaultSeed);
   std::string file;
 };
 
@@ -70,10 +71,17 @@ Command AddTestSetCommand(CLI::App& app) {
     sub->add_option("--seed", args->seed, "seed of the set (default 1)");
   }
   return [args, list, exp]() {
-    // A bad output path fails at once, not after the set is generated.
+    // A bad seed or output path fails at once, not after the set is
+    // generated.
+    const std::optional<std::uint64_t> seed = ParseSeedText(args->seed);
+    if (!seed) {
+      std::fprintf(stderr, "herdbench: error: %s\n",
+                   SeedErrorMessage(args->seed).c_str());
+      return 2;
+    }
     if (exp->parsed()) CheckOutputFile(args->file);
     const testset::TestSet set =
-        testset::GenerateTestSet(testset::kHerdV1, args->seed);
+        testset::GenerateTestSet(testset::kHerdV1, *seed);
     if (list->parsed()) {
       PrintList(set);
       return 0;

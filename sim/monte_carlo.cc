@@ -18,6 +18,10 @@ namespace {
 
 static_assert(kDim == 2, "the perturbation draws a point in a disc");
 
+/// The most runs an experiment may have (docs/contracts.md): every row is
+/// held in memory and written to montecarlo.json (a few hundred bytes each).
+constexpr int kMaxMonteCarloRuns = 1000000;
+
 std::uint64_t SplitMix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -128,9 +132,12 @@ MonteCarloShard ParseMonteCarloShard(const std::string& text) {
 }
 
 void ValidateMonteCarloSettings(const MonteCarloSettings& s) {
-  if (s.runs < 1) {
-    throw MonteCarloError("--runs: expected a whole number >= 1, got " +
-                          std::to_string(s.runs));
+  if (s.runs < 1 || s.runs > kMaxMonteCarloRuns) {
+    throw MonteCarloError(
+        "--runs: expected a whole number >= 1 and at most " +
+        std::to_string(kMaxMonteCarloRuns) +
+        " (every run's row is kept in memory and written to the file), got " +
+        std::to_string(s.runs));
   }
   if (!std::isfinite(s.perturb) || s.perturb < 0) {
     char text[64];

@@ -79,5 +79,21 @@ TEST(TestSetCli, BadInputIsAnErrorWithExitCode2) {
   fs::remove_all(dir);
 }
 
+TEST(TestSetCli, NegativeOrOversizedSeedIsRefused) {
+  // CLI11 alone would read "-1" as 2^64 - 1 and go on.
+  for (const char* seed :
+       {"-1", "-0", "18446744073709551616", "+-3", "1.5", ""}) {
+    const CommandResult r = Cli({"testset", "list", "--seed", seed});
+    EXPECT_EQ(r.exit_code, 2) << seed << ": " << r.out.substr(0, 200);
+    EXPECT_NE(r.err.find("--seed"), std::string::npos) << seed << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << seed;
+  }
+  const std::string dir = ::herdbench::testing::MakeTempDir("testset-seed");
+  EXPECT_EQ(
+      Cli({"testset", "export", dir + "/x.json", "--seed", "-1"}).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir + "/x.json"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace herdbench::testset
