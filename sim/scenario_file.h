@@ -35,14 +35,18 @@ ScenarioOverride ParseOverride(const std::string& text);
 /// Resolves a scenario argument: an existing file path, or a name relative to
 /// the scenarios folder (with or without ".yaml"), e.g.
 /// "paper/table1-inverse". Throws ScenarioError naming the argument when
-/// nothing matches.
+/// nothing matches, and naming the path and what it is when something that
+/// is not a regular file is there (a folder, a FIFO, a device, a socket, a
+/// symbolic link that loops or points nowhere).
 std::string ResolveScenarioPath(const std::string& argument);
 
 /// The scenarios folder: $HERDBENCH_SCENARIOS if set, else the source tree's.
 std::string ScenariosDirectory();
 
 /// Reads, applies the overrides to, and validates a scenario file. Every
-/// problem is a ScenarioError naming the file and field.
+/// problem is a ScenarioError naming the file and field. Only a regular
+/// file is opened (a FIFO would wait for a writer); anything else is
+/// refused as ResolveScenarioPath describes it.
 Scenario LoadScenario(const std::string& path,
                       const std::vector<ScenarioOverride>& overrides = {});
 

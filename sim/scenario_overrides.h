@@ -17,8 +17,11 @@ namespace herdbench::scenario_reading {
 /// document becomes a map first; a root that is not a map is left alone
 /// (the schema then reports it). List indices must exist; missing map keys
 /// are created, and the schema then rejects names the format lacks. The
-/// value is parsed as YAML. Throws ScenarioError (file `source`, the
-/// override's path) for a value that is too large or not YAML, an index out
+/// value is parsed as YAML. The maps and lists on the override's path are
+/// rebuilt as new nodes, never written to, so a node a YAML alias shares
+/// (`[&h0 [1, 2], *h0]`) keeps its value everywhere else: an override
+/// changes exactly the element it names. Throws ScenarioError (file `source`,
+/// the override's path) for a value that is too large or not YAML, an index out
 /// of range or a path through a single value.
 void ApplyOverrides(YAML::Node& root,
                     const std::vector<ScenarioOverride>& overrides,

@@ -19,7 +19,9 @@ inline constexpr std::size_t kMaxScenarioFileBytes = 4u << 20;
 /// so a huge text or one that would make the parser loop is refused. Throws
 /// ScenarioError (file `source`, no field) for text over
 /// kMaxScenarioFileBytes, invalid YAML (with line and column) and more than
-/// one document.
+/// one document. Before any parsing, a NUL byte and a carriage return not
+/// followed by a line feed (CR-only line endings, which yaml-cpp 0.7.0 does
+/// not take as line breaks) are refused with their line and column.
 YAML::Node LoadDocument(const std::string& text, const std::string& source);
 
 }  // namespace herdbench::scenario_reading
