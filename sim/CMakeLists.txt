@@ -17,8 +17,10 @@ add_library(herdbench_sim
   robot_summary.cc
   robotarium_simulator.cc
   run_outputs.cc
+  run_progress.cc
   scenario.cc
   scenario_choices.cc
+  scenario_cost.cc
   scenario_field.cc
   scenario_file.cc
   scenario_overrides.cc
