@@ -1,6 +1,6 @@
 # Checks and cuts for user text (sim/text_safety.h), on its own so the
 # JSON-only analysis library (bench/) can use it without the simulation.
-add_library(herdbench_text STATIC text_safety.cc)
+add_library(herdbench_text STATIC text_safety.cc json_input.cc)
 target_link_libraries(herdbench_text PUBLIC herdbench_flags)
 
 # Closed-loop simulation, scenario files, trajectories, metrics, outputs.

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "sim/atomic_file.h"
+#include "sim/json_input.h"
 
 #ifndef HERDBENCH_GIT_COMMIT
 #define HERDBENCH_GIT_COMMIT "unknown"
@@ -125,13 +124,18 @@ std::string Excerpt(const Json& value) {
   return text;
 }
 
+/// The parsed file; the size, file kind and nesting depth are checked
+/// first (sim/json_input.h).
 Json ParseFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(path, "cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text;
   try {
-    return Json::parse(text.str());
+    text = ReadJsonInputFile(path, "a herdbench Monte Carlo file");
+    CheckJsonText(text, path);
+  } catch (const JsonInputError& e) {
+    Fail(path, e.problem());
+  }
+  try {
+    return Json::parse(text);
   } catch (const Json::exception& e) {
     Fail(path, std::string("not valid JSON: ") + e.what());
   }
@@ -153,6 +157,29 @@ long long Integer(const std::string& path, const Json& object,
                    Excerpt(v));
   }
   return v.get<long long>();
+}
+
+/// A whole number in [low, INT_MAX]: counts and run numbers are ints, a
+/// larger value must not wrap (4294967298 would read as 2).
+int Int(const std::string& path, const Json& object, const std::string& key,
+        const std::string& where, int low) {
+  const Json& v = Field(path, object, key, where);
+  constexpr long long kHigh = std::numeric_limits<int>::max();
+  long long value = 0;
+  bool ok = false;
+  if (v.is_number_unsigned()) {
+    ok = v.get<std::uint64_t>() <= static_cast<std::uint64_t>(kHigh);
+    if (ok) value = v.get<long long>();
+  } else if (v.is_number_integer()) {
+    value = v.get<long long>();
+    ok = true;
+  }
+  if (!ok || value < low || value > kHigh) {
+    Fail(path, "field '" + where + key + "': expected a whole number in [" +
+                   std::to_string(low) + ", " + std::to_string(kHigh) +
+                   "], got " + Excerpt(v));
+  }
+  return static_cast<int>(value);
 }
 
 /// A number, or NaN for null (how the file writes a NaN).
@@ -185,12 +212,7 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
     Fail(path, "field 'scenario': expected a string");
   }
   out->scenario = j["scenario"].get<std::string>();
-  const long long runs = Integer(path, j, "runs", "");
-  if (runs < 1 || runs > std::numeric_limits<int>::max()) {
-    Fail(path, "field 'runs': expected a whole number >= 1, got " +
-                   std::to_string(runs));
-  }
-  out->runs = static_cast<int>(runs);
+  out->runs = Int(path, j, "runs", "", 1);
   const Json& seed = j["seed"];
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed >= 0)) {
     Fail(path,
@@ -199,11 +221,10 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
   out->seed = seed.get<std::uint64_t>();
 
   const Json& shard = Field(path, j, "shard", "");
-  out->shard.index = static_cast<int>(Integer(path, shard, "index", "shard."));
-  out->shard.count = static_cast<int>(Integer(path, shard, "count", "shard."));
-  out->range.first =
-      static_cast<int>(Integer(path, shard, "first_run", "shard."));
-  out->range.end = static_cast<int>(Integer(path, shard, "end_run", "shard."));
+  out->shard.index = Int(path, shard, "index", "shard.", 1);
+  out->shard.count = Int(path, shard, "count", "shard.", 1);
+  out->range.first = Int(path, shard, "first_run", "shard.", 0);
+  out->range.end = Int(path, shard, "end_run", "shard.", 0);
   const MonteCarloShard& k = out->shard;
   if (k.index < 1 || k.index > k.count || k.count > out->runs) {
     Fail(path, "field 'shard': shard " + std::to_string(k.index) + "/" +
@@ -233,7 +254,7 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
     const Json& row = rows[i];
     const std::string where = "rows." + std::to_string(i) + ".";
     MonteCarloRow r;
-    r.run = static_cast<int>(Integer(path, row, "run", where));
+    r.run = Int(path, row, "run", where, 0);
     if (r.run != out->range.first + static_cast<int>(i)) {
       Fail(path, "field '" + where + "run': expected run " +
                      std::to_string(out->range.first + static_cast<int>(i)) +
@@ -258,7 +279,7 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
     r.k_mean = Real(path, row, "k_mean", where);
     r.eta_mean = Real(path, row, "eta_mean", where);
     r.tau_mean_s = Real(path, row, "tau_mean_s", where);
-    r.failures = static_cast<int>(Integer(path, row, "failures", where));
+    r.failures = Int(path, row, "failures", where, 0);
     if (row.is_object() && row.contains("cpu_limited")) {  // absent: false
       const Json& limited = row.at("cpu_limited");
       if (!limited.is_boolean()) {

@@ -18,6 +18,7 @@
 #include "bench/process/child_process.h"
 #include "bench/suite/benchmark_suite.h"
 #include "sim/atomic_file.h"
+#include "sim/json_input.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::gate {
@@ -178,8 +179,9 @@ std::string RunSuite(const std::string& bench, const BaselineOptions& options,
                 std::to_string(rc) + ")");
     return "";
   }
-  std::string text = ReadFile(out);
+  std::string text;
   try {
+    text = ReadJsonInputFile(out, "the benchmark suite's JSON results");
     const int entries = CheckResultsShape(text, kBenchProgram);
     // Google Benchmark records argv[0], the program's path on this
     // machine; the committed baseline names the program only.
@@ -189,6 +191,9 @@ std::string RunSuite(const std::string& bench, const BaselineOptions& options,
         "herdbench baseline: benchmark suite done: %d entries in %.0f s\n",
         entries, SecondsSince(start));
   } catch (const ResultsShapeError& e) {
+    code = Fail(e.what());
+    return "";
+  } catch (const JsonInputError& e) {
     code = Fail(e.what());
     return "";
   }

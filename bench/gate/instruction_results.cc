@@ -7,6 +7,7 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/results/raw_json_scanner.h"
+#include "sim/json_input.h"
 
 namespace herdbench::gate {
 namespace {
@@ -190,6 +191,11 @@ int CheckResultsShape(const std::string& text, const std::string& source) {
   auto fail = [&](const std::string& message) {
     throw ResultsShapeError(source + ": " + message);
   };
+  try {
+    CheckJsonText(text, source);
+  } catch (const JsonInputError& e) {
+    fail(e.problem());
+  }
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(NullNonFinite(text));

@@ -10,6 +10,7 @@
 
 #include "bench/suite/problem_sets.h"
 #include "control/herding_residual.h"
+#include "sim/json_input.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::gate {
@@ -94,6 +95,7 @@ std::string WorkloadSummaryJson(const WorkloadSummary& s) {
 
 WorkloadSummary ParseWorkloadSummaryJson(const std::string& text) {
   try {
+    CheckJsonText(text, "the workload summary");
     const nlohmann::json j = nlohmann::json::parse(text);
     WorkloadSummary s;
     s.backend = j.at("backend").get<std::string>();
@@ -107,6 +109,9 @@ WorkloadSummary ParseWorkloadSummaryJson(const std::string& text) {
     s.build_type = j.value("build_type", "");
     return s;
   } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("not a workload summary: ") +
+                             e.what());
+  } catch (const JsonInputError& e) {
     throw std::runtime_error(std::string("not a workload summary: ") +
                              e.what());
   }

@@ -3,11 +3,8 @@
 // (benchmark_entry_reader.h), the checks across entries, and the names.
 #include "bench/results/benchmark_results.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -18,6 +15,7 @@
 
 #include "bench/results/benchmark_entry_reader.h"
 #include "bench/results/google_benchmark_json.h"
+#include "sim/json_input.h"
 #include "sim/text_safety.h"
 
 namespace herdbench::results {
@@ -72,17 +70,56 @@ const BenchmarkEntry* BenchmarkResults::Aggregate(
   return nullptr;
 }
 
+namespace {
+
+/// Orders entries (by index into `entries`) by what identifies a
+/// repetition: name, run type, aggregate and repetition_index.
+struct SameRepetition {
+  const std::vector<BenchmarkEntry>* entries;
+  bool operator()(std::size_t a, std::size_t b) const {
+    const BenchmarkEntry& x = (*entries)[a];
+    const BenchmarkEntry& y = (*entries)[b];
+    return std::tie(x.name, x.run_type, x.aggregate_name, x.repetition_index) <
+           std::tie(y.name, y.run_type, y.aggregate_name, y.repetition_index);
+  }
+};
+
+}  // namespace
+
 BenchmarkResults ParseBenchmarkResults(const std::string& text,
                                        const std::string& source) {
-  const Json root = ParseGoogleBenchmarkJson(text, source);
+  BenchmarkResults results;
+  results.source = source;
+  // The entries are read as the parser finishes each one (memory: the
+  // typed entries, not a document of the whole file). A repeated entry
+  // (same name, type and repetition) would be gated only once, so a
+  // regressed copy could pass: refuse it.
+  std::set<std::size_t, SameRepetition> first_seen(
+      SameRepetition{&results.entries});
+  const auto read = [&](Json&& j, std::size_t i) {
+    const std::string path = "benchmarks[" + std::to_string(i) + "]";
+    results.entries.push_back(ReadEntry(j, path, source));
+    const BenchmarkEntry& entry = results.entries.back();
+    // Without a repetition_index (hand-made files) entries of one name are
+    // that benchmark's repetitions, in order.
+    if (entry.repetition_index < 0) return;
+    const auto [it, inserted] = first_seen.insert(i);
+    if (!inserted) {
+      throw ResultsError(source, path + ".name",
+                         "\"" + Excerpt(entry.name) + "\" (repetition " +
+                             std::to_string(entry.repetition_index) +
+                             ") appears again; it is already benchmarks[" +
+                             std::to_string(*it) +
+                             "] (expected each benchmark repetition once)");
+    }
+  };
+  const Json root = ParseGoogleBenchmarkJson(text, source, read);
   if (!root.is_object()) {
     throw ResultsError(source, "",
                        "expected a JSON object with \"context\" and "
                        "\"benchmarks\" (Google Benchmark JSON output), got " +
                            Describe(root));
   }
-  BenchmarkResults results;
-  results.source = source;
   const auto context = root.find("context");
   if (context != root.end()) {
     if (!context->is_object()) {
@@ -112,55 +149,21 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
         "expected an array of benchmark entries, got " + Describe(*benchmarks));
   }
   if (benchmarks->empty()) {
-    throw ResultsError(source, "benchmarks",
-                       "empty; expected the benchmark entries of a Google Benchmark run");
-  }
-  // A repeated entry (same name, type and repetition) would be gated only
-  // once, so a regressed copy could pass: refuse it.
-  std::map<std::tuple<std::string, std::string, std::string, int>, std::size_t> first_seen;
-  for (std::size_t i = 0; i < benchmarks->size(); ++i) {
-    const std::string path = "benchmarks[" + std::to_string(i) + "]";
-    BenchmarkEntry entry = ReadEntry((*benchmarks)[i], path, source);
-    const auto key = std::make_tuple(entry.name, entry.run_type, entry.aggregate_name,
-                                     entry.repetition_index);
-    // Without a repetition_index (hand-made files) entries of one name are
-    // that benchmark's repetitions, in order.
-    const auto [it, inserted] = entry.repetition_index >= 0
-                                    ? first_seen.emplace(key, i)
-                                    : std::make_pair(first_seen.end(), true);
-    if (!inserted) {
-      throw ResultsError(source, path + ".name",
-                         "\"" + Excerpt(entry.name) + "\" (repetition " +
-                             std::to_string(entry.repetition_index) +
-                             ") appears again; it is already benchmarks[" +
-                             std::to_string(it->second) +
-                             "] (expected each benchmark repetition once)");
-    }
-    results.entries.push_back(std::move(entry));
+    throw ResultsError(
+        source, "benchmarks",
+        "empty; expected the benchmark entries of a Google Benchmark run");
   }
   return results;
 }
 
 BenchmarkResults LoadBenchmarkResults(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    throw ResultsError(path, "",
-                       "is a folder; expected a Google Benchmark JSON "
-                       "results file");
+  std::string text;
+  try {
+    text = ReadJsonInputFile(path, "a Google Benchmark JSON results file");
+  } catch (const JsonInputError& e) {
+    throw ResultsError(path, "", e.problem());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ResultsError(path, "",
-                       std::string("cannot open: ") + std::strerror(errno) +
-                           "; expected a Google Benchmark JSON results file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    throw ResultsError(path, "", "cannot read the file");
-  }
-  return ParseBenchmarkResults(text.str(), path);
+  return ParseBenchmarkResults(text, path);
 }
 
 namespace {

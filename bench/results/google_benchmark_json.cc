@@ -1,10 +1,14 @@
 #include "bench/results/google_benchmark_json.h"
 
+#include <cstring>
+#include <deque>
+#include <iterator>
 #include <limits>
 #include <utility>
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
+#include "sim/json_input.h"
 #include "sim/text_safety.h"
 
 namespace herdbench::results {
@@ -20,44 +24,70 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// What one `null` token of the rewritten text stood for.
 enum class NullKind { kNull, kNaN, kPositiveInfinity, kNegativeInfinity };
 
-struct RewrittenText {
-  std::string text;
-  /// One per null token of `text`, in order of appearance.
-  std::vector<NullKind> nulls;
-  /// (offset in `text` just after a replacement, original offset minus
-  /// rewritten offset from there on), in increasing order.
-  std::vector<std::pair<std::size_t, long>> shifts;
-};
-
 bool HasAt(const std::string& s, std::size_t i, const char* token) {
   return s.compare(i, std::strlen(token), token) == 0;
 }
 
-/// Rewrites NaN, -NaN, Infinity and -Infinity outside strings to null.
-RewrittenText RewriteNonFinite(const std::string& in) {
-  RewrittenText out;
-  out.text.reserve(in.size() + 16);
-  long shift = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < in.size();) {
-    const char c = in[i];
-    if (in_string) {
-      out.text += c;
-      if (c == '\\' && i + 1 < in.size()) {
-        out.text += in[i + 1];
-        i += 2;
-        continue;
+/// The text as the JSON parser reads it: NaN, -NaN, Infinity and -Infinity
+/// outside strings become null, produced one character at a time (no copy
+/// of the text). Records, per null token in order, what it stood for (the
+/// builder takes them in turn) and where the rewritten offsets shift.
+class Rewriter {
+ public:
+  explicit Rewriter(const std::string& in) : in_(in) { Produce(); }
+
+  bool done() const { return done_; }
+  char current() const { return current_; }
+  void Advance() { Produce(); }
+
+  /// What the next null token the builder sees stood for.
+  NullKind TakeNull() {
+    if (nulls_.empty()) return NullKind::kNull;
+    const NullKind kind = nulls_.front();
+    nulls_.pop_front();
+    return kind;
+  }
+
+  /// Maps an offset of the rewritten text back to the original text.
+  std::size_t OriginalOffset(std::size_t offset) const {
+    long shift = 0;
+    for (const auto& [end, s] : shifts_) {
+      if (end > offset) break;
+      shift = s;
+    }
+    return static_cast<std::size_t>(static_cast<long>(offset) + shift);
+  }
+
+ private:
+  void Emit(char c) {
+    current_ = c;
+    ++produced_;
+  }
+
+  void Produce() {
+    if (replacement_left_ > 0) {
+      Emit(kNull[4 - replacement_left_]);
+      --replacement_left_;
+      return;
+    }
+    if (pos_ >= in_.size()) {
+      done_ = true;
+      return;
+    }
+    const char c = in_[pos_];
+    if (in_string_) {
+      if (escaped_) {
+        escaped_ = false;
+      } else if (c == '\\') {
+        escaped_ = true;
+      } else if (c == '"') {
+        in_string_ = false;
       }
-      if (c == '"') in_string = false;
-      ++i;
-      continue;
+      ++pos_;
+      Emit(c);
+      return;
     }
-    if (c == '"') {
-      in_string = true;
-      out.text += c;
-      ++i;
-      continue;
-    }
+    if (c == '"') in_string_ = true;
     struct Token {
       const char* text;
       NullKind kind;
@@ -67,41 +97,66 @@ RewrittenText RewriteNonFinite(const std::string& in) {
         {"Infinity", NullKind::kPositiveInfinity},
         {"-NaN", NullKind::kNaN},
         {"NaN", NullKind::kNaN},
+        {"null", NullKind::kNull},
     };
-    bool replaced = false;
     for (const Token& token : kTokens) {
-      if (!HasAt(in, i, token.text)) continue;
+      if (!HasAt(in_, pos_, token.text)) continue;
       const std::size_t length = std::strlen(token.text);
-      out.text += "null";
-      out.nulls.push_back(token.kind);
-      shift += static_cast<long>(length) - 4;
-      out.shifts.emplace_back(out.text.size(), shift);
-      i += length;
-      replaced = true;
-      break;
+      nulls_.push_back(token.kind);
+      if (length != 4) {
+        shift_ += static_cast<long>(length) - 4;
+        // The replacement ends 4 characters after its first one.
+        shifts_.emplace_back(produced_ + 4, shift_);
+      }
+      pos_ += length;
+      Emit(kNull[0]);
+      replacement_left_ = 3;
+      return;
     }
-    if (replaced) continue;
-    if (HasAt(in, i, "null")) {
-      out.text += "null";
-      out.nulls.push_back(NullKind::kNull);
-      i += 4;
-      continue;
-    }
-    out.text += c;
-    ++i;
+    ++pos_;
+    Emit(c);
   }
-  return out;
-}
 
-/// Maps an offset of the rewritten text back to the original text.
-std::size_t OriginalOffset(const RewrittenText& r, std::size_t offset) {
-  long shift = 0;
-  for (const auto& [end, s] : r.shifts) {
-    if (end > offset) break;
-    shift = s;
+  static constexpr char kNull[] = "null";
+  const std::string& in_;
+  std::size_t pos_ = 0;       // next character of in_ to read
+  std::size_t produced_ = 0;  // characters of the rewritten text so far
+  char current_ = 0;
+  bool done_ = false, in_string_ = false, escaped_ = false;
+  int replacement_left_ = 0;  // characters of "null" still to produce
+  long shift_ = 0;
+  std::deque<NullKind> nulls_;
+  /// (offset in the rewritten text just after a replacement, original
+  /// offset minus rewritten offset from there on), in increasing order.
+  std::vector<std::pair<std::size_t, long>> shifts_;
+};
+
+/// An input iterator over a Rewriter, for nlohmann::json::sax_parse. A
+/// default-constructed one is the end.
+class RewrittenIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
+
+  RewrittenIterator() = default;
+  explicit RewrittenIterator(Rewriter* r) : r_(r) {}
+  char operator*() const { return r_->current(); }
+  RewrittenIterator& operator++() {
+    r_->Advance();
+    return *this;
   }
-  return static_cast<std::size_t>(static_cast<long>(offset) + shift);
-}
+  bool operator==(const RewrittenIterator& o) const {
+    return at_end() == o.at_end();
+  }
+  bool operator!=(const RewrittenIterator& o) const { return !(*this == o); }
+
+ private:
+  bool at_end() const { return r_ == nullptr || r_->done(); }
+  Rewriter* r_ = nullptr;
+};
 
 /// "line L, column C" (both from 1) of a byte offset.
 std::string LineAndColumn(const std::string& text, std::size_t offset) {
@@ -121,19 +176,20 @@ std::string LineAndColumn(const std::string& text, std::size_t offset) {
 
 /// Builds a Json document from SAX events, turning the recorded null tokens
 /// back into NaN / +-Infinity and keeping duplicate keys (see kDuplicateMark).
+/// Each finished element of the top-level "benchmarks" array goes to the
+/// sink (when there is one) and is left as null in the document, so that
+/// the document never holds more than one entry.
 class DomBuilder : public nlohmann::json_sax<Json> {
  public:
-  explicit DomBuilder(const std::vector<NullKind>& nulls) : nulls_(nulls) {}
+  DomBuilder(Rewriter& rewriter, const EntrySink& sink)
+      : rewriter_(rewriter), sink_(sink) {}
 
   Json& root() { return root_; }
   std::size_t error_position() const { return error_position_; }
   const std::string& error_message() const { return error_message_; }
 
   bool null() override {
-    const NullKind kind =
-        next_null_ < nulls_.size() ? nulls_[next_null_] : NullKind::kNull;
-    ++next_null_;
-    switch (kind) {
+    switch (rewriter_.TakeNull()) {
       case NullKind::kNaN:
         Put(Json(kNaN));
         break;
@@ -184,16 +240,18 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     return true;
   }
   bool end_object() override {
-    stack_.pop_back();
+    Close();
     return true;
   }
   bool start_array(std::size_t) override {
     if (stack_.size() >= kMaxDepth) return TooDeep();
+    const bool entries = stack_.size() == 1 && key_ == "benchmarks";
     stack_.push_back(Put(Json::array()));
+    if (entries) entries_ = stack_.back();
     return true;
   }
   bool end_array() override {
-    stack_.pop_back();
+    Close();
     return true;
   }
   bool parse_error(std::size_t position, const std::string&,
@@ -217,6 +275,17 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     return false;
   }
 
+  // Closes the innermost container; a finished entry goes to the sink.
+  void Close() {
+    Json* closed = stack_.back();
+    stack_.pop_back();
+    if (sink_ && !stack_.empty() && stack_.back() == entries_) {
+      Json entry = std::move(*closed);
+      *closed = nullptr;
+      sink_(std::move(entry), entries_->size() - 1);
+    }
+  }
+
   // Stores a value in the open container (or as the root) and returns it.
   // Pointers to open containers stay valid: a container only receives
   // values while it is the innermost open one.
@@ -227,6 +296,12 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     }
     Json& top = *stack_.back();
     if (top.is_array()) {
+      if (sink_ && &top == entries_ && !value.is_structured()) {
+        // A scalar entry is finished at once (and refused by the reader).
+        top.push_back(nullptr);
+        sink_(std::move(value), top.size() - 1);
+        return &top.back();
+      }
       top.push_back(std::move(value));
       return &top.back();
     }
@@ -235,8 +310,9 @@ class DomBuilder : public nlohmann::json_sax<Json> {
     return &slot;
   }
 
-  const std::vector<NullKind>& nulls_;
-  std::size_t next_null_ = 0;
+  Rewriter& rewriter_;
+  const EntrySink& sink_;
+  Json* entries_ = nullptr;  // the top-level "benchmarks" array
   Json root_;
   std::vector<Json*> stack_;
   std::string key_;
@@ -248,10 +324,20 @@ class DomBuilder : public nlohmann::json_sax<Json> {
 }  // namespace
 
 Json ParseGoogleBenchmarkJson(const std::string& text,
-                              const std::string& source) {
-  const RewrittenText rewritten = RewriteNonFinite(text);
-  DomBuilder builder(rewritten.nulls);
-  const bool parsed = Json::sax_parse(rewritten.text, &builder);
+                              const std::string& source,
+                              const EntrySink& sink) {
+  try {
+    CheckJsonText(text, source, kMaxDepth);
+  } catch (const JsonInputError& e) {
+    throw ResultsError(source, "",
+                       e.problem() +
+                           "; expected a Google Benchmark JSON "
+                           "results file");
+  }
+  Rewriter rewriter(text);
+  DomBuilder builder(rewriter, sink);
+  const bool parsed = Json::sax_parse(RewrittenIterator(&rewriter),
+                                      RewrittenIterator(), &builder);
   if (builder.too_deep()) {
     throw ResultsError(
         source, "",
@@ -259,7 +345,7 @@ Json ParseGoogleBenchmarkJson(const std::string& text,
             " levels; expected a Google Benchmark JSON results file");
   }
   if (!parsed) {
-    const std::size_t at = OriginalOffset(rewritten, builder.error_position());
+    const std::size_t at = rewriter.OriginalOffset(builder.error_position());
     // The library reports the byte after the offending one (1-based).
     throw ResultsError(
         source, "",

@@ -14,9 +14,12 @@
 //    (see kDuplicateMark) so that the reader refuses any repeated key by name.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/json_input.h"
 
 namespace herdbench::results {
 
@@ -26,15 +29,23 @@ namespace herdbench::results {
 inline constexpr char kDuplicateMark[] = "\x01#";
 
 /// Google Benchmark files nest 3 levels deep; anything deeper than this is
-/// refused while parsing (deeper documents would also be printed and freed
-/// recursively).
-inline constexpr std::size_t kMaxDepth = 64;
+/// refused before parsing (sim/json_input.h; deeper documents would also be
+/// printed and freed recursively), and again by the builder.
+inline constexpr std::size_t kMaxDepth = kMaxJsonDepth;
+
+/// Receives each element of the top-level "benchmarks" array as soon as it
+/// is parsed, with its index; it may throw to stop the parse.
+using EntrySink =
+    std::function<void(nlohmann::json&& entry, std::size_t index)>;
 
 /// The document of `text`, NaN / Infinity / -Infinity as doubles and
-/// repeated keys marked. Throws ResultsError naming `source` (with the line
-/// and column) when the text is not JSON apart from those tokens or is
-/// nested deeper than kMaxDepth.
+/// repeated keys marked. With a `sink`, the elements of "benchmarks" go to
+/// it one by one and stay null in the document (memory: one entry at a
+/// time); the text is not copied. Throws ResultsError naming `source` (with
+/// the line and column) when the text is not JSON apart from those tokens,
+/// is larger than kMaxJsonInputBytes or is nested deeper than kMaxDepth.
 nlohmann::json ParseGoogleBenchmarkJson(const std::string& text,
-                                        const std::string& source);
+                                        const std::string& source,
+                                        const EntrySink& sink = {});
 
 }  // namespace herdbench::results

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "bench/results/raw_json_scanner.h"
 #include "bench/shard/file_names.h"
 #include "sim/atomic_file.h"
+#include "sim/json_input.h"
 
 namespace herdbench::bench {
 namespace {
@@ -52,12 +52,19 @@ std::vector<Span> Elements(const std::string& text, const Span& span,
   }
 }
 
+// The text of a results or Monte Carlo file, within the limits of every
+// JSON input (sim/json_input.h: a regular file, its size, its nesting).
 std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw results::ResultsError(path, "", "cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    std::string text =
+        ReadJsonInputFile(path,
+                          "a results file of `herdbench run --shard K/N` or "
+                          "`herdbench montecarlo --shard K/N`");
+    CheckJsonText(text, path);
+    return text;
+  } catch (const JsonInputError& e) {
+    throw results::ResultsError(path, "", e.problem());
+  }
 }
 
 // ---- Shards -----------------------------------------------------------------
@@ -87,7 +94,8 @@ int ContextInt(const Shard& s, const std::string& key) {
 Shard LoadShard(const std::string& path) {
   Shard s;
   s.path = path;
-  s.results = results::LoadBenchmarkResults(path);
+  s.text = ReadText(path);
+  s.results = results::ParseBenchmarkResults(s.text, path);
   if (s.results.context.count("shard_index") == 0) {
     throw MergeError(path +
                      ": not a shard (its context has no shard_index); merge "
@@ -106,7 +114,6 @@ Shard LoadShard(const std::string& path) {
                        "integers");
     }
   }
-  s.text = ReadText(path);
   const auto top = TopMembers(s.text, path);
   const auto benchmarks = top.find("benchmarks");
   const auto context = top.find("context");
