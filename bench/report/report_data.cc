@@ -34,14 +34,15 @@ std::vector<std::string> SplitComma(const std::string& text) {
   return out;
 }
 
-BenchmarkSummary Summarize(const results::BenchmarkResults& results,
-                           const std::string& name) {
+BenchmarkSummary Summarize(
+    const std::string& name,
+    const std::vector<const results::BenchmarkEntry*>& repetitions) {
   BenchmarkSummary s;
   s.name = name;
   s.present = true;
   std::vector<double> times;
   std::map<std::string, std::vector<double>> counters;
-  for (const results::BenchmarkEntry* e : results.Repetitions(name)) {
+  for (const results::BenchmarkEntry* e : repetitions) {
     if (e->error_occurred) {
       if (s.error.empty()) s.error = e->error_message;
       continue;
@@ -71,9 +72,16 @@ double BenchmarkSummary::Get(const std::string& key) const {
 
 ResultsIndex::ResultsIndex(const results::BenchmarkResults& results)
     : results_(&results) {
-  for (const std::string& name : results.BaseNames()) {
-    by_name_[name] = Summarize(results, name);
-    order_.push_back(name);
+  // One pass over the entries: asking results.Repetitions(name) for each
+  // name would scan the whole file once per benchmark (quadratic).
+  std::map<std::string, std::vector<const results::BenchmarkEntry*>> groups;
+  for (const results::BenchmarkEntry& e : results.entries) {
+    auto [it, fresh] = groups.try_emplace(e.base_name);
+    if (fresh) order_.push_back(e.base_name);
+    if (!e.is_aggregate()) it->second.push_back(&e);
+  }
+  for (auto& [name, repetitions] : groups) {
+    by_name_.emplace(name, Summarize(name, repetitions));
   }
   solvers_ = SplitComma(results.Context("solvers"));
   if (solvers_.empty()) {
