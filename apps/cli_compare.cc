@@ -79,6 +79,11 @@ Command AddCompareCommand(CLI::App& app) {
   cmd->add_flag("--all", args->options.all,
                 "list every wall-time row and unchanged rows, not only "
                 "changes");
+  cmd->add_flag("--allow-missing", args->options.allow_missing,
+                "accept missing data with warnings: benchmarks of the "
+                "baseline absent from current (beyond 5 %) and gated "
+                "counters null, NaN or absent in current (by default they "
+                "fail the gate)");
   cmd->add_option("--out", args->out,
                   "also write the Markdown report to this file (atomically)");
   return [args]() {

@@ -12,7 +12,9 @@
 #                            (default results/baseline/baseline.json)
 #   HERDBENCH_GATE_OUT       folder for current.json and compare.md
 #                            (default: a new temporary folder)
-#   HERDBENCH_GATE_SOLVERS   comma-separated backends to measure (default: all)
+#   HERDBENCH_GATE_SOLVERS   comma-separated backends to measure (default: all;
+#                            the other backends' benchmarks are then missing
+#                            from current.json, so compare gets --allow-missing)
 #   HERDBENCH_GATE_BUILD_DIR build folder (default: the release preset's,
 #                            build/release); configured like that preset
 #   HERDBENCH_GATE_JOBS      parallel build jobs (default: nproc)
@@ -49,8 +51,10 @@ echo "gate: build took $((SECONDS - start)) s"
 
 herdbench="$build/apps/herdbench"
 measure_args=(--out "$out/current.json")
+compare_args=()
 if [ -n "${HERDBENCH_GATE_SOLVERS:-}" ]; then
   measure_args+=(--solvers "$HERDBENCH_GATE_SOLVERS")
+  compare_args+=(--allow-missing)
 fi
 start=$SECONDS
 rc=0
@@ -63,7 +67,7 @@ echo "gate: measuring took $((SECONDS - start)) s"
 
 rc=0
 "$herdbench" compare "$baseline" "$out/current.json" --out "$out/compare.md" \
-  "$@" || rc=$?
+  ${compare_args[@]+"${compare_args[@]}"} "$@" || rc=$?
 case "$rc" in
   0) verdict="PASS (gated counters and instruction counts did not regress)" ;;
   1) verdict="FAIL (performance regression; see the report)" ;;

@@ -94,7 +94,8 @@ std::string VerdictLine(const ComparisonResult& r) {
     const std::pair<Gate, const char*> gates[] = {
         {Gate::kDeterministic, "deterministic"},
         {Gate::kInstructions, "instructions"},
-        {Gate::kErrored, "errored"}};
+        {Gate::kErrored, "errored"},
+        {Gate::kMissing, "missing"}};
     for (const auto& [gate, name] : gates) {
       const int n = r.Regressions(gate);
       if (n == 0) continue;
@@ -133,8 +134,12 @@ std::string RenderComparisonMarkdown(const ComparisonResult& r,
       Printf("%g", options.final_error_tolerance) +
       " m); instructions (threshold " +
       Printf("%g", 100 * options.threshold_instructions) +
-      " %); a benchmark that stopped working. Wall time is reported "
-      "only: median change, two-sided Mann–Whitney U test (alpha " +
+      " %); a benchmark that stopped working; missing data (more than " +
+      Printf("%g", 100 * kMissingShare) +
+      " % of the baseline's benchmarks, or a gated counter null or absent" +
+      (options.allow_missing ? ": accepted, --allow-missing" : "") +
+      "). Wall time is reported only: median change, two-sided Mann–Whitney U "
+      "test (alpha " +
       Printf("%g", options.alpha) +
       ") and Cliff's delta (positive = current slower).\n";
   for (const std::string& w : r.warnings) {
@@ -191,7 +196,7 @@ std::string RenderComparisonMarkdown(const ComparisonResult& r,
   }
   out += "\n";
   List("New benchmarks (current only, not gated)", r.added, out);
-  List("Removed benchmarks (baseline only, not gated)", r.removed, out);
+  List("Removed benchmarks (baseline only)", r.removed, out);
   out += "\n" + VerdictLine(r) + "\n";
   return out;
 }

@@ -176,11 +176,30 @@ class BenchmarkComparison {
                      : "the first successful one is compared"));
   }
 
+  /// A gated counter the baseline has a number for but current does not
+  /// (`what` says how): fails the gate unless missing data is allowed, then
+  /// it gets `allowed` (n/a for a NaN, a warning for an absent counter).
+  void MissingValue(const std::string& metric, Gate gate, double b,
+                    const std::string& what, Verdict allowed) {
+    if (std::isnan(b) || options_.allow_missing) {
+      Add(metric, gate, allowed, b, kNaN,
+          what + (std::isnan(b) ? "" : " (accepted: --allow-missing)"));
+    } else {
+      Add(metric, Gate::kMissing, Verdict::kRegression, b, kNaN,
+          what +
+              " where the baseline has a number: missing data fails the "
+              "gate (--allow-missing accepts it)");
+    }
+  }
+
   /// NaN handling shared by the gated metrics; true when a row was added.
   bool NotANumber(const std::string& metric, Gate gate, double b, double c) {
     if (!std::isnan(b) && !std::isnan(c)) return false;
     if (std::isnan(b) && std::isnan(c)) {
       Add(metric, gate, Verdict::kUnchanged, b, c, "NaN on both sides");
+    } else if (std::isnan(c)) {
+      MissingValue(metric, gate, b, "NaN in current: no verdict",
+                   Verdict::kNotAvailable);
     } else {
       Add(metric, gate, Verdict::kNotAvailable, b, c,
           std::string("NaN in ") +
@@ -192,8 +211,8 @@ class BenchmarkComparison {
   void Deterministic(const DeterministicMetric& m) {
     if (!base_.Has(m.name)) return;  // new counters are not gated
     if (!cur_.Has(m.name)) {
-      Add(m.name, Gate::kDeterministic, Verdict::kWarning, base_.First(m.name),
-          kNaN, "counter missing in current");
+      MissingValue(m.name, Gate::kDeterministic, base_.First(m.name),
+                   "counter missing in current", Verdict::kWarning);
       return;
     }
     Disagreement(base_, "baseline", m);
@@ -254,9 +273,9 @@ class BenchmarkComparison {
   void Instructions() {
     if (!base_.Has(kInstructions)) return;
     if (!cur_.Has(kInstructions)) {
-      Add(kInstructions, Gate::kInstructions, Verdict::kWarning,
-          Median(base_.Values(kInstructions)), kNaN,
-          "counter missing in current");
+      MissingValue(kInstructions, Gate::kInstructions,
+                   Median(base_.Values(kInstructions)),
+                   "counter missing in current", Verdict::kWarning);
       return;
     }
     const double b = Median(base_.Values(kInstructions));
@@ -341,6 +360,39 @@ void ContextWarning(const BenchmarkResults& baseline,
                          "): the numbers are not comparable");
 }
 
+/// The file-level row when more of the baseline's benchmarks are absent
+/// from current than kMissingShare allows.
+void MissingBenchmarks(std::size_t removed, std::size_t total,
+                       const CompareOptions& options, ComparisonResult& out) {
+  if (static_cast<double>(removed) <=
+      kMissingShare * static_cast<double>(total)) {
+    return;
+  }
+  ComparisonRow row;
+  row.benchmark = "(all)";
+  row.metric = "benchmarks";
+  row.gate = Gate::kMissing;
+  row.baseline = std::to_string(total);
+  row.current = std::to_string(total - removed);
+  row.change = "-" + std::to_string(removed);
+  row.baseline_value = static_cast<double>(total);
+  row.current_value = static_cast<double>(total - removed);
+  const std::string what =
+      std::to_string(removed) + " of the baseline's " + std::to_string(total) +
+      " benchmarks are missing from current, more than the " +
+      Printf("%g", 100 * kMissingShare) + " % allowed";
+  if (options.allow_missing) {
+    row.verdict = Verdict::kWarning;
+    row.note = what + " (accepted: --allow-missing)";
+  } else {
+    row.verdict = Verdict::kRegression;
+    row.note = what +
+               ": missing benchmarks fail the gate (--allow-missing "
+               "accepts them)";
+  }
+  out.rows.push_back(row);
+}
+
 std::string Setup(const BenchmarkResults& r) {
   std::string text;
   for (const char* key :
@@ -398,6 +450,7 @@ ComparisonResult CompareBenchmarkResults(const BenchmarkResults& baseline,
             "' in the baseline, '" + cur_names.front() + "' here)");
   }
   out.matched = static_cast<int>(matched.size());
+  MissingBenchmarks(out.removed.size(), base_names.size(), options, out);
   ContextWarning(baseline, current, "suite_mode", out);
   ContextWarning(baseline, current, "iteration_cap", out);
   ContextWarning(baseline, current, "replay_stride", out);

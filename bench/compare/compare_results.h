@@ -34,8 +34,15 @@
 //    of the median and a two-sided Mann–Whitney U test (mann_whitney.h),
 //    effect size Cliff's delta (positive = current slower). Needs 2
 //    repetitions per side.
-// NaN in a counter or a time never fails the gate: a gated counter that is
-// NaN on one side gives an "n/a" row; NaN times are left out of the test.
+// Missing data fails the gate (Gate::kMissing), so that a file stripped of
+// its numbers cannot pass:
+//  - a gated counter (deterministic or instructions) that is a number in the
+//    baseline but NaN / null in current, or absent from current's entries;
+//  - more than kMissingShare of the baseline's benchmarks absent from
+//    current (one row for the file).
+// CompareOptions::allow_missing turns both into warnings (a run of a subset
+// on purpose, e.g. `herdbench baseline --solvers lm`). A gated counter NaN
+// in the baseline gives an "n/a" row; NaN times are left out of the test.
 // Benchmarks on one side only are listed as added / removed. Differing
 // context "suite_mode" or "iteration_cap" gives a file-level warning.
 
@@ -48,6 +55,11 @@
 
 namespace herdbench::compare {
 
+/// The share of the baseline's benchmarks that may be absent from current
+/// without failing the gate (5 %: a benchmark renamed or retired before the
+/// baseline is refreshed); more fails unless CompareOptions::allow_missing.
+inline constexpr double kMissingShare = 0.05;
+
 struct CompareOptions {
   /// Relative tolerance of the instructions gate (0.02 = 2 %), in [0, 1].
   double threshold_instructions = 0.02;
@@ -58,6 +70,8 @@ struct CompareOptions {
   /// List every wall-time row (else only those with p < alpha) and the
   /// unchanged rows (errored on both sides, NaN on both sides).
   bool all = false;
+  /// Accept missing data (see above) with warnings instead of failing.
+  bool allow_missing = false;
 };
 
 /// Which gate a row belongs to.
@@ -65,6 +79,7 @@ enum class Gate {
   kDeterministic,
   kInstructions,
   kErrored,   ///< ok -> errored (and the status rows around it)
+  kMissing,   ///< baseline data absent or NaN in current
   kWallTime,  ///< reported only
   kOther,     ///< deadline_misses, name collisions, partial errors
 };

@@ -15,6 +15,7 @@ namespace herdbench {
 namespace {
 
 namespace fs = std::filesystem;
+using ::herdbench::testing::Concat;
 using ::herdbench::testing::Repetitions;
 using ::herdbench::testing::ResultsFile;
 
@@ -107,6 +108,34 @@ TEST_F(CompareCli, ARegressionExitsOne) {
   EXPECT_NE(back.output.find("1 improvement"), std::string::npos);
 }
 
+TEST_F(CompareCli, MissingDataFailsUnlessAllowed) {
+  const std::string base =
+      Write("base.json",
+            ResultsFile(Concat({Repetitions("closed_loop/a", 3, kCounters),
+                                Repetitions("closed_loop/b", 3, kCounters)})));
+  const std::string nulls = Write(
+      "nulls.json",
+      ResultsFile(Concat(
+          {Repetitions("closed_loop/a", 3,
+                       "\"k_mean\": 3, \"success\": null, \"k_max_seen\": 7"),
+           Repetitions("closed_loop/b", 3, kCounters)})));
+  const std::string half = Write(
+      "half.json", ResultsFile(Repetitions("closed_loop/a", 3, kCounters)));
+  for (const std::string& cur : {nulls, half}) {
+    const CliRun r = Herdbench("compare " + base + " " + cur);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("compare: FAIL — 1 regression (missing 1)"),
+              std::string::npos)
+        << r.output;
+    const CliRun allowed =
+        Herdbench("compare " + base + " " + cur + " --allow-missing");
+    EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+    EXPECT_NE(allowed.output.find("accepted: --allow-missing"),
+              std::string::npos)
+        << allowed.output;
+  }
+}
+
 TEST_F(CompareCli, ThresholdFlagMovesTheInstructionsGate) {
   const std::string base =
       Write("base.json", ResultsFile(Repetitions("instructions/lm", 1,
@@ -184,7 +213,11 @@ TEST_F(CompareCli, BareNaNInputsWork) {
   const std::string cur =
       Write("cur.json",
             ResultsFile(Repetitions("closed_loop/s", 3, "\"k_mean\": NaN")));
-  const CliRun r = Herdbench("compare " + base + " " + cur);
+  // NaN where the baseline has a number is missing data: it fails the gate
+  // unless --allow-missing, and is then "n/a".
+  EXPECT_EQ(Herdbench("compare " + base + " " + cur).exit_code, 1);
+  const CliRun r =
+      Herdbench("compare " + base + " " + cur + " --allow-missing");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("| closed_loop/s | k_mean | 3 | NaN | n/a | n/a"),
             std::string::npos)

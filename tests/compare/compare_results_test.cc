@@ -261,13 +261,20 @@ TEST(Compare, ARegressedCurrentRepetitionIsARegression) {
   EXPECT_TRUE(regression);
 }
 
-TEST(Compare, CounterMissingInCurrentWarnsNewCounterIsIgnored) {
-  const ComparisonResult missing =
-      Compare(OneBenchmark("\"k_mean\": 3, \"success\": 1", "\"k_mean\": 3"));
-  EXPECT_FALSE(missing.failed());
-  const ComparisonRow row = OnlyRow(missing, "success");
+TEST(Compare, CounterMissingInCurrentFailsUnlessAllowedNewCounterIsIgnored) {
+  const Files f =
+      OneBenchmark("\"k_mean\": 3, \"success\": 1", "\"k_mean\": 3");
+  const ComparisonResult missing = Compare(f);
+  EXPECT_TRUE(missing.failed());
+  EXPECT_EQ(OnlyRow(missing, "success").verdict, Verdict::kRegression);
+  EXPECT_EQ(OnlyRow(missing, "success").gate, Gate::kMissing);
+  CompareOptions allow;
+  allow.allow_missing = true;
+  const ComparisonResult allowed = Compare(f, allow);
+  EXPECT_FALSE(allowed.failed());
+  const ComparisonRow row = OnlyRow(allowed, "success");
   EXPECT_EQ(row.verdict, Verdict::kWarning);
-  EXPECT_EQ(row.note, "counter missing in current");
+  EXPECT_EQ(row.note, "counter missing in current (accepted: --allow-missing)");
   const ComparisonResult added =
       Compare(OneBenchmark("\"k_mean\": 3", "\"k_mean\": 3, \"success\": 1"));
   EXPECT_TRUE(RowsFor(added, "success").empty());
@@ -348,7 +355,7 @@ TEST(Compare, ErroredToOkIsNewDataAndErroredTwiceIsUnchanged) {
   EXPECT_EQ(OnlyRow(both, "status").verdict, Verdict::kUnchanged);
 }
 
-TEST(Compare, NewAndRemovedBenchmarksAreListedNotFailed) {
+TEST(Compare, NewAndRemovedBenchmarksAreListed) {
   const Files f = {
       ResultsFile(Concat(
           {Repetitions(kClosed, 3, ClosedLoopCounters()),
@@ -356,7 +363,12 @@ TEST(Compare, NewAndRemovedBenchmarksAreListedNotFailed) {
       ResultsFile(
           Concat({Repetitions("replay/s/fresh", 3, "\"solver_iterations\": 9"),
                   Repetitions(kClosed, 3, ClosedLoopCounters())}))};
-  const ComparisonResult r = Compare(f);
+  // One of two baseline benchmarks removed is more than the 5 % share:
+  // accepted only with allow_missing.
+  EXPECT_TRUE(Compare(f).failed());
+  CompareOptions allow;
+  allow.allow_missing = true;
+  const ComparisonResult r = Compare(f, allow);
   EXPECT_FALSE(r.failed());
   EXPECT_EQ(r.added, std::vector<std::string>{"replay/s/fresh"});
   EXPECT_EQ(r.removed, std::vector<std::string>{"replay/s/gone"});
@@ -366,17 +378,22 @@ TEST(Compare, NewAndRemovedBenchmarksAreListedNotFailed) {
                     "`replay/s/fresh`"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("Removed benchmarks (baseline only, not gated):\n\n- "
+  EXPECT_NE(md.find("Removed benchmarks (baseline only):\n\n- "
                     "`replay/s/gone`"),
             std::string::npos);
   EXPECT_NE(md.find("1 new, 1 removed, 1 matched"), std::string::npos);
 }
 
-TEST(Compare, BareNaNIsNotARegression) {
+TEST(Compare, BareNaNIsMissingDataNoVerdictWhenAllowed) {
   // As 1.7.1 writes a NaN counter: a bare token.
-  const ComparisonResult r = Compare(OneBenchmark(
+  const Files f = OneBenchmark(
       "\"k_mean\": 3, \"success\": 1, \"final_error_max\": 0.01",
-      "\"k_mean\": NaN, \"success\": NaN, \"final_error_max\": Infinity"));
+      "\"k_mean\": NaN, \"success\": NaN, \"final_error_max\": Infinity");
+  const ComparisonResult strict = Compare(f);
+  EXPECT_EQ(strict.Regressions(Gate::kMissing), 2);  // k_mean, success
+  CompareOptions allow;
+  allow.allow_missing = true;
+  const ComparisonResult r = Compare(f, allow);
   EXPECT_TRUE(r.failed());  // Infinity is a number: final error got worse
   EXPECT_EQ(OnlyRow(r, "k_mean").verdict, Verdict::kNotAvailable);
   EXPECT_EQ(OnlyRow(r, "success").verdict, Verdict::kNotAvailable);

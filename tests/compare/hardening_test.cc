@@ -81,5 +81,86 @@ TEST(CompareHardening, FiftyThousandBenchmarksCompareInNearLinearTime) {
   EXPECT_EQ(r.exit_code, 0);
 }
 
+// ---- Missing data fails the gate (issue "Hardening, second round", 12) ----
+
+std::vector<std::string> Suite(int n, const std::string& counters) {
+  std::vector<std::string> entries;
+  for (int i = 0; i < n; ++i) {
+    entries.push_back(Repetition("f/" + std::to_string(i), 0, 1, counters));
+  }
+  return entries;
+}
+
+constexpr char kGated[] =
+    "\"success\": 1, \"final_error_max\": 0.5, \"k_mean\": 3";
+
+compare::ComparisonResult CompareTexts(const std::string& base,
+                                       const std::string& cur,
+                                       bool allow_missing = false) {
+  compare::CompareOptions options;
+  options.allow_missing = allow_missing;
+  return compare::CompareBenchmarkResults(Parse(base, "base.json"),
+                                          Parse(cur, "current.json"), options);
+}
+
+TEST(CompareHardening, AlmostEveryBenchmarkMissingFailsTheGate) {
+  const std::vector<std::string> all = Suite(374, kGated);
+  const std::string base = ResultsFile(all);
+  const std::string one = ResultsFile({all.front()});
+  const auto result = CompareTexts(base, one);
+  EXPECT_EQ(result.removed.size(), 373u);
+  EXPECT_TRUE(result.failed()) << compare::VerdictLine(result);
+  EXPECT_EQ(result.Regressions(compare::Gate::kMissing), 1);
+  const std::string markdown = compare::RenderComparisonMarkdown(result, {});
+  EXPECT_NE(markdown.find("373 of the baseline's 374 benchmarks are missing"),
+            std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("--allow-missing"), std::string::npos);
+  // Accepted on request, with a warning.
+  const auto allowed = CompareTexts(base, one, true);
+  EXPECT_FALSE(allowed.failed());
+  EXPECT_GE(allowed.Count(compare::Verdict::kWarning), 1);
+}
+
+TEST(CompareHardening, AFewMissingBenchmarksWithinTheShareStillPass) {
+  const std::vector<std::string> all = Suite(100, kGated);
+  std::vector<std::string> most(all.begin(), all.end() - 5);  // 5 % missing
+  const auto result = CompareTexts(ResultsFile(all), ResultsFile(most));
+  EXPECT_EQ(result.removed.size(), 5u);
+  EXPECT_FALSE(result.failed()) << compare::VerdictLine(result);
+  most.pop_back();  // 6 %
+  EXPECT_TRUE(CompareTexts(ResultsFile(all), ResultsFile(most)).failed());
+}
+
+TEST(CompareHardening, NullsWhereTheBaselineHasNumbersFailTheGate) {
+  const std::string base = ResultsFile(Suite(10, kGated));
+  const std::string nulls = ResultsFile(
+      Suite(10, "\"success\": null, \"final_error_max\": null, \"k_mean\": 3"));
+  const auto result = CompareTexts(base, nulls);
+  EXPECT_TRUE(result.failed()) << compare::VerdictLine(result);
+  EXPECT_EQ(result.Regressions(compare::Gate::kMissing), 20);
+  const auto allowed = CompareTexts(base, nulls, true);
+  EXPECT_FALSE(allowed.failed()) << compare::VerdictLine(allowed);
+  // NaN written as a bare token is the same missing value.
+  const std::string nans = ResultsFile(
+      Suite(10, "\"success\": NaN, \"final_error_max\": 0.5, \"k_mean\": 3"));
+  EXPECT_TRUE(CompareTexts(base, nans).failed());
+  // A gated counter dropped from the entries is missing too.
+  const std::string dropped =
+      ResultsFile(Suite(10, "\"final_error_max\": 0.5, \"k_mean\": 3"));
+  EXPECT_TRUE(CompareTexts(base, dropped).failed());
+  EXPECT_FALSE(CompareTexts(base, dropped, true).failed());
+}
+
+TEST(CompareHardening, NaNInTheBaselineIsNoVerdictNotAFailure) {
+  const std::string base =
+      ResultsFile(Suite(3, "\"success\": null, \"k_mean\": 3"));
+  const std::string cur =
+      ResultsFile(Suite(3, "\"success\": 1, \"k_mean\": 3"));
+  const auto result = CompareTexts(base, cur);
+  EXPECT_FALSE(result.failed()) << compare::VerdictLine(result);
+  EXPECT_EQ(result.Count(compare::Verdict::kNotAvailable), 3);
+}
+
 }  // namespace
 }  // namespace herdbench
