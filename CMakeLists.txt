@@ -151,9 +151,10 @@ if(HERDBENCH_BUILD_TESTS)
 endif()
 
 if(HERDBENCH_FUZZ)
-  foreach(_target scenario results compare)
+  foreach(_target scenario results compare merge)
     add_executable(${_target}_fuzzer tests/fuzz/${_target}_fuzzer.cc tests/fuzz/fuzz_entries.cc)
-    target_link_libraries(${_target}_fuzzer PRIVATE herdbench_analysis herdbench_sim herdbench_flags)
+    target_link_libraries(${_target}_fuzzer PRIVATE herdbench_analysis herdbench_shard
+                          herdbench_sim herdbench_flags)
     target_link_options(${_target}_fuzzer PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -115,7 +115,7 @@ if(TARGET herdbench_testset_cli_tests)
   endif()
 endif()
 # The fuzzed entry points' regression corpus, replayed (tests/fuzz/).
-herdbench_add_test_folder(fuzz herdbench_analysis)
+herdbench_add_test_folder(fuzz herdbench_analysis herdbench_shard)
 if(TARGET herdbench_fuzz_tests)
   target_sources(herdbench_fuzz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_entries.cc)
 endif()

@@ -12,7 +12,7 @@ tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 seconds="${FUZZ_SECONDS:-60}"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target scenario_fuzzer results_fuzzer compare_fuzzer -- -j"$(nproc)"
+cmake --build --preset fuzz --target scenario_fuzzer results_fuzzer compare_fuzzer merge_fuzzer -- -j"$(nproc)"
 
 bin=build/fuzz
 work="$bin/work"
@@ -21,7 +21,7 @@ rm -rf "$work"
 mkdir -p "$work" "$findings"
 # Seeds: shipped inputs (copied, so the fuzzer's additions stay out of the
 # source tree) and every past finding.
-mkdir -p "$work/scenario" "$work/results" "$work/compare"
+mkdir -p "$work/scenario" "$work/results" "$work/compare" "$work/merge"
 find scenarios -name '*.yaml' -exec cp {} "$work/scenario/" \;
 for f in results/baseline/baseline.json tests/compare/data/*.json; do
   cp "$f" "$work/results/"
@@ -29,7 +29,10 @@ for f in results/baseline/baseline.json tests/compare/data/*.json; do
 done
 
 status=0
-for target in scenario results compare; do
+# merge: the committed inputs (Monte Carlo and suite shards) are its seeds.
+cp tests/compare/data/*.json "$work/merge/"
+
+for target in scenario results compare merge; do
   mkdir -p "$findings/$target"
   start=$(date +%s)
   export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"

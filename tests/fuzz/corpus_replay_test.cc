@@ -39,9 +39,18 @@ void Replay(const std::string& target, Entry entry) {
   EXPECT_GT(replayed, 0) << "no inputs in " << folder;
 }
 
-TEST(FuzzRegressions, Scenario) { Replay("scenario", fuzz::FuzzScenario); }
-TEST(FuzzRegressions, Results) { Replay("results", fuzz::FuzzResults); }
-TEST(FuzzRegressions, Compare) { Replay("compare", fuzz::FuzzCompare); }
+TEST(FuzzRegressions, Scenario) {
+  Replay("scenario", fuzz::FuzzScenario);
+}
+TEST(FuzzRegressions, Results) {
+  Replay("results", fuzz::FuzzResults);
+}
+TEST(FuzzRegressions, Compare) {
+  Replay("compare", fuzz::FuzzCompare);
+}
+TEST(FuzzRegressions, Merge) {
+  Replay("merge", fuzz::FuzzMerge);
+}
 
 }  // namespace
 }  // namespace herdbench

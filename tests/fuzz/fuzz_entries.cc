@@ -1,11 +1,18 @@
 #include "tests/fuzz/fuzz_entries.h"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bench/compare/compare_markdown.h"
 #include "bench/compare/compare_results.h"
 #include "bench/results/benchmark_results.h"
+#include "bench/shard/shard_merge.h"
+#include "sim/atomic_file.h"
+#include "sim/monte_carlo_file.h"
 #include "sim/scenario_file.h"
 
 namespace herdbench::fuzz {
@@ -61,6 +68,47 @@ int FuzzCompare(const std::uint8_t* data, std::size_t size) {
     compare::RenderComparisonMarkdown(result, options);
   } catch (const results::ResultsError&) {
   }
+  return 0;
+}
+
+int FuzzMerge(const std::uint8_t* data, std::size_t size) {
+  namespace fs = std::filesystem;
+  // One folder per process, emptied for every input.
+  static const std::string folder = [] {
+    std::string pattern =
+        (fs::temp_directory_path() / "herdbench-fuzz-merge.XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("mkdtemp failed");
+    return pattern;
+  }();
+  std::vector<std::string> parts = SplitAtNul(data, size);
+  if (parts.size() > 4) parts.resize(4);
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    files.push_back(folder + "/shard-" + std::to_string(i + 1) + ".json");
+    std::ofstream(files.back(), std::ios::binary) << parts[i];
+  }
+  const std::string out = folder + "/merged.json";
+  try {
+    bool monte_carlo = false;
+    for (const std::string& f : files) {
+      monte_carlo |=
+          bench::DetectResultsKind(f) == bench::ResultsKind::kMonteCarlo;
+    }
+    if (monte_carlo) {
+      for (const std::string& f : files) ReadMonteCarloFile(f);
+      MergeMonteCarloFiles(files, out);
+    } else {
+      bench::MergeSuiteShards(files, out);
+    }
+  } catch (const results::ResultsError&) {
+  } catch (const bench::MergeError&) {
+  } catch (const MonteCarloMergeError&) {
+  } catch (const OutputError&) {
+  }
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    fs::remove_all(entry.path(), ec);
   return 0;
 }
 
