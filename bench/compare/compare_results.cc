@@ -431,30 +431,34 @@ ComparisonResult CompareBenchmarkResults(const BenchmarkResults& baseline,
   out.current_setup = Setup(current);
   const RepetitionIndex base_index = IndexRepetitions(baseline);
   const RepetitionIndex cur_index = IndexRepetitions(current);
-  const std::vector<std::string> base_names = RepeatedBenchmarks(baseline);
-  const std::vector<std::string> cur_names = RepeatedBenchmarks(current);
-  const std::set<std::string> base_set(base_names.begin(), base_names.end());
-  const std::set<std::string> cur_set(cur_names.begin(), cur_names.end());
-  std::vector<std::string> matched;
-  for (const std::string& name : base_names) {
-    (cur_set.count(name) ? matched : out.removed).push_back(name);
+  const std::vector<std::string_view> base_names = RepeatedBenchmarks(baseline);
+  const std::vector<std::string_view> cur_names = RepeatedBenchmarks(current);
+  std::vector<std::string_view> matched;
+  for (const std::string_view name : base_names) {
+    if (cur_index.count(name)) {
+      matched.push_back(name);
+    } else {
+      out.removed.emplace_back(name);
+    }
   }
-  for (const std::string& name : cur_names) {
-    if (base_set.count(name) == 0) out.added.push_back(name);
+  for (const std::string_view name : cur_names) {
+    if (base_index.count(name) == 0) out.added.emplace_back(name);
   }
   if (matched.empty()) {
     throw results::ResultsError(
         current.source, "benchmarks",
         "no benchmark in common with " + baseline.source +
-            "; expected the same benchmark names (e.g. '" + base_names.front() +
-            "' in the baseline, '" + cur_names.front() + "' here)");
+            "; expected the same benchmark names (e.g. '" +
+            std::string(base_names.front()) + "' in the baseline, '" +
+            std::string(cur_names.front()) + "' here)");
   }
   out.matched = static_cast<int>(matched.size());
   MissingBenchmarks(out.removed.size(), base_names.size(), options, out);
   ContextWarning(baseline, current, "suite_mode", out);
   ContextWarning(baseline, current, "iteration_cap", out);
   ContextWarning(baseline, current, "replay_stride", out);
-  for (const std::string& name : matched) {
+  for (const std::string_view view : matched) {
+    const std::string name(view);
     const Side base = MakeSide(base_index, name),
                cur = MakeSide(cur_index, name);
     BenchmarkComparison(name, base, cur, options, out).Run();

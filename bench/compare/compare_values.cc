@@ -115,7 +115,7 @@ RepetitionIndex IndexRepetitions(const BenchmarkResults& r) {
   return index;
 }
 
-Side MakeSide(const RepetitionIndex& index, const std::string& name) {
+Side MakeSide(const RepetitionIndex& index, std::string_view name) {
   Side s;
   const auto it = index.find(name);
   if (it != index.end()) s.all = it->second;
@@ -126,14 +126,14 @@ Side MakeSide(const RepetitionIndex& index, const std::string& name) {
 }
 
 /// Base names that have at least one per-repetition entry, in file order.
-std::vector<std::string> RepeatedBenchmarks(const BenchmarkResults& r) {
+std::vector<std::string_view> RepeatedBenchmarks(const BenchmarkResults& r) {
   if (r.entries.empty()) {
     throw results::ResultsError(
         r.source, "benchmarks",
         "empty; expected the benchmark entries of a Google Benchmark run");
   }
-  std::vector<std::string> names;
-  std::set<std::string> seen;
+  std::vector<std::string_view> names;
+  std::set<std::string_view> seen;
   for (const BenchmarkEntry& e : r.entries) {
     if (!e.is_aggregate() && seen.insert(e.base_name).second)
       names.push_back(e.base_name);

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
@@ -60,17 +61,20 @@ struct Side {
 };
 
 /// The per-repetition entries of a file by base name, in file order: one
-/// pass, so matching stays O(n log n) in the number of entries.
+/// pass, so matching stays O(n log n) in the number of entries. The keys
+/// view the entries' base names (no copies): the results must outlive it.
 using RepetitionIndex =
-    std::map<std::string, std::vector<const results::BenchmarkEntry*>>;
+    std::map<std::string_view, std::vector<const results::BenchmarkEntry*>>;
 
 RepetitionIndex IndexRepetitions(const results::BenchmarkResults& r);
 
 /// The side of benchmark `name` (empty when the file does not have it).
-Side MakeSide(const RepetitionIndex& index, const std::string& name);
+Side MakeSide(const RepetitionIndex& index, std::string_view name);
 
-/// Base names that have at least one per-repetition entry, in file order.
-/// Throws ResultsError when the file has no entries or only aggregates.
-std::vector<std::string> RepeatedBenchmarks(const results::BenchmarkResults& r);
+/// Base names that have at least one per-repetition entry, in file order
+/// (views of the entries' names). Throws ResultsError when the file has no
+/// entries or only aggregates.
+std::vector<std::string_view> RepeatedBenchmarks(
+    const results::BenchmarkResults& r);
 
 }  // namespace herdbench::compare

@@ -153,6 +153,7 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
         source, "benchmarks",
         "empty; expected the benchmark entries of a Google Benchmark run");
   }
+  results.entries.shrink_to_fit();  // the vector's growth slack
   return results;
 }
 

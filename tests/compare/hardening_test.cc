@@ -3,6 +3,7 @@
 // characters in names, 50 000 entries.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -160,6 +161,35 @@ TEST(CompareHardening, NaNInTheBaselineIsNoVerdictNotAFailure) {
   const auto result = CompareTexts(base, cur);
   EXPECT_FALSE(result.failed()) << compare::VerdictLine(result);
   EXPECT_EQ(result.Count(compare::Verdict::kNotAvailable), 3);
+}
+
+TEST(CompareHardening, MemoryGrowsByAboutOneKilobytePerEntryRead) {
+  // 100 000 entries a file: the reader used to hold a document of the
+  // whole file and a rewritten copy of its text (about 1.75 KB per entry
+  // read in all, 350 MB here); it now keeps the typed entries only.
+  const std::string dir = testing::MakeTempDir("compare-memory");
+  const std::string file = dir + "/results.json";
+  {
+    std::ofstream out(file);
+    out << "{\"context\": {\"suite_mode\": \"quick\"}, \"benchmarks\": [\n";
+    for (int i = 0; i < 100000; ++i) {
+      out << (i ? ",\n" : "") << Repetition("f/" + std::to_string(i), 0, 1,
+                                             "\"k_mean\": 3, \"success\": 1");
+    }
+    out << "\n]}\n";
+  }
+  const auto r = testing::RunCommandBounded(testing::CliPath(), {"compare", file, file}, 600, 4096);
+  EXPECT_TRUE(r.finished) << "timed out " << r.timed_out << ", too big " << r.too_big;
+  EXPECT_EQ(r.exit_code, 0) << r.output.substr(0, 2000);
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr long kPerEntryBytes = 4096;  // ASan's redzones and quarantine
+#else
+  constexpr long kPerEntryBytes = 1280;
+#endif
+  const long entries_read = 2 * 100000;
+  EXPECT_LT(r.peak_rss_kb, (entries_read * kPerEntryBytes) / 1024 + 32 * 1024)
+      << "peak RSS " << r.peak_rss_kb << " KB for " << entries_read << " entries";
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }
 
 }  // namespace
