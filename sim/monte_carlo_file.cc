@@ -130,6 +130,10 @@ Json ParseFile(const std::string& path) {
   std::string text;
   try {
     text = ReadJsonInputFile(path, "a herdbench Monte Carlo file");
+  } catch (const JsonInputError& e) {
+    Fail(path, "cannot read the file: " + e.problem());
+  }
+  try {
     CheckJsonText(text, path);
   } catch (const JsonInputError& e) {
     Fail(path, e.problem());
