@@ -75,7 +75,8 @@ struct BenchmarkResults {
   /// Distinct base names in order of first appearance.
   std::vector<std::string> BaseNames() const;
   /// The per-repetition ("iteration") entries of a benchmark, in order;
-  /// errored repetitions included.
+  /// errored repetitions included. A scan of every entry: code that asks
+  /// for every benchmark groups the entries in one pass instead.
   std::vector<const BenchmarkEntry*> Repetitions(
       const std::string& base_name) const;
   /// The aggregate entry of that name ("mean", "median", ...) or nullptr.
@@ -84,12 +85,15 @@ struct BenchmarkResults {
 };
 
 /// Reads and validates a file. Throws ResultsError when the file cannot be
-/// read, is not JSON (NaN/Infinity tokens allowed), has no "benchmarks"
+/// read, is not a regular file, is larger than 512 MiB or nested deeper
+/// than 64 levels (sim/json_input.h), is not JSON (NaN/Infinity tokens
+/// allowed), has no "benchmarks"
 /// array, or an entry lacks a string "name", has a wrongly typed known
 /// field, an unknown time_unit or run_type, a counter that is not a number
 /// (or null), or a repeated key (see above). "context" is optional.
 BenchmarkResults LoadBenchmarkResults(const std::string& path);
-/// Same, from text; `source` names it in messages.
+/// Same, from text; `source` names it in messages. Memory: the typed
+/// entries and one entry's document at a time (no document of the file).
 BenchmarkResults ParseBenchmarkResults(const std::string& text,
                                        const std::string& source);
 
