@@ -31,9 +31,10 @@ std::string Shard(const std::string& overrides, const std::string& index,
             ", \"seed\": " + std::to_string(MonteCarloRunSeed(kSeed, run)) +
             ", \"success\": true, \"final_error_max\": 0.1, "
             "\"settling_time_s\": 2.5, \"k_mean\": 3, \"eta_mean\": 0.01, "
-            "\"tau_mean_s\": 0.001, \"failures\": 0, \"cpu_limited\": false}";
+            "\"tau_mean_s\": 0.001, \"failures\": 0, \"cpu_limited\": false, "
+            "\"failure_class\": \"success\", \"settled_and_stayed\": true}";
   }
-  return "{\"format\": \"herdbench-montecarlo\", \"format_version\": 1, "
+  return "{\"format\": \"herdbench-montecarlo\", \"format_version\": 2, "
          "\"scenario\": \"paper/table1-inverse\", \"settings\": {\"T\": 0.1}, "
          "\"overrides\": " +
          overrides + ", \"seed\": " + std::to_string(kSeed) +
