@@ -113,6 +113,7 @@ PairedRanking RankPaired(
     std::vector<RankedEntry> members = {leader}, next;
     members.front().success_group = group;
     members.front().success_p = 1.0;
+    members.front().group_leader = true;
     for (std::size_t i = 1; i < rest.size(); ++i) {
       RankedEntry e = rest[i];
       e.success_p = adjusted[i - 1];

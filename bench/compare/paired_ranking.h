@@ -48,6 +48,7 @@ struct RankedEntry {
   double ci_low = 0.0, ci_high = 1.0;  ///< Wilson 95 %
   double sgm_time_s = 0.0;             ///< failures at the time limit
   int success_group = 0;               ///< 0 = the best group
+  bool group_leader = false;  ///< the entry its success group formed around
   /// McNemar p-value (Holm-adjusted) against the leader of its success
   /// group's step, 1 for the leader itself.
   double success_p = 1.0;

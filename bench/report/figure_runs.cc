@@ -39,7 +39,8 @@ namespace {
 /// Keeps every `every`-th row (and the last) of trajectory.csv in memory.
 class ReducedCsv : public ClosedLoopObserver {
  public:
-  ReducedCsv(std::string header, int every) : out_(std::move(header)), every_(every) {}
+  ReducedCsv(std::string header, int every)
+      : out_(std::move(header)), every_(every) {}
   void OnSample(const ClosedLoopSample& sample) override {
     if (sample.k % every_ == 0 || sample.report == nullptr) {
       AppendTrajectoryCsvRow(out_, sample, 9);
@@ -55,8 +56,8 @@ class ReducedCsv : public ClosedLoopObserver {
 }  // namespace
 
 const std::vector<std::string>& RobotariumFigureExperiments() {
-  static const std::vector<std::string> stems = {"fig5a", "fig5b", "fig5c", "fig5d",
-                                                 "fig6-time-varying"};
+  static const std::vector<std::string> stems = {"fig5a", "fig5b", "fig5c",
+                                                 "fig5d", "fig6-time-varying"};
   return stems;
 }
 
@@ -66,7 +67,8 @@ void WriteRobotariumFigureTrajectories(const std::string& directory) {
   for (const std::string& stem : RobotariumFigureExperiments()) {
     const Scenario s = LoadScenario(ResolveScenarioPath("robotarium/" + stem));
     Experiment e = Experiment::Build(s);
-    ReducedCsv csv(TrajectoryCsvHeader(s.num_evaders(), s.num_herders(), s.robot.unicycle()),
+    ReducedCsv csv(TrajectoryCsvHeader(s.num_evaders(), s.num_herders(),
+                                       s.robot.unicycle()),
                    std::max(1, s.steps() / 1500));
     RunExperimentStreamed(s, e, csv);
     WriteFileAtomically(directory + "/trajectory-robotarium-" + stem + "-" +

@@ -3,9 +3,9 @@
 // The closed-loop runs behind the report's figures (paper Figs. 2-4): the
 // two Table I scenarios and the time-varying one, each with both designs,
 // exactly as their scenario files say (the paper's protocol, k_max = 20).
-// Written as reduced trajectory.csv files (same columns, docs/contracts.md) named
-// trajectory-<scenario>-<design>.csv, so the report can redraw the figures
-// without rerunning anything.
+// Written as reduced trajectory.csv files (same columns, docs/contracts.md)
+// named trajectory-<scenario>-<design>.csv, so the report can redraw the
+// figures without rerunning anything.
 
 #include <string>
 #include <vector>

@@ -18,7 +18,7 @@ namespace herdbench::report {
 
 /// A benchmark's repetitions folded into one row.
 struct BenchmarkSummary {
-  std::string name;  ///< base name, e.g. "replay/table1-inverse/lm"
+  std::string name;      ///< base name, e.g. "replay/table1-inverse/lm"
   bool present = false;  ///< false: not in the file at all
   bool ok = false;       ///< at least one repetition ran without error
   std::string error;     ///< the error message when !ok

@@ -165,7 +165,8 @@ std::string Goals(const ResultsIndex& index) {
              std::isnan(t) ? NotRun(qp) : Us(t) + " µs", verdict(t, 20e-6)});
   }
   out +=
-      "\nWhere a goal is missed, results/notes/performance-log-2026-12.md says why (profiles, as of December 2026).\n\n";
+      "\nWhere a goal is missed, results/notes/performance-log-2026-12.md says "
+      "why (profiles, as of December 2026).\n\n";
   return out;
 }
 

@@ -22,7 +22,7 @@ class FigureError : public std::runtime_error {
 };
 
 struct ReportFiles {
-  std::string results_path;      ///< the JSON
+  std::string results_path;  ///< the JSON
   std::string report_path = "results/REPORT.md";
   std::string figures_dir;       ///< default: <report folder>/figures
   std::string trajectories_dir;  ///< default: TrajectoriesDirFor(results)

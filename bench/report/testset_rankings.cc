@@ -7,13 +7,22 @@
 
 namespace herdbench::report {
 
+const BenchmarkSummary& TestSetSummary(const ResultsIndex& index,
+                                       const std::string& solver,
+                                       const std::string& profile,
+                                       const std::string& level) {
+  const BenchmarkSummary& s =
+      index.Get(bench_names::TestSet(solver, profile, level));
+  if (s.present || level != bench_names::kDefaultLevel) return s;
+  return index.Get("testset/" + solver + "/" + profile);
+}
+
 std::vector<EntryOutcomes> ReadTestSetOutcomes(const ResultsIndex& index,
                                                const std::string& level) {
   std::vector<EntryOutcomes> out;
   for (const std::string& profile : Profiles()) {
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(bench_names::TestSet(solver, profile, level));
+      const BenchmarkSummary& s = TestSetSummary(index, solver, profile, level);
       if (!s.present || !s.ok) continue;
       testset::LabelledResults lr;
       std::string error;

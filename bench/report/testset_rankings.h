@@ -25,6 +25,14 @@ struct EntryOutcomes {
   std::map<int, testset::ProblemResult> results;
 };
 
+/// testset/<solver>/<profile>/<level>; for the mid level of a file written
+/// before the levels existed, testset/<solver>/<profile> (the same
+/// protocol).
+const BenchmarkSummary& TestSetSummary(const ResultsIndex& index,
+                                       const std::string& solver,
+                                       const std::string& profile,
+                                       const std::string& level = "mid");
+
 /// Every testset/<solver>/<profile>/<level> benchmark of the level that ran
 /// and whose label parses, in report order (profiles, then solvers).
 std::vector<EntryOutcomes> ReadTestSetOutcomes(

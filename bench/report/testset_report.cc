@@ -8,6 +8,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_sections.h"
+#include "bench/report/testset_rankings.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
@@ -33,8 +34,7 @@ std::vector<Entry> TestSetEntries(const ResultsIndex& index) {
   std::vector<Entry> out;
   for (const std::string& profile : Profiles()) {
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(bench_names::TestSet(solver, profile));
+      const BenchmarkSummary& s = TestSetSummary(index, solver, profile);
       if (s.present) out.push_back({solver, profile, &s});
     }
   }

@@ -139,7 +139,7 @@ std::string RankingTable(const ClassRanking& cr) {
   for (const compare::RankedEntry& e : cr.ranking.entries) {
     out +=
         Row({std::to_string(e.success_group + 1), Code(e.key), Rate(e),
-             Us(e.sgm_time_s), e.success_p == 1.0 ? "—" : P(e.success_p),
+             Us(e.sgm_time_s), e.group_leader ? "leader" : P(e.success_p),
              e.time_p == 1.0           ? "fastest"
              : e.time_tie_with_fastest ? "tie (p = " + P(e.time_p) + ")"
                                        : "slower (p = " + P(e.time_p) + ")"});
@@ -230,8 +230,7 @@ std::string KnownLimitations(const ResultsIndex& index) {
   int time_limited_entries = 0, time_limited_problems = 0;
   for (const std::string& profile : Profiles()) {
     for (const std::string& solver : index.solvers()) {
-      const BenchmarkSummary& s =
-          index.Get(bench_names::TestSet(solver, profile));
+      const BenchmarkSummary& s = TestSetSummary(index, solver, profile);
       if (!s.ok) continue;
       if (s.Get(bench_names::counter::kNotApplicable) > 0) {
         square_only.insert(solver);

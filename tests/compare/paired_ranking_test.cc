@@ -39,6 +39,8 @@ TEST(RankPaired, TiesInSuccessAreOneGroupAndTheFastestLeads) {
   EXPECT_EQ(r.entries[0].success_group, 0);
   EXPECT_EQ(r.entries[1].success_group, 0);
   EXPECT_DOUBLE_EQ(r.entries[1].success_p, 1.0);
+  EXPECT_TRUE(r.entries[1].group_leader);  // a: most solved
+  EXPECT_FALSE(r.entries[0].group_leader);
   // b is faster on all 89 problems both solved: not a tie on time.
   EXPECT_FALSE(r.entries[1].time_tie_with_fastest);
   EXPECT_LT(r.entries[1].time_p, 1e-6);
