@@ -87,6 +87,7 @@ int Run(const MonteCarloArgs& args) {
   Experiment::Build(scenario);
   PrepareOutputDirectory(args.out);
   const std::string path = args.out + "/montecarlo.json";
+  CheckOutputFile(path);
 
   const MonteCarloRunRange range = ShardRunRange(settings.runs, settings.shard);
   const int jobs = std::min(args.jobs, range.size());

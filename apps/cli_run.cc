@@ -61,7 +61,7 @@ Command AddRunCommand(CLI::App& app) {
       "<date>-<commit>.json and results/REPORT.md with figures");
   cmd->add_flag("--quick", args->quick,
                 "same tables with fewer repetitions and sizes (a few minutes)");
-  cmd->add_option(
+  CLI::Option* results_dir_option = cmd->add_option(
       "--results-dir", args->results_dir,
       "where results/<machine>/ and REPORT.md go (default results)");
   cmd->add_option("--filter", args->filter,
@@ -81,10 +81,19 @@ Command AddRunCommand(CLI::App& app) {
                   "print how the suite splits into this many shards and "
                   "exit without running")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--out", args->out,
-                  "results JSON to write (default results/<machine>/<date>-"
-                  "<commit>[-quick][-shard-K-of-N].json)");
-  return [args]() {
+  CLI::Option* out_option =
+      cmd->add_option("--out", args->out,
+                      "results JSON to write (default results/<machine>/<date>-"
+                      "<commit>[-quick][-shard-K-of-N].json)");
+  return [args, out_option, results_dir_option]() {
+    // An empty path would silently mean the default (--out) or the root
+    // folder (--results-dir).
+    if (out_option->count() > 0 && args->out.empty()) {
+      throw OutputError("--out: expected a file path, got an empty value");
+    }
+    if (results_dir_option->count() > 0 && args->results_dir.empty()) {
+      throw OutputError("--results-dir: expected a folder, got an empty value");
+    }
     bench::ShardSpec spec;
     try {
       if (!args->shard.empty()) spec = bench::ParseShardSpec(args->shard);

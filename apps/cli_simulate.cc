@@ -51,17 +51,18 @@ Command AddSimulateCommand(CLI::App& app) {
                   "paper/table1-inverse")
       ->required();
   args->flags.AddTo(cmd);
-  cmd->add_option("--out", args->out,
-                  "output folder (default: out/<scenario>/<design>-<solver or "
-                  "integrator>)");
-  return [args]() {
+  CLI::Option* out_option = cmd->add_option(
+      "--out", args->out,
+      "output folder (default: out/<scenario>/<design>-<solver or "
+      "integrator>)");
+  return [args, out_option]() {
     const std::vector<ScenarioOverride> overrides = args->flags.Overrides();
     const std::string path = ResolveScenarioPath(args->scenario);
     const Scenario scenario = LoadScenario(path, overrides);
     const bool is_explicit =
         scenario.controller.design == ControllerDesign::kExplicit;
     const std::string out =
-        !args->out.empty()
+        out_option->count() > 0  // an empty --out is refused below
             ? args->out
             : "out/" + Slug(scenario.name) + "/" +
                   Slug(std::string(ToString(scenario.controller.design)) + "-" +
@@ -69,20 +70,12 @@ Command AddSimulateCommand(CLI::App& app) {
                                           scenario.controller.integrator))
                                     : scenario.solver.name));
     // Everything that can be refused is checked before anything is created:
-    // the solver options (Build), then the room the trajectory needs.
+    // the solver options (Build), then the output folder: writable, room
+    // for the trajectory where the run is staged.
     Experiment experiment = Experiment::Build(scenario);
     const double needed = RunOutputWriter::EstimatedCsvBytes(
         scenario.num_evaders(), scenario.num_herders(), scenario.steps());
-    const double available = FreeBytesFor(out);
-    if (available >= 0 && needed > available) {
-      char message[256];
-      std::snprintf(message, sizeof message,
-                    "output folder '%s': the trajectory needs up to %.3g MB, "
-                    "only %.3g MB are "
-                    "free there; shorten the run or raise T",
-                    out.c_str(), needed / 1e6, available / 1e6);
-      throw OutputError(message);
-    }
+    CheckRunOutputFolder(out, needed);
     RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders(),
                            scenario.robot.unicycle());
     RobotRunReport robot;

@@ -11,11 +11,14 @@ add_library(herdbench_sim
   monte_carlo.cc
   monte_carlo_aggregate.cc
   monte_carlo_file.cc
+  output_folder.cc
   run_metrics.cc
   robot_scenario_file.cc
   robot_summary.cc
   robotarium_simulator.cc
   run_outputs.cc
+  run_output_writer.cc
+  run_publish.cc
   scenario.cc
   scenario_choices.cc
   scenario_field.cc
@@ -23,6 +26,7 @@ add_library(herdbench_sim
   scenario_overrides.cc
   scenario_reference_schema.cc
   scenario_schema.cc
+  stale_temporaries.cc
   trajectory.cc
   worker_processes.cc
   yaml_document.cc

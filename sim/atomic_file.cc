@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <system_error>
 
+#include "sim/output_folder.h"
+#include "sim/stale_temporaries.h"
+
 namespace herdbench {
 namespace fs = std::filesystem;
 
@@ -22,16 +25,19 @@ std::string TempName(const fs::path& path) {
 }  // namespace
 
 void PrepareOutputDirectory(const std::string& directory) {
+  // Symbolic links are followed; a link to a missing folder creates it.
+  const fs::path resolved = ResolveOutputFolder(directory);
   std::error_code ec;
-  fs::create_directories(directory, ec);
+  fs::create_directories(resolved, ec);
   if (ec) {
     throw OutputError("output folder '" + directory +
                       "': cannot create it: " + ec.message());
   }
-  if (!fs::is_directory(directory, ec)) {
+  if (!fs::is_directory(resolved, ec)) {
     throw OutputError("output folder '" + directory + "': not a directory");
   }
-  const std::string probe = TempName(fs::path(directory) / "probe");
+  RemoveDeadTemporaries(resolved.string(), {".probe.tmp."});
+  const std::string probe = TempName(resolved / "probe");
   std::FILE* f = std::fopen(probe.c_str(), "w");
   if (f == nullptr) {
     throw OutputError("output folder '" + directory +
@@ -63,7 +69,11 @@ void CheckOutputFile(const std::string& path) {
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  const std::string temp = TempName(fs::path(path));
+  const fs::path file(path);
+  RemoveDeadTemporaries(
+      file.parent_path().empty() ? "." : file.parent_path().string(),
+      {"." + file.filename().string() + ".tmp."});
+  const std::string temp = TempName(file);
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (f == nullptr) {
     throw OutputError("cannot write '" + path + "': " + std::strerror(errno));

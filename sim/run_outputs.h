@@ -6,14 +6,15 @@
 
 #include "sim/closed_loop_simulator.h"
 #include "sim/experiment.h"
+#include "sim/output_folder.h"
 #include "sim/scenario.h"
 
 namespace herdbench {
 
-/// trajectory.csv (docs/contracts.md): a header row, then one row per sample k with
-/// t, p{j}_x, p{j}_y, h{i}_x, h{i}_y, r{j}_x, r{j}_y, iterations, residual,
-/// solve_time_s, status; numbers with 17 significant digits. A last row
-/// holds the final state after the last update, with status "end" (or
+/// trajectory.csv (docs/contracts.md): a header row, then one row per sample k
+/// with t, p{j}_x, p{j}_y, h{i}_x, h{i}_y, r{j}_x, r{j}_y, iterations,
+/// residual, solve_time_s, status; numbers with 17 significant digits. A last
+/// row holds the final state after the last update, with status "end" (or
 /// "non_finite" when the run stopped on a non-finite state), iterations 0,
 /// residual nan and solve_time_s 0.
 std::string FormatTrajectoryCsv(const Trajectory& trajectory);
@@ -31,7 +32,8 @@ std::string FormatTrajectoryCsv(const Trajectory& trajectory,
 /// (sim/robotarium_simulator.h) add, after `status`, p{j}_th and h{i}_th for
 /// every robot, then p{j}_v, p{j}_omega, ..., h{i}_v, h{i}_omega (the applied
 /// command; nan in the final row).
-std::string TrajectoryCsvHeader(int num_evaders, int num_herders, bool unicycle = false);
+std::string TrajectoryCsvHeader(int num_evaders, int num_herders,
+                                bool unicycle = false);
 /// Appends one row of trajectory.csv (with its line break) for a column.
 void AppendTrajectoryCsvRow(std::string& out, const ClosedLoopSample& sample,
                             int significant_digits = 17);
@@ -45,7 +47,8 @@ struct RunIdentity {
 /// solver_library, status_counts, run_status and herdbench_commit; a robot
 /// experiment (`robot` non-null with `used`) adds robot_model,
 /// robotarium_checks, barrier_active_fraction and initialisation.
-std::string FormatSummaryJson(const Scenario& scenario, const RunMetrics& metrics,
+std::string FormatSummaryJson(const Scenario& scenario,
+                              const RunMetrics& metrics,
                               const RunIdentity& identity,
                               const RobotRunReport* robot = nullptr);
 std::string FormatSummaryJson(const Scenario& scenario,
@@ -55,24 +58,25 @@ std::string FormatSummaryJson(const Scenario& scenario,
 void WriteRunOutputs(const std::string& directory, const Scenario& scenario,
                      const ExperimentResult& result);
 
-/// The outputs of one run, written as it goes and replaced as a pair.
+/// The outputs of one run, written as it goes and published as a pair.
 ///
-/// The constructor removes stale temporaries of dead processes, creates the
-/// parent of `directory` and a temporary sibling folder
-/// `.<name>.tmp.<pid>`, and starts trajectory.csv there; OnSample appends a
-/// row per column (so the run keeps no trajectory in memory). Commit writes
-/// summary.json beside it, flushes both to disk and swaps the folder in:
-/// when `directory` is absent or holds only a previous run's two files, the
-/// folders are exchanged in one step (renameat2 RENAME_EXCHANGE; elsewhere a
-/// rename of the old folder aside, then the new one in), so readers see the
-/// old pair or the new pair, never a mix; when it holds other files too, the
-/// two files are renamed into it one after the other. Without Commit (an
-/// exception, a failed run) the destructor removes the temporary folder;
-/// SIGINT, SIGTERM and SIGHUP remove it too. Throws OutputError.
+/// The constructor follows `directory` through symbolic links
+/// (ResolveOutputFolder), removes stale temporaries of dead processes,
+/// creates the parent folder and a staging folder on the file system DIR
+/// lives on: the sibling `.<name>.tmp.<pid>` when DIR is absent or holds
+/// only an earlier pair (and is no mount point), else the run folder
+/// `DIR/.herdbench-run.<pid>-<n>` inside it; trajectory.csv starts there and
+/// OnSample appends a row per column (so the run keeps no trajectory in
+/// memory). Commit writes summary.json beside it, flushes both to disk,
+/// takes the CommitLock of DIR's parent and publishes the pair in one step
+/// (PublishRun, sim/run_publish.h) with SIGINT, SIGTERM and SIGHUP held
+/// back. Without Commit (an exception, a failed run) the destructor removes
+/// the staging folder; SIGINT, SIGTERM and SIGHUP before the publishing
+/// remove it too. Throws OutputError.
 class RunOutputWriter : public ClosedLoopObserver {
  public:
-  RunOutputWriter(const std::string& directory, int num_evaders, int num_herders,
-                  bool unicycle = false);
+  RunOutputWriter(const std::string& directory, int num_evaders,
+                  int num_herders, bool unicycle = false);
   ~RunOutputWriter() override;
   RunOutputWriter(const RunOutputWriter&) = delete;
   RunOutputWriter& operator=(const RunOutputWriter&) = delete;
@@ -86,24 +90,16 @@ class RunOutputWriter : public ClosedLoopObserver {
 
  private:
   void Flush();
-  std::string directory_, temp_;
+  std::string directory_;  // as given, for messages
+  std::string dir_;        // resolved
+  std::string temp_;       // the staging folder; empty once published
   std::FILE* csv_ = nullptr;
   std::string row_;
-  bool committed_ = false;
 };
 
-/// Removes temporaries left by dead herdbench processes for `directory`:
-/// sibling folders `.<name>.tmp.<pid>` / `.<name>.old.<pid>` and files
-/// `.trajectory.csv.tmp.<pid>`, `.summary.json.tmp.<pid>`,
-/// `.probe.tmp.<pid>` inside it. Returns how many were removed.
-int RemoveStaleTemporaries(const std::string& directory);
-
-/// Free bytes on the file system that holds `directory` (or its nearest
-/// existing parent); negative when unknown.
-double FreeBytesFor(const std::string& directory);
-
 /// The one-line summary `herdbench simulate` prints.
-std::string FormatOneLineSummary(const Scenario& scenario, const RunMetrics& metrics,
+std::string FormatOneLineSummary(const Scenario& scenario,
+                                 const RunMetrics& metrics,
                                  const RunIdentity& identity);
 std::string FormatOneLineSummary(const Scenario& scenario,
                                  const ExperimentResult& result);
