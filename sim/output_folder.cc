@@ -106,6 +106,7 @@ bool HoldsOnlyRunFiles(const fs::path& dir) {
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end;
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
+    if (name.rfind(".probe.tmp.", 0) == 0) continue;  // another run's probe
     if (name != kTrajectoryFile && name != kSummaryFile) return false;
     if (!it->is_regular_file(ec) || it->is_symlink(ec)) return false;
   }

@@ -24,7 +24,8 @@ std::filesystem::path ResolveOutputFolder(const std::string& directory);
 /// such a folder cannot be renamed or swapped.
 bool IsMountPoint(const std::filesystem::path& dir);
 
-/// True when `dir` holds nothing but regular trajectory.csv / summary.json.
+/// True when `dir` holds nothing but regular trajectory.csv / summary.json
+/// (and the short-lived probes of CheckRunOutputFolder).
 bool HoldsOnlyRunFiles(const std::filesystem::path& dir);
 
 /// Checks, before the run and without leaving anything behind, that a run's

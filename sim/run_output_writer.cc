@@ -127,9 +127,10 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int m, int n,
                       parent.string() + "': " + ec.message());
   }
   RemoveStaleTemporaries(dir_);
-  // Stage beside DIR when the whole folder can be swapped, else inside it
-  // (a mount point, other files there, or a parent that takes no entries).
-  bool inside = exists && (IsMountPoint(dir) || !HoldsOnlyRunFiles(dir));
+  // Stage beside DIR (on its file system, as DIR is no mount point), or
+  // inside a mount point or a folder whose parent takes no new entries. A
+  // folder that another run may swap away is never staged in.
+  bool inside = exists && IsMountPoint(dir);
   std::string reason;
   if (!inside) {
     temp_ = (parent / ("." + dir.filename().string() + ".tmp." +

@@ -63,8 +63,8 @@ void WriteRunOutputs(const std::string& directory, const Scenario& scenario,
 /// The constructor follows `directory` through symbolic links
 /// (ResolveOutputFolder), removes stale temporaries of dead processes,
 /// creates the parent folder and a staging folder on the file system DIR
-/// lives on: the sibling `.<name>.tmp.<pid>` when DIR is absent or holds
-/// only an earlier pair (and is no mount point), else the run folder
+/// lives on: the sibling `.<name>.tmp.<pid>`, or, when DIR is a mount point
+/// (or its parent takes no new entries), the run folder
 /// `DIR/.herdbench-run.<pid>-<n>` inside it; trajectory.csv starts there and
 /// OnSample appends a row per column (so the run keeps no trajectory in
 /// memory). Commit writes summary.json beside it, flushes both to disk,
