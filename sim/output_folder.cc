@@ -80,9 +80,15 @@ fs::path ResolveOutputFolder(const std::string& directory) {
     rest.swap(parts);
     done = base.root_path();
   }
-  if (!done.has_relative_path())
-    Refuse(directory, "cannot write a run's outputs into the root folder");
   return done;
+}
+
+fs::path ResolveRunOutputFolder(const std::string& directory) {
+  fs::path dir = ResolveOutputFolder(directory);
+  if (!dir.has_relative_path()) {
+    Refuse(directory, "cannot write a run's outputs into the root folder");
+  }
+  return dir;
 }
 
 bool IsMountPoint(const fs::path& dir) {
@@ -114,7 +120,7 @@ bool HoldsOnlyRunFiles(const fs::path& dir) {
 }
 
 void CheckRunOutputFolder(const std::string& directory, double needed_bytes) {
-  const fs::path dir = ResolveOutputFolder(directory);
+  const fs::path dir = ResolveRunOutputFolder(directory);
   std::error_code ec;
   const fs::path existing = NearestExisting(dir);
   if (!fs::is_directory(existing, ec)) {
@@ -153,7 +159,7 @@ void CheckRunOutputFolder(const std::string& directory, double needed_bytes) {
 int RemoveStaleTemporaries(const std::string& directory) {
   fs::path dir;
   try {
-    dir = ResolveOutputFolder(directory);
+    dir = ResolveRunOutputFolder(directory);
   } catch (const OutputError&) {
     return 0;
   }

@@ -17,8 +17,11 @@ inline constexpr char kRunLink[] = ".herdbench-run";
 
 /// `directory` as an absolute path with every symbolic link followed (a
 /// link to a missing folder gives that folder, so a run creates it there).
-/// Throws OutputError for an empty path, a loop of links or the root folder.
+/// Throws OutputError for an empty path or a loop of links.
 std::filesystem::path ResolveOutputFolder(const std::string& directory);
+/// The same for a run's folder, which cannot be the root folder (the pair
+/// is swapped with a sibling folder).
+std::filesystem::path ResolveRunOutputFolder(const std::string& directory);
 
 /// True when `dir` is the root of a mount (a volume, a bind mount, a tmpfs):
 /// such a folder cannot be renamed or swapped.

@@ -112,7 +112,7 @@ double RunOutputWriter::EstimatedCsvBytes(int m, int n, int steps) {
 RunOutputWriter::RunOutputWriter(const std::string& directory, int m, int n,
                                  bool unicycle)
     : directory_(directory) {
-  const fs::path dir = ResolveOutputFolder(directory);
+  const fs::path dir = ResolveRunOutputFolder(directory);
   dir_ = dir.string();
   std::error_code ec;
   const bool exists = fs::exists(dir, ec);

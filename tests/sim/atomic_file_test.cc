@@ -108,7 +108,8 @@ TEST(ResolveOutputFolder, FollowsLinksAmongTheParentsAndRefusesALoop) {
   fs::create_directory_symlink("loop-b", dir + "/loop-a");
   fs::create_directory_symlink("loop-a", dir + "/loop-b");
   EXPECT_THROW(ResolveOutputFolder(dir + "/loop-a"), OutputError);
-  EXPECT_THROW(ResolveOutputFolder("/"), OutputError);
+  EXPECT_EQ(ResolveOutputFolder("/"), fs::path("/"));  // fine for one file
+  EXPECT_THROW(ResolveRunOutputFolder("/"), OutputError);
   fs::remove_all(dir);
 }
 
