@@ -12,12 +12,15 @@ add_library(herdbench_sim
   monte_carlo.cc
   monte_carlo_aggregate.cc
   monte_carlo_file.cc
+  output_folder.cc
   run_metrics.cc
   robot_scenario_file.cc
   robot_summary.cc
   robotarium_simulator.cc
   run_outputs.cc
+  run_output_writer.cc
   run_progress.cc
+  run_publish.cc
   scenario.cc
   scenario_choices.cc
   scenario_cost.cc
@@ -26,6 +29,7 @@ add_library(herdbench_sim
   scenario_overrides.cc
   scenario_reference_schema.cc
   scenario_schema.cc
+  stale_temporaries.cc
   trajectory.cc
   worker_processes.cc
   yaml_document.cc
