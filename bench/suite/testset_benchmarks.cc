@@ -24,7 +24,7 @@
 // the label (test_set_results.h).
 //
 // Quick runs give every backend the fixed half of the set with instance 0 of
-// every label combination (162 problems).
+// every label combination (162 problems), at the mid level only.
 
 #include <benchmark/benchmark.h>
 
@@ -156,6 +156,10 @@ int RegisterTestSetBenchmarks(const SuiteConfig& config) {
                      " generator=" + testset::kGeneratorVersion);
   int count = 0;
   for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+    // --quick (and so the CI gate) runs the mid level only.
+    if (config.quick && std::string(level.name) != bench_names::kDefaultLevel) {
+      continue;
+    }
     for (const std::string& solver : config.solvers) {
       for (const char* profile : bench_names::kProfiles) {
         TestSetCase c;

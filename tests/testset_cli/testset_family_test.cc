@@ -18,8 +18,14 @@ using ::herdbench::testing::RunCommand;
 
 TEST(TestSetFamily, EveryEntryAtEveryAccuracyLevel) {
   const CommandResult r = RunCommand(::herdbench::testing::BenchBinaryPath(),
-                                     {"--benchmark_list_tests", "--quick"});
+                                     {"--benchmark_list_tests"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // --quick: the mid level only.
+  const CommandResult q = RunCommand(::herdbench::testing::BenchBinaryPath(),
+                                     {"--benchmark_list_tests", "--quick"});
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  EXPECT_NE(q.out.find("testset/lm/warm-start/mid/"), std::string::npos);
+  EXPECT_EQ(q.out.find("testset/lm/warm-start/low/"), std::string::npos);
   for (const char* level : {"low", "mid", "high"}) {
     for (const char* profile : {"warm-start", "library-defaults"}) {
       const std::string name =
