@@ -104,9 +104,10 @@ struct SuiteConfig {
   /// cost far more than the family's budget is left out (reported as not
   /// run, with the reason) instead of run at a smaller N. solver "ipopt":
   /// one perturbed Table I run costs tens to hundreds of CPU seconds
-  /// (measured with the family's cpu_time_per_run); NLopt's SLSQP under its
-  /// library defaults has runs that loop inside one library call until the
-  /// CPU limit stops them.
+  /// (measured with the family's cpu_time_per_run); NLopt's SLSQP, with no
+  /// bounds on u under either profile, has runs that loop inside one
+  /// library call until the CPU limit stops them (seen on the perturbed
+  /// Exponential herd under warm-start once its box was removed).
   struct MonteCarloNotRun {
     const char* solver;
     const char* profile;  ///< "" = both profiles
@@ -116,9 +117,10 @@ struct SuiteConfig {
       {"ipopt", "",
        "one perturbed run costs tens to hundreds of CPU seconds: N runs "
        "exceed the family's time budget"},
-      {"nlopt-slsqp", "library-defaults",
+      {"nlopt-slsqp", "",
        "some runs loop inside one NLopt call until the CPU limit per run "
-       "stops them: N runs exceed the family's time budget"},
+       "stops them (under both profiles since neither bounds the unknowns): "
+       "N runs exceed the family's time budget"},
   };
   /// The reason a row is not run, or "" when it runs.
   std::string MonteCarloNotRunReason(const std::string& solver,

@@ -63,7 +63,7 @@ TEST(MonteCarloSuite, EveryRowHasTheSameRunsOrIsNotRun) {
   EXPECT_NE(full.MonteCarloNotRunReason("ipopt", "warm-start"), "");
   EXPECT_NE(full.MonteCarloNotRunReason("ipopt", "library-defaults"), "");
   EXPECT_NE(full.MonteCarloNotRunReason("nlopt-slsqp", "library-defaults"), "");
-  EXPECT_EQ(full.MonteCarloNotRunReason("nlopt-slsqp", "warm-start"), "");
+  EXPECT_NE(full.MonteCarloNotRunReason("nlopt-slsqp", "warm-start"), "");
   // The sweep: euler and the sweep's solvers at every other radius.
   const CommandResult r = RunBench({"--benchmark_list_tests", "--quick"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
