@@ -319,8 +319,10 @@ std::string SettingsTable(const ResultsIndex& index) {
       "own tests (docs/solvers.md).\n\n";
   out += Header({"backend", "option", "library-defaults", "warm-start"});
   for (const auto& [backend, options] : table) {
-    for (const auto& [option, by_profile] : options) {
-      const auto get = [&](const char* p) {
+    for (const auto& [option, values] : options) {
+      // A structured binding cannot be captured in C++17: a reference can.
+      const std::map<std::string, std::string>& by_profile = values;
+      const auto get = [&by_profile](const char* p) {
         const auto it = by_profile.find(p);
         return it == by_profile.end() ? std::string("—") : it->second;
       };
