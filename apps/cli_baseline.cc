@@ -9,6 +9,7 @@
 
 #include "apps/cli_commands.h"
 #include "bench/gate/baseline.h"
+#include "sim/atomic_file.h"
 
 namespace herdbench::cli {
 
@@ -18,9 +19,9 @@ Command AddBaselineCommand(CLI::App& app) {
       "baseline",
       "Measure the regression-gate suite (benchmarks + callgrind instruction "
       "counts) into one results file; regenerates the CI baseline");
-  cmd->add_option("--out", options->out,
-                  "results file to write (default "
-                  "results/baseline/baseline.json)");
+  CLI::Option* out_option = cmd->add_option(
+      "--out", options->out,
+      "results file to write (default results/baseline/baseline.json)");
   cmd->add_option("--solvers", options->solvers,
                   "backends to measure, comma-separated (default: all)")
       ->delimiter(',');
@@ -30,7 +31,13 @@ Command AddBaselineCommand(CLI::App& app) {
   cmd->add_flag("--skip-instructions", options->skip_instructions,
                 "only the benchmark suite (no valgrind)")
       ->excludes(only);
-  return [options]() { return gate::RunBaseline(*options); };
+  return [options, out_option]() {
+    // An empty path would silently mean the default file.
+    if (out_option->count() > 0 && options->out.empty()) {
+      throw OutputError("--out: expected a file path, got an empty value");
+    }
+    return gate::RunBaseline(*options);
+  };
 }
 
 }  // namespace herdbench::cli

@@ -84,9 +84,17 @@ Command AddCompareCommand(CLI::App& app) {
                 "baseline absent from current (beyond 5 %) and gated "
                 "counters null, NaN or absent in current (by default they "
                 "fail the gate)");
-  cmd->add_option("--out", args->out,
-                  "also write the Markdown report to this file (atomically)");
-  return [args]() {
+  CLI::Option* out_option = cmd->add_option(
+      "--out", args->out,
+      "also write the Markdown report to this file (atomically)");
+  return [args, out_option]() {
+    // An empty path would silently mean "no file".
+    if (out_option->count() > 0 && args->out.empty()) {
+      throw OutputError("--out: expected a file path, got an empty value");
+    }
+    // Unchanged rows are listed with --all only: without it they are
+    // counted, not kept (memory stays small on large files).
+    args->options.keep_unchanged_rows = args->options.all;
     const results::BenchmarkResults baseline =
         results::LoadBenchmarkResults(args->baseline);
     const results::BenchmarkResults current =

@@ -36,7 +36,7 @@ file(GLOB HERDBENCH_SUITE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cc)
 add_library(herdbench_suite STATIC ${HERDBENCH_SUITE_SOURCES})
 target_link_libraries(herdbench_suite PUBLIC herdbench_sim herdbench_testset
-                      benchmark::benchmark)
+                      herdbench_analysis benchmark::benchmark)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _herdbench_build_type)
 target_compile_definitions(herdbench_suite PRIVATE
   HERDBENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"

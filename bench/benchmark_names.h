@@ -71,11 +71,14 @@ inline std::string TableII(const std::string& scenario,
          "/T:" + std::to_string(T_ms);
 }
 
-/// replay/<scenario>/<solver>/<profile>.
+/// replay/<scenario>/<solver>/<profile>/<level> (kAccuracyLevels); an
+/// empty level gives the name of files written before the levels.
 inline std::string Replay(const std::string& scenario,
                           const std::string& solver,
-                          const std::string& profile) {
-  return "replay/" + scenario + "/" + solver + "/" + profile;
+                          const std::string& profile,
+                          const std::string& level) {
+  return "replay/" + scenario + "/" + solver + "/" + profile +
+         (level.empty() ? "" : "/" + level);
 }
 
 /// qp/barrier/<qp-solver>/N:<n>: one barrier certificate per iteration.
@@ -187,6 +190,14 @@ inline constexpr char kMedianFinalErrorMax[] = "median_final_error_max";
 inline constexpr char kMedianKMean[] = "median_k_mean";
 inline constexpr char kMedianSettlingTime[] = "median_settling_time";
 inline constexpr char kMedianTauMean[] = "median_tau_mean";
+/// Quality of the returned points (test set and replay): the medians over
+/// the unsolved problems of ||h||_2 and ||J_u^T h||_2, over all of
+/// ||u - u_start||_2, and the SGM of ||h||_2 (shift 1e-6 m/s).
+inline constexpr char kMedianResidualUnsolved[] = "median_residual_unsolved";
+inline constexpr char kMedianStationarityUnsolved[] =
+    "median_stationarity_unsolved";
+inline constexpr char kMedianStepFromStart[] = "median_step_from_start";
+inline constexpr char kResidualSgm[] = "residual_sgm";
 inline constexpr char kNotApplicable[] = "not_applicable";
 inline constexpr char kOutsideArena[] = "outside_arena";
 inline constexpr char kQpIterations[] = "qp_iterations";

@@ -7,6 +7,7 @@ add_library(herdbench_solvers
   solver_errors.cc
   solver_options.cc
   solver_registry.cc
+  solution_quality.cc
   unavailable_root_solver.cc
   lm_root_solver.cc
   lm_adaptive_root_solver.cc

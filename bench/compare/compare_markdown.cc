@@ -173,7 +173,7 @@ std::string RenderComparisonMarkdown(const ComparisonResult& r,
     }
   }
 
-  int wall = 0, significant = 0;
+  int wall = r.wall_time_unchanged_not_kept, significant = 0;
   for (const ComparisonRow& row : r.rows) {
     if (row.gate != Gate::kWallTime) continue;
     ++wall;

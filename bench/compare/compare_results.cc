@@ -69,6 +69,12 @@ class BenchmarkComparison {
  private:
   ComparisonRow& Add(const std::string& metric, Gate gate, Verdict verdict,
                      double b, double c, const std::string& note) {
+    if (verdict == Verdict::kUnchanged && !options_.keep_unchanged_rows) {
+      ++out_.unchanged_not_kept;
+      out_.wall_time_unchanged_not_kept += gate == Gate::kWallTime;
+      unkept_ = ComparisonRow{};
+      return unkept_;
+    }
     ComparisonRow row;
     row.benchmark = name_;
     row.metric = metric;
@@ -345,6 +351,7 @@ class BenchmarkComparison {
   const Side& cur_;
   const CompareOptions& options_;
   ComparisonResult& out_;
+  ComparisonRow unkept_;  // what Add returns for a row it does not keep
 };
 
 void ContextWarning(const BenchmarkResults& baseline,
@@ -411,6 +418,7 @@ int ComparisonResult::Count(Verdict verdict) const {
   int n = 0;
   for (const ComparisonRow& row : rows) n += row.verdict == verdict;
   if (verdict == Verdict::kWarning) n += static_cast<int>(warnings.size());
+  if (verdict == Verdict::kUnchanged) n += unchanged_not_kept;
   return n;
 }
 

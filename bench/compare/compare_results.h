@@ -72,6 +72,11 @@ struct CompareOptions {
   bool all = false;
   /// Accept missing data (see above) with warnings instead of failing.
   bool allow_missing = false;
+  /// Keep the unchanged rows in ComparisonResult::rows. Off, they are only
+  /// counted (ComparisonResult::unchanged_not_kept), which keeps the
+  /// comparison of two large files small: most rows are unchanged.
+  /// `herdbench compare` keeps them with --all only.
+  bool keep_unchanged_rows = true;
 };
 
 /// Which gate a row belongs to.
@@ -126,7 +131,12 @@ struct ComparisonResult {
   int matched = 0;                   ///< benchmarks on both sides
   /// Matched benchmarks whose repetitions cannot reach p < alpha.
   int underpowered = 0;
+  /// Unchanged rows not kept (CompareOptions::keep_unchanged_rows off), in
+  /// all and of the wall-time gate.
+  int unchanged_not_kept = 0;
+  int wall_time_unchanged_not_kept = 0;
 
+  /// Rows of that verdict, including the unchanged ones not kept.
   int Count(Verdict verdict) const;
   int Regressions(Gate gate) const;
   bool failed() const { return Count(Verdict::kRegression) > 0; }

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "bench/benchmark_names.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
 
@@ -31,6 +32,14 @@ std::string WhichBackend(const ResultsIndex& index);
 std::string TestSetRankings(const ResultsIndex& index);
 std::string KnownLimitations(const ResultsIndex& index);
 std::string SettingsTable(const ResultsIndex& index);
+
+// quality_sections.cc
+std::string TestSetQuality(const ResultsIndex& index);
+/// The replay's quality table of one scenario at one level ("" when the
+/// file has no quality counters for it).
+std::string ReplayQuality(const ResultsIndex& index,
+                          const bench_names::AccuracyLevel& level,
+                          const std::string& stem);
 
 // report_summary_sections.cc
 std::string Goals(const ResultsIndex& index);

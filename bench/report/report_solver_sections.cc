@@ -20,53 +20,90 @@ std::string Replay(const ResultsIndex& index) {
       "Every backend solves the same recorded sequence (x_k, u_k) of the "
       "reference run (implicit `lm`, the paper's protocol), each solve "
       "warm-started from the recorded u_k, with the comparison's convergence "
-      "test and k_max removed (same cap and tolerances as Table II), under "
-      "both settings profiles. Identical inputs make this the place to "
+      "test and k_max removed (the iteration cap of Table II), under both "
+      "settings profiles. Identical inputs make this the place to "
       "compare solvers; the closed loops above add each backend's own "
       "trajectory. Only the solve call is timed. SGM: shifted geometric mean "
       "exp(mean(log(τ + 10 µs))) − 10 µs, an unconverged solve counted at "
       "1 s (the one failure cost of every family, so failing fast does not "
-      "look fast); ratio: SGM over the fastest SGM of the scenario.\n\n";
+      "look fast); ratio: SGM over the fastest SGM of the scenario. At the "
+      "test set's accuracy levels (`mid` is Table II's tolerances): a solve "
+      "converges when ‖h‖₂ is within the level's tolerance, with the step "
+      "tolerance set so the residual test binds.\n\n";
   const double floor_5x5 = FloorSeconds(index, 5, 5);  // both are 5 x 5
-  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
-    out += "### " + ScenarioTitle(stem) + "\n\n";
-    out += Header({"backend", "profile", "median τ (µs)", "SGM τ (µs)",
-                   "mean τ (µs)", "ratio to fastest", "success rate",
-                   "iterations", "residual evals", "Jacobian evals",
-                   "per iteration (µs)", "× floor", "stopped by"});
-    double fastest = std::numeric_limits<double>::infinity();
-    for (const std::string& solver : index.solvers()) {
-      for (const std::string& profile : Profiles()) {
-        const BenchmarkSummary& s =
-            index.Get(bench_names::Replay(stem, solver, profile));
-        if (s.ok && s.Get(bench_names::counter::kTauSgm) > 0) {
-          fastest = std::min(fastest, s.Get(bench_names::counter::kTauSgm));
+  // The levels in the file; a file written before the levels has the
+  // mid level's protocol under names without a level.
+  std::vector<std::pair<std::string, const bench_names::AccuracyLevel*>> levels;
+  const std::vector<std::string> names =
+      index.WithPrefix(bench_names::kReplayFamily);
+  for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+    const std::string end = std::string("/") + level.name;
+    const bool present =
+        std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+          return n.size() > end.size() &&
+                 n.compare(n.size() - end.size(), end.size(), end) == 0;
+        });
+    if (present) levels.emplace_back(level.name, &level);
+  }
+  if (levels.empty()) levels.emplace_back("", nullptr);
+  for (const auto& [level_name, level] : levels) {
+    if (level != nullptr) {
+      char tolerances[96];
+      std::snprintf(tolerances, sizeof tolerances, "‖h‖₂ ≤ %g m/s, ε = %g m",
+                    level->residual_tolerance, level->step_tolerance);
+      out += "### Accuracy level `" + level_name + "` (" + tolerances +
+             ")\n\n";
+    }
+    for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+      out += (level != nullptr ? "#### " : "### ") + ScenarioTitle(stem) +
+             "\n\n";
+      out += Header({"backend", "profile", "median τ (µs)", "SGM τ (µs)",
+                     "mean τ (µs)", "ratio to fastest", "success rate",
+                     "iterations", "residual evals", "Jacobian evals",
+                     "per iteration (µs)", "× floor", "stopped by"});
+      double fastest = std::numeric_limits<double>::infinity();
+      for (const std::string& solver : index.solvers()) {
+        for (const std::string& profile : Profiles()) {
+          const BenchmarkSummary& s =
+              index.Get(bench_names::Replay(stem, solver, profile, level_name));
+          if (s.ok && s.Get(bench_names::counter::kTauSgm) > 0) {
+            fastest = std::min(fastest, s.Get(bench_names::counter::kTauSgm));
+          }
+        }
+      }
+      for (const std::string& solver : index.solvers()) {
+        for (const std::string& profile : Profiles()) {
+          const BenchmarkSummary& s =
+              index.Get(bench_names::Replay(stem, solver, profile, level_name));
+          if (!s.ok) {
+            out += Row({"`" + solver + "`", profile, NotRun(s), "", "", "", "",
+                        "", "", "", "", "", ""});
+            continue;
+          }
+          out += Row({"`" + solver + "`", profile,
+                      Us(s.Get(bench_names::counter::kTauMedian)),
+                      Us(s.Get(bench_names::counter::kTauSgm)),
+                      Us(s.Get(bench_names::counter::kTauMean)),
+                      Ratio(s.Get(bench_names::counter::kTauSgm) / fastest),
+                      Num(s.Get(bench_names::counter::kSuccessRate)),
+                      Num(s.Get(bench_names::counter::kSolverIterations)),
+                      Num(s.Get(bench_names::counter::kResidualEvals)),
+                      Num(s.Get(bench_names::counter::kJacobianEvals)),
+                      Us(PerIterationSeconds(s)),
+                      Ratio(PerIterationSeconds(s) / floor_5x5), StoppedBy(s)});
+        }
+      }
+      out += "\n";
+      if (level != nullptr) {
+        const std::string quality = ReplayQuality(index, *level, stem);
+        if (!quality.empty()) {
+          out += "Quality of the returned points (" + ScenarioTitle(stem) +
+                 ", `" + level_name + "`; columns as in the test set's "
+                 "quality tables, u₀ = the recorded u_k, best over the "
+                 "entries of this table per sample):\n\n" + quality;
         }
       }
     }
-    for (const std::string& solver : index.solvers()) {
-      for (const std::string& profile : Profiles()) {
-        const BenchmarkSummary& s =
-            index.Get(bench_names::Replay(stem, solver, profile));
-        if (!s.ok) {
-          out += Row({"`" + solver + "`", profile, NotRun(s), "", "", "", "",
-                      "", "", "", "", "", ""});
-          continue;
-        }
-        out += Row({"`" + solver + "`", profile,
-                    Us(s.Get(bench_names::counter::kTauMedian)),
-                    Us(s.Get(bench_names::counter::kTauSgm)),
-                    Us(s.Get(bench_names::counter::kTauMean)),
-                    Ratio(s.Get(bench_names::counter::kTauSgm) / fastest),
-                    Num(s.Get(bench_names::counter::kSuccessRate)),
-                    Num(s.Get(bench_names::counter::kSolverIterations)),
-                    Num(s.Get(bench_names::counter::kResidualEvals)),
-                    Num(s.Get(bench_names::counter::kJacobianEvals)),
-                    Us(PerIterationSeconds(s)),
-                    Ratio(PerIterationSeconds(s) / floor_5x5), StoppedBy(s)});
-      }
-    }
-    out += "\n";
   }
   return out;
 }

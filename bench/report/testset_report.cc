@@ -173,6 +173,7 @@ std::string TestSetSection(const ResultsIndex& index,
     out += Row(row);
   }
   out += "\n" + TestSetRankings(index);
+  out += TestSetQuality(index);
   const PerformanceProfile p = ComputeTestSetProfile(index);
   out += "### Performance profile over the test set\n\n";
   out += "Dolan–Moré profile over the " + std::to_string(p.problems.size()) +

@@ -235,6 +235,7 @@ BenchmarkEntry ReadEntry(const Json& j, const std::string& path,
            "appears more than once (expected every key once; a counter must "
            "not be named like a Google Benchmark field)");
   }
+  e.counters.shrink_to_fit();
   return e;
 }
 

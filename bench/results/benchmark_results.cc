@@ -3,6 +3,7 @@
 // (benchmark_entry_reader.h), the checks across entries, and the names.
 #include "bench/results/benchmark_results.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -96,6 +97,18 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
   // regressed copy could pass: refuse it.
   std::set<std::size_t, SameRepetition> first_seen(
       SameRepetition{&results.entries});
+  // Room for every entry up front: each has one "name" key, so counting
+  // that text bounds the entries from above (a "name" inside a string only
+  // adds slack). Growing by doubling would hold up to twice the entries,
+  // and a copy of them, at the peak.
+  std::size_t names = 0;
+  for (auto at = text.find("\"name\""); at != std::string::npos;
+       at = text.find("\"name\"", at + 6)) {
+    ++names;
+  }
+  // (Untouched room costs address space, not memory; the cap keeps a file
+  // of nothing but "name" strings from asking for too much of either.)
+  results.entries.reserve(std::min(names, text.size() / 16));
   const auto read = [&](Json&& j, std::size_t i) {
     const std::string path = "benchmarks[" + std::to_string(i) + "]";
     results.entries.push_back(ReadEntry(j, path, source));
@@ -153,7 +166,12 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
         source, "benchmarks",
         "empty; expected the benchmark entries of a Google Benchmark run");
   }
-  results.entries.shrink_to_fit();  // the vector's growth slack
+  // Give back the slack only when there is much of it (the copy costs as
+  // much memory as the entries for a moment).
+  if (results.entries.capacity() > results.entries.size() + 64 &&
+      results.entries.capacity() * 7 > results.entries.size() * 8) {
+    results.entries.shrink_to_fit();
+  }
   return results;
 }
 

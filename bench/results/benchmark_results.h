@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/container/flat_map.hpp>
+
 namespace herdbench::results {
 
 /// A results file that cannot be used: names the file, the field (JSON
@@ -54,8 +56,9 @@ struct BenchmarkEntry {
   double real_time_s = 0, cpu_time_s = 0;  ///< the same, in seconds
   std::string label;
   /// Every key that is not a known Google Benchmark field, as a number
-  /// (NaN for NaN / null).
-  std::map<std::string, double> counters;
+  /// (NaN for NaN / null), sorted by key: a flat map (one allocation per
+  /// entry, not one per counter) keeps a large file's entries small.
+  boost::container::flat_map<std::string, double> counters;
 
   bool is_aggregate() const { return run_type == "aggregate"; }
   /// counters[key], or `fallback` when absent.

@@ -19,6 +19,13 @@ void PerSolveStats::Add(const SolveReport& report, double tau) {
   statuses_[std::string(ToString(report.status))] += 1.0;
 }
 
+void PerSolveStats::AddQuality(const SolveReport& report,
+                               const SolutionQuality& quality) {
+  quality_.Add(report.status == SolveStatus::kConverged,
+               quality.residual_norm, quality.stationarity, report.step_norm);
+  has_quality_ = true;
+}
+
 void SetShareCounters(benchmark::State& state, const std::string& prefix,
                       const std::map<std::string, double>& counts,
                       double total) {
@@ -50,6 +57,15 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
   c[bench_names::counter::kTauSgm] =
       std::exp(log_sum / n) - testset::kTimeShift;
   c["solves"] = n;
+  if (has_quality_) {
+    c[bench_names::counter::kResidualSgm] = quality_.sgm_residual();
+    c[bench_names::counter::kMedianResidualUnsolved] =
+        quality_.median_residual_unsolved();
+    c[bench_names::counter::kMedianStationarityUnsolved] =
+        quality_.median_stationarity_unsolved();
+    c[bench_names::counter::kMedianStepFromStart] =
+        quality_.median_step_from_start();
+  }
   SetShareCounters(state, bench_names::kStoppedByPrefix, stopped_by_, n);
   SetShareCounters(state, bench_names::kStatusPrefix, statuses_, n);
 }

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "bench/testset/quality_stats.h"
 #include "bench/testset/test_set_runner.h"
+#include "solvers/solution_quality.h"
 #include "solvers/solve_report.h"
 
 namespace herdbench::bench {
@@ -24,12 +26,18 @@ class PerSolveStats {
  public:
   void Reserve(std::size_t n) { tau_.reserve(n); }
   void Add(const SolveReport& report, double tau);
+  /// The returned point's quality for the solve just added (optional: the
+  /// quality counters are written when any was added).
+  void AddQuality(const SolveReport& report, const SolutionQuality& quality);
   std::size_t solves() const { return tau_.size(); }
 
   /// Sets solver_iterations, residual_evals, jacobian_evals (means per solve),
   /// success_rate, tau_mean, tau_median, tau_sgm (seconds), solves, and the
   /// shares of solves per stopping test (stopped_by:<label>) and per status
-  /// (status:<name>).
+  /// (status:<name>); with AddQuality also residual_sgm,
+  /// median_residual_unsolved, median_stationarity_unsolved and
+  /// median_step_from_start (QualityStats; the step is the report's
+  /// ||u_out - u_in||).
   void SetCounters(benchmark::State& state) const;
 
  private:
@@ -38,6 +46,8 @@ class PerSolveStats {
   double iterations_ = 0, residual_evals_ = 0, jacobian_evals_ = 0;
   double converged_ = 0;
   std::map<std::string, double> stopped_by_, statuses_;
+  testset::QualityStats quality_;
+  bool has_quality_ = false;
 };
 
 /// Adds `<prefix><key>` = count / total for every entry of `counts`.

@@ -1,11 +1,17 @@
-// replay/<scenario>/<solver>/<profile>: every backend solves the same
+// replay/<scenario>/<solver>/<profile>/<level>: every backend solves the same
 // recorded (x_k, u_k) sequence of the scenario's reference run (implicit
 // `lm`, the paper's protocol), each solve warm-started from the recorded u_k,
 // in order. One benchmark iteration is one pass over the sequence; the
 // manual time is the sum of the solve calls only (SetSample and bookkeeping
-// excluded). Budget: the comparison's tolerances (SuiteConfig: residual
-// 1e-3 m/s, epsilon 1e-6, every backend stopping on the residual test) with
-// k_max removed (iteration cap), under the named settings profile.
+// excluded). Budget: the accuracy level's tolerances
+// (bench_names::kAccuracyLevels: low ||h|| <= 1e-2 m/s with epsilon 1e-4,
+// mid 1e-3 / 1e-6 as the comparison's closed loops, high 1e-6 / 1e-9; every
+// backend stopping on the residual test) with k_max removed (iteration
+// cap), under the named settings profile; --quick runs mid only.
+// Each solve's returned point is measured after the timing
+// (solvers/solution_quality.h) for the quality counters, and the first
+// repetition's label carries every sample's ||h||_2 (ReplayLabel below) so
+// the report can find, per sample, the best residual any entry reached.
 // SuiteConfig::replay_stride > 1 (quick runs) solves every stride-th sample
 // only, still in order from their recorded warm starts.
 
@@ -13,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -20,7 +27,9 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
+#include "bench/results/replay_label.h"
 #include "control/herding_residual.h"
+#include "solvers/solution_quality.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {
@@ -31,6 +40,9 @@ struct ReplayCase {
   int iteration_cap = 0;
   int stride = 1;
   double residual_tolerance = 0, step_tolerance = 0;
+  /// Shared by the repetitions of one benchmark: only the first writes the
+  /// per-sample residuals into its label.
+  std::shared_ptr<bool> residuals_written = std::make_shared<bool>(false);
 };
 
 void RunReplay(benchmark::State& state, const ReplayCase& c) {
@@ -72,6 +84,8 @@ void RunReplay(benchmark::State& state, const ReplayCase& c) {
   HerdingResidual residual(*problem);
   Eigen::VectorXd u(problem->action_size());
   PerSolveStats stats;
+  std::vector<double> first_pass_residuals;
+  bool first_pass = true;
   for (auto _ : state) {
     solver->ResetWarmState();
     double pass_time = 0;
@@ -86,35 +100,56 @@ void RunReplay(benchmark::State& state, const ReplayCase& c) {
                              .count();
       pass_time += tau;
       stats.Add(report, tau);
+      if (first_pass) {
+        // Deterministic: the first pass stands for all of them (outside
+        // the manual time).
+        const SolutionQuality q = MeasureSolutionQuality(residual, u);
+        stats.AddQuality(report, q);
+        first_pass_residuals.push_back(q.residual_norm);
+      }
     }
+    first_pass = false;
     state.SetIterationTime(pass_time);
   }
   stats.SetCounters(state);
-  state.SetLabel(solver->library_version());
+  if (*c.residuals_written) {
+    state.SetLabel(solver->library_version());
+  } else {
+    *c.residuals_written = true;
+    state.SetLabel(results::FormatReplayLabel(solver->library_version(),
+                                     first_pass_residuals));
+  }
 }
 
 }  // namespace
 
 int RegisterReplayBenchmarks(const SuiteConfig& config) {
   int count = 0;
-  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
-    for (const std::string& solver : config.solvers) {
-      for (const char* profile : bench_names::kProfiles) {
-        ReplayCase c{stem,
-                     solver,
-                     profile,
-                     config.iteration_cap,
-                     std::max(1, config.replay_stride),
-                     config.residual_tolerance,
-                     config.step_tolerance};
-        benchmark::RegisterBenchmark(
-            bench_names::Replay(stem, solver, profile).c_str(), RunReplay,
-            std::move(c))
-            ->UseManualTime()
-            ->MinTime(config.min_time)
-            ->Repetitions(config.RepetitionsOf(solver, config.repetitions))
-            ->Unit(benchmark::kMillisecond);
-        ++count;
+  for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+    // --quick (and so the CI gate) runs the mid level only.
+    if (config.quick && std::string(level.name) != bench_names::kDefaultLevel) {
+      continue;
+    }
+    for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+      for (const std::string& solver : config.solvers) {
+        for (const char* profile : bench_names::kProfiles) {
+          ReplayCase c;
+          c.stem = stem;
+          c.solver = solver;
+          c.profile = profile;
+          c.iteration_cap = config.iteration_cap;
+          c.stride = std::max(1, config.replay_stride);
+          c.residual_tolerance = level.residual_tolerance;
+          c.step_tolerance = level.step_tolerance;
+          benchmark::RegisterBenchmark(
+              bench_names::Replay(stem, solver, profile, level.name).c_str(),
+              RunReplay, std::move(c))
+              ->UseManualTime()
+              ->MinTime(config.min_time)
+              ->Repetitions(config.RepetitionsOf(solver, config.repetitions))
+              ->Unit(benchmark::kMillisecond);
+          ++count;
+        }
       }
     }
   }

@@ -17,7 +17,10 @@
 // (solved / applicable), sgm_time_s (shifted geometric mean of the solve
 // time, shift 10 us, a failure entering at the 1 s time limit),
 // sgm_time_solved_s (solved problems only), sgm_iterations (shift 1, a
-// failure entering at the iteration cap), passes, generation_time_s, and
+// failure entering at the iteration cap), the returned points' quality
+// (residual_sgm, median_residual_unsolved, median_stationarity_unsolved,
+// median_step_from_start; solvers/solution_quality.h), passes,
+// generation_time_s, and
 // per class "<class>:<value>:<stat>" with class size (m:<m>,n:<n> written
 // <m>x<n>), distance, model and origin and stat applicable, solved,
 // success_rate, sgm_time_s, sgm_iterations. The per-problem results are in
@@ -119,6 +122,14 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
   state.counters[bench_names::counter::kSgmTimeS] = all.sgm_time_s;
   state.counters[bench_names::counter::kSgmTimeSolvedS] = all.sgm_time_solved_s;
   state.counters[bench_names::counter::kSgmIterations] = all.sgm_iterations;
+  state.counters[bench_names::counter::kResidualSgm] = all.sgm_residual;
+  // NaN medians (nothing unsolved) are written as null.
+  state.counters[bench_names::counter::kMedianResidualUnsolved] =
+      all.median_residual_unsolved;
+  state.counters[bench_names::counter::kMedianStationarityUnsolved] =
+      all.median_stationarity_unsolved;
+  state.counters[bench_names::counter::kMedianStepFromStart] =
+      all.median_step_from_start;
   // Problems whose verdict the per-solve time limit decided (first pass):
   // the regression gate does not compare a benchmark's verdicts exactly
   // when either side has any.

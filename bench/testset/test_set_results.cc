@@ -17,8 +17,10 @@ std::string FormatResultsLabel(const TestSet& set,
     if (!r.applicable) {
       std::snprintf(token, sizeof token, " %d:N", r.index);
     } else {
-      std::snprintf(token, sizeof token, " %d:%c:%d:%.4g", r.index,
-                    r.solved ? 'S' : 'F', r.iterations, r.time_s * 1e6);
+      std::snprintf(token, sizeof token, " %d:%c:%d:%.4g:%.3g:%.3g:%.3g",
+                    r.index, r.solved ? 'S' : 'F', r.iterations,
+                    r.time_s * 1e6, r.residual_norm, r.stationarity,
+                    r.step_from_start);
     }
     out += token;
   }
@@ -69,11 +71,26 @@ bool ParseResultsLabel(const std::string& label, LabelledResults* out,
     }
     if (kind == 'N' && word.size() == static_cast<std::size_t>(consumed)) {
       r.applicable = false;
-    } else if (int rest = 0;
-               (kind == 'S' || kind == 'F') &&
-               std::sscanf(word.c_str() + consumed, ":%d:%lf%n", &r.iterations,
-                           &time_us, &rest) == 2 &&
-               word.size() == static_cast<std::size_t>(consumed + rest)) {
+    } else if (kind == 'S' || kind == 'F') {
+      // :<iterations>:<time us>, then (since the quality was recorded)
+      // :<||h||>:<||J^T h||>:<||u - u0||>.
+      const std::string rest = word.substr(consumed);
+      int used = 0;
+      if (std::sscanf(rest.c_str(), ":%d:%lf%n", &r.iterations, &time_us,
+                      &used) != 2) {
+        *error = "bad result '" + word + "'";
+        return false;
+      }
+      if (static_cast<std::size_t>(used) != rest.size()) {
+        int more = 0;
+        if (std::sscanf(rest.c_str() + used, ":%lf:%lf:%lf%n",
+                        &r.residual_norm, &r.stationarity, &r.step_from_start,
+                        &more) != 3 ||
+            static_cast<std::size_t>(used + more) != rest.size()) {
+          *error = "bad result '" + word + "'";
+          return false;
+        }
+      }
       r.solved = kind == 'S';
       r.time_s = time_us * 1e-6;
     } else {

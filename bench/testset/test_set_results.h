@@ -3,15 +3,18 @@
 // The per-problem results of a testset/<backend>/<profile> benchmark, as a
 // compact text carried in the benchmark's label inside the results JSON (so
 // a merged shard file still has them and the report can draw a performance
-// profile from the JSON alone; about 13 bytes per problem, against ~35 per
-// Google Benchmark counter). Format, fields separated by single spaces:
+// profile from the JSON alone; about 35 bytes per problem, against ~35 per
+// Google Benchmark counter and value). Format, fields separated by single
+// spaces:
 //
 //   <set> seed=<seed> generator=<version> | <library version> | results
-//   <index>:S:<iterations>:<time us> ... <index>:F:<iterations>:<time us>
-//   ... <index>:N
+//   <index>:S:<iterations>:<time us>:<h>:<g>:<d> ...
+//   <index>:F:<iterations>:<time us>:<h>:<g>:<d> ... <index>:N
 //
 // S = solved, F = failed, N = not applicable; time in microseconds with 4
-// significant digits.
+// significant digits; h = ||h||_2, g = ||J_u^T h||_2 and d = ||u - u0||_2 of
+// the returned point with 3 (nan when not measurable). Labels written
+// before the quality was recorded end after the time; they read as NaN.
 
 #include <cstdint>
 #include <string>

@@ -1,11 +1,15 @@
 #include "bench/testset/test_set_runner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
+#include "bench/testset/quality_stats.h"
 #include "control/herding_residual.h"
+#include "solvers/solution_quality.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::testset {
@@ -89,6 +93,10 @@ double TestSetRunner::RunPass(std::vector<ProblemResult>* results) {
     r.solved = report.status == SolveStatus::kConverged;
     r.iterations = report.iterations;
     r.time_limited = report.status == SolveStatus::kTimeLimit;
+    const SolutionQuality q = MeasureSolutionQuality(*slot.residual, u);
+    r.residual_norm = q.residual_norm;
+    r.stationarity = q.stationarity;
+    r.step_from_start = (u - slot.problem->u0).norm();
   }
   return total;
 }
@@ -107,6 +115,7 @@ ClassStats Summarise(const TestSet& set,
                      const void* context) {
   ClassStats s;
   std::vector<double> times, times_solved, iterations;
+  QualityStats quality;
   for (const ProblemResult& r : results) {
     if (keep != nullptr && !keep(set.problems.at(r.index), context)) continue;
     ++s.problems;
@@ -115,6 +124,7 @@ ClassStats Summarise(const TestSet& set,
       continue;
     }
     ++s.applicable;
+    quality.Add(r.solved, r.residual_norm, r.stationarity, r.step_from_start);
     if (r.solved) {
       ++s.solved;
       times.push_back(r.time_s);
@@ -131,6 +141,10 @@ ClassStats Summarise(const TestSet& set,
   s.sgm_time_s = ShiftedGeometricMean(times, kTimeShift);
   s.sgm_time_solved_s = ShiftedGeometricMean(times_solved, kTimeShift);
   s.sgm_iterations = ShiftedGeometricMean(iterations, kIterationShift);
+  s.sgm_residual = quality.sgm_residual();
+  s.median_residual_unsolved = quality.median_residual_unsolved();
+  s.median_stationarity_unsolved = quality.median_stationarity_unsolved();
+  s.median_step_from_start = quality.median_step_from_start();
   return s;
 }
 

@@ -13,6 +13,7 @@
 // cannot take a size (a wide herd for a square-only backend) marks those
 // problems not applicable; they are neither solved nor failed.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +52,13 @@ struct ProblemResult {
   /// The solve stopped on time_limit_s: its verdict depends on the machine's
   /// speed and load, not only on the algorithm.
   bool time_limited = false;
+  /// Quality of the returned point (solvers/solution_quality.h), measured
+  /// outside the timing: ||h||_2, ||J_u^T h||_2 and ||u - u0||_2. NaN when
+  /// not applicable, not measurable, or read from a label written before
+  /// they were recorded.
+  double residual_norm = std::numeric_limits<double>::quiet_NaN();
+  double stationarity = std::numeric_limits<double>::quiet_NaN();
+  double step_from_start = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Backends are set up once per size (outside any timing); RunPass solves
@@ -94,6 +102,15 @@ struct ClassStats {
   double sgm_time_solved_s = 0;
   /// SGM of iterations, a failure entering at the iteration cap.
   double sgm_iterations = 0;
+  /// SGM of the returned ||h||_2 over the applicable problems whose
+  /// residual was measured (QualityStats, bench/testset/quality_stats.h), and the
+  /// medians over the unsolved ones of ||h||_2 and ||J_u^T h||_2 and over
+  /// all applicable ones of ||u - u0||_2 (NaN when there are none).
+  double sgm_residual = 0;
+  double median_residual_unsolved = std::numeric_limits<double>::quiet_NaN();
+  double median_stationarity_unsolved =
+      std::numeric_limits<double>::quiet_NaN();
+  double median_step_from_start = std::numeric_limits<double>::quiet_NaN();
 };
 
 double ShiftedGeometricMean(const std::vector<double>& values, double shift);

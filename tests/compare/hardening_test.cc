@@ -163,10 +163,12 @@ TEST(CompareHardening, NaNInTheBaselineIsNoVerdictNotAFailure) {
   EXPECT_EQ(result.Count(compare::Verdict::kNotAvailable), 3);
 }
 
-TEST(CompareHardening, MemoryGrowsByAboutOneKilobytePerEntryRead) {
+TEST(CompareHardening, MemoryStaysBelowOneKilobytePerEntryRead) {
   // 100 000 entries a file: the reader used to hold a document of the
   // whole file and a rewritten copy of its text (about 1.75 KB per entry
-  // read in all, 350 MB here); it now keeps the typed entries only.
+  // read in all, 350 MB here), then the typed entries with a node per
+  // counter and a row per unchanged metric (1.04 KB per entry read); it
+  // now keeps flat counters and counts the unchanged rows.
   const std::string dir = testing::MakeTempDir("compare-memory");
   const std::string file = dir + "/results.json";
   {
@@ -184,10 +186,11 @@ TEST(CompareHardening, MemoryGrowsByAboutOneKilobytePerEntryRead) {
 #if defined(__SANITIZE_ADDRESS__)
   constexpr long kPerEntryBytes = 4096;  // ASan's redzones and quarantine
 #else
-  constexpr long kPerEntryBytes = 1280;
+  constexpr long kPerEntryBytes = 1024;
 #endif
   const long entries_read = 2 * 100000;
-  EXPECT_LT(r.peak_rss_kb, (entries_read * kPerEntryBytes) / 1024 + 32 * 1024)
+  // The whole peak, the program's own few MB included.
+  EXPECT_LT(r.peak_rss_kb, (entries_read * kPerEntryBytes) / 1024)
       << "peak RSS " << r.peak_rss_kb << " KB for " << entries_read << " entries";
   if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }
