@@ -2,9 +2,13 @@
 // from a results file without rerunning anything.
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "apps/cli_commands.h"
 #include "bench/report/report_writer.h"
+#include "sim/atomic_file.h"
 
 namespace herdbench::cli {
 namespace {
@@ -25,17 +29,28 @@ Command AddReportCommand(CLI::App& app) {
   cmd->add_option("results", args->files.results_path,
                   "results JSON, e.g. results/<machine>/<date>-<commit>.json")
       ->required();
-  cmd->add_option("--out", args->files.report_path,
-                  "report to write (default results/REPORT.md)");
-  cmd->add_option(
-      "--figures-dir", args->files.figures_dir,
-      "folder of the PNG figures (default: <report folder>/figures)");
-  cmd->add_option(
-      "--trajectories", args->files.trajectories_dir,
-      "figure trajectories (default: <results without .json>-trajectories)");
+  const std::vector<std::pair<const char*, CLI::Option*>> paths = {
+      {"--out", cmd->add_option("--out", args->files.report_path,
+                                "report to write (default results/REPORT.md)")},
+      {"--figures-dir",
+       cmd->add_option(
+           "--figures-dir", args->files.figures_dir,
+           "folder of the PNG figures (default: <report folder>/figures)")},
+      {"--trajectories",
+       cmd->add_option("--trajectories", args->files.trajectories_dir,
+                       "figure trajectories (default: <results without "
+                       ".json>-trajectories)")}};
   cmd->add_flag("--no-figures", args->no_figures,
                 "tables only: do not draw figures (no matplotlib needed)");
-  return [args]() {
+  return [args, paths]() {
+    // An empty path would silently mean the default (or the current
+    // folder).
+    for (const auto& [flag, option] : paths) {
+      if (option->count() > 0 && option->as<std::string>().empty()) {
+        throw OutputError(std::string(flag) +
+                          ": expected a path, got an empty value");
+      }
+    }
     args->files.figures = !args->no_figures;
     try {
       report::WriteReport(args->files);

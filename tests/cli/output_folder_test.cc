@@ -382,6 +382,14 @@ TEST_F(OutputFolder, EmptyOutIsRefused) {
                          "--out", ""},
                         {}, dir_),
               {"--out"});
+  // Refused before any input is read or any measuring starts.
+  ExpectExit2(Herdbench({"compare", "a.json", "b.json", "--out", ""}, {}, dir_),
+              {"--out", "empty"});
+  ExpectExit2(Herdbench({"baseline", "--out", ""}, {}, dir_), {"--out", "empty"});
+  for (const char* flag : {"--out", "--figures-dir", "--trajectories"}) {
+    ExpectExit2(Herdbench({"report", "r.json", flag, ""}, {}, dir_),
+                {flag, "empty"});
+  }
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
