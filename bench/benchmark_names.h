@@ -190,6 +190,14 @@ inline constexpr char kMedianFinalErrorMax[] = "median_final_error_max";
 inline constexpr char kMedianKMean[] = "median_k_mean";
 inline constexpr char kMedianSettlingTime[] = "median_settling_time";
 inline constexpr char kMedianTauMean[] = "median_tau_mean";
+/// Root tracking of the implicit design (sim/root_tracking.h): per closed
+/// loop and, as medians over the runs, per Monte Carlo row.
+inline constexpr char kRootJumpP95[] = "root_jump_p95_m";
+inline constexpr char kSaturatedShare[] = "saturated_share";
+inline constexpr char kBranchSwitches[] = "branch_switches";
+inline constexpr char kMedianRootJumpP95[] = "median_root_jump_p95_m";
+inline constexpr char kMedianSaturatedShare[] = "median_saturated_share";
+inline constexpr char kMedianBranchSwitches[] = "median_branch_switches";
 /// Quality of the returned points (test set and replay): the medians over
 /// the unsolved problems of ||h||_2 and ||J_u^T h||_2, over all of
 /// ||u - u_start||_2, and the SGM of ||h||_2 (shift 1e-6 m/s).

@@ -35,18 +35,24 @@ std::optional<ExplicitIntegrator> ParseExplicitIntegrator(
   return ParseByName(kExplicitIntegrators, name);
 }
 
-std::string_view ToString(WarmStart warm_start) {
-  switch (warm_start) {
-    case WarmStart::kHerderPositions:
+std::string_view ToString(Predictor predictor) {
+  switch (predictor) {
+    case Predictor::kHerders:
       return "herders";
-    case WarmStart::kPreviousSolution:
+    case Predictor::kPrevious:
       return "previous";
+    case Predictor::kLinear:
+      return "linear";
+    case Predictor::kQuadratic:
+      return "quadratic";
+    case Predictor::kTangent:
+      return "tangent";
   }
   return "unknown";
 }
 
-std::optional<WarmStart> ParseWarmStart(std::string_view name) {
-  return ParseByName(kWarmStarts, name);
+std::optional<Predictor> ParsePredictor(std::string_view name) {
+  return ParseByName(kPredictors, name);
 }
 
 }  // namespace herdbench

@@ -39,16 +39,22 @@ std::string_view ToString(ExplicitIntegrator integrator);
 std::optional<ExplicitIntegrator> ParseExplicitIntegrator(
     std::string_view name);
 
-/// Where each implicit solve starts.
-enum class WarmStart {
-  kHerderPositions,  ///< u_k, the current herder positions (reference protocol)
-  kPreviousSolution,  ///< the last root found (differs when saturation bites)
+/// Where each implicit solve starts: a prediction of the sample's root from
+/// the roots accepted so far (control/implicit_controller.h,
+/// docs/mathematics.md "Predictors").
+enum class Predictor {
+  kHerders,    ///< u_k, the current herder positions (reference protocol)
+  kPrevious,   ///< the last accepted root (differs when saturation bites)
+  kLinear,     ///< Lagrange extrapolation of the last 2 accepted roots
+  kQuadratic,  ///< ... of the last 3
+  kTangent,    ///< the last root moved along the root path's tangent
 };
-inline constexpr std::array<WarmStart, 2> kWarmStarts = {
-    WarmStart::kHerderPositions, WarmStart::kPreviousSolution};
-/// "herders" | "previous".
-std::string_view ToString(WarmStart warm_start);
+inline constexpr std::array<Predictor, 5> kPredictors = {
+    Predictor::kHerders, Predictor::kPrevious, Predictor::kLinear,
+    Predictor::kQuadratic, Predictor::kTangent};
+/// "herders" | "previous" | "linear" | "quadratic" | "tangent".
+std::string_view ToString(Predictor predictor);
 /// Inverse of ToString; nullopt for any other text.
-std::optional<WarmStart> ParseWarmStart(std::string_view name);
+std::optional<Predictor> ParsePredictor(std::string_view name);
 
 }  // namespace herdbench

@@ -1,18 +1,23 @@
 #include "control/implicit_controller.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
+
+#include <Eigen/QR>
 
 namespace herdbench {
 
 ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
                                        std::unique_ptr<RootSolver> solver,
-                                       double sample_time, WarmStart warm_start)
+                                       double sample_time, Predictor predictor)
     : problem_(std::move(problem)),
       solver_(std::move(solver)),
       residual_(*problem_),
       sample_time_(sample_time),
-      warm_start_(warm_start) {
+      predictor_(predictor) {
   if (!solver_->is_set_up() ||
       solver_->size().num_unknowns != problem_->action_size() ||
       solver_->size().num_equations != problem_->state_size()) {
@@ -22,8 +27,77 @@ ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
   if (!(sample_time_ > 0)) {
     throw std::invalid_argument("implicit controller: T must be > 0");
   }
-  guess_ = Eigen::VectorXd::Zero(problem_->action_size());
-  last_root_ = guess_;
+  const int m = problem_->state_size(), n = problem_->action_size();
+  guess_ = Eigen::VectorXd::Zero(n);
+  start_ = last_root_ = rate_ = guess_;
+  h_work_.resize(m);
+  f_work_.resize(m);
+  ju_work_.resize(m, n);
+  jx_work_.resize(m, m);
+}
+
+double ImplicitController::ResidualNorm(const Eigen::VectorXd& v) {
+  if (!v.allFinite() ||
+      !problem_->Evaluate(v.data(), h_work_.data())) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double norm = h_work_.norm();
+  return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
+}
+
+Eigen::VectorXd ImplicitController::Extrapolate(double t) const {
+  const int points = predictor_ == Predictor::kLinear ? 2 : 3;
+  const int used = std::min<int>(points, static_cast<int>(history_.size()));
+  const std::size_t first = history_.size() - static_cast<std::size_t>(used);
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(last_root_.size());
+  for (std::size_t i = first; i < history_.size(); ++i) {
+    double weight = 1.0;
+    for (std::size_t j = first; j < history_.size(); ++j) {
+      if (j == i) continue;
+      weight *= (t - history_[j].t) / (history_[i].t - history_[j].t);
+    }
+    out += weight * history_[i].u;
+  }
+  return out;
+}
+
+bool ImplicitController::TangentRate(const Eigen::VectorXd& root,
+                                     Eigen::VectorXd* rate) {
+  if (!problem_->Evaluate(root.data(), h_work_.data(), ju_work_.data(),
+                          jx_work_.data(), f_work_.data())) {
+    return false;
+  }
+  const Eigen::VectorXd rhs =
+      jx_work_ * f_work_ + problem_->residual_time_derivative();
+  // Least-norm solution of J_u u_dot = -rhs (the inverse when square and
+  // regular; for wide herds the smallest herder velocity that does it).
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(ju_work_);
+  if (cod.rank() < ju_work_.rows()) return false;
+  *rate = -cod.solve(rhs);
+  return rate->allFinite();
+}
+
+void ImplicitController::Predict(const Eigen::VectorXd& u, double t) {
+  refused_ = false;
+  if (!has_root_ || predictor_ == Predictor::kHerders) {
+    guess_ = u;
+  } else if (predictor_ == Predictor::kPrevious) {
+    guess_ = last_root_;
+  } else if (predictor_ == Predictor::kTangent) {
+    guess_ = last_root_;
+    if (has_rate_) guess_ += (t - history_.back().t) * rate_;
+  } else if (history_.size() < 2) {
+    guess_ = last_root_;  // one root: nothing to extrapolate
+  } else {
+    const Eigen::VectorXd predicted = Extrapolate(t);
+    if (ResidualNorm(predicted) <= ResidualNorm(last_root_)) {
+      guess_ = predicted;
+    } else {
+      guess_ = last_root_;
+      refused_ = true;
+    }
+  }
+  start_ = guess_;
 }
 
 SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
@@ -31,13 +105,20 @@ SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
                                         Eigen::Ref<Eigen::VectorXd> velocity) {
   problem_->SetSample(x, t);
   if (!has_root_) last_root_ = u;
-  guess_ = (warm_start_ == WarmStart::kPreviousSolution && has_root_)
-               ? last_root_
-               : u;
+  Predict(u, t);
   SolveReport report = solver_->Solve(residual_, guess_);
   if (!IsHardFailure(report.status)) {
     last_root_ = guess_;
     has_root_ = true;
+    if (predictor_ == Predictor::kLinear ||
+        predictor_ == Predictor::kQuadratic ||
+        predictor_ == Predictor::kTangent) {
+      history_.push_back({t, last_root_});
+      if (history_.size() > 3) history_.pop_front();
+    }
+    if (predictor_ == Predictor::kTangent) {
+      has_rate_ = TangentRate(last_root_, &rate_);
+    }
   }
   velocity = (last_root_ - u) / sample_time_;
   return report;

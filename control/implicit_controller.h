@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <memory>
 
 #include "control/controller.h"
@@ -11,7 +12,24 @@
 namespace herdbench {
 
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
-/// any RootSolver and command v_k = (u_root - u_k) / T.
+/// any RootSolver, started from a prediction of the root, and command
+/// v_k = (u_root - u_k) / T.
+///
+/// Predictors (where each solve starts; docs/mathematics.md "Predictors"):
+///   herders    u_k (the reference protocol);
+///   previous   the last accepted root;
+///   linear,    Lagrange extrapolation to t_k of the last 2 (3) accepted
+///   quadratic  roots at their sample times, with fewer accepted roots the
+///              highest order they allow; accepted only when
+///              ||h(x_k, u_pred, t_k)|| <= ||h(x_k, u_prev, t_k)|| (u_prev
+///              the last accepted root), else the solve starts at u_prev;
+///   tangent    u_prev + T u_dot, u_dot = -J_u^+ (J_x f + dh/dt) at the
+///              previous sample (x, u_prev, t) (J_u^+ the least-norm
+///              pseudo-inverse): the root path's derivative from the
+///              implicit function theorem, i.e. the explicit design's
+///              direction without its K_h h term.
+/// Before any root is accepted every predictor starts at u_k. The
+/// prediction's evaluations are outside the solve's time (tau).
 ///
 /// Failure behaviour: when the solve fails hard (IsHardFailure: numerical
 /// failure, evaluation failure, not run, or an iterate the library flagged as
@@ -27,13 +45,13 @@ class ImplicitController final : public Controller {
   /// std::invalid_argument otherwise.
   ImplicitController(std::unique_ptr<HerdingProblem> problem,
                      std::unique_ptr<RootSolver> solver, double sample_time,
-                     WarmStart warm_start = WarmStart::kHerderPositions);
+                     Predictor predictor = Predictor::kHerders);
 
   ControllerDesign design() const override {
     return ControllerDesign::kImplicit;
   }
   double sample_time() const override { return sample_time_; }
-  WarmStart warm_start() const { return warm_start_; }
+  Predictor predictor() const { return predictor_; }
   SolveReport Compute(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                       double t, Eigen::Ref<Eigen::VectorXd> velocity) override;
 
@@ -41,15 +59,39 @@ class ImplicitController final : public Controller {
   HerdingProblem& problem() { return *problem_; }
   /// The root accepted at the last sample (u_root).
   const Eigen::VectorXd& last_root() const { return last_root_; }
+  /// Where the last solve started (the prediction, or u_k).
+  const Eigen::VectorXd& last_start() const { return start_; }
+  /// The last sample's prediction was refused by the acceptance test
+  /// (linear, quadratic) and the solve started at the previous root.
+  bool last_prediction_refused() const { return refused_; }
 
  private:
+  struct AcceptedRoot {
+    double t;
+    Eigen::VectorXd u;
+  };
+  /// The start of the solve at (x_k, t_k) set in the problem; u = u_k.
+  void Predict(const Eigen::VectorXd& u, double t);
+  /// Lagrange extrapolation of the accepted roots to t.
+  Eigen::VectorXd Extrapolate(double t) const;
+  /// ||h(x_k, v, t_k)||, infinity when not finite.
+  double ResidualNorm(const Eigen::VectorXd& v);
+  /// u_dot at the current sample and root (tangent); false when singular
+  /// or not finite.
+  bool TangentRate(const Eigen::VectorXd& root, Eigen::VectorXd* rate);
+
   std::unique_ptr<HerdingProblem> problem_;
   std::unique_ptr<RootSolver> solver_;
   HerdingResidual residual_;
   double sample_time_;
-  WarmStart warm_start_;
+  Predictor predictor_;
   bool has_root_ = false;
-  Eigen::VectorXd guess_, last_root_;
+  bool refused_ = false;
+  bool has_rate_ = false;
+  Eigen::VectorXd guess_, start_, last_root_, rate_;
+  std::deque<AcceptedRoot> history_;  // newest last, at most 3
+  Eigen::VectorXd h_work_, f_work_;
+  Eigen::MatrixXd ju_work_, jx_work_;
 };
 
 }  // namespace herdbench

@@ -17,6 +17,7 @@ add_library(herdbench_sim
   robot_scenario_file.cc
   robot_summary.cc
   robotarium_simulator.cc
+  root_tracking.cc
   run_outputs.cc
   run_output_writer.cc
   run_progress.cc

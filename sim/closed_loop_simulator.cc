@@ -3,6 +3,8 @@
 #include "models/dimension.h"
 #include "models/saturation.h"
 
+#include <optional>
+
 namespace herdbench {
 namespace {
 
@@ -25,6 +27,12 @@ class TrajectoryRecorder : public ClosedLoopObserver {
     if (s.report != nullptr) {
       traj_.reports[s.k] = *s.report;
       traj_.command.col(s.k) = *s.command;
+    }
+    if (s.tracking != nullptr) {
+      if (traj_.tracking.size() <= static_cast<std::size_t>(s.k)) {
+        traj_.tracking.resize(traj_.reports.size());
+      }
+      traj_.tracking[s.k] = *s.tracking;
     }
   }
 
@@ -49,6 +57,11 @@ ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
 
   Eigen::VectorXd x = x0, u = u0;
   Eigen::VectorXd f(kDim * m), v(kDim * n), r(kDim * m);
+  std::optional<RootTracker> tracker;
+  if (controller.design() == ControllerDesign::kImplicit) {
+    tracker.emplace(T, settings.v_max);
+  }
+  RootTrackingSample tracking;
   for (int k = 0;; ++k) {
     ClosedLoopSample sample;
     sample.k = k;
@@ -65,6 +78,10 @@ ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
     const SolveReport report = controller.Compute(x, u, sample.t, v);
     sample.report = &report;
     sample.command = &v;
+    if (tracker) {
+      tracking = tracker->Observe(u, v);
+      sample.tracking = &tracking;
+    }
     observer.OnSample(sample);
     plant.Velocities(x.data(), u.data(), n, f.data());
     SaturateAgentVelocities(f.data(), m, settings.v_max);
@@ -105,6 +122,7 @@ Trajectory SimulateClosedLoop(Controller& controller, const Herd& plant,
     traj.reference.conservativeResize(Eigen::NoChange, columns);
     traj.command.conservativeResize(Eigen::NoChange, outcome.steps);
     traj.reports.resize(outcome.steps);
+    if (!traj.tracking.empty()) traj.tracking.resize(outcome.steps);
   }
   return traj;
 }
@@ -125,6 +143,8 @@ void ForEachRecordedSample(const Trajectory& tr, int every,
     sample.u = &u;
     sample.reference = &r;
     sample.report = k < tr.steps ? &tr.reports[k] : nullptr;
+    sample.tracking = k < tr.steps && !tr.tracking.empty() ? &tr.tracking[k]
+                                                            : nullptr;
     sample.non_finite_end = k == tr.steps && tr.non_finite_state;
     fn(sample);
   }

@@ -6,6 +6,7 @@
 #include "control/controller.h"
 #include "models/herd.h"
 #include "models/reference.h"
+#include "sim/root_tracking.h"
 #include "sim/trajectory.h"
 
 namespace herdbench {
@@ -28,6 +29,9 @@ struct ClosedLoopSample {
   const Eigen::VectorXd* reference = nullptr;  ///< x*(t_k)
   const SolveReport* report = nullptr;         ///< null for the final column
   const Eigen::VectorXd* command = nullptr;    ///< v_k, null for the final column
+  /// The implicit design's root tracking at this sample (sim/root_tracking.h);
+  /// null for the explicit design and the final column.
+  const RootTrackingSample* tracking = nullptr;
   /// The final column of a run stopped by a non-finite state.
   bool non_finite_end = false;
   /// Unicycle robots only (sim/robotarium_simulator.h), else null: every
@@ -61,6 +65,8 @@ struct ClosedLoopOutcome {
 ///   2. x_{k+1} = x_k + T sat(f_plant(x_k, u_k)) — the plant's own herd,
 ///      which may differ from the controller's model;
 ///   3. u_{k+1} = u_k + T sat(v_k).
+/// For an implicit controller each sample also carries its root tracking
+/// (RootTracker on u_k and the unsaturated v_k).
 /// T = controller.sample_time(); t_k = k T is computed from k (no
 /// accumulated rounding). A non-finite
 /// x_{k+1} or u_{k+1} ends the run (see ClosedLoopOutcome).

@@ -56,7 +56,7 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   e.solver_library = solver->library_version();
   e.integrator = "none";
   return std::make_unique<ImplicitController>(
-      std::move(problem), std::move(solver), s.T, s.controller.warm_start);
+      std::move(problem), std::move(solver), s.T, s.controller.predictor);
 }
 
 std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -52,12 +53,24 @@ std::string EncodeRow(const MonteCarloRow& r) {
   if (r.settling_time_s) {
     std::snprintf(settle, sizeof settle, "%a", *r.settling_time_s);
   }
-  char text[512];
-  std::snprintf(text, sizeof text, "%d %llu %d %a %s %a %a %a %d %d %d", r.run,
+  // The tracking metrics: "none" when absent.
+  char jump[64] = "none", share[64] = "none", switches[32] = "none";
+  if (r.root_jump_p95_m) {
+    std::snprintf(jump, sizeof jump, "%a", *r.root_jump_p95_m);
+  }
+  if (r.saturated_share) {
+    std::snprintf(share, sizeof share, "%a", *r.saturated_share);
+  }
+  if (r.branch_switches) {
+    std::snprintf(switches, sizeof switches, "%d", *r.branch_switches);
+  }
+  char text[640];
+  std::snprintf(text, sizeof text,
+                "%d %llu %d %a %s %a %a %a %d %d %d %s %s %s", r.run,
                 static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_max, settle, r.k_mean, r.eta_mean, r.tau_mean_s,
                 r.failures, static_cast<int>(r.failure_class),
-                r.settled_and_stayed ? 1 : 0);
+                r.settled_and_stayed ? 1 : 0, jump, share, switches);
   return text;
 }
 
@@ -102,6 +115,16 @@ MonteCarloRow DecodeRow(const std::string& text) {
   if (ok)
     r.failure_class = kFailureClasses[static_cast<std::size_t>(failure_class)];
   r.settled_and_stayed = integer() == 1;
+  // "none" or a value, for each tracking metric.
+  auto none = [&]() {
+    while (*p == ' ') ++p;
+    if (std::strncmp(p, "none", 4) != 0) return false;
+    p += 4;
+    return true;
+  };
+  if (!none()) r.root_jump_p95_m = real();
+  if (!none()) r.saturated_share = real();
+  if (!none()) r.branch_switches = static_cast<int>(integer());
   if (!ok || *p != '\0') {
     throw WorkerError("malformed result from a worker: '" + text + "'");
   }
@@ -221,6 +244,9 @@ MonteCarloRow RunMonteCarloRun(const Scenario& scenario, double perturb,
   row.failures = m.failures;
   row.failure_class = ClassifyRun(m, s.success_radius);
   row.settled_and_stayed = m.settled_and_stayed;
+  row.root_jump_p95_m = m.root_jump_p95_m;
+  row.saturated_share = m.saturated_share;
+  row.branch_switches = m.branch_switches;
   return row;
 }
 

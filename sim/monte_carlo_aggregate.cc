@@ -47,7 +47,8 @@ MonteCarloAggregate AggregateMonteCarlo(
   MonteCarloAggregate a;
   a.runs = static_cast<int>(rows.size());
   const double never = std::numeric_limits<double>::infinity();
-  std::vector<double> error, settle, k, eta, tau;
+  std::vector<double> error, settle, k, eta, tau, jump, share, switches;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const MonteCarloRow& r : rows) {
     a.successes += r.success ? 1 : 0;
     a.stayed_successes += r.settled_and_stayed ? 1 : 0;
@@ -59,6 +60,9 @@ MonteCarloAggregate AggregateMonteCarlo(
     k.push_back(r.k_mean);
     eta.push_back(r.eta_mean);
     tau.push_back(r.tau_mean_s);
+    jump.push_back(r.root_jump_p95_m.value_or(nan));
+    share.push_back(r.saturated_share.value_or(nan));
+    switches.push_back(r.branch_switches ? *r.branch_switches : nan);
   }
   a.success_rate = a.runs > 0 ? static_cast<double>(a.successes) / a.runs : 0.0;
   a.success_ci95 = Wilson95(a.successes, a.runs);
@@ -70,6 +74,9 @@ MonteCarloAggregate AggregateMonteCarlo(
   a.median_k_mean = MedianWorstLast(std::move(k));
   a.median_eta_mean = MedianWorstLast(std::move(eta));
   a.median_tau_mean_s = MedianWorstLast(std::move(tau));
+  a.median_root_jump_p95_m = MedianWorstLast(std::move(jump));
+  a.median_saturated_share = MedianWorstLast(std::move(share));
+  a.median_branch_switches = MedianWorstLast(std::move(switches));
   return a;
 }
 

@@ -55,6 +55,11 @@ struct MonteCarloAggregate {
   std::optional<double> median_k_mean;
   std::optional<double> median_eta_mean;
   std::optional<double> median_tau_mean_s;  ///< a timing
+  /// The implicit design's root tracking (a row without it, CPU-limited,
+  /// counts as the worst; empty for the explicit design).
+  std::optional<double> median_root_jump_p95_m;
+  std::optional<double> median_saturated_share;
+  std::optional<double> median_branch_switches;
 };
 
 MonteCarloAggregate AggregateMonteCarlo(const std::vector<MonteCarloRow>& rows);

@@ -42,6 +42,10 @@ Json RowJson(const MonteCarloRow& r) {
   j["cpu_limited"] = r.cpu_limited;
   j["failure_class"] = std::string(ToString(r.failure_class));
   j["settled_and_stayed"] = r.settled_and_stayed;
+  j["root_jump_p95_m"] = Optional(r.root_jump_p95_m);
+  j["saturated_share"] = Optional(r.saturated_share);
+  j["branch_switches"] =
+      r.branch_switches ? Json(*r.branch_switches) : Json(nullptr);
   return j;
 }
 
@@ -68,6 +72,9 @@ Json AggregateJson(const MonteCarloAggregate& a) {
   j["median_k_mean"] = Optional(a.median_k_mean);
   j["median_eta_mean"] = Optional(a.median_eta_mean);
   j["median_tau_mean_s"] = Optional(a.median_tau_mean_s);
+  j["median_root_jump_p95_m"] = Optional(a.median_root_jump_p95_m);
+  j["median_saturated_share"] = Optional(a.median_saturated_share);
+  j["median_branch_switches"] = Optional(a.median_branch_switches);
   return j;
 }
 
@@ -87,7 +94,7 @@ Json SettingsJson(const Scenario& s) {
   j["success_radius"] = s.success_radius;
   j["K_f"] = s.controller.k_f;
   if (implicit) {
-    j["warm_start"] = std::string(ToString(s.controller.warm_start));
+    j["predictor"] = std::string(ToString(s.controller.predictor));
     j["k_max"] = s.solver.k_max;
     j["residual_tolerance"] = s.solver.residual_tolerance;
     j["step_tolerance"] = s.solver.step_tolerance;
@@ -324,6 +331,22 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
                      "for a success)");
     }
     r.settled_and_stayed = stayed.get<bool>();
+    // The tracking metrics: null for the explicit design (absent in files
+    // written before they were recorded).
+    for (const char* key : {"root_jump_p95_m", "saturated_share"}) {
+      if (!row.contains(key) || row.at(key).is_null()) continue;
+      const double v = Real(path, row, key, where);
+      if (!(v >= 0) || (std::string(key) == "saturated_share" && v > 1)) {
+        Fail(path, "field '" + where + key +
+                       "': expected null or a number >= 0 (a share <= 1)");
+      }
+      (std::string(key) == "root_jump_p95_m" ? r.root_jump_p95_m
+                                             : r.saturated_share) = v;
+    }
+    if (row.contains("branch_switches") &&
+        !row.at("branch_switches").is_null()) {
+      r.branch_switches = Int(path, row, "branch_switches", where, 0);
+    }
     out->rows.push_back(r);
   }
   return j;

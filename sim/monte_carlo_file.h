@@ -29,7 +29,9 @@ namespace herdbench {
 
 /// The format version written in `format_version`.
 /// 2: rows' failure_class and settled_and_stayed, and their aggregates.
-inline constexpr int kMonteCarloFormatVersion = 2;
+/// 3: rows' and aggregates' root tracking; settings.predictor (was
+/// warm_start).
+inline constexpr int kMonteCarloFormatVersion = 3;
 
 /// The keys whose values are timings and may differ between two runs of
 /// the same command ("rows.tau_mean_s": that key of every row).

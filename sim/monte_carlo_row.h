@@ -29,6 +29,11 @@ struct MonteCarloRow {
   /// RunMetrics::settled_and_stayed: a success that stayed within the
   /// radius for at least the last quarter of the run.
   bool settled_and_stayed = false;
+  /// The implicit design's root tracking (RunMetrics, sim/root_tracking.h);
+  /// empty for the explicit design and CPU-limited runs.
+  std::optional<double> root_jump_p95_m;
+  std::optional<double> saturated_share;
+  std::optional<int> branch_switches;
 };
 
 }  // namespace herdbench

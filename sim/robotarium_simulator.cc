@@ -306,6 +306,11 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       applied(2 * robots);
   applied.setZero();
   double min_distance = std::numeric_limits<double>::infinity();
+  std::optional<RootTracker> tracker;
+  if (controller.design() == ControllerDesign::kImplicit) {
+    tracker.emplace(T, s.v_max);
+  }
+  RootTrackingSample tracking;
   for (int k = 0;; ++k) {
     for (int a = 0; a < robots; ++a) {
       double* p = a < m ? x.data() + kDim * a : u.data() + kDim * (a - m);
@@ -347,6 +352,10 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
     }
     sample.report = &solve;
     sample.command = &v;
+    if (tracker) {
+      tracking = tracker->Observe(u, v);
+      sample.tracking = &tracking;
+    }
     if (unicycle) sample.unicycle_command = &applied;
     observer.OnSample(sample);
     for (const UnicyclePose& pose : poses) {
@@ -380,6 +389,7 @@ class Recorder : public ClosedLoopObserver {
       traj_.reports.push_back(*s.report);
       commands_.push_back(*s.command);
     }
+    if (s.tracking != nullptr) traj_.tracking.push_back(*s.tracking);
   }
   void Finish() {
     auto pack = [](const std::vector<Eigen::VectorXd>& columns,

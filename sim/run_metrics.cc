@@ -52,6 +52,7 @@ void RunMetricsAccumulator::OnSample(const ClosedLoopSample& sample) {
   const double norm = ErrorNorm(*sample.x, *sample.reference);
   const double max = ErrorMax(*sample.x, *sample.reference);
   Add(sample.k, sample.t, norm, max, sample.report);
+  if (sample.tracking != nullptr) tracking_.Add(*sample.tracking);
   if (sample.report == nullptr) {
     ended_ = true;
     out_.final_p.assign(sample.x->data(), sample.x->data() + sample.x->size());
@@ -109,6 +110,11 @@ RunMetrics RunMetricsAccumulator::Finish(
   k_.Get(&out.k_mean, &out.k_std);
   eta_.Get(&out.eta_mean, &out.eta_std);
   tau_.Get(&out.tau_mean_s, &out.tau_std_s);
+  if (tracking_.samples() > 0) {
+    out.root_jump_p95_m = tracking_.root_jump_p95_m();
+    out.saturated_share = tracking_.saturated_share();
+    out.branch_switches = tracking_.branch_switches();
+  }
   return out;
 }
 

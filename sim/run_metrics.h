@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/closed_loop_simulator.h"
+#include "sim/root_tracking.h"
 #include "sim/trajectory.h"
 
 namespace herdbench {
@@ -52,6 +53,14 @@ struct RunMetrics {
   /// Which stopping test ended each solve: StopLabel -> samples (implicit
   /// design; the explicit design has no stopping test and leaves it empty).
   std::map<std::string, int> stopped_by;
+  /// Root tracking of the implicit design (sim/root_tracking.h); empty for
+  /// the explicit design: the 95th percentile over samples of the root jump
+  /// max_i ||u_root,i - u_k,i|| (m), the share of samples with a saturated
+  /// herder command, and the samples whose root is more than
+  /// kBranchSwitchReach v_max T from the previous sample's.
+  std::optional<double> root_jump_p95_m;
+  std::optional<double> saturated_share;
+  std::optional<int> branch_switches;
 };
 
 /// Computes RunMetrics column by column as a run goes (it keeps no
@@ -81,6 +90,7 @@ class RunMetricsAccumulator : public ClosedLoopObserver {
   int every_s_;
   RunMetrics out_;
   Moments k_, eta_, tau_;
+  RootTrackingSummary tracking_;
   double next_error_at_s_ = 0;  // next multiple of every_s_ to record
   long long next_error_at_k_ = 0;
   double settle_candidate_t_ = 0;  // t of the column after the last miss

@@ -105,7 +105,7 @@ void SyncPath(const fs::path& path) {
 
 double RunOutputWriter::EstimatedCsvBytes(int m, int n, int steps) {
   // At most 24 characters and a comma per number (17 significant digits).
-  const double columns = 1.0 + kDim * (2.0 * m + n) + 4.0 + 3.0 * (m + n);
+  const double columns = 1.0 + kDim * (2.0 * m + n) + 5.0 + 3.0 * (m + n);
   return (steps + 2.0) * columns * 25.0;
 }
 

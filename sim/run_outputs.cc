@@ -42,7 +42,7 @@ std::string TrajectoryCsvHeader(int num_evaders, int num_herders,
   AppendAgentHeaders(out, 'p', num_evaders);
   AppendAgentHeaders(out, 'h', num_herders);
   AppendAgentHeaders(out, 'r', num_evaders);
-  out += ",iterations,residual,solve_time_s,status";
+  out += ",iterations,residual,solve_time_s,status,root_jump";
   if (unicycle) {
     const auto robot = [&](int r) {
       return r < num_evaders ? "p" + std::to_string(r + 1)
@@ -76,6 +76,12 @@ void AppendTrajectoryCsvRow(std::string& out, const ClosedLoopSample& s,
     out += ToString(rep.status);
   } else {
     out += s.non_finite_end ? ",0,nan,0,non_finite" : ",0,nan,0,end";
+  }
+  out += ',';
+  if (s.tracking != nullptr) {
+    AppendNumber(out, s.tracking->root_jump_m, digits);
+  } else {
+    out += "nan";
   }
   if (s.headings != nullptr) {
     for (Eigen::Index r = 0; r < s.headings->size(); ++r) {
@@ -144,6 +150,12 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m,
   j["status_counts"] = m.status_counts;
   j["run_status"] = m.non_finite_state ? "non_finite_state" : "completed";
   j["stopped_by"] = m.stopped_by;
+  const auto or_null = [](const auto& v) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+  };
+  j["root_jump_p95_m"] = or_null(m.root_jump_p95_m);
+  j["saturated_share"] = or_null(m.saturated_share);
+  j["branch_switches"] = or_null(m.branch_switches);
   j["profile"] = s.controller.design == ControllerDesign::kImplicit
                      ? std::string(ToString(s.solver.profile))
                      : std::string("none");

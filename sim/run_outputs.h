@@ -13,10 +13,12 @@ namespace herdbench {
 
 /// trajectory.csv (docs/contracts.md): a header row, then one row per sample k
 /// with t, p{j}_x, p{j}_y, h{i}_x, h{i}_y, r{j}_x, r{j}_y, iterations,
-/// residual, solve_time_s, status; numbers with 17 significant digits. A last
-/// row holds the final state after the last update, with status "end" (or
-/// "non_finite" when the run stopped on a non-finite state), iterations 0,
-/// residual nan and solve_time_s 0.
+/// residual, solve_time_s, status, root_jump (the implicit design's
+/// max_i ||u_root,i - u_k,i||, sim/root_tracking.h; nan for the explicit
+/// design); numbers with 17 significant digits. A last row holds the final
+/// state after the last update, with status "end" (or "non_finite" when the
+/// run stopped on a non-finite state), iterations 0, residual nan,
+/// solve_time_s 0 and root_jump nan.
 std::string FormatTrajectoryCsv(const Trajectory& trajectory);
 
 /// A reduced trajectory.csv (same columns) for figures: every `every`-th
@@ -29,7 +31,7 @@ std::string FormatTrajectoryCsv(const Trajectory& trajectory,
                                 const CsvFormat& format);
 
 /// The header row of trajectory.csv (with its line break). Unicycle robots
-/// (sim/robotarium_simulator.h) add, after `status`, p{j}_th and h{i}_th for
+/// (sim/robotarium_simulator.h) add, after `root_jump`, p{j}_th and h{i}_th for
 /// every robot, then p{j}_v, p{j}_omega, ..., h{i}_v, h{i}_omega (the applied
 /// command; nan in the final row).
 std::string TrajectoryCsvHeader(int num_evaders, int num_herders,

@@ -53,9 +53,12 @@ struct ScenarioController {
   double integrator_abs_tol = 1e-8;  ///< adaptive integrator tolerances
   double integrator_rel_tol = 1e-6;
   JacobianMethod jacobian = JacobianMethod::kAnalytic;
-  /// implicit: where each solve starts: the current herder positions u_k
-  /// (the reference protocol) or the last root found.
-  WarmStart warm_start = WarmStart::kHerderPositions;
+  /// implicit: where each solve starts (control/implicit_controller.h):
+  /// the current herder positions u_k (the reference protocol), the last
+  /// root, or a prediction from the last roots (linear, quadratic) or the
+  /// root path's tangent. Scenario field `predictor`; `warm_start` is its
+  /// older name (herders | previous).
+  Predictor predictor = Predictor::kHerders;
 };
 
 /// Root-solver settings of the implicit design.

@@ -71,7 +71,8 @@ const Names& EvaderNames() {
 const Names& ControllerNames() {
   static const Names names = {"design",  "K_f",        "K_h",
                               "mu",      "integrator", "abs_tol",
-                              "rel_tol", "jacobian",   "warm_start"};
+                              "rel_tol", "jacobian",   "predictor",
+                              "warm_start"};
   return names;
 }
 
@@ -240,8 +241,22 @@ void ReadController(const Field& top, ScenarioController& c) {
   }
   const Field jacobian = section.At("jacobian");
   if (jacobian.present()) c.jacobian = ReadJacobian(jacobian);
-  c.warm_start = OptionalChoice(section, "warm_start", kWarmStarts,
-                                ParseWarmStart, c.warm_start);
+  // `warm_start` is the older name of `predictor` (its two values
+  // herders | previous mean the same); one of the two at most.
+  const Field predictor = section.At("predictor");
+  const Field warm_start = section.At("warm_start");
+  if (predictor.present() && warm_start.present()) {
+    warm_start.Fail(
+        "give controller.predictor only: warm_start is its older name");
+  }
+  if (warm_start.present()) {
+    c.predictor = OptionalChoice(section, "warm_start",
+                                 std::array<Predictor, 2>{Predictor::kHerders,
+                                                          Predictor::kPrevious},
+                                 ParsePredictor, c.predictor);
+  }
+  c.predictor = OptionalChoice(section, "predictor", kPredictors,
+                               ParsePredictor, c.predictor);
 }
 
 Names BuiltInSolvers() {

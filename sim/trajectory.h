@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sim/root_tracking.h"
 #include "solvers/solve_report.h"
 
 namespace herdbench {
@@ -26,6 +27,8 @@ struct Trajectory {
   Eigen::MatrixXd reference;    ///< kDim*m x (steps + 1), x*(t)
   Eigen::MatrixXd command;      ///< kDim*n x steps, the controller's v_k
   std::vector<SolveReport> reports;  ///< steps entries
+  /// Implicit design: steps entries (sim/root_tracking.h); else empty.
+  std::vector<RootTrackingSample> tracking;
 
   /// ||x - x*||_2 at column k.
   double ErrorNorm(int k) const;

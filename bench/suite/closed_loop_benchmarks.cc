@@ -64,6 +64,7 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   c[bench_names::counter::kResidualEvals] = static_cast<double>(residual_evals);
   c[bench_names::counter::kJacobianEvals] = static_cast<double>(jacobian_evals);
   c["T"] = s.T;
+  SetTrackingCounters(state, m);
   const double samples = static_cast<double>(r.trajectory.reports.size());
   std::map<std::string, double> stopped, statuses;
   for (const auto& [label, count] : m.stopped_by) stopped[label] = count;

@@ -72,6 +72,12 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   k[bench_names::counter::kMedianKMean] = OrMinusOne(a.median_k_mean);
   k["median_eta_mean"] = OrMinusOne(a.median_eta_mean);
   k[bench_names::counter::kMedianTauMean] = OrMinusOne(a.median_tau_mean_s);
+  k[bench_names::counter::kMedianRootJumpP95] =
+      OrMinusOne(a.median_root_jump_p95_m);
+  k[bench_names::counter::kMedianSaturatedShare] =
+      OrMinusOne(a.median_saturated_share);
+  k[bench_names::counter::kMedianBranchSwitches] =
+      OrMinusOne(a.median_branch_switches);
   k["perturb"] = c.settings.perturb;
   // CPU seconds of one run (mean; all worker processes): the cost of a run,
   // little affected by other load on the machine.

@@ -26,6 +26,19 @@ void PerSolveStats::AddQuality(const SolveReport& report,
   has_quality_ = true;
 }
 
+void SetTrackingCounters(benchmark::State& state, const RunMetrics& m) {
+  auto& c = state.counters;
+  if (m.root_jump_p95_m) {
+    c[bench_names::counter::kRootJumpP95] = *m.root_jump_p95_m;
+  }
+  if (m.saturated_share) {
+    c[bench_names::counter::kSaturatedShare] = *m.saturated_share;
+  }
+  if (m.branch_switches) {
+    c[bench_names::counter::kBranchSwitches] = *m.branch_switches;
+  }
+}
+
 void SetShareCounters(benchmark::State& state, const std::string& prefix,
                       const std::map<std::string, double>& counts,
                       double total) {

@@ -6,7 +6,11 @@
 //   design) closed_loop/robotarium/<exp>/implicit/<solver>/<profile>/T:33
 // The implicit runs use the scenario's solver settings (k_max 20,
 // residual tolerance 1e-3 m/s) with each backend under the warm-start
-// profile (the slow backends on fig5a only). Counters: those of the closed_loop
+// profile (the slow backends on fig5a only), and for every backend a
+// per-solve time limit of one sample time (kSolveTimeLimit): a solve that
+// runs longer has missed its deadline on the robot, and without a limit
+// nlopt-slsqp loops without end inside one call on some fig5b samples
+// (NLopt checks its maxtime between evaluations). Counters: those of the closed_loop
 // family plus the Robotarium checks (samples), the barrier activity and the
 // initialisation time.
 
@@ -17,6 +21,7 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
+#include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "sim/experiment.h"
 #include "sim/scenario_file.h"
@@ -24,6 +29,9 @@
 
 namespace herdbench::bench {
 namespace {
+
+/// T of every scenarios/robotarium experiment (the names' T:33), s.
+constexpr char kSolveTimeLimit[] = "0.033";
 
 struct RobotariumCase {
   std::string experiment;  // e.g. fig5a
@@ -49,6 +57,7 @@ void SetCounters(benchmark::State& state, const Scenario& s,
       m.settling_time_s ? *m.settling_time_s : -1.0;
   c["samples"] = r.trajectory.steps;
   c["T"] = s.T;
+  SetTrackingCounters(state, m);
   c[bench_names::counter::kOutsideArena] =
       static_cast<double>(r.robot.checks.outside_arena);
   c[bench_names::counter::kTooClose] =
@@ -101,7 +110,8 @@ int RegisterRobotariumBenchmarks(const SuiteConfig& config) {
                         {exp,
                          {{"controller.design", "implicit"},
                           {"solver.name", solver},
-                          {"solver.profile", profile}}},
+                          {"solver.profile", profile},
+                          {"solver.time_limit", kSolveTimeLimit}}},
                         1);
     }
   }

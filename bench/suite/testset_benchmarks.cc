@@ -123,7 +123,8 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
   state.counters[bench_names::counter::kSgmTimeSolvedS] = all.sgm_time_solved_s;
   state.counters[bench_names::counter::kSgmIterations] = all.sgm_iterations;
   state.counters[bench_names::counter::kResidualSgm] = all.sgm_residual;
-  // NaN medians (nothing unsolved) are written as null.
+  // NaN medians (nothing unsolved) are written as Google Benchmark writes
+  // NaN (a bare NaN token, which the results reader accepts).
   state.counters[bench_names::counter::kMedianResidualUnsolved] =
       all.median_residual_unsolved;
   state.counters[bench_names::counter::kMedianStationarityUnsolved] =

@@ -53,7 +53,7 @@ controller:
   mu: 1.0e-3
   integrator: euler
   jacobian: analytic
-  warm_start: herders
+  predictor: herders
 
 solver:
   name: lm

@@ -42,7 +42,7 @@ controller:
   mu: 1.0e-3
   integrator: euler
   jacobian: analytic
-  warm_start: herders
+  predictor: herders
 
 solver:
   name: lm

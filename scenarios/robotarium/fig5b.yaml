@@ -41,7 +41,7 @@ controller:
   mu: 1.0e-3
   integrator: euler
   jacobian: analytic
-  warm_start: herders
+  predictor: herders
 
 solver:                    # for --controller implicit
   name: lm

@@ -102,9 +102,11 @@ TEST_F(Cli, SimulateWritesTheContractedFiles) {
         "n", "final_p", "final_h", "final_error_norm", "final_error_max",
         "error_at", "settling_time_s", "success", "k_mean", "k_std",
         "k_max_seen", "eta_mean", "eta_std", "tau_mean_s", "tau_std_s",
-        "failures", "deadline_misses"}) {
+        "failures", "deadline_misses", "root_jump_p95_m", "saturated_share",
+        "branch_switches"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
+  EXPECT_GT(summary["root_jump_p95_m"].get<double>(), 0.0);
   EXPECT_EQ(summary["steps"], 2000);
   EXPECT_EQ(summary["final_p"].size(), 10u);
   EXPECT_TRUE(summary["error_at"].contains("15"));
@@ -116,7 +118,7 @@ TEST_F(Cli, SimulateWritesTheContractedFiles) {
   std::getline(csv, first);
   EXPECT_EQ(header.rfind("t,p1_x,p1_y,p2_x", 0), 0u) << header;
   EXPECT_NE(header.find(",h5_y,r1_x,"), std::string::npos);
-  EXPECT_NE(header.find(",iterations,residual,solve_time_s,status"),
+  EXPECT_NE(header.find(",iterations,residual,solve_time_s,status,root_jump"),
             std::string::npos);
   EXPECT_EQ(first.rfind("0,2.1000000000000001,0.69999999999999996,", 0), 0u)
       << first;  // 17 significant digits
@@ -136,6 +138,9 @@ TEST_F(Cli, FlagsAndSetOverrideTheScenario) {
   EXPECT_EQ(summary["integrator"], "rk4");
   EXPECT_EQ(summary["steps"], 100);
   EXPECT_DOUBLE_EQ(summary["T"].get<double>(), 0.02);
+  // No root to track in the explicit design.
+  EXPECT_TRUE(summary["root_jump_p95_m"].is_null());
+  EXPECT_TRUE(summary["branch_switches"].is_null());
 }
 
 TEST_F(Cli, ListShowsScenariosAndSolvers) {

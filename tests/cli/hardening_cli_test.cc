@@ -145,7 +145,7 @@ TEST_F(CliHardening, HugeGainIsAFailedRunNotASuccess) {
   EXPECT_FALSE(summary["success"].get<bool>());
   EXPECT_EQ(summary["run_status"], "non_finite_state");
   const std::string csv = ReadFile(out + "/trajectory.csv");
-  EXPECT_NE(csv.find(",non_finite\n"), std::string::npos);
+  EXPECT_NE(csv.find(",non_finite,nan\n"), std::string::npos);
 }
 
 TEST_F(CliHardening, OneHugeSampleIsQuickAndSmall) {

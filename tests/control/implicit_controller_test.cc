@@ -1,15 +1,19 @@
-// The implicit controller: the command steers to the root, the warm start
-// follows the chosen policy, and a hard solver failure holds the last root.
+// The implicit controller: the command steers to the root, each solve
+// starts where the chosen predictor says, and a hard solver failure holds
+// the last root.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "control/implicit_controller.h"
+#include "models/sinusoid_reference.h"
 #include "models/static_reference.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench {
 namespace {
 
-std::unique_ptr<ImplicitController> OneEvader(WarmStart warm,
+std::unique_ptr<ImplicitController> OneEvader(Predictor warm,
                                               double residual_tolerance = 1e-9) {
   EvaderParameters p;
   auto reference = std::make_shared<StaticReference>(std::vector<double>{0.0, 0.0});
@@ -25,7 +29,7 @@ std::unique_ptr<ImplicitController> OneEvader(WarmStart warm,
 }
 
 TEST(ImplicitController, CommandPointsAtTheRoot) {
-  auto c = OneEvader(WarmStart::kHerderPositions);
+  auto c = OneEvader(Predictor::kHerders);
   const Eigen::Vector2d x(1.0, 0.0), u(2.5, 0.3);
   Eigen::VectorXd v(2);
   const SolveReport r = c->Compute(x, u, 0.0, v);
@@ -41,8 +45,8 @@ TEST(ImplicitController, CommandPointsAtTheRoot) {
 }
 
 TEST(ImplicitController, PreviousSolutionWarmStartReusesTheLastRoot) {
-  auto herders = OneEvader(WarmStart::kHerderPositions);
-  auto previous = OneEvader(WarmStart::kPreviousSolution);
+  auto herders = OneEvader(Predictor::kHerders);
+  auto previous = OneEvader(Predictor::kPrevious);
   const Eigen::Vector2d x(1.0, 0.0), u(2.5, 0.3);
   Eigen::VectorXd v(2);
   herders->Compute(x, u, 0.0, v);
@@ -56,7 +60,7 @@ TEST(ImplicitController, PreviousSolutionWarmStartReusesTheLastRoot) {
 }
 
 TEST(ImplicitController, HardFailureHoldsTheLastRoot) {
-  auto c = OneEvader(WarmStart::kHerderPositions);
+  auto c = OneEvader(Predictor::kHerders);
   Eigen::VectorXd v(2);
   const Eigen::Vector2d x(1.0, 0.0);
   ASSERT_EQ(c->Compute(x, Eigen::Vector2d(2.5, 0.3), 0.0, v).status,
@@ -68,6 +72,137 @@ TEST(ImplicitController, HardFailureHoldsTheLastRoot) {
   EXPECT_EQ(r.status, SolveStatus::kEvaluationFailed);
   EXPECT_EQ(c->last_root(), root);
   EXPECT_LT((on_top + 0.01 * v - root).norm(), 1e-12);
+}
+
+
+/// One evader herded along the paper's time-varying reference by one
+/// herder; the planted closed loop has the evader exactly on the desired
+/// dynamics, x(t) = x*(t) + e^(-K_f t) e_0, so the root path u_root(t) is
+/// smooth and the controller's solves (to 1e-12) sample it.
+class PlantedRootPath {
+ public:
+  explicit PlantedRootPath(Predictor predictor) {
+    SinusoidReference::Track track;
+    track.start[0] = 0.0;
+    track.start[1] = 0.0;
+    track.speed = 0.05;
+    track.frequency = 0.3;
+    track.amplitude = 0.5;
+    reference_ = std::make_shared<SinusoidReference>(
+        std::vector<SinusoidReference::Track>{track});
+    auto problem = std::make_unique<HerdingProblem>(
+        Herd({EvaderParameters{}}), 1, reference_, kKf);
+    auto solver = MakeRootSolverOrThrow("lm");
+    CommonOptions common;
+    common.residual_tolerance = 1e-12;
+    common.step_tolerance = 1e-15;
+    common.max_iterations = 500;
+    solver->Setup({2, 2}, common,
+                  BackendOptions(std::map<std::string, std::string>{
+                      {"lambda", "1e-9"}, {"stop_on_residual", "true"}}));
+    controller_ = std::make_unique<ImplicitController>(
+        std::move(problem), std::move(solver), kT, predictor);
+  }
+  Eigen::Vector2d X(double t) const {
+    Eigen::Vector2d p;
+    reference_->Evaluate(t, p.data(), nullptr, nullptr);
+    return p + std::exp(-kKf * t) * Eigen::Vector2d(0.3, -0.2);
+  }
+  /// Runs samples 0..k-1 (at kStart + i T) steering to each root, then
+  /// returns how far the start of sample k is from its root.
+  double StartError(double T, int k) {
+    Eigen::VectorXd v(2);
+    // The first start: behind the evader, opposite its desired velocity
+    // (an Inverse evader flees straight away from the herder).
+    controller_->problem().SetSample(X(kStart), kStart);
+    const Eigen::Vector2d desired = controller_->problem().desired_velocity();
+    Eigen::VectorXd u = X(kStart) - 2.0 * desired.normalized();
+    for (int i = 0; i <= k; ++i) {
+      const double t = kStart + i * T;
+      const SolveReport r = controller_->Compute(X(t), u, t, v);
+      EXPECT_EQ(r.status, SolveStatus::kConverged)
+          << i << " residual " << r.residual_norm << " iterations "
+          << r.iterations;
+      u = controller_->last_root();  // the herder keeps up with the root
+    }
+    return (controller_->last_start() - controller_->last_root()).norm();
+  }
+  ImplicitController& controller() { return *controller_; }
+
+  static constexpr double kKf = 0.25;
+  static constexpr double kT = 0.01;
+  /// The samples start at 1 s: at t = 0 the reference is at the end of its
+  /// (zero) hold, where its velocity jumps.
+  static constexpr double kStart = 1.0;
+
+ private:
+  std::shared_ptr<SinusoidReference> reference_;
+  std::unique_ptr<ImplicitController> controller_;
+};
+
+/// The start error at sample 20 with sample times T and T/2 (the same time
+/// 20 T, 40 T/2... kept equal: 0.2 s): its ratio shows the order.
+double ErrorRatio(Predictor predictor, double T) {
+  PlantedRootPath coarse(predictor), fine(predictor);
+  const double t_end = 0.2;
+  const double e1 = coarse.StartError(T, static_cast<int>(std::lround(t_end / T)));
+  const double e2 =
+      fine.StartError(T / 2, static_cast<int>(std::lround(t_end / (T / 2))));
+  EXPECT_GT(e1, 0.0);
+  EXPECT_GT(e2, 0.0);
+  return e1 / e2;
+}
+
+TEST(ImplicitControllerPredictors, PreviousIsFirstOrderTangentAndLinearSecond) {
+  // Halving T halves the error of the previous root (O(T)) and quarters
+  // that of the tangent and of the linear extrapolation (O(T^2)); the
+  // quadratic one is O(T^3).
+  // (The controller's own T only scales the command; the predictors use
+  // the sample times passed in.)
+  EXPECT_NEAR(ErrorRatio(Predictor::kPrevious, 0.02), 2.0, 0.1);
+  EXPECT_NEAR(ErrorRatio(Predictor::kTangent, 0.02), 4.0, 0.4);
+  EXPECT_NEAR(ErrorRatio(Predictor::kLinear, 0.02), 4.0, 0.4);
+  EXPECT_NEAR(ErrorRatio(Predictor::kQuadratic, 0.02), 8.0, 1.2);
+  // And at one T the tangent start is far closer than the previous root.
+  PlantedRootPath previous(Predictor::kPrevious), tangent(Predictor::kTangent);
+  EXPECT_LT(tangent.StartError(0.01, 20), 0.05 * previous.StartError(0.01, 20));
+}
+
+TEST(ImplicitControllerPredictors, HerdersStartAtTheHerdersWhateverTheHistory) {
+  PlantedRootPath herders(Predictor::kHerders);
+  Eigen::VectorXd v(2);
+  const Eigen::Vector2d u(2.0, 0.5);  // any herder position
+  herders.controller().Compute(herders.X(1.0), u, 1.0, v);
+  herders.controller().Compute(herders.X(1.01), u, 1.01, v);
+  EXPECT_EQ(herders.controller().last_start(), Eigen::VectorXd(u));
+}
+
+TEST(ImplicitControllerPredictors, AWorsePredictionIsRefusedForThePreviousRoot) {
+  // A static target at the origin: the root lies 2 m beyond the evader,
+  // on the line from the target. The evader steps sideways and back: the
+  // linear extrapolation 2 r1 - r0 overshoots further sideways than r1,
+  // its residual is larger, and the solve starts at r1.
+  auto c = OneEvader(Predictor::kLinear);
+  Eigen::VectorXd v(2);
+  const Eigen::Vector2d x0(1.0, 0.0), x1(1.0, 0.1);
+  c->Compute(x0, Eigen::Vector2d(2.9, 0.0), 0.0, v);
+  const Eigen::VectorXd r0 = c->last_root();
+  c->Compute(x1, r0, 0.01, v);
+  const Eigen::VectorXd r1 = c->last_root();
+  EXPECT_GT((r1 - r0).norm(), 0.1);
+  c->Compute(x0, r1, 0.02, v);
+  EXPECT_TRUE(c->last_prediction_refused());
+  EXPECT_EQ(c->last_start(), r1);
+  EXPECT_LT((c->last_root() - r0).norm(), 1e-6);
+  // Stepping on in the same direction, the extrapolation is used.
+  auto d = OneEvader(Predictor::kLinear);
+  Eigen::VectorXd u = Eigen::Vector2d(2.9, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    d->Compute(Eigen::Vector2d(1.0, 0.01 * k), u, 0.01 * k, v);
+    u = d->last_root();
+  }
+  EXPECT_FALSE(d->last_prediction_refused());
+  EXPECT_NE(d->last_start(), d->last_root());
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ std::string Shard(const std::string& overrides, const std::string& index,
             "\"tau_mean_s\": 0.001, \"failures\": 0, \"cpu_limited\": false, "
             "\"failure_class\": \"success\", \"settled_and_stayed\": true}";
   }
-  return "{\"format\": \"herdbench-montecarlo\", \"format_version\": 2, "
+  return "{\"format\": \"herdbench-montecarlo\", \"format_version\": 3, "
          "\"scenario\": \"paper/table1-inverse\", \"settings\": {\"T\": 0.1}, "
          "\"overrides\": " +
          overrides + ", \"seed\": " + std::to_string(kSeed) +

@@ -60,6 +60,11 @@ MonteCarloResult Rows(std::uint64_t seed, int runs,
                       : run % 2 == 0 ? FailureClass::kNearMiss
                                      : FailureClass::kStalled;
     r.settled_and_stayed = r.success && run % 4 != 1;
+    if (run != 3) {  // run 3: no tracking (as an explicit run)
+      r.root_jump_p95_m = 0.004 * (run + 1);
+      r.saturated_share = run / 100.0;
+      r.branch_switches = run;
+    }
     if (run == 7) {  // stopped at the CPU limit
       r = MonteCarloRow{};
       r.run = run;
@@ -153,7 +158,13 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
             (std::vector<std::string>{
                 "run", "seed", "success", "final_error_max", "settling_time_s",
                 "k_mean", "eta_mean", "tau_mean_s", "failures", "cpu_limited",
-                "failure_class", "settled_and_stayed"}));
+                "failure_class", "settled_and_stayed", "root_jump_p95_m",
+                "saturated_share", "branch_switches"}));
+  EXPECT_DOUBLE_EQ(j["rows"][1]["root_jump_p95_m"].get<double>(), 0.008);
+  EXPECT_DOUBLE_EQ(j["rows"][2]["saturated_share"].get<double>(), 0.02);
+  EXPECT_EQ(j["rows"][5]["branch_switches"], 5);
+  EXPECT_TRUE(j["rows"][3]["root_jump_p95_m"].is_null());
+  EXPECT_TRUE(j["rows"][7]["branch_switches"].is_null());  // CPU limit
   EXPECT_EQ(j["rows"][0]["failure_class"], "lost_herd");
   EXPECT_EQ(j["rows"][3]["failure_class"], "stalled");
   EXPECT_EQ(j["rows"][6]["failure_class"], "near_miss");
@@ -188,7 +199,8 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
                                         {"cpu_limited", 1}}));
   for (const char* key :
        {"median_final_error_max", "median_settling_time_s", "median_k_mean",
-        "median_eta_mean", "median_tau_mean_s"}) {
+        "median_eta_mean", "median_tau_mean_s", "median_root_jump_p95_m",
+        "median_saturated_share", "median_branch_switches"}) {
     EXPECT_TRUE(a[key].is_number()) << key;
   }
   EXPECT_EQ(j["timing_keys"],
@@ -211,6 +223,9 @@ TEST_F(MonteCarloFile, ShardsMergeIntoTheUnshardedFile) {
   EXPECT_EQ(ReadText(dir_ + "/three.json"), full);
   const MonteCarloFileContents merged = ReadMonteCarloFile(dir_ + "/ab.json");
   EXPECT_EQ(merged.rows.size(), 10u);
+  EXPECT_EQ(merged.rows[1].root_jump_p95_m, 0.008);  // read back
+  EXPECT_EQ(merged.rows[5].branch_switches, 5);
+  EXPECT_FALSE(merged.rows[3].saturated_share.has_value());
   EXPECT_EQ(merged.range.first, 0);
   EXPECT_EQ(merged.range.end, 10);
   // A single complete file merges into itself.
@@ -284,7 +299,7 @@ TEST_F(MonteCarloFile, DamagedFilesAreRefusedWithTheirField) {
     return dir_ + "/edited.json";
   };
   ExpectRefused({a, edited([](Json& j) { j["format_version"] = 1; })},
-                {"'format_version'", "version 2"});
+                {"'format_version'", "version 3"});
   ExpectRefused(
       {a, edited([](Json& j) { j["rows"][0]["failure_class"] = "lost"; })},
       {"'rows.0.failure_class'", "near_miss"});

@@ -355,6 +355,11 @@ void ExpectSameRow(const MonteCarloRow& a, const MonteCarloRow& b) {
   EXPECT_EQ(a.k_mean, b.k_mean);
   EXPECT_EQ(a.eta_mean, b.eta_mean);
   EXPECT_EQ(a.failures, b.failures);
+  // Implicit runs carry their root tracking through the worker processes.
+  EXPECT_TRUE(a.root_jump_p95_m.has_value());
+  EXPECT_EQ(a.root_jump_p95_m, b.root_jump_p95_m);
+  EXPECT_EQ(a.saturated_share, b.saturated_share);
+  EXPECT_EQ(a.branch_switches, b.branch_switches);
 }
 
 TEST(RunMonteCarlo, RowsDoNotDependOnJobsShardOrNumberOfRuns) {

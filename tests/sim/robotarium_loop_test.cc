@@ -133,7 +133,7 @@ TEST(RobotariumLoop, OutputsCarryHeadingsCommandsAndTheChecks) {
   std::getline(csv, row);
   for (std::string line; std::getline(csv, line);) last = line;
   EXPECT_NE(
-      header.find(",status,p1_th,p2_th,p3_th,h1_th,h2_th,h3_th,p1_v,p1_omega,"),
+      header.find(",status,root_jump,p1_th,p2_th,p3_th,h1_th,h2_th,h3_th,p1_v,p1_omega,"),
       std::string::npos)
       << header;
   EXPECT_NE(header.find(",h3_v,h3_omega"), std::string::npos);

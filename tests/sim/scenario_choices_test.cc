@@ -44,7 +44,8 @@ TEST(ScenarioChoices, EveryEnumRoundTripsThroughItsSpelling) {
                   {"implicit", "explicit"});
   ExpectRoundTrip(kExplicitIntegrators, ParseExplicitIntegrator,
                   {"euler", "rk4", "adaptive"});
-  ExpectRoundTrip(kWarmStarts, ParseWarmStart, {"herders", "previous"});
+  ExpectRoundTrip(kPredictors, ParsePredictor,
+                  {"herders", "previous", "linear", "quadratic", "tangent"});
   ExpectRoundTrip(kReferenceKinds, ParseReferenceKind,
                   {"static", "sinusoid", "waypoints"});
   ExpectRoundTrip(kReferenceAssignments, ParseReferenceAssignment,
@@ -84,11 +85,14 @@ TEST(ScenarioChoices, EachSpellingReadsIntoItsValue) {
                   .controller.integrator,
               integrator);
   }
-  for (const WarmStart warm : kWarmStarts) {
-    EXPECT_EQ(
-        WithSet("controller.warm_start", ToString(warm)).controller.warm_start,
-        warm);
+  for (const Predictor predictor : kPredictors) {
+    EXPECT_EQ(WithSet("controller.predictor", ToString(predictor))
+                  .controller.predictor,
+              predictor);
   }
+  // The older name takes its two values.
+  EXPECT_EQ(WithSet("controller.warm_start", "previous").controller.predictor,
+            Predictor::kPrevious);
   for (const RobotModel model : kRobotModels) {
     EXPECT_EQ(WithSet("robot.model", ToString(model)).robot.model, model);
   }
@@ -137,6 +141,10 @@ TEST(ScenarioChoices, BadWordsNameTheFieldAndTheAllowedSpellings) {
        "choices.yaml: field 'controller.warm_start': expected one of: herders, "
        "previous; got "
        "'zero' (from --set controller.warm_start=zero)"},
+      {"controller.predictor", "cubic",
+       "choices.yaml: field 'controller.predictor': expected one of: herders, "
+       "previous, linear, quadratic, tangent; got "
+       "'cubic' (from --set controller.predictor=cubic)"},
       {"reference.type", "circle",
        "choices.yaml: field 'reference.type': expected one of: static, "
        "sinusoid, waypoints; got "

@@ -171,7 +171,7 @@ solver:
   EXPECT_DOUBLE_EQ(c.integrator_abs_tol, 1e-9);
   EXPECT_DOUBLE_EQ(c.integrator_rel_tol, 1e-7);
   EXPECT_EQ(c.jacobian, JacobianMethod::kCentralDifference);
-  EXPECT_EQ(c.warm_start, WarmStart::kPreviousSolution);
+  EXPECT_EQ(c.predictor, Predictor::kPrevious);  // from warm_start
 
   EXPECT_EQ(s.solver.name, "lm-adaptive");
   EXPECT_EQ(s.solver.k_max, 10000);
@@ -458,6 +458,12 @@ TEST(ScenarioFileTest, UnknownChoices) {
               {"analytic, numeric, autodiff"});
   ExpectError(Minimal() + "controller: {warm_start: zero}\n", "controller.warm_start",
               {"herders, previous"});
+  ExpectError(Minimal() + "controller: {warm_start: linear}\n", "controller.warm_start",
+              {"herders, previous"});
+  ExpectError(Minimal() + "controller: {predictor: cubic}\n", "controller.predictor",
+              {"herders, previous, linear, quadratic, tangent"});
+  ExpectError(Minimal() + "controller: {predictor: linear, warm_start: herders}\n",
+              "controller.warm_start", {"give controller.predictor only"});
   ExpectError(Minimal() + "defaults: {model: linear}\n", "defaults.model",
               {"inverse, exponential"});
   ExpectError(Replace(Minimal(), "type: static", "type: circle"), "reference.type",
