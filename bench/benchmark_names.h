@@ -206,6 +206,10 @@ inline constexpr char kMedianStationarityUnsolved[] =
     "median_stationarity_unsolved";
 inline constexpr char kMedianStepFromStart[] = "median_step_from_start";
 inline constexpr char kResidualSgm[] = "residual_sgm";
+/// The solves whose quality was measured (replay: one pass) and of them the
+/// unconverged.
+inline constexpr char kQualitySolves[] = "quality_solves";
+inline constexpr char kQualityUnsolved[] = "quality_unsolved";
 inline constexpr char kNotApplicable[] = "not_applicable";
 inline constexpr char kOutsideArena[] = "outside_arena";
 inline constexpr char kQpIterations[] = "qp_iterations";

@@ -113,6 +113,9 @@ SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
     if (predictor_ == Predictor::kLinear ||
         predictor_ == Predictor::kQuadratic ||
         predictor_ == Predictor::kTangent) {
+      // A sample at the time of the last accepted root replaces it (the
+      // extrapolation needs distinct times).
+      if (!history_.empty() && !(history_.back().t < t)) history_.pop_back();
       history_.push_back({t, last_root_});
       if (history_.size() > 3) history_.pop_front();
     }

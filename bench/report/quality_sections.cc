@@ -117,11 +117,9 @@ std::string ReplayQuality(const ResultsIndex& index,
   struct Line {
     std::string solver, profile;
     const BenchmarkSummary* summary;
-    std::vector<double> residuals;
+    std::vector<double> residuals;  // one pass; empty when not known
   };
   std::vector<Line> lines;
-  std::size_t samples = 0;
-  bool same_length = true;
   for (const std::string& solver : index.solvers()) {
     for (const std::string& profile : Profiles()) {
       const BenchmarkSummary& s =
@@ -130,18 +128,32 @@ std::string ReplayQuality(const ResultsIndex& index,
         continue;
       }
       Line line{solver, profile, &s, {}};
-      if (results::ParseReplayResiduals(s.label, &line.residuals)) {
-        if (samples == 0) samples = line.residuals.size();
-        same_length = same_length && line.residuals.size() == samples;
-      } else {
-        same_length = false;
+      // A converged sample stands in at the tolerance: it is near the best
+      // whatever the best (the floor of NearBestShares).
+      const double samples = s.Get(bench_names::counter::kQualitySolves);
+      std::vector<std::pair<int, double>> unconverged;
+      if (samples >= 1 && samples <= 1e8 &&
+          results::ParseReplayUnconverged(s.label, &unconverged)) {
+        line.residuals.assign(static_cast<std::size_t>(samples),
+                              level.residual_tolerance);
+        for (const auto& [k, h] : unconverged) {
+          if (k >= 0 && static_cast<std::size_t>(k) < line.residuals.size()) {
+            line.residuals[static_cast<std::size_t>(k)] = h;
+          }
+        }
       }
       lines.push_back(std::move(line));
     }
   }
   if (lines.empty()) return "";
+  // The share needs every entry's residuals on the same samples.
+  bool comparable = true;
+  for (const Line& l : lines) {
+    comparable = comparable && !l.residuals.empty() &&
+                 l.residuals.size() == lines.front().residuals.size();
+  }
   std::vector<NearBestShare> near(lines.size());
-  if (same_length && samples > 0) {
+  if (comparable) {
     std::vector<std::vector<double>> residuals;
     for (const Line& l : lines) residuals.push_back(l.residuals);
     near = NearBestShares(residuals, level.residual_tolerance);
@@ -149,15 +161,13 @@ std::string ReplayQuality(const ResultsIndex& index,
   std::string out = Header(kQualityHead);
   for (std::size_t k = 0; k < lines.size(); ++k) {
     const BenchmarkSummary& s = *lines[k].summary;
-    const double solves = s.Get("solves");
-    const double unsolved =
-        solves * (1.0 - s.Get(bench_names::counter::kSuccessRate));
     out += Row({"`" + lines[k].solver + "`", lines[k].profile,
-                Int(unsolved), Num(s.Get(bench_names::counter::kResidualSgm)),
+                Int(s.Get(bench_names::counter::kQualityUnsolved)),
+                Num(s.Get(bench_names::counter::kResidualSgm)),
                 Num(s.Get(bench_names::counter::kMedianResidualUnsolved)),
                 Num(s.Get(bench_names::counter::kMedianStationarityUnsolved)),
                 Num(s.Get(bench_names::counter::kMedianStepFromStart)),
-                near[k].problems > 0 ? Near(near[k]) : "n/a"});
+                comparable ? Near(near[k]) : "n/a"});
   }
   return out + "\n";
 }

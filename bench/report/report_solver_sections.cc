@@ -99,8 +99,10 @@ std::string Replay(const ResultsIndex& index) {
         if (!quality.empty()) {
           out += "Quality of the returned points (" + ScenarioTitle(stem) +
                  ", `" + level_name + "`; columns as in the test set's "
-                 "quality tables, u₀ = the recorded u_k, best over the "
-                 "entries of this table per sample):\n\n" + quality;
+                 "quality tables, over one pass, u₀ = the recorded u_k, "
+                 "best over the entries of this table per sample; n/a "
+                 "where the results file lacks the per-sample "
+                 "residuals):\n\n" + quality;
         }
       }
     }

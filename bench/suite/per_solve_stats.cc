@@ -78,6 +78,8 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
         quality_.median_stationarity_unsolved();
     c[bench_names::counter::kMedianStepFromStart] =
         quality_.median_step_from_start();
+    c[bench_names::counter::kQualitySolves] = quality_.solves();
+    c[bench_names::counter::kQualityUnsolved] = quality_.unsolved();
   }
   SetShareCounters(state, bench_names::kStoppedByPrefix, stopped_by_, n);
   SetShareCounters(state, bench_names::kStatusPrefix, statuses_, n);

@@ -36,9 +36,10 @@ class PerSolveStats {
   /// success_rate, tau_mean, tau_median, tau_sgm (seconds), solves, and the
   /// shares of solves per stopping test (stopped_by:<label>) and per status
   /// (status:<name>); with AddQuality also residual_sgm,
-  /// median_residual_unsolved, median_stationarity_unsolved and
+  /// median_residual_unsolved, median_stationarity_unsolved,
   /// median_step_from_start (QualityStats; the step is the report's
-  /// ||u_out - u_in||).
+  /// ||u_out - u_in||), quality_solves and quality_unsolved (the solves
+  /// measured, one pass, and of them the unconverged).
   void SetCounters(benchmark::State& state) const;
 
  private:

@@ -9,9 +9,10 @@
 // backend stopping on the residual test) with k_max removed (iteration
 // cap), under the named settings profile; --quick runs mid only.
 // Each solve's returned point is measured after the timing
-// (solvers/solution_quality.h) for the quality counters, and the first
-// repetition's label carries every sample's ||h||_2 (ReplayLabel below) so
-// the report can find, per sample, the best residual any entry reached.
+// (solvers/solution_quality.h) for the quality counters, and the label
+// carries the returned ||h||_2 of every unconverged sample
+// (bench/results/replay_label.h) so the report can find, per sample, the
+// best residual any entry reached.
 // SuiteConfig::replay_stride > 1 (quick runs) solves every stride-th sample
 // only, still in order from their recorded warm starts.
 
@@ -40,9 +41,6 @@ struct ReplayCase {
   int iteration_cap = 0;
   int stride = 1;
   double residual_tolerance = 0, step_tolerance = 0;
-  /// Shared by the repetitions of one benchmark: only the first writes the
-  /// per-sample residuals into its label.
-  std::shared_ptr<bool> residuals_written = std::make_shared<bool>(false);
 };
 
 void RunReplay(benchmark::State& state, const ReplayCase& c) {
@@ -112,13 +110,10 @@ void RunReplay(benchmark::State& state, const ReplayCase& c) {
     state.SetIterationTime(pass_time);
   }
   stats.SetCounters(state);
-  if (*c.residuals_written) {
-    state.SetLabel(solver->library_version());
-  } else {
-    *c.residuals_written = true;
-    state.SetLabel(results::FormatReplayLabel(solver->library_version(),
-                                     first_pass_residuals));
-  }
+  // Every call writes it: Google Benchmark reports only some calls (the
+  // last of its iteration-count estimation, then each repetition).
+  state.SetLabel(results::FormatReplayLabel(
+      solver->library_version(), first_pass_residuals, c.residual_tolerance));
 }
 
 }  // namespace

@@ -25,6 +25,8 @@ double Median(std::vector<double> values) {
 
 void QualityStats::Add(bool solved, double residual_norm, double stationarity,
                        double step_from_start) {
+  ++solves_;
+  unsolved_ += !solved;
   AddFinite(residual_norm, &residuals_);
   AddFinite(step_from_start, &steps_);
   if (!solved) {

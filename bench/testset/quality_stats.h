@@ -28,10 +28,14 @@ class QualityStats {
   double median_residual_unsolved() const;
   double median_stationarity_unsolved() const;
   double median_step_from_start() const;
+  /// Solves added, and of them not solved.
+  int solves() const { return solves_; }
+  int unsolved() const { return unsolved_; }
 
  private:
   std::vector<double> residuals_, residuals_unsolved_, stationarity_unsolved_,
       steps_;
+  int solves_ = 0, unsolved_ = 0;
 };
 
 }  // namespace herdbench::testset

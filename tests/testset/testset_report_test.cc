@@ -134,7 +134,8 @@ TEST(TestSetReport, QualityTablesFromTheLabelsAndTheReplayCounters) {
         "replay/table1-inverse/" + solver +
             "/warm-start/mid/min_time:0.200/repeats:1/manual_time",
         0, 10,
-        "\"success_rate\": 0.5, \"solves\": 2, \"tau_sgm\": 1e-05, "
+        "\"success_rate\": 0.5, \"solves\": 6, \"tau_sgm\": 1e-05, "
+        "\"quality_solves\": 2, \"quality_unsolved\": 1, "
         "\"residual_sgm\": " +
             std::to_string(sgm) +
             ", \"median_residual_unsolved\": 0.3, "
@@ -146,8 +147,8 @@ TEST(TestSetReport, QualityTablesFromTheLabelsAndTheReplayCounters) {
   const std::string file = ::herdbench::testing::ResultsFile(
       {Entry("lm", lm, "\"solved\": 1, \"applicable\": 2"),
        Entry("kinsol", kinsol, "\"solved\": 1, \"applicable\": 2"),
-       replay("lm", "lm 1 | residuals 1e-4 0.3", 0.004),
-       replay("kinsol", "KINSOL 6 | residuals 2e-4 0.31", 0.005)},
+       replay("lm", "lm 1 | unconverged 1:0.3", 0.004),
+       replay("kinsol", "KINSOL 6 | unconverged 1:0.31", 0.005)},
       "\"suite_mode\": \"full\", \"solvers\": \"lm,kinsol\", "
       "\"testset\": \"herd-v1 seed=1 generator=herd-v1-generator-1\"");
   const results::BenchmarkResults results = ::herdbench::testing::Parse(file);
