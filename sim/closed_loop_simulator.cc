@@ -1,9 +1,9 @@
 #include "sim/closed_loop_simulator.h"
 
+#include <optional>
+
 #include "models/dimension.h"
 #include "models/saturation.h"
-
-#include <optional>
 
 namespace herdbench {
 namespace {
