@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include <Eigen/QR>
-
 namespace herdbench {
 
 ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
@@ -29,9 +27,10 @@ ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
   }
   const int m = problem_->state_size(), n = problem_->action_size();
   guess_ = Eigen::VectorXd::Zero(n);
-  start_ = last_root_ = rate_ = guess_;
+  start_ = last_root_ = rate_ = predicted_ = guess_;
   h_work_.resize(m);
   f_work_.resize(m);
+  rhs_work_.resize(m);
   ju_work_.resize(m, n);
   jx_work_.resize(m, m);
 }
@@ -45,11 +44,12 @@ double ImplicitController::ResidualNorm(const Eigen::VectorXd& v) {
   return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
 }
 
-Eigen::VectorXd ImplicitController::Extrapolate(double t) const {
+void ImplicitController::Extrapolate(double t) {
   const int points = predictor_ == Predictor::kLinear ? 2 : 3;
   const int used = std::min<int>(points, static_cast<int>(history_.size()));
   const std::size_t first = history_.size() - static_cast<std::size_t>(used);
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(last_root_.size());
+  Eigen::VectorXd& out = predicted_;
+  out.setZero();
   for (std::size_t i = first; i < history_.size(); ++i) {
     double weight = 1.0;
     for (std::size_t j = first; j < history_.size(); ++j) {
@@ -58,7 +58,6 @@ Eigen::VectorXd ImplicitController::Extrapolate(double t) const {
     }
     out += weight * history_[i].u;
   }
-  return out;
 }
 
 bool ImplicitController::TangentRate(const Eigen::VectorXd& root,
@@ -67,13 +66,13 @@ bool ImplicitController::TangentRate(const Eigen::VectorXd& root,
                           jx_work_.data(), f_work_.data())) {
     return false;
   }
-  const Eigen::VectorXd rhs =
-      jx_work_ * f_work_ + problem_->residual_time_derivative();
+  rhs_work_.noalias() = jx_work_ * f_work_;
+  rhs_work_ += problem_->residual_time_derivative();
   // Least-norm solution of J_u u_dot = -rhs (the inverse when square and
   // regular; for wide herds the smallest herder velocity that does it).
-  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(ju_work_);
-  if (cod.rank() < ju_work_.rows()) return false;
-  *rate = -cod.solve(rhs);
+  cod_.compute(ju_work_);
+  if (cod_.rank() < ju_work_.rows()) return false;
+  *rate = -cod_.solve(rhs_work_);
   return rate->allFinite();
 }
 
@@ -89,9 +88,9 @@ void ImplicitController::Predict(const Eigen::VectorXd& u, double t) {
   } else if (history_.size() < 2) {
     guess_ = last_root_;  // one root: nothing to extrapolate
   } else {
-    const Eigen::VectorXd predicted = Extrapolate(t);
-    if (ResidualNorm(predicted) <= ResidualNorm(last_root_)) {
-      guess_ = predicted;
+    Extrapolate(t);
+    if (ResidualNorm(predicted_) <= ResidualNorm(last_root_)) {
+      guess_ = predicted_;
     } else {
       guess_ = last_root_;
       refused_ = true;

@@ -3,6 +3,8 @@
 #include <deque>
 #include <memory>
 
+#include <Eigen/QR>
+
 #include "control/controller.h"
 #include "control/controller_choices.h"
 #include "control/herding_residual.h"
@@ -72,8 +74,8 @@ class ImplicitController final : public Controller {
   };
   /// The start of the solve at (x_k, t_k) set in the problem; u = u_k.
   void Predict(const Eigen::VectorXd& u, double t);
-  /// Lagrange extrapolation of the accepted roots to t.
-  Eigen::VectorXd Extrapolate(double t) const;
+  /// Lagrange extrapolation of the accepted roots to t, into predicted_.
+  void Extrapolate(double t);
   /// ||h(x_k, v, t_k)||, infinity when not finite.
   double ResidualNorm(const Eigen::VectorXd& v);
   /// u_dot at the current sample and root (tangent); false when singular
@@ -90,8 +92,11 @@ class ImplicitController final : public Controller {
   bool has_rate_ = false;
   Eigen::VectorXd guess_, start_, last_root_, rate_;
   std::deque<AcceptedRoot> history_;  // newest last, at most 3
-  Eigen::VectorXd h_work_, f_work_;
+  // Per-sample work space, sized once (no allocation per sample but the
+  // decomposition's own).
+  Eigen::VectorXd h_work_, f_work_, rhs_work_, predicted_;
   Eigen::MatrixXd ju_work_, jx_work_;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_;
 };
 
 }  // namespace herdbench
