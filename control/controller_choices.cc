@@ -55,4 +55,20 @@ std::optional<Predictor> ParsePredictor(std::string_view name) {
   return ParseByName(kPredictors, name);
 }
 
+std::string_view ToString(StepLimit limit) {
+  switch (limit) {
+    case StepLimit::kNone:
+      return "none";
+    case StepLimit::kReachableBox:
+      return "reachable-box";
+    case StepLimit::kPenalty:
+      return "penalty";
+  }
+  return "unknown";
+}
+
+std::optional<StepLimit> ParseStepLimit(std::string_view name) {
+  return ParseByName(kStepLimits, name);
+}
+
 }  // namespace herdbench

@@ -57,4 +57,18 @@ std::string_view ToString(Predictor predictor);
 /// Inverse of ToString; nullopt for any other text.
 std::optional<Predictor> ParsePredictor(std::string_view name);
 
+/// How far one implicit solve may move the herders (control/
+/// implicit_controller.h, docs/mathematics.md "Reachable steps").
+enum class StepLimit {
+  kNone,          ///< any root (reference protocol)
+  kReachableBox,  ///< |u_i - u_k,i| <= kappa v_max T per coordinate
+  kPenalty,       ///< least squares on [h; sqrt(mu) (u - u_pred)]
+};
+inline constexpr std::array<StepLimit, 3> kStepLimits = {
+    StepLimit::kNone, StepLimit::kReachableBox, StepLimit::kPenalty};
+/// "none" | "reachable-box" | "penalty".
+std::string_view ToString(StepLimit limit);
+/// Inverse of ToString; nullopt for any other text.
+std::optional<StepLimit> ParseStepLimit(std::string_view name);
+
 }  // namespace herdbench

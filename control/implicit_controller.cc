@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace herdbench {
@@ -11,23 +12,54 @@ namespace herdbench {
 ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
                                        std::unique_ptr<RootSolver> solver,
                                        double sample_time, Predictor predictor)
+    : ImplicitController(std::move(problem), std::move(solver), [&] {
+        ImplicitControllerOptions o;
+        o.sample_time = sample_time;
+        o.predictor = predictor;
+        return o;
+      }()) {}
+
+ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
+                                       std::unique_ptr<RootSolver> solver,
+                                       const ImplicitControllerOptions& options)
     : problem_(std::move(problem)),
       solver_(std::move(solver)),
       residual_(*problem_),
-      sample_time_(sample_time),
-      predictor_(predictor) {
-  if (!solver_->is_set_up() ||
-      solver_->size().num_unknowns != problem_->action_size() ||
-      solver_->size().num_equations != problem_->state_size()) {
+      options_(options),
+      sample_time_(options.sample_time),
+      penalized_(residual_, options.step_limit == StepLimit::kPenalty
+                                ? std::max(options.penalty_weight, 0.0)
+                                : 0.0) {
+  const int m = problem_->state_size(), n = problem_->action_size();
+  const bool penalty = options_.step_limit == StepLimit::kPenalty;
+  const int equations = penalty ? m + n : m;
+  if (!solver_->is_set_up() || solver_->size().num_unknowns != n ||
+      solver_->size().num_equations != equations) {
     throw std::invalid_argument(
-        "implicit controller: the solver must be set up for the problem size");
+        std::string("implicit controller: the solver must be set up for ") +
+        (penalty ? "the penalised system (m + n equations)"
+                 : "the problem size"));
   }
   if (!(sample_time_ > 0)) {
     throw std::invalid_argument("implicit controller: T must be > 0");
   }
-  const int m = problem_->state_size(), n = problem_->action_size();
+  if (options_.step_limit == StepLimit::kReachableBox) {
+    if (!solver_->capabilities().bounds) {
+      throw std::invalid_argument("implicit controller: solver '" +
+                                  std::string(solver_->name()) +
+                                  "' takes no bounds (reachable-box)");
+    }
+    if (!(options_.step_limit_factor > 0) || !(options_.v_max > 0)) {
+      throw std::invalid_argument(
+          "implicit controller: reachable-box needs kappa > 0 and v_max > 0");
+    }
+  }
+  if (penalty && !(options_.penalty_weight > 0)) {
+    throw std::invalid_argument(
+        "implicit controller: penalty needs a weight mu > 0");
+  }
   guess_ = Eigen::VectorXd::Zero(n);
-  start_ = last_root_ = rate_ = predicted_ = guess_;
+  start_ = last_root_ = rate_ = predicted_ = lower_ = upper_ = guess_;
   h_work_.resize(m);
   f_work_.resize(m);
   rhs_work_.resize(m);
@@ -45,7 +77,7 @@ double ImplicitController::ResidualNorm(const Eigen::VectorXd& v) {
 }
 
 void ImplicitController::Extrapolate(double t) {
-  const int points = predictor_ == Predictor::kLinear ? 2 : 3;
+  const int points = options_.predictor == Predictor::kLinear ? 2 : 3;
   const int used = std::min<int>(points, static_cast<int>(history_.size()));
   const std::size_t first = history_.size() - static_cast<std::size_t>(used);
   Eigen::VectorXd& out = predicted_;
@@ -78,11 +110,11 @@ bool ImplicitController::TangentRate(const Eigen::VectorXd& root,
 
 void ImplicitController::Predict(const Eigen::VectorXd& u, double t) {
   refused_ = false;
-  if (!has_root_ || predictor_ == Predictor::kHerders) {
+  if (!has_root_ || options_.predictor == Predictor::kHerders) {
     guess_ = u;
-  } else if (predictor_ == Predictor::kPrevious) {
+  } else if (options_.predictor == Predictor::kPrevious) {
     guess_ = last_root_;
-  } else if (predictor_ == Predictor::kTangent) {
+  } else if (options_.predictor == Predictor::kTangent) {
     guess_ = last_root_;
     if (has_rate_) guess_ += (t - history_.back().t) * rate_;
   } else if (history_.size() < 2) {
@@ -105,20 +137,51 @@ SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
   problem_->SetSample(x, t);
   if (!has_root_) last_root_ = u;
   Predict(u, t);
-  SolveReport report = solver_->Solve(residual_, guess_);
+  SolveReport report;
+  switch (options_.step_limit) {
+    case StepLimit::kNone:
+      report = solver_->Solve(residual_, guess_);
+      break;
+    case StepLimit::kReachableBox: {
+      const double reach =
+          options_.step_limit_factor * options_.v_max * sample_time_;
+      lower_ = u.array() - reach;
+      upper_ = u.array() + reach;
+      if (lower_.allFinite() && upper_.allFinite()) {
+        solver_->SetBounds(lower_, upper_);
+      } else {
+        solver_->ClearBounds();  // u not finite: nothing to bound around
+      }
+      report = solver_->Solve(residual_, guess_);
+      break;
+    }
+    case StepLimit::kPenalty: {
+      penalized_.SetAnchor(guess_);
+      report = solver_->Solve(penalized_, guess_);
+      // The verdict is that of h alone (the comparison's convergence test).
+      const double h_norm = ResidualNorm(guess_);
+      report.residual_norm = h_norm;
+      if (h_norm <= solver_->common_options().residual_tolerance) {
+        report.status = SolveStatus::kConverged;
+      } else if (report.status == SolveStatus::kConverged) {
+        report.status = SolveStatus::kStalled;  // the penalty's compromise
+      }
+      break;
+    }
+  }
   if (!IsHardFailure(report.status)) {
     last_root_ = guess_;
     has_root_ = true;
-    if (predictor_ == Predictor::kLinear ||
-        predictor_ == Predictor::kQuadratic ||
-        predictor_ == Predictor::kTangent) {
+    if (options_.predictor == Predictor::kLinear ||
+        options_.predictor == Predictor::kQuadratic ||
+        options_.predictor == Predictor::kTangent) {
       // A sample at the time of the last accepted root replaces it (the
       // extrapolation needs distinct times).
       if (!history_.empty() && !(history_.back().t < t)) history_.pop_back();
       history_.push_back({t, last_root_});
       if (history_.size() > 3) history_.pop_front();
     }
-    if (predictor_ == Predictor::kTangent) {
+    if (options_.predictor == Predictor::kTangent) {
       has_rate_ = TangentRate(last_root_, &rate_);
     }
   }

@@ -9,9 +9,23 @@
 #include "control/controller_choices.h"
 #include "control/herding_residual.h"
 #include "models/herding_problem.h"
+#include "solvers/penalized_residual.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// How an ImplicitController predicts and limits each solve.
+struct ImplicitControllerOptions {
+  double sample_time = 0.01;  ///< T (s), > 0
+  Predictor predictor = Predictor::kHerders;
+  StepLimit step_limit = StepLimit::kNone;
+  /// kappa of reachable-box (> 0): the box half width is kappa v_max T.
+  double step_limit_factor = 1.0;
+  /// mu of penalty (> 0), in (1/s)^2: h is in m/s, u in m.
+  double penalty_weight = 1.0;
+  /// The herders' speed limit (m/s); > 0 for reachable-box.
+  double v_max = 0.0;
+};
 
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
 /// any RootSolver, started from a prediction of the root, and command
@@ -33,6 +47,19 @@ namespace herdbench {
 /// Before any root is accepted every predictor starts at u_k. The
 /// prediction's evaluations are outside the solve's time (tau).
 ///
+/// Step limits (docs/mathematics.md "Reachable steps"):
+///   none           the solve may return any root;
+///   reachable-box  the solver is given the bounds u_k +- kappa v_max T per
+///                  coordinate (RootSolver::SetBounds; the solver needs
+///                  capabilities().bounds), the start is projected into it;
+///   penalty        the solver minimises ||[h; sqrt(mu) (u - u_pred)]||^2
+///                  (PenalizedResidual, u_pred the prediction; the solver is
+///                  set up for m + n equations and needs tall_systems). The
+///                  report's residual_norm and status are then those of h
+///                  alone: converged only when ||h|| <= residual_tolerance,
+///                  so a sample that ends on the penalty's compromise is
+///                  an unconverged one.
+///
 /// Failure behaviour: when the solve fails hard (IsHardFailure: numerical
 /// failure, evaluation failure, not run, or an iterate the library flagged as
 /// diverging or infeasible) the controller holds its last
@@ -48,12 +75,19 @@ class ImplicitController final : public Controller {
   ImplicitController(std::unique_ptr<HerdingProblem> problem,
                      std::unique_ptr<RootSolver> solver, double sample_time,
                      Predictor predictor = Predictor::kHerders);
+  /// The same with step limits: `solver` set up for m + n equations under
+  /// penalty, with bounds under reachable-box; options as documented on
+  /// ImplicitControllerOptions. Throws std::invalid_argument otherwise.
+  ImplicitController(std::unique_ptr<HerdingProblem> problem,
+                     std::unique_ptr<RootSolver> solver,
+                     const ImplicitControllerOptions& options);
 
   ControllerDesign design() const override {
     return ControllerDesign::kImplicit;
   }
   double sample_time() const override { return sample_time_; }
-  Predictor predictor() const { return predictor_; }
+  Predictor predictor() const { return options_.predictor; }
+  StepLimit step_limit() const { return options_.step_limit; }
   SolveReport Compute(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                       double t, Eigen::Ref<Eigen::VectorXd> velocity) override;
 
@@ -85,8 +119,9 @@ class ImplicitController final : public Controller {
   std::unique_ptr<HerdingProblem> problem_;
   std::unique_ptr<RootSolver> solver_;
   HerdingResidual residual_;
+  ImplicitControllerOptions options_;
   double sample_time_;
-  Predictor predictor_;
+  PenalizedResidual penalized_;  // used under step_limit penalty only
   bool has_root_ = false;
   bool refused_ = false;
   bool has_rate_ = false;
@@ -94,7 +129,7 @@ class ImplicitController final : public Controller {
   std::deque<AcceptedRoot> history_;  // newest last, at most 3
   // Per-sample work space, sized once (no allocation per sample but the
   // decomposition's own).
-  Eigen::VectorXd h_work_, f_work_, rhs_work_, predicted_;
+  Eigen::VectorXd h_work_, f_work_, rhs_work_, predicted_, lower_, upper_;
   Eigen::MatrixXd ju_work_, jx_work_;
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_;
 };

@@ -42,7 +42,13 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   common.profile = s.solver.profile;
   auto problem = MakeProblem(s);
   try {
-    solver->Setup({problem->action_size(), problem->state_size()}, common,
+    // Under penalty the solver minimises the stacked residual [h; penalty]:
+    // m + n equations in n unknowns (ImplicitController).
+    const int equations =
+        problem->state_size() + (s.controller.step_limit == StepLimit::kPenalty
+                                     ? problem->action_size()
+                                     : 0);
+    solver->Setup({problem->action_size(), equations}, common,
                   BackendOptions(s.solver.SelectedOptions()));
   } catch (const OptionError& error) {
     throw ScenarioError(s.source_file, SolverField(s.solver.name, error), error.what());
@@ -55,8 +61,15 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   e.solver_name = s.solver.name;
   e.solver_library = solver->library_version();
   e.integrator = "none";
-  return std::make_unique<ImplicitController>(
-      std::move(problem), std::move(solver), s.T, s.controller.predictor);
+  ImplicitControllerOptions o;
+  o.sample_time = s.T;
+  o.predictor = s.controller.predictor;
+  o.step_limit = s.controller.step_limit;
+  o.step_limit_factor = s.controller.step_limit_factor;
+  o.penalty_weight = s.controller.penalty_weight;
+  o.v_max = s.v_max;
+  return std::make_unique<ImplicitController>(std::move(problem),
+                                              std::move(solver), o);
 }
 
 std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {

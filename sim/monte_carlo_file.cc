@@ -95,6 +95,13 @@ Json SettingsJson(const Scenario& s) {
   j["K_f"] = s.controller.k_f;
   if (implicit) {
     j["predictor"] = std::string(ToString(s.controller.predictor));
+    j["step_limit"] = std::string(ToString(s.controller.step_limit));
+    if (s.controller.step_limit == StepLimit::kReachableBox) {
+      j["step_limit_factor"] = s.controller.step_limit_factor;
+    }
+    if (s.controller.step_limit == StepLimit::kPenalty) {
+      j["penalty_weight"] = s.controller.penalty_weight;
+    }
     j["k_max"] = s.solver.k_max;
     j["residual_tolerance"] = s.solver.residual_tolerance;
     j["step_tolerance"] = s.solver.step_tolerance;

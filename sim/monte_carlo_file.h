@@ -30,7 +30,8 @@ namespace herdbench {
 /// The format version written in `format_version`.
 /// 2: rows' failure_class and settled_and_stayed, and their aggregates.
 /// 3: rows' and aggregates' root tracking; settings.predictor (was
-/// warm_start).
+/// warm_start) and settings.step_limit (with step_limit_factor or
+/// penalty_weight when it is reachable-box or penalty).
 inline constexpr int kMonteCarloFormatVersion = 3;
 
 /// The keys whose values are timings and may differ between two runs of

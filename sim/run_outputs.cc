@@ -159,6 +159,11 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m,
   j["profile"] = s.controller.design == ControllerDesign::kImplicit
                      ? std::string(ToString(s.solver.profile))
                      : std::string("none");
+  const bool implicit = s.controller.design == ControllerDesign::kImplicit;
+  j["predictor"] = implicit ? std::string(ToString(s.controller.predictor))
+                            : std::string("none");
+  j["step_limit"] = implicit ? std::string(ToString(s.controller.step_limit))
+                             : std::string("none");
   j["seed"] = s.seed;
   j["jacobian"] = std::string(ToString(s.controller.jacobian));
   j["solver_library"] = id.solver_library;

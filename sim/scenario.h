@@ -59,6 +59,13 @@ struct ScenarioController {
   /// root path's tangent. Scenario field `predictor`; `warm_start` is its
   /// older name (herders | previous).
   Predictor predictor = Predictor::kHerders;
+  /// implicit: how far one solve may move the herders (`step_limit`:
+  /// none | reachable-box | penalty), the box's kappa
+  /// (`step_limit_factor`, half width kappa v_max T) and the penalty's mu
+  /// (`penalty_weight`, (1/s)^2).
+  StepLimit step_limit = StepLimit::kNone;
+  double step_limit_factor = 1.0;
+  double penalty_weight = 1.0;
 };
 
 /// Root-solver settings of the implicit design.

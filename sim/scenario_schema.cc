@@ -72,7 +72,8 @@ const Names& ControllerNames() {
   static const Names names = {"design",  "K_f",        "K_h",
                               "mu",      "integrator", "abs_tol",
                               "rel_tol", "jacobian",   "predictor",
-                              "warm_start"};
+                              "warm_start", "step_limit", "step_limit_factor",
+                              "penalty_weight"};
   return names;
 }
 
@@ -257,6 +258,12 @@ void ReadController(const Field& top, ScenarioController& c) {
   }
   c.predictor = OptionalChoice(section, "predictor", kPredictors,
                                ParsePredictor, c.predictor);
+  c.step_limit = OptionalChoice(section, "step_limit", kStepLimits,
+                                ParseStepLimit, c.step_limit);
+  c.step_limit_factor = OptionalNumber(section, "step_limit_factor",
+                                       Bound::kPositive, c.step_limit_factor);
+  c.penalty_weight = OptionalNumber(section, "penalty_weight",
+                                    Bound::kPositive, c.penalty_weight);
 }
 
 Names BuiltInSolvers() {
@@ -294,6 +301,47 @@ void CheckSolverFitsHerd(const Field& top, const Scenario& s) {
   field.Fail(reason + ": the herd has " + std::to_string(s.num_herders()) +
              " herders for " + std::to_string(s.num_evaders()) +
              " evaders; or use the explicit design");
+}
+
+/// A step limit needs a solver that can do it: bounds for reachable-box, a
+/// least-squares method (m + n equations in n unknowns) for penalty.
+void CheckSolverTakesStepLimit(const Field& top, const Scenario& s) {
+  if (s.controller.design != ControllerDesign::kImplicit) return;
+  const Field field(YAML::Node(), "controller.step_limit", top.file());
+  const auto solver = MakeRootSolver(s.solver.name);
+  const int n = kDim * s.num_herders(), m = kDim * s.num_evaders();
+  const auto capable = [&](auto takes) {
+    Names names;
+    for (const auto& name : RegisteredSolverNames()) {
+      const auto other = MakeRootSolver(name);
+      if (other && takes(*other)) names.push_back(name);
+    }
+    return JoinNames(names);
+  };
+  switch (s.controller.step_limit) {
+    case StepLimit::kNone:
+      return;
+    case StepLimit::kReachableBox:
+      if (solver->capabilities().bounds) return;
+      field.Fail("reachable-box needs a solver that takes bounds; '" +
+                 s.solver.name + "' does not (solvers with bounds: " +
+                 capable([](const RootSolver& r) {
+                   return r.capabilities().bounds;
+                 }) +
+                 ")");
+    case StepLimit::kPenalty: {
+      const std::string reason = solver->CannotSolve({n, m + n});
+      if (reason.empty()) return;
+      field.Fail("penalty solves " + std::to_string(m + n) +
+                 " equations (h and the penalty) in " + std::to_string(n) +
+                 " unknowns, a least-squares problem; " + reason +
+                 " (solvers for it: " +
+                 capable([](const RootSolver& r) {
+                   return r.capabilities().tall_systems;
+                 }) +
+                 ")");
+    }
+  }
 }
 
 void ReadBackendOptions(const Field& field,
@@ -409,6 +457,7 @@ Scenario BuildScenario(const YAML::Node& root, const std::string& source) {
   ReadController(top, s.controller);
   ReadSolver(top, s.solver);
   CheckSolverFitsHerd(top, s);
+  CheckSolverTakesStepLimit(top, s);
   ReadRobotSections(root, source, s);
   ReadAndApplyAssignment(root, source, s);
   CheckRunCost(s, source);

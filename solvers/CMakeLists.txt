@@ -8,6 +8,7 @@ add_library(herdbench_solvers
   solver_options.cc
   solver_registry.cc
   solution_quality.cc
+  penalized_residual.cc
   unavailable_root_solver.cc
   lm_root_solver.cc
   lm_adaptive_root_solver.cc

@@ -19,28 +19,29 @@ struct BackendDescription {
   SolverCapabilities capabilities;
 };
 
-// wide_systems, needs_jacobian, thread_safe, allocation_free
+// wide_systems, needs_jacobian, thread_safe, allocation_free, bounds,
+// tall_systems
 inline constexpr BackendDescription kLmBackend{
-    "lm", "", {true, true, true, true}};
+    "lm", "", {true, true, true, true, true, true}};
 inline constexpr BackendDescription kLmAdaptiveBackend{
-    "lm-adaptive", "", {true, true, true, true}};
+    "lm-adaptive", "", {true, true, true, true, true, true}};
 inline constexpr BackendDescription kEigenHybridBackend{
-    "eigen-hybrid", "", {false, true, true, false}};
+    "eigen-hybrid", "", {false, true, true, false, false, false}};
 /// allocation_free holds for the sizes with a compile-time TinySolver; the
 /// class refines it once set up (CeresTinyRootSolver::capabilities).
 inline constexpr BackendDescription kCeresTinyBackend{
-    "ceres-tiny", "HERDBENCH_WITH_CERES", {true, true, true, true}};
+    "ceres-tiny", "HERDBENCH_WITH_CERES", {true, true, true, true, false, true}};
 inline constexpr BackendDescription kCeresBackend{
-    "ceres", "HERDBENCH_WITH_CERES", {true, true, true, false}};
+    "ceres", "HERDBENCH_WITH_CERES", {true, true, true, false, true, true}};
 inline constexpr BackendDescription kNloptSlsqpBackend{
-    "nlopt-slsqp", "HERDBENCH_WITH_NLOPT", {true, true, true, false}};
+    "nlopt-slsqp", "HERDBENCH_WITH_NLOPT", {true, true, true, false, true, false}};
 inline constexpr BackendDescription kNloptLsqBackend{
-    "nlopt-lsq", "HERDBENCH_WITH_NLOPT", {true, true, true, false}};
+    "nlopt-lsq", "HERDBENCH_WITH_NLOPT", {true, true, true, false, true, true}};
 /// Ipopt's MUMPS linear solver keeps global state: one solve at a time.
 inline constexpr BackendDescription kIpoptBackend{
-    "ipopt", "HERDBENCH_WITH_IPOPT", {true, true, false, false}};
+    "ipopt", "HERDBENCH_WITH_IPOPT", {true, true, false, false, true, false}};
 inline constexpr BackendDescription kKinsolBackend{
-    "kinsol", "HERDBENCH_WITH_KINSOL", {false, true, true, false}};
+    "kinsol", "HERDBENCH_WITH_KINSOL", {false, true, true, false, false, false}};
 
 /// Every backend, in the registry's order.
 inline constexpr std::array<BackendDescription, 9> kAllBackends{

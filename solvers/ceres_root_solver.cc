@@ -4,6 +4,7 @@
 #include <ceres/version.h>
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 #include <stdexcept>
 
@@ -216,6 +217,19 @@ void CeresRootSolver::DoSolve(ResidualFunction& problem,
         common_options().step_tolerance / (u.norm() + 1.0);
   }
   ws.x = u;
+  if (has_bounds() || bounded_) {
+    // Per-solve bounds on the one parameter block (Ceres projects its
+    // trust-region steps onto them); after a bounded solve, an unbounded
+    // one clears them back to Ceres' "no bound".
+    constexpr double kNone = std::numeric_limits<double>::max();
+    for (int j = 0; j < u.size(); ++j) {
+      ws.problem.SetParameterLowerBound(
+          ws.x.data(), j, has_bounds() ? lower_bounds()[j] : -kNone);
+      ws.problem.SetParameterUpperBound(
+          ws.x.data(), j, has_bounds() ? upper_bounds()[j] : kNone);
+    }
+    bounded_ = has_bounds();
+  }
   ws.cost->Begin(problem);
   ceres::Solve(ws.options, &ws.problem, &ws.summary);
   if (ws.summary.IsSolutionUsable()) u = ws.x;

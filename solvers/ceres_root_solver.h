@@ -81,6 +81,7 @@ class CeresRootSolver final : public RootSolver {
                SolveReport& report) override;
 
   std::unique_ptr<ceres_detail::Workspace> ws_;
+  bool bounded_ = false;  // the last solve set bounds on the block
   /// Ceres' parameter_tolerance when fixed; < 0: step_tolerance / (||u|| + 1)
   /// per solve (warm-start).
   double relative_step_tolerance_ = -1.0;

@@ -2,6 +2,7 @@
 
 #include <IpoptConfig.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -78,6 +79,16 @@ class RootTnlp final : public Ipopt::TNLP {
     return true;
   }
 
+  /// The solver's per-solve bounds for the next solve (null: none).
+  void SetSolveBounds(const Eigen::VectorXd* lower,
+                      const Eigen::VectorXd* upper) {
+    solve_lower_ = lower;
+    solve_upper_ = upper;
+  }
+  bool bounded() const {
+    return box_half_width_ > 0 || solve_lower_ != nullptr;
+  }
+
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l,
                        Number* g_u) override {
     for (int j = 0; j < n_; ++j) {
@@ -87,6 +98,10 @@ class RootTnlp final : public Ipopt::TNLP {
       } else {
         x_l[j] = -kInfiniteBound;
         x_u[j] = kInfiniteBound;
+      }
+      if (solve_lower_ != nullptr) {  // RootSolver::SetBounds
+        x_l[j] = std::max(x_l[j], std::max((*solve_lower_)[j], -kInfiniteBound));
+        x_u[j] = std::min(x_u[j], std::min((*solve_upper_)[j], kInfiniteBound));
       }
     }
     for (int i = 0; i < m_; ++i) g_l[i] = g_u[i] = 0.0;
@@ -234,6 +249,8 @@ class RootTnlp final : public Ipopt::TNLP {
   const bool wide_, exact_hessian_;
   const double fd_step_;
   const double box_half_width_;  // 0: no bounds
+  const Eigen::VectorXd* solve_lower_ = nullptr;  // SetSolveBounds
+  const Eigen::VectorXd* solve_upper_ = nullptr;
   const double residual_tolerance_;
   bool residual_reached_ = false;
   ResidualFunction* problem_ = nullptr;
@@ -317,6 +334,7 @@ struct IpoptRootSolver::Native {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<RootTnlp> tnlp;
   bool can_reoptimize = false;  // a previous solve left Ipopt consistent
+  bool last_bounded = false;    // the last solve had finite bounds
   Eigen::VectorXd u_in;
 };
 
@@ -374,7 +392,7 @@ void IpoptRootSolver::DoSetup(const ProblemSize& size,
   // which point the harness applies.
   const std::string infeasible = options.GetChoice(
       "infeasible_point", "use_if_bounded", {"discard", "use_if_bounded"});
-  native_infeasible_usable_ = infeasible == "use_if_bounded" && box > 0;
+  infeasible_use_if_bounded_ = infeasible == "use_if_bounded";
   const std::string scaling =
       options.GetChoice("nlp_scaling_method", warm ? "none" : "gradient-based",
                         {"none", "gradient-based"});
@@ -418,6 +436,16 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   RootTnlp& tnlp = *nat.tnlp;
   nat.u_in = u;
   tnlp.Begin(problem, nat.u_in, common_options().time_limit_s);
+  if (has_bounds()) {
+    tnlp.SetSolveBounds(&lower_bounds(), &upper_bounds());
+  } else {
+    tnlp.SetSolveBounds(nullptr, nullptr);
+  }
+  // ReOptimizeTNLP keeps the bound structure (which variables have finite
+  // bounds) of the last solve: a change of it needs a fresh optimisation.
+  if (tnlp.bounded() != nat.last_bounded) nat.can_reoptimize = false;
+  nat.last_bounded = tnlp.bounded();
+  const bool infeasible_usable = infeasible_use_if_bounded_ && tnlp.bounded();
   const Ipopt::SmartPtr<Ipopt::TNLP> as_tnlp = GetRawPtr(nat.tnlp);
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
@@ -442,7 +470,7 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
     verdict.status = SolveStatus::kNumericalFailure;
     test = StopTest::kFailure;
   } else if (status == Ipopt::Infeasible_Problem_Detected &&
-             native_infeasible_usable_) {
+             infeasible_usable) {
     verdict.status = SolveStatus::kStalled;  // inside the box: best effort
     test = StopTest::kLibrary;
   } else if (status == Ipopt::Solve_Succeeded ||
@@ -457,6 +485,12 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = nat.app->Statistics();
   report.iterations = IsValid(stats) ? stats->IterationCount() : 0;
   u = tnlp.solution();
+  if (has_bounds()) {
+    // Ipopt relaxes bounds by bound_relax_factor while it iterates and
+    // projects only its final point (honor_original_bounds): an iterate kept
+    // after a failure can lie a hair outside.
+    u = u.cwiseMax(lower_bounds()).cwiseMin(upper_bounds());
+  }
 }
 
 std::unique_ptr<RootSolver> MakeIpoptRootSolver() {

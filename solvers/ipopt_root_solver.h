@@ -107,8 +107,9 @@ class IpoptRootSolver final : public RootSolver {
                SolveReport& report) override;
 
   std::unique_ptr<Native> native_;
-  /// warm-start with a box: Infeasible_Problem_Detected's point is used.
-  bool native_infeasible_usable_ = false;
+  /// With a box (box_half_width or SetBounds): Infeasible_Problem_Detected's
+  /// point is used as a bounded best effort.
+  bool infeasible_use_if_bounded_ = true;  // option infeasible_point
 };
 
 }  // namespace herdbench

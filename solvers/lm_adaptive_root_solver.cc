@@ -88,7 +88,9 @@ void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
   transposed_.resize(n, m);
   // The compile-time-sized kernels when the normal matrix has one of their
   // sizes (a probe call: the lambda does nothing).
-  fixed_size_ = small_dense::WithFixedSize(k, [](auto) {});
+  // (Square and wide systems only: a tall one, m > n, takes the dynamic
+  // normal equations.)
+  fixed_size_ = m <= n && small_dense::WithFixedSize(k, [](auto) {});
   // Size the factorisation once (an identity factorises trivially); moving
   // a fresh Eigen::LLT in trips -Wmaybe-uninitialized in GCC 12.
   llt_.compute(Eigen::MatrixXd::Identity(k, k));
@@ -218,8 +220,17 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
     bool accepted = false;
     double rho = 0.0;
     double cost_trial = 0.0;
+    if (step_ok && has_bounds()) {
+      // Projected LM: the trial is P(u - delta), P the projection onto the
+      // box; delta becomes the move actually made, and the model's
+      // predicted decrease is that of the move (g^T d - 1/2 ||J d||^2).
+      u_trial_ = (u - delta_).cwiseMax(lower_bounds()).cwiseMin(upper_bounds());
+      delta_ = u - u_trial_;
+      rhs_.noalias() = J_ * delta_;
+      projected_decrease_ = g_.dot(delta_) - 0.5 * rhs_.squaredNorm();
+    }
     if (step_ok) {
-      u_trial_ = u - delta_;
+      if (!has_bounds()) u_trial_ = u - delta_;
       // With a Jacobian that comes with the residual (an analytic one), h
       // and J together: J costs little more here and needs no evaluation
       // after an accepted trial. A trial is judged by h alone; a
@@ -231,7 +242,9 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
                                  static_cast<int>(h_trial_.size()))) {
         cost_trial = 0.5 * h_trial_.squaredNorm();
         // Predicted decrease of the linear model: 1/2 D^T (lambda D + J^T h).
-        const double predicted = 0.5 * delta_.dot(lambda_ * delta_ + g_);
+        const double predicted =
+            has_bounds() ? projected_decrease_
+                         : 0.5 * delta_.dot(lambda_ * delta_ + g_);
         rho = predicted > 0 ? (cost - cost_trial) / predicted : 0.0;
         accepted = rule_ == Rule::kMarquardt ? cost_trial < cost : rho > 0;
       }

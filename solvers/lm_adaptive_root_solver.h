@@ -97,6 +97,7 @@ class LmAdaptiveRootSolver final : public RootSolver {
 
   // Per-solve state.
   double lambda_ = 0.1;
+  double projected_decrease_ = 0;  // model decrease of a projected move
   double nu_ = 2.0;
   int accepted_ = 0;
 
@@ -107,7 +108,7 @@ class LmAdaptiveRootSolver final : public RootSolver {
   Eigen::MatrixXd normal_;   // J^T J (n x n) or J J^T (m x m), undamped
   Eigen::MatrixXd damped_;   // normal_ + lambda I
   Eigen::VectorXd g_;        // J^T h
-  Eigen::VectorXd rhs_;      // h (dual form only)
+  Eigen::VectorXd rhs_;      // h (dual form), J d (projected moves)
   Eigen::VectorXd delta_;
   Eigen::VectorXd u_trial_;
   Eigen::MatrixXd transposed_;  // J^T (fixed-size square path)

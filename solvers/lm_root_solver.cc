@@ -185,6 +185,12 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
       report.stopped_by = StopTest::kFailure;
       return;
     }
+    if (has_bounds()) {
+      // Projected LM: the move is u - P(u - delta), P the projection onto
+      // the box; the step test measures that move.
+      delta_ = u - (u - delta_).cwiseMax(lower_bounds()).cwiseMin(
+                       upper_bounds());
+    }
     u -= delta_;
     ++report.iterations;
     if (delta_.squaredNorm() <= eps2) {
@@ -208,7 +214,10 @@ void LmRootSolver::Iterate(ResidualFunction& problem,
 
 void LmRootSolver::DoSolve(ResidualFunction& problem,
                            Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) {
-  const bool fixed = small_dense::WithFixedSize(
+  // The compile-time kernels take square and wide systems; a tall one
+  // (least squares, m > n) takes the dynamic normal equations.
+  const bool tall = size().num_equations > size().num_unknowns;
+  const bool fixed = !tall && small_dense::WithFixedSize(
       static_cast<int>(normal_.rows()), [&](auto size) {
         constexpr int K = decltype(size)::value;
         if (use_dual_form_) {

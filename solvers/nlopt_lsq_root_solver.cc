@@ -103,7 +103,8 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
   tests_.Begin();
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
-  nlopt_internal::SetBoxAround(*opt_, u, box_half_width_, lower_, upper_);
+  nlopt_internal::SetSolveBox(*opt_, u, box_half_width_, *this, lower_,
+                              upper_, bounded_);
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
   nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_, last_good_,

@@ -91,7 +91,8 @@ class NloptLsqRootSolver final : public RootSolver {
   std::unique_ptr<nlopt::opt> opt_;
   nlopt_internal::CallbackTests tests_;
   double box_half_width_ = 0.0;        // 0: no bounds
-  std::vector<double> lower_, upper_;  // u_k -+ box_half_width
+  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
+  bool bounded_ = false;               // the last solve had a box
   ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
   bool evaluation_failed_ = false;
   std::vector<double> x_;                // NLopt's in/out iterate

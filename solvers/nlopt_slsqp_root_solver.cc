@@ -1,5 +1,6 @@
 #include "solvers/nlopt_slsqp_root_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -79,16 +80,23 @@ bool AllFinite(const double* values, long count) {
   return true;
 }
 
-void SetBoxAround(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
-                  double half_width, std::vector<double>& lower,
-                  std::vector<double>& upper) {
-  if (!(half_width > 0)) return;
+void SetSolveBox(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
+                 double half_width, const RootSolver& solver,
+                 std::vector<double>& lower, std::vector<double>& upper,
+                 bool& bounded) {
+  const bool around = half_width > 0;
+  if (!around && !solver.has_bounds() && !bounded) return;
   for (int j = 0; j < u.size(); ++j) {
-    lower[j] = u[j] - half_width;
-    upper[j] = u[j] + half_width;
+    lower[j] = around ? u[j] - half_width : -HUGE_VAL;
+    upper[j] = around ? u[j] + half_width : HUGE_VAL;
+    if (solver.has_bounds()) {
+      lower[j] = std::max(lower[j], solver.lower_bounds()[j]);
+      upper[j] = std::min(upper[j], solver.upper_bounds()[j]);
+    }
   }
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
+  bounded = around || solver.has_bounds();
 }
 
 void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
@@ -244,7 +252,8 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
   anchor_ = u;
   last_good_ = u;
   Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
-  nlopt_internal::SetBoxAround(*opt_, u, box_half_width_, lower_, upper_);
+  nlopt_internal::SetSolveBox(*opt_, u, box_half_width_, *this, lower_,
+                              upper_, bounded_);
   const int code = nlopt_internal::RunOptimize(*opt_, x_);
   problem_ = nullptr;
   nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_, last_good_,

@@ -100,11 +100,15 @@ class CallbackTests {
   Eigen::VectorXd stop_point_;
 };
 
-/// Bounds u +- half_width on every component (nothing when half_width is
-/// 0); lower and upper are the caller's n-sized buffers.
-void SetBoxAround(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
-                  double half_width,
-                  std::vector<double>& lower, std::vector<double>& upper);
+/// The box of one solve, set on `opt`: the solver's per-solve bounds
+/// (RootSolver::SetBounds) intersected with u +- half_width (the
+/// `box_half_width` option; 0 = none). Without either, a box left by an
+/// earlier solve is cleared (`bounded` remembers it). lower and upper are
+/// the caller's n-sized buffers.
+void SetSolveBox(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
+                 double half_width, const RootSolver& solver,
+                 std::vector<double>& lower, std::vector<double>& upper,
+                 bool& bounded);
 
 /// Fills report and u after an NLopt solve that used CallbackTests.
 void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
@@ -185,7 +189,8 @@ class NloptSlsqpRootSolver final : public RootSolver {
   bool evaluation_failed_ = false;
   double box_half_width_ = 0.0;          // 0: no bounds
   std::vector<double> x_;                // NLopt's in/out iterate
-  std::vector<double> lower_, upper_;    // u_k -+ box_half_width
+  std::vector<double> lower_, upper_;    // the solve's box (SetSolveBox)
+  bool bounded_ = false;                 // the last solve had a box
   Eigen::VectorXd anchor_;               // u_k
   Eigen::VectorXd last_good_;            // last finitely evaluated point
   Eigen::MatrixXd J_;                    // column-major m x n scratch

@@ -1,6 +1,7 @@
 #pragma once
 
-// The system a root solver works on: h(u) = 0 with h: R^n -> R^m, m <= n.
+// The system a root solver works on: h(u) = 0 with h: R^n -> R^m, m <= n
+// (or m > n, least squares, for the backends that take tall systems).
 // solvers/ knows nothing of herding; any user can implement this interface.
 
 namespace herdbench {
@@ -10,7 +11,8 @@ namespace herdbench {
 /// Contract:
 ///  - Sizes are fixed for the lifetime of the object: num_equations() = m,
 ///    num_unknowns() = n, with 1 <= m <= n (square when m == n, wide when m <
-///    n).
+///    n); m > n (tall) only for least-squares backends
+///    (SolverCapabilities::tall_systems).
 ///  - Evaluate(u, h, J): u has n entries. When h is non-null it receives the m
 ///    residuals; when J is non-null it receives the m x n Jacobian in
 ///    column-major order (leading dimension m, so Eigen::Map<MatrixXd>(J, m, n)

@@ -59,10 +59,13 @@ std::string RootSolver::CannotSolve(const ProblemSize& size) const {
   if (size.num_equations < 1 || size.num_unknowns < 1) {
     return who + ": problem sizes must be positive";
   }
-  if (size.num_equations > size.num_unknowns) {
+  if (size.num_equations > size.num_unknowns &&
+      !capabilities().tall_systems) {
     return who + ": " + std::to_string(size.num_equations) + " equations in " +
            std::to_string(size.num_unknowns) +
-           " unknowns is overdetermined; root solvers need m <= n";
+           " unknowns is overdetermined; it needs m <= n (least-squares "
+           "backends take m > n: lm, lm-adaptive, ceres, ceres-tiny, "
+           "nlopt-lsq)";
   }
   if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
     return who + " solves square systems only, but the problem has " +
@@ -87,7 +90,34 @@ void RootSolver::Setup(const ProblemSize& size, const CommonOptions& common,
   common_ = common;
   u_in_.resize(size.num_unknowns);
   residual_.resize(size.num_equations);
+  lower_.resize(size.num_unknowns);
+  upper_.resize(size.num_unknowns);
+  has_bounds_ = false;
   set_up_ = true;
+}
+
+void RootSolver::SetBounds(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                           const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  // Called once per sample: the happy path builds no message.
+  const auto fail = [this](const std::string& what) {
+    throw std::invalid_argument("solver '" + std::string(name()) + "' " +
+                                what);
+  };
+  if (!capabilities().bounds) fail("does not take bounds");
+  if (!set_up_) fail("got bounds before Setup");
+  if (lower.size() != size_.num_unknowns ||
+      upper.size() != size_.num_unknowns) {
+    fail("needs bounds of " + std::to_string(size_.num_unknowns) +
+         " entries each");
+  }
+  for (int j = 0; j < lower.size(); ++j) {
+    if (!(lower[j] <= upper[j])) {  // also refuses NaN
+      fail("got bound " + std::to_string(j) + " with lower > upper (or NaN)");
+    }
+  }
+  lower_ = lower;
+  upper_ = upper;
+  has_bounds_ = true;
 }
 
 SolveReport RootSolver::Solve(ResidualFunction& problem,
@@ -98,6 +128,13 @@ SolveReport RootSolver::Solve(ResidualFunction& problem,
       u.size() != size_.num_unknowns) {
     report.native_message = "solver not set up for this problem size";
     return report;
+  }
+  if (has_bounds_) {
+    if (!capabilities().bounds) {  // unreachable through SetBounds
+      report.native_message = "solver does not take bounds";
+      return report;
+    }
+    u = u.cwiseMax(lower_).cwiseMin(upper_);
   }
   u_in_ = u;
   CountingResidual counting(problem);

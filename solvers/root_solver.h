@@ -17,7 +17,8 @@ namespace herdbench {
 /// Sizes of the systems a solver instance will be given.
 struct ProblemSize {
   int num_unknowns = 0;   ///< n
-  int num_equations = 0;  ///< m, 1 <= m <= n
+  int num_equations = 0;  ///< m: 1 <= m <= n, or m > n for a least-squares
+                          ///< backend (capabilities().tall_systems)
 };
 
 /// A root finder for h(u) = 0 (see ResidualFunction), one instance per
@@ -49,7 +50,8 @@ class RootSolver {
   virtual std::string library_version() const = 0;
 
   /// Why this backend cannot take a problem of `size`, or "" when it can:
-  /// the backend is not built in, a size is not positive, m > n, or m < n
+  /// the backend is not built in, a size is not positive, m > n for a
+  /// backend that is not a least-squares method (tall_systems), or m < n
   /// for a square-only backend. The one such check: Setup throws it, and the
   /// scenario loader and the suite ask it before building anything.
   std::string CannotSolve(const ProblemSize& size) const;
@@ -61,16 +63,35 @@ class RootSolver {
   void Setup(const ProblemSize& size, const CommonOptions& common,
              BackendOptions backend_options = {});
 
-  /// Solves h(u) = 0 starting from u (warm start in, solution out).
-  /// Never throws. On kNumericalFailure / kEvaluationFailed / non-finite
-  /// output, u is the best finite iterate the backend returned, or the input
-  /// if it returned none. Requires Setup() with the problem's sizes; a size
-  /// mismatch returns kNotRun without touching u.
+  /// Solves h(u) = 0 starting from u (warm start in, solution out); for a
+  /// tall system (m > n) it minimises ||h||^2, and converges only when the
+  /// minimum is a root. Never throws. On kNumericalFailure /
+  /// kEvaluationFailed / non-finite output, u is the best finite iterate the
+  /// backend returned, or the input if it returned none. Requires Setup()
+  /// with the problem's sizes; a size mismatch returns kNotRun without
+  /// touching u.
+  ///
+  /// With bounds set (SetBounds), the warm start is first projected onto the
+  /// box, the backend searches only inside it, and the returned point lies
+  /// in it (every returned u: also the input restored after a failure).
   SolveReport Solve(ResidualFunction& problem,
                     Eigen::Ref<Eigen::VectorXd> u) noexcept;
 
   /// Forgets state carried between solves (multipliers, damping, ...).
   void ResetWarmState() { DoResetWarmState(); }
+
+  /// Bounds lower <= u <= upper (per coordinate) for the following solves,
+  /// until ClearBounds; e.g. the reach of the herders in one sample. Needs
+  /// Setup() and capabilities().bounds; the sizes must be n and lower <=
+  /// upper everywhere (infinities allowed). Throws std::invalid_argument
+  /// otherwise, leaving the bounds as they were.
+  void SetBounds(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                 const Eigen::Ref<const Eigen::VectorXd>& upper);
+  void ClearBounds() { has_bounds_ = false; }
+  bool has_bounds() const { return has_bounds_; }
+  /// The bounds of the next solve; meaningful only when has_bounds().
+  const Eigen::VectorXd& lower_bounds() const { return lower_; }
+  const Eigen::VectorXd& upper_bounds() const { return upper_; }
 
   bool is_set_up() const { return set_up_; }
   const ProblemSize& size() const { return size_; }
@@ -100,10 +121,12 @@ class RootSolver {
   virtual void DoResetWarmState() {}
 
   bool set_up_ = false;
+  bool has_bounds_ = false;
   ProblemSize size_;
   CommonOptions common_;
   Eigen::VectorXd u_in_;      // copy of the warm start
   Eigen::VectorXd residual_;  // scratch for the harness's residual check
+  Eigen::VectorXd lower_, upper_;  // SetBounds; sized n at Setup
   std::map<std::string, std::string> effective_options_;
 };
 

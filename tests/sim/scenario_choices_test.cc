@@ -90,6 +90,11 @@ TEST(ScenarioChoices, EachSpellingReadsIntoItsValue) {
                   .controller.predictor,
               predictor);
   }
+  for (const StepLimit limit : kStepLimits) {
+    EXPECT_EQ(WithSet("controller.step_limit", ToString(limit))
+                  .controller.step_limit,
+              limit);
+  }
   // The older name takes its two values.
   EXPECT_EQ(WithSet("controller.warm_start", "previous").controller.predictor,
             Predictor::kPrevious);

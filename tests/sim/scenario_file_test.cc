@@ -484,6 +484,45 @@ TEST(ScenarioFileTest, UnavailableSolverForTheImplicitDesign) {
             missing);
 }
 
+TEST(ScenarioFileTest, StepLimitsAndTheirSolvers) {
+  ExpectError(Minimal() + "controller: {step_limit: tight}\n", "controller.step_limit",
+              {"none, reachable-box, penalty"});
+  ExpectError(Minimal() + "controller: {step_limit: reachable-box, step_limit_factor: -1}\n",
+              "controller.step_limit_factor", {"-1"});
+  ExpectError(Minimal() + "controller: {step_limit: penalty, penalty_weight: -0.5}\n",
+              "controller.penalty_weight", {"-0.5"});
+  ExpectError(Minimal() + "controller: {penalty_weight: 0}\n", "controller.penalty_weight",
+              {"0"});
+  const Scenario box =
+      Parse(Minimal() + "controller: {step_limit: reachable-box, step_limit_factor: 3}\n");
+  EXPECT_EQ(box.controller.step_limit, StepLimit::kReachableBox);
+  EXPECT_EQ(box.controller.step_limit_factor, 3.0);
+  const Scenario penalty =
+      Parse(Minimal() + "controller: {step_limit: penalty, penalty_weight: 0.01}\n");
+  EXPECT_EQ(penalty.controller.step_limit, StepLimit::kPenalty);
+  EXPECT_EQ(penalty.controller.penalty_weight, 0.01);
+  // A box on a backend without bounds, a penalty on one that is no
+  // least-squares method: refused, naming the field and the capable ones.
+  for (const auto& name : RegisteredSolverNames()) {
+    const auto solver = MakeRootSolver(name);
+    if (!solver->available()) continue;
+    SCOPED_TRACE(name);
+    const std::string with = Minimal() + "solver: {name: " + name + "}\n";
+    if (!solver->capabilities().bounds) {
+      ExpectError(with + "controller: {step_limit: reachable-box}\n", "controller.step_limit",
+                  {"takes bounds", "'" + name + "' does not", "lm, lm-adaptive"});
+    } else {
+      EXPECT_NO_THROW(Parse(with + "controller: {step_limit: reachable-box}\n"));
+    }
+    if (!solver->capabilities().tall_systems) {
+      ExpectError(with + "controller: {step_limit: penalty}\n", "controller.step_limit",
+                  {"least-squares", "8 equations", "lm, lm-adaptive"});
+    } else {
+      EXPECT_NO_THROW(Parse(with + "controller: {step_limit: penalty}\n"));
+    }
+  }
+}
+
 TEST(ScenarioFileTest, SquareOnlySolverNeedsASquareHerd) {
   std::string square_only;
   for (const auto& name : RegisteredSolverNames()) {

@@ -21,7 +21,8 @@ bool SameCapabilities(const SolverCapabilities& a,
   return a.wide_systems == b.wide_systems &&
          a.needs_jacobian == b.needs_jacobian &&
          a.thread_safe == b.thread_safe &&
-         a.allocation_free == b.allocation_free;
+         a.allocation_free == b.allocation_free && a.bounds == b.bounds &&
+         a.tall_systems == b.tall_systems;
 }
 
 TEST(BackendDescriptions, TheRegistryHasExactlyTheDescribedBackendsInOrder) {

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "models/herding_problem.h"
 #include "sim/experiment.h"
 #include "sim/scenario_file.h"
+#include "solvers/penalized_residual.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/planted_problems.h"
 #include "tests/support/test_paths.h"
@@ -825,8 +827,134 @@ TEST_P(Conformance, CapabilitiesAreHonest) {
     ExpectSetupRejectsWide({8, 4});
   }
   EXPECT_EQ(solver_->CannotSolve({4, 4}), "");
-  EXPECT_TRUE(Contains(solver_->CannotSolve({4, 8}), "overdetermined"));
+  if (caps.tall_systems) {
+    EXPECT_EQ(solver_->CannotSolve({4, 8}), "");
+  } else {
+    EXPECT_TRUE(Contains(solver_->CannotSolve({4, 8}), "overdetermined"));
+  }
   EXPECT_TRUE(Contains(solver_->CannotSolve({0, 0}), "positive"));
+  // Documented: bounds for the projected LMs, Ceres, NLopt and Ipopt;
+  // least squares for the LMs, both Ceres backends and nlopt-lsq.
+  const std::set<std::string> bounded = {"lm",          "lm-adaptive", "ceres",
+                                         "nlopt-slsqp", "nlopt-lsq",   "ipopt"};
+  const std::set<std::string> tall = {"lm", "lm-adaptive", "ceres",
+                                      "ceres-tiny", "nlopt-lsq"};
+  EXPECT_EQ(caps.bounds, bounded.count(name()) == 1);
+  EXPECT_EQ(caps.tall_systems, tall.count(name()) == 1);
+}
+
+// ---- Bounds (reachable steps) -----------------------------------------------
+
+/// Every returned point in [lower, upper], coordinate by coordinate, exactly.
+void ExpectInside(const Eigen::VectorXd& u, const Eigen::VectorXd& lower,
+                  const Eigen::VectorXd& upper) {
+  for (int j = 0; j < u.size(); ++j) {
+    EXPECT_GE(u[j], lower[j]) << "coordinate " << j;
+    EXPECT_LE(u[j], upper[j]) << "coordinate " << j;
+  }
+}
+
+TEST_P(Conformance, BoundedSolveNeverLeavesTheBox) {
+  const int n = 10;
+  PlantedProblem problem(n, n, /*seed=*/4242u);
+  CommonOptions common;
+  common.residual_tolerance = PlantedTolerance();
+  common.step_tolerance = 1e-14;
+  common.max_iterations = 200;
+  ASSERT_NO_THROW(solver_->Setup({n, n}, common, Generous(200)));
+  const Eigen::VectorXd root = problem.root();
+  if (!solver_->capabilities().bounds) {
+    EXPECT_THROW(solver_->SetBounds(root, root), std::invalid_argument);
+    return;
+  }
+  // Bad bounds are refused and leave none set.
+  EXPECT_THROW(solver_->SetBounds(root.array() + 1.0, root),
+               std::invalid_argument);
+  EXPECT_THROW(solver_->SetBounds(root.head(3), root.head(3)),
+               std::invalid_argument);
+  EXPECT_FALSE(solver_->has_bounds());
+
+  // (a) The root inside a box the start lies outside: the start is
+  // projected, the root found, the point inside.
+  Eigen::VectorXd lower = root.array() - 0.3, upper = root.array() + 0.5;
+  solver_->SetBounds(lower, upper);
+  Eigen::VectorXd u = problem.StartAtDistance(1.0, 3);
+  SolveReport r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  ExpectInside(u, lower, upper);
+  EXPECT_EQ(r.status, SolveStatus::kConverged)
+      << ToString(r.status) << " '" << r.native_message << "' ||h|| "
+      << r.residual_norm;
+
+  // (b) A small box around a start 1 away from the root: no root inside,
+  // so no convergence, and the best point found stays inside (the box of
+  // the reachable-box step limit: the herders' reach in one sample).
+  const Eigen::VectorXd start = problem.StartAtDistance(1.0, 5);
+  lower = start.array() - 0.05;
+  upper = start.array() + 0.05;
+  solver_->SetBounds(lower, upper);
+  u = start;
+  r = solver_->Solve(problem, u);
+  CheckReport(r, problem, u, common.residual_tolerance);
+  ExpectInside(u, lower, upper);
+  EXPECT_NE(r.status, SolveStatus::kConverged);
+  // It moved towards the root: ||h|| below the start's.
+  Eigen::VectorXd h0(n);
+  ASSERT_TRUE(problem.Evaluate(start.data(), h0.data(), nullptr));
+  if (!IsHardFailure(r.status)) {
+    EXPECT_LT(r.residual_norm, h0.norm());
+  }
+
+  // (c) Cleared: the same start reaches the root.
+  solver_->ClearBounds();
+  u = start;
+  r = solver_->Solve(problem, u);
+  EXPECT_EQ(r.status, SolveStatus::kConverged) << ToString(r.status);
+}
+
+// ---- Tall systems (the penalty step limit) ----------------------------------
+
+TEST_P(Conformance, PenaltyWithVanishingWeightReturnsThePlainRoot) {
+  const int n = 10;
+  PlantedProblem problem(n, n, /*seed=*/777u);
+  if (!solver_->capabilities().tall_systems) {
+    try {
+      solver_->Setup({n, 2 * n}, CommonOptions{});
+      ADD_FAILURE() << name() << " accepted a tall system";
+    } catch (const CannotSolveError& e) {
+      EXPECT_TRUE(Contains(e.what(), "overdetermined")) << e.what();
+    }
+    return;
+  }
+  CommonOptions common;
+  common.residual_tolerance = PlantedTolerance();
+  common.step_tolerance = 1e-14;
+  common.max_iterations = 500;
+  const Eigen::VectorXd start = problem.StartAtDistance(0.5, 11);
+  // The plain solve from the start.
+  ASSERT_NO_THROW(solver_->Setup({n, n}, common, Generous(500)));
+  Eigen::VectorXd plain = start;
+  ASSERT_EQ(solver_->Solve(problem, plain).status, SolveStatus::kConverged);
+  // The penalised one, mu -> 0: the minimiser of ||h||^2 + mu ||u - a||^2
+  // moves from the root by O(mu ||root - a|| / sigma_min(J)^2).
+  auto tall = MakeRootSolver(name());
+  ASSERT_NO_THROW(tall->Setup({n, 2 * n}, common, Generous(500)));
+  double previous_distance = 1e9;
+  for (const double mu : {1e-2, 1e-6, 1e-12}) {
+    SCOPED_TRACE("mu = " + std::to_string(mu));
+    PenalizedResidual penalized(problem, mu);
+    penalized.SetAnchor(start);
+    Eigen::VectorXd u = start;
+    const SolveReport r = tall->Solve(penalized, u);
+    EXPECT_FALSE(IsHardFailure(r.status)) << ToString(r.status);
+    const double distance = (u - plain).norm();
+    EXPECT_LT(distance, previous_distance);
+    previous_distance = distance;
+    if (mu == 1e-2) {
+      EXPECT_GT(distance, 1e-6);  // a real compromise
+    }
+  }
+  EXPECT_LT(previous_distance, 1e-6);
 }
 
 std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
