@@ -23,6 +23,27 @@ inline constexpr char kQpBarrierFamily[] = "qp/barrier/";
 inline constexpr char kFloorFamily[] = "floor/";
 inline constexpr char kMonteCarloFamily[] = "montecarlo/";
 inline constexpr char kTestSetFamily[] = "testset/";
+inline constexpr char kTrackingFamily[] = "tracking/";
+
+/// tracking/<scenario>/implicit/<solver>/<predictor>/<step_limit>: a Monte
+/// Carlo row of the root-tracking grid (the scenario file as written, with
+/// the solver, controller.predictor and controller.step_limit set).
+inline std::string TrackingImplicit(const std::string& scenario,
+                                    const std::string& solver,
+                                    const std::string& predictor,
+                                    const std::string& step_limit) {
+  return kTrackingFamily + scenario + "/implicit/" + solver + "/" + predictor +
+         "/" + step_limit;
+}
+/// tracking/<scenario>/explicit/<integrator>: the explicit anchor, same N.
+inline std::string TrackingExplicit(const std::string& scenario,
+                                    const std::string& integrator) {
+  return kTrackingFamily + scenario + "/explicit/" + integrator;
+}
+/// tracking/<scenario>/recommended: scenarios/tracking/<scenario>.yaml.
+inline std::string TrackingRecommended(const std::string& scenario) {
+  return kTrackingFamily + scenario + "/recommended";
+}
 
 /// closed_loop/<scenario>/explicit/<integrator>/T:<ms>.
 inline std::string ClosedLoopExplicit(const std::string& scenario,

@@ -47,6 +47,8 @@ std::string_view ToString(Predictor predictor) {
       return "quadratic";
     case Predictor::kTangent:
       return "tangent";
+    case Predictor::kNearest:
+      return "nearest";
   }
   return "unknown";
 }

@@ -48,11 +48,12 @@ enum class Predictor {
   kLinear,     ///< Lagrange extrapolation of the last 2 accepted roots
   kQuadratic,  ///< ... of the last 3
   kTangent,    ///< the last root moved along the root path's tangent
+  kNearest,    ///< a reference: the root nearest u_k of a multi-start
 };
-inline constexpr std::array<Predictor, 5> kPredictors = {
-    Predictor::kHerders, Predictor::kPrevious, Predictor::kLinear,
-    Predictor::kQuadratic, Predictor::kTangent};
-/// "herders" | "previous" | "linear" | "quadratic" | "tangent".
+inline constexpr std::array<Predictor, 6> kPredictors = {
+    Predictor::kHerders,   Predictor::kPrevious, Predictor::kLinear,
+    Predictor::kQuadratic, Predictor::kTangent,  Predictor::kNearest};
+/// "herders" | "previous" | "linear" | "quadratic" | "tangent" | "nearest".
 std::string_view ToString(Predictor predictor);
 /// Inverse of ToString; nullopt for any other text.
 std::optional<Predictor> ParsePredictor(std::string_view name);

@@ -1,8 +1,11 @@
 #include "control/implicit_controller.h"
 
+#include "models/dimension.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -58,8 +61,27 @@ ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
     throw std::invalid_argument(
         "implicit controller: penalty needs a weight mu > 0");
   }
+  if (options_.predictor == Predictor::kNearest) {
+    if (options_.multistart_starts < 2 || !(options_.multistart_radius > 0)) {
+      throw std::invalid_argument(
+          "implicit controller: nearest needs >= 2 starts and a radius > 0");
+    }
+    // Fixed offsets d_j, each herder's uniform in the unit disc (seed 1):
+    // every sample and every run tries the same pattern around u_k.
+    offsets_.setZero(n, options_.multistart_starts);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int j = 2; j < options_.multistart_starts; ++j) {
+      for (int i = 0; i + 1 < n; i += kDim) {
+        const double r = std::sqrt(unit(rng)), a = 2 * M_PI * unit(rng);
+        offsets_(i, j) = r * std::cos(a);
+        offsets_(i + 1, j) = r * std::sin(a);
+      }
+    }
+  }
   guess_ = Eigen::VectorXd::Zero(n);
-  start_ = last_root_ = rate_ = predicted_ = lower_ = upper_ = guess_;
+  start_ = last_root_ = rate_ = predicted_ = lower_ = upper_ = candidate_ =
+      guess_;
   h_work_.resize(m);
   f_work_.resize(m);
   rhs_work_.resize(m);
@@ -131,35 +153,25 @@ void ImplicitController::Predict(const Eigen::VectorXd& u, double t) {
   start_ = guess_;
 }
 
-SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
-                                        const Eigen::VectorXd& u, double t,
-                                        Eigen::Ref<Eigen::VectorXd> velocity) {
-  problem_->SetSample(x, t);
-  if (!has_root_) last_root_ = u;
-  Predict(u, t);
+SolveReport ImplicitController::LimitedSolve(Eigen::VectorXd& point) {
   SolveReport report;
   switch (options_.step_limit) {
     case StepLimit::kNone:
-      report = solver_->Solve(residual_, guess_);
+      report = solver_->Solve(residual_, point);
       break;
-    case StepLimit::kReachableBox: {
-      const double reach =
-          options_.step_limit_factor * options_.v_max * sample_time_;
-      lower_ = u.array() - reach;
-      upper_ = u.array() + reach;
+    case StepLimit::kReachableBox:
       if (lower_.allFinite() && upper_.allFinite()) {
         solver_->SetBounds(lower_, upper_);
       } else {
         solver_->ClearBounds();  // u not finite: nothing to bound around
       }
-      report = solver_->Solve(residual_, guess_);
+      report = solver_->Solve(residual_, point);
       break;
-    }
     case StepLimit::kPenalty: {
-      penalized_.SetAnchor(guess_);
-      report = solver_->Solve(penalized_, guess_);
+      penalized_.SetAnchor(point);
+      report = solver_->Solve(penalized_, point);
       // The verdict is that of h alone (the comparison's convergence test).
-      const double h_norm = ResidualNorm(guess_);
+      const double h_norm = ResidualNorm(point);
       report.residual_norm = h_norm;
       if (h_norm <= solver_->common_options().residual_tolerance) {
         report.status = SolveStatus::kConverged;
@@ -168,6 +180,91 @@ SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
       }
       break;
     }
+  }
+  return report;
+}
+
+double ImplicitController::HerderDistance(const Eigen::VectorXd& a,
+                                          const Eigen::VectorXd& b) const {
+  double worst = 0;
+  for (int i = 0; i + 1 < a.size(); i += kDim) {
+    worst = std::max(worst, std::hypot(a[i] - b[i], a[i + 1] - b[i + 1]));
+  }
+  return std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
+}
+
+SolveReport ImplicitController::NearestRoot(const Eigen::VectorXd& u) {
+  // Start 0 is u_k, start 1 the last root, the others u_k + R d_j: every
+  // start's solve, the converged root nearest u_k (max over herders) wins;
+  // without one, the point of least ||h||. The report sums the work.
+  SolveReport total, best;
+  bool have_best = false, best_converged = false;
+  double best_distance = std::numeric_limits<double>::infinity();
+  double best_residual = std::numeric_limits<double>::infinity();
+  const int starts = static_cast<int>(offsets_.cols());
+  for (int j = 0; j < starts; ++j) {
+    if (j == 0) {
+      candidate_ = u;
+    } else if (j == 1) {
+      candidate_ = last_root_;
+    } else {
+      candidate_ = u + options_.multistart_radius * offsets_.col(j);
+    }
+    const SolveReport r = LimitedSolve(candidate_);
+    total.solve_time_s += r.solve_time_s;
+    total.iterations += r.iterations;
+    total.residual_evaluations += r.residual_evaluations;
+    total.jacobian_evaluations += r.jacobian_evaluations;
+    if (IsHardFailure(r.status)) continue;
+    const bool converged = r.status == SolveStatus::kConverged;
+    const double distance = HerderDistance(candidate_, u);
+    const double residual =
+        std::isfinite(r.residual_norm) ? r.residual_norm
+                                       : std::numeric_limits<double>::infinity();
+    const bool better =
+        !have_best || (converged && !best_converged) ||
+        (converged && best_converged && distance < best_distance) ||
+        (!converged && !best_converged && residual < best_residual);
+    if (better) {
+      have_best = true;
+      best_converged = converged;
+      best_distance = distance;
+      best_residual = residual;
+      best = r;
+      guess_ = candidate_;
+    }
+  }
+  if (!have_best) {
+    guess_ = u;  // every start failed hard: keep the last command
+    best.status = SolveStatus::kNumericalFailure;
+    best.native_message = "every multi-start solve failed";
+  }
+  best.solve_time_s = total.solve_time_s;
+  best.iterations = total.iterations;
+  best.residual_evaluations = total.residual_evaluations;
+  best.jacobian_evaluations = total.jacobian_evaluations;
+  return best;
+}
+
+SolveReport ImplicitController::Compute(const Eigen::VectorXd& x,
+                                        const Eigen::VectorXd& u, double t,
+                                        Eigen::Ref<Eigen::VectorXd> velocity) {
+  problem_->SetSample(x, t);
+  if (!has_root_) last_root_ = u;
+  if (options_.step_limit == StepLimit::kReachableBox) {
+    const double reach =
+        options_.step_limit_factor * options_.v_max * sample_time_;
+    lower_ = u.array() - reach;
+    upper_ = u.array() + reach;
+  }
+  SolveReport report;
+  if (options_.predictor == Predictor::kNearest) {
+    refused_ = false;
+    start_ = u;
+    report = NearestRoot(u);
+  } else {
+    Predict(u, t);
+    report = LimitedSolve(guess_);
   }
   if (!IsHardFailure(report.status)) {
     last_root_ = guess_;

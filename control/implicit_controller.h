@@ -22,9 +22,13 @@ struct ImplicitControllerOptions {
   /// kappa of reachable-box (> 0): the box half width is kappa v_max T.
   double step_limit_factor = 1.0;
   /// mu of penalty (> 0), in (1/s)^2: h is in m/s, u in m.
-  double penalty_weight = 1.0;
+  double penalty_weight = 1e-2;
   /// The herders' speed limit (m/s); > 0 for reachable-box.
   double v_max = 0.0;
+  /// nearest: solves per sample (>= 2) and the radius R (m, > 0) of the
+  /// disc around each herder the extra starts are drawn from.
+  int multistart_starts = 64;
+  double multistart_radius = 3.0;
 };
 
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
@@ -43,7 +47,14 @@ struct ImplicitControllerOptions {
 ///              previous sample (x, u_prev, t) (J_u^+ the least-norm
 ///              pseudo-inverse): the root path's derivative from the
 ///              implicit function theorem, i.e. the explicit design's
-///              direction without its K_h h term.
+///              direction without its K_h h term;
+///   nearest    a slow reference, not a predictor: every sample solves from
+///              u_k, the last root and multistart_starts - 2 fixed points
+///              u_k + R d_j (d_j per herder in the unit disc) and keeps the
+///              converged root nearest u_k (max over herders), else the
+///              point of least ||h||; the report sums the solves' time,
+///              iterations and evaluations. It answers whether a reachable
+///              root existed where the others lost the herd.
 /// Before any root is accepted every predictor starts at u_k. The
 /// prediction's evaluations are outside the solve's time (tau).
 ///
@@ -110,6 +121,14 @@ class ImplicitController final : public Controller {
   void Predict(const Eigen::VectorXd& u, double t);
   /// Lagrange extrapolation of the accepted roots to t, into predicted_.
   void Extrapolate(double t);
+  /// One solve from `point` (in/out) under the step limit (the box lower_,
+  /// upper_ set by Compute).
+  SolveReport LimitedSolve(Eigen::VectorXd& point);
+  /// The nearest predictor's multi-start; the chosen point into guess_.
+  SolveReport NearestRoot(const Eigen::VectorXd& u);
+  /// max over herders of ||a_i - b_i|| (infinity when not finite).
+  double HerderDistance(const Eigen::VectorXd& a,
+                        const Eigen::VectorXd& b) const;
   /// ||h(x_k, v, t_k)||, infinity when not finite.
   double ResidualNorm(const Eigen::VectorXd& v);
   /// u_dot at the current sample and root (tangent); false when singular
@@ -129,7 +148,9 @@ class ImplicitController final : public Controller {
   std::deque<AcceptedRoot> history_;  // newest last, at most 3
   // Per-sample work space, sized once (no allocation per sample but the
   // decomposition's own).
-  Eigen::VectorXd h_work_, f_work_, rhs_work_, predicted_, lower_, upper_;
+  Eigen::VectorXd h_work_, f_work_, rhs_work_, predicted_, lower_, upper_,
+      candidate_;
+  Eigen::MatrixXd offsets_;  // nearest: n x starts, column j = d_j
   Eigen::MatrixXd ju_work_, jx_work_;
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_;
 };

@@ -68,6 +68,8 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   o.step_limit_factor = s.controller.step_limit_factor;
   o.penalty_weight = s.controller.penalty_weight;
   o.v_max = s.v_max;
+  o.multistart_starts = s.controller.multistart_starts;
+  o.multistart_radius = s.controller.multistart_radius;
   return std::make_unique<ImplicitController>(std::move(problem),
                                               std::move(solver), o);
 }

@@ -102,6 +102,10 @@ Json SettingsJson(const Scenario& s) {
     if (s.controller.step_limit == StepLimit::kPenalty) {
       j["penalty_weight"] = s.controller.penalty_weight;
     }
+    if (s.controller.predictor == Predictor::kNearest) {
+      j["multistart_starts"] = s.controller.multistart_starts;
+      j["multistart_radius"] = s.controller.multistart_radius;
+    }
     j["k_max"] = s.solver.k_max;
     j["residual_tolerance"] = s.solver.residual_tolerance;
     j["step_tolerance"] = s.solver.step_tolerance;

@@ -65,7 +65,12 @@ struct ScenarioController {
   /// (`penalty_weight`, (1/s)^2).
   StepLimit step_limit = StepLimit::kNone;
   double step_limit_factor = 1.0;
-  double penalty_weight = 1.0;
+  double penalty_weight = 1e-2;
+  /// predictor nearest (a multi-start reference): solves per sample
+  /// (`multistart_starts`, >= 2) and the disc radius around each herder
+  /// (`multistart_radius`, m).
+  int multistart_starts = 64;
+  double multistart_radius = 3.0;
 };
 
 /// Root-solver settings of the implicit design.

@@ -73,7 +73,8 @@ const Names& ControllerNames() {
                               "mu",      "integrator", "abs_tol",
                               "rel_tol", "jacobian",   "predictor",
                               "warm_start", "step_limit", "step_limit_factor",
-                              "penalty_weight"};
+                              "penalty_weight", "multistart_starts",
+                              "multistart_radius"};
   return names;
 }
 
@@ -264,6 +265,12 @@ void ReadController(const Field& top, ScenarioController& c) {
                                        Bound::kPositive, c.step_limit_factor);
   c.penalty_weight = OptionalNumber(section, "penalty_weight",
                                     Bound::kPositive, c.penalty_weight);
+  const Field starts = section.At("multistart_starts");
+  if (starts.present()) {
+    c.multistart_starts = static_cast<int>(starts.WholeNumber(2, 4096));
+  }
+  c.multistart_radius = OptionalNumber(section, "multistart_radius",
+                                       Bound::kPositive, c.multistart_radius);
 }
 
 Names BuiltInSolvers() {

@@ -88,7 +88,9 @@ from plotting.profiles import (  # noqa: E402
     figure_profile,
     figure_scaling,
     figure_testset_profile)
-from plotting.montecarlo import figure_montecarlo_sweep  # noqa: E402
+from plotting.montecarlo import (  # noqa: E402
+    figure_montecarlo_sweep,
+    figure_root_tracking)
 from plotting.robotarium import figure5_robotarium, figure6_robotarium  # noqa: E402
 
 
@@ -142,6 +144,7 @@ def main(argv=None):
         lambda: figure6_robotarium(data, args.out),
         lambda: figure_testset_profile(data, args.out),
         lambda: figure_montecarlo_sweep(data, args.out),
+        lambda: figure_root_tracking(data, args.out),
     ]
     reported = set()
     failed = False

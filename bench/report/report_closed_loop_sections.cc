@@ -224,33 +224,6 @@ std::string ClosedLoopSummary(const ResultsIndex& index) {
   return out + "\n";
 }
 
-/// "successes", with "(k stopped at the CPU limit)" when runs were.
-std::string Successes(const BenchmarkSummary& s) {
-  std::string text = Int(s.Get(bench_names::counter::kSuccesses));
-  const double stopped = s.Get(bench_names::counter::kCpuLimitedRuns);
-  if (stopped > 0) {
-    text += " (" + Int(stopped) + " stopped at the CPU limit)";
-  }
-  return text;
-}
-
-/// "near n, stalled n, lost n" over the failure classes of the row's runs
-/// ("n/a" for a file without them).
-std::string FailureClasses(const BenchmarkSummary& s) {
-  std::string text;
-  for (FailureClass fc : kFailureClasses) {
-    if (fc == FailureClass::kSuccess) continue;
-    const double n =
-        s.Get(std::string(bench_names::counter::kRunsOfClassPrefix) +
-              std::string(ToString(fc)));
-    if (std::isnan(n)) return "n/a";
-    if (n == 0) continue;
-    if (!text.empty()) text += ", ";
-    text += std::string(ToString(fc)) + " " + Int(n);
-  }
-  return text.empty() ? "—" : text;
-}
-
 std::string MonteCarloSuccess(const ResultsIndex& index,
                               const ReportLinks& links) {
   std::string out = "## Closed-loop success rate\n\n";

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bench/benchmark_names.h"
+#include "sim/failure_class.h"
 
 namespace herdbench::report {
 
@@ -79,6 +80,33 @@ std::string Median(double v, double scale) {
   if (std::isnan(v)) return "n/a";
   if (v < 0) return "—";
   return Num(v * scale);
+}
+
+/// "successes", with "(k stopped at the CPU limit)" when runs were.
+std::string Successes(const BenchmarkSummary& s) {
+  std::string text = Int(s.Get(bench_names::counter::kSuccesses));
+  const double stopped = s.Get(bench_names::counter::kCpuLimitedRuns);
+  if (stopped > 0) {
+    text += " (" + Int(stopped) + " stopped at the CPU limit)";
+  }
+  return text;
+}
+
+/// "near n, stalled n, lost n" over the failure classes of the row's runs
+/// ("n/a" for a file without them).
+std::string FailureClasses(const BenchmarkSummary& s) {
+  std::string text;
+  for (FailureClass fc : kFailureClasses) {
+    if (fc == FailureClass::kSuccess) continue;
+    const double n =
+        s.Get(std::string(bench_names::counter::kRunsOfClassPrefix) +
+              std::string(ToString(fc)));
+    if (std::isnan(n)) return "n/a";
+    if (n == 0) continue;
+    if (!text.empty()) text += ", ";
+    text += std::string(ToString(fc)) + " " + Int(n);
+  }
+  return text.empty() ? "—" : text;
 }
 
 }  // namespace herdbench::report

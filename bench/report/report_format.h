@@ -31,5 +31,10 @@ std::string StayedRateWithInterval(const BenchmarkSummary& s);
 /// A median counter times `scale` ("—" for -1 = none: never settled, or no
 /// finite value).
 std::string Median(double v, double scale = 1.0);
+/// A Monte Carlo row's successes, with "(k stopped at the CPU limit)".
+std::string Successes(const BenchmarkSummary& s);
+/// "near_miss n, stalled n, lost_herd n" over the failure classes of the
+/// row's runs ("—" for none, "n/a" for a file without them).
+std::string FailureClasses(const BenchmarkSummary& s);
 
 }  // namespace herdbench::report

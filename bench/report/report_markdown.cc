@@ -1,6 +1,7 @@
 #include "bench/report/report_markdown.h"
 
 #include "bench/report/report_sections.h"
+#include "bench/report/root_tracking.h"
 #include "bench/report/testset_report.h"
 
 namespace herdbench::report {
@@ -19,7 +20,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
       "Contents: which backend · known limitations · environment · settings "
       "per backend and profile · Table II for every backend and profile · "
       "closed-loop "
-      "summary · closed-loop success rate · replay speed · performance profile "
+      "summary · closed-loop success rate · root tracking · replay speed · performance profile "
       "· Jacobian methods · "
       "scaling · the floor · test set · wrapper overhead · performance goals · "
       "Robotarium emulation · "
@@ -29,6 +30,7 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
   out += TableII(index);
   out += ClosedLoopSummary(index);
   out += MonteCarloSuccess(index, links);
+  out += RootTracking(index, links);
   out += Replay(index);
   out += Profile(index, links);
   out += Jacobians(index);

@@ -7,6 +7,7 @@
 
 #include "bench/process/child_process.h"
 #include "bench/report/montecarlo_sweep.h"
+#include "bench/report/root_tracking.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
 #include "bench/report/testset_report.h"
@@ -84,6 +85,8 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
                                          ProfileEntries(index)));
     WriteFileAtomically(data + "/montecarlo-sweep.csv",
                         FormatMonteCarloSweepCsv(MonteCarloSweep(index)));
+    WriteFileAtomically(data + "/root-tracking.csv",
+                        FormatRootTrackingCsv(TrackingRows(index)));
     WriteFileAtomically(
         data + "/testset-profile.csv",
         FormatProfileCsv(ComputeTestSetProfile(index), ProfileEntries(index)));

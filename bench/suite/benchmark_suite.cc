@@ -49,6 +49,7 @@ int RegisterSuite(const SuiteConfig& config) {
   count += RegisterQpBarrierBenchmarks(config);
   count += RegisterFloorBenchmarks(config);
   count += RegisterMonteCarloBenchmarks(config);
+  count += RegisterTrackingBenchmarks(config);
   count += RegisterRobotariumBenchmarks(config);
   count += RegisterTestSetBenchmarks(config);
   return count;
@@ -177,6 +178,8 @@ void AddSuiteContext(const SuiteConfig& config) {
   benchmark::AddCustomContext("solvers", solvers);
   benchmark::AddCustomContext("montecarlo_runs",
                               std::to_string(config.montecarlo_runs));
+  benchmark::AddCustomContext("tracking_runs",
+                              std::to_string(config.tracking_runs));
   std::snprintf(text, sizeof text, "%g", config.montecarlo_perturb);
   benchmark::AddCustomContext("montecarlo_perturb", text);
   benchmark::AddCustomContext("montecarlo_seed",

@@ -37,7 +37,9 @@
 //       the same library called directly vs through RootSolver, same
 //       problems, same budgets (wrapper overhead).
 //   montecarlo/<scenario>/implicit/<solver>/<profile>,
-//   montecarlo/<scenario>/explicit/<integrator>
+//   montecarlo/<scenario>/explicit/<integrator>,
+//   tracking/<scenario>/implicit/<solver>/<predictor>/<step_limit>,
+//   tracking/<scenario>/explicit/euler, tracking/<scenario>/recommended
 //       N closed-loop runs from perturbed initial positions (Table II's
 //       protocol at T = 10 ms; explicit runs as the scenario file says):
 //       success rate with its Wilson interval, medians.
@@ -139,6 +141,21 @@ struct SuiteConfig {
   std::vector<double> montecarlo_sweep_radii = {0.05, 0.1, 0.2};
   std::vector<std::string> montecarlo_sweep_solvers = {"lm-adaptive", "kinsol",
                                                        "ceres-tiny"};
+  /// tracking/ (full mode only): the root-tracking grid, N runs per row at
+  /// montecarlo_perturb with montecarlo_seed, on the scenario files as
+  /// written (k_max 20, epsilon 1 mm) with the solver, predictor and step
+  /// limit set; every step limit a backend can take (bounds for
+  /// reachable-box, tall systems for penalty, at their defaults kappa = 1
+  /// and mu = 1e-2); plus the explicit design (euler), the multi-start
+  /// reference (predictor nearest, tracking_reference_solver) and the
+  /// recommended scenarios/tracking/ files. N = 100: the goal's Wilson
+  /// bound of 0.90 at a 0.95 rate needs it.
+  int tracking_runs = 100;
+  std::vector<std::string> tracking_solvers = {"lm-adaptive", "ceres-tiny",
+                                               "eigen-hybrid", "lm"};
+  std::vector<std::string> tracking_predictors = {"herders", "tangent",
+                                                  "quadratic"};
+  std::string tracking_reference_solver = "lm-adaptive";
   /// Table II closed loops not run in --quick (registered, reported as not
   /// run with the reason): one Ipopt closed loop at T = 10 ms took 9-95 s on
   /// the reference machine (2000 solves; 94 s under library-defaults on the
@@ -189,6 +206,8 @@ int RegisterFloorBenchmarks(const SuiteConfig& config);
 /// square first, then wide.
 std::vector<std::pair<int, int>> ScalingSizes(const SuiteConfig& config);
 int RegisterMonteCarloBenchmarks(const SuiteConfig& config);
+/// tracking/ (montecarlo_benchmarks.cc); none in quick mode.
+int RegisterTrackingBenchmarks(const SuiteConfig& config);
 int RegisterRobotariumBenchmarks(const SuiteConfig& config);
 int RegisterTestSetBenchmarks(const SuiteConfig& config);
 

@@ -84,6 +84,7 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   k[bench_names::counter::kCpuTimePerRun] =
       a.runs > 0 ? cpu_seconds / a.runs : 0.0;
   k["T"] = s.T;
+  k["v_max"] = s.v_max;
 }
 
 void RunMonteCarloBenchmark(benchmark::State& state, const MonteCarloCase& c) {
@@ -145,7 +146,74 @@ std::string RadiusText(double r) {
   return text;
 }
 
+MonteCarloCase MakeTrackingCase(const SuiteConfig& config,
+                                const std::string& path,
+                                std::vector<ScenarioOverride> overrides) {
+  MonteCarloCase c = MakeCase(config, "", std::move(overrides), "",
+                              config.montecarlo_perturb);
+  c.scenario_path = path;
+  c.settings.runs = config.tracking_runs;
+  return c;
+}
+
+/// Whether `solver` can run `limit` (a box needs bounds, a penalty a
+/// least-squares backend): the grid registers only what can run.
+bool Takes(const std::string& solver, StepLimit limit) {
+  const auto s = MakeRootSolver(solver);
+  if (!s || !s->available()) return false;
+  switch (limit) {
+    case StepLimit::kNone:
+      return true;
+    case StepLimit::kReachableBox:
+      return s->capabilities().bounds;
+    case StepLimit::kPenalty:
+      return s->capabilities().tall_systems;
+  }
+  return false;
+}
+
 }  // namespace
+
+int RegisterTrackingBenchmarks(const SuiteConfig& config) {
+  if (config.quick) return 0;
+  int count = 0;
+  for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+    const std::string paper = std::string("paper/") + stem;
+    for (const std::string& solver : config.tracking_solvers) {
+      if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
+          config.solvers.end()) {
+        continue;
+      }
+      for (const std::string& predictor : config.tracking_predictors) {
+        for (const StepLimit limit : kStepLimits) {
+          if (!Takes(solver, limit)) continue;
+          const std::string limit_name(ToString(limit));
+          count += Register(
+              bench_names::TrackingImplicit(stem, solver, predictor,
+                                            limit_name),
+              MakeTrackingCase(config, paper,
+                               {{"solver.name", solver},
+                                {"controller.predictor", predictor},
+                                {"controller.step_limit", limit_name}}));
+        }
+      }
+    }
+    const std::string& reference = config.tracking_reference_solver;
+    count += Register(
+        bench_names::TrackingImplicit(stem, reference, "nearest", "none"),
+        MakeTrackingCase(config, paper,
+                         {{"solver.name", reference},
+                          {"controller.predictor", "nearest"}}));
+    count += Register(bench_names::TrackingExplicit(stem, "euler"),
+                      MakeTrackingCase(config, paper,
+                                       {{"controller.design", "explicit"},
+                                        {"controller.integrator", "euler"}}));
+    count += Register(bench_names::TrackingRecommended(stem),
+                      MakeTrackingCase(config, std::string("tracking/") + stem,
+                                       {}));
+  }
+  return count;
+}
 
 int RegisterMonteCarloBenchmarks(const SuiteConfig& config) {
   int count = 0;

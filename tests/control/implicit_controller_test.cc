@@ -3,7 +3,9 @@
 // the last root.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "control/implicit_controller.h"
 #include "models/sinusoid_reference.h"
@@ -203,6 +205,110 @@ TEST(ImplicitControllerPredictors, AWorsePredictionIsRefusedForThePreviousRoot) 
   }
   EXPECT_FALSE(d->last_prediction_refused());
   EXPECT_NE(d->last_start(), d->last_root());
+}
+
+
+// ---- Step limits and the multi-start reference ------------------------------
+
+/// One Inverse evader at (1, 0) and herders at u; the lm solver set up for
+/// the step limit (m + n equations under penalty).
+std::unique_ptr<ImplicitController> Limited(StepLimit limit, double factor,
+                                            double weight, int herders = 1,
+                                            Predictor predictor = Predictor::kHerders,
+                                            const std::string& solver_name = "lm") {
+  EvaderParameters p;
+  auto reference = std::make_shared<StaticReference>(std::vector<double>{0.0, 0.0});
+  auto problem = std::make_unique<HerdingProblem>(Herd({p}), herders, reference, 0.25);
+  auto solver = MakeRootSolverOrThrow(solver_name);
+  CommonOptions common;
+  common.residual_tolerance = 1e-9;
+  common.step_tolerance = 1e-12;
+  common.max_iterations = 200;
+  const int n = 2 * herders;
+  solver->Setup({n, limit == StepLimit::kPenalty ? 2 + n : 2}, common);
+  ImplicitControllerOptions o;
+  o.sample_time = 0.01;
+  o.predictor = predictor;
+  o.step_limit = limit;
+  o.step_limit_factor = factor;
+  o.penalty_weight = weight;
+  o.v_max = 0.4;
+  o.multistart_starts = 16;
+  return std::make_unique<ImplicitController>(std::move(problem), std::move(solver), o);
+}
+
+TEST(ImplicitControllerStepLimit, ReachableBoxKeepsTheRootWithinOneSamplesReach) {
+  const Eigen::Vector2d x(1.0, 0.0), u(2.5, 0.3);  // the root is at (3, 0)
+  Eigen::VectorXd v(2);
+  auto tight = Limited(StepLimit::kReachableBox, 1.0, 1.0);
+  const SolveReport r = tight->Compute(x, u, 0.0, v);
+  const Eigen::VectorXd root = tight->last_root();
+  EXPECT_NE(r.status, SolveStatus::kConverged);  // no root within 4 mm
+  EXPECT_LE((root - u).cwiseAbs().maxCoeff(), 0.4 * 0.01 + 1e-15);
+  // It moved towards the root: the box corner nearest (3, 0).
+  EXPECT_GT(root[0], u[0]);
+  EXPECT_LT(root[1], u[1]);
+  // A box of 1000 reaches (4 m): the plain root.
+  auto wide = Limited(StepLimit::kReachableBox, 1000.0, 1.0);
+  EXPECT_EQ(wide->Compute(x, u, 0.0, v).status, SolveStatus::kConverged);
+  EXPECT_NEAR(wide->last_root()[0], 3.0, 1e-6);
+  EXPECT_NEAR(wide->last_root()[1], 0.0, 1e-6);
+}
+
+TEST(ImplicitControllerStepLimit, PenaltyIsJudgedOnHAlone) {
+  const Eigen::Vector2d x(1.0, 0.0), u(2.5, 0.3);
+  Eigen::VectorXd v(2);
+  auto strong = Limited(StepLimit::kPenalty, 1.0, 1.0);
+  const SolveReport r = strong->Compute(x, u, 0.0, v);
+  const Eigen::VectorXd point = strong->last_root();
+  Eigen::Vector2d h;
+  strong->problem().Evaluate(point.data(), h.data());
+  // The report's residual is ||h|| of the returned point, not the stacked
+  // residual's; a compromise is no root, so not converged.
+  EXPECT_NEAR(r.residual_norm, h.norm(), 1e-15);
+  EXPECT_GT(h.norm(), 1e-9);
+  EXPECT_EQ(r.status, SolveStatus::kStalled);
+  const double start_distance = (u - Eigen::Vector2d(3.0, 0.0)).norm();
+  EXPECT_LT((point - u).norm(), start_distance);  // between u and the root
+  EXPECT_GT((point - u).norm(), 0.0);
+  // A vanishing weight: the root itself, converged.
+  auto weak = Limited(StepLimit::kPenalty, 1.0, 1e-14);
+  EXPECT_EQ(weak->Compute(x, u, 0.0, v).status, SolveStatus::kConverged);
+  EXPECT_NEAR(weak->last_root()[0], 3.0, 1e-6);
+}
+
+TEST(ImplicitControllerStepLimit, NearestRootIsNoFartherThanThePlainSolve) {
+  // Two herders for one evader: a manifold of roots.
+  const Eigen::Vector2d x(1.0, 0.0);
+  const Eigen::Vector4d u(2.5, 0.3, -1.0, 2.0);
+  Eigen::VectorXd v(4);
+  auto plain = Limited(StepLimit::kNone, 1.0, 1.0, 2);
+  auto nearest = Limited(StepLimit::kNone, 1.0, 1.0, 2, Predictor::kNearest);
+  ASSERT_EQ(plain->Compute(x, u, 0.0, v).status, SolveStatus::kConverged);
+  const SolveReport r = nearest->Compute(x, u, 0.0, v);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  const auto farthest = [&](const Eigen::VectorXd& root) {
+    return std::max((root - u).head<2>().norm(), (root - u).tail<2>().norm());
+  };
+  EXPECT_LE(farthest(nearest->last_root()), farthest(plain->last_root()) + 1e-12);
+  // The report sums the 16 solves' work.
+  EXPECT_GT(r.residual_evaluations, 16);
+}
+
+TEST(ImplicitControllerStepLimit, RefusesASolverThatCannotDoIt) {
+  EXPECT_THROW(Limited(StepLimit::kReachableBox, 1.0, 1.0, 1, Predictor::kHerders,
+                       "eigen-hybrid"),
+               std::invalid_argument);
+  // A penalty needs the solver set up for m + n equations.
+  EvaderParameters p;
+  auto reference = std::make_shared<StaticReference>(std::vector<double>{0.0, 0.0});
+  auto problem = std::make_unique<HerdingProblem>(Herd({p}), 1, reference, 0.25);
+  auto solver = MakeRootSolverOrThrow("lm");
+  solver->Setup({2, 2}, CommonOptions{});
+  ImplicitControllerOptions o;
+  o.step_limit = StepLimit::kPenalty;
+  EXPECT_THROW(ImplicitController(std::move(problem), std::move(solver), o),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -133,7 +133,7 @@ TEST(MonteCarloReport, SectionListsRatesIntervalsAndMedians) {
   EXPECT_TRUE(Contains(
       exponential, "| explicit | `rk4` | — | 10 | 10 | 1.00 [0.723, 1.00] |"))
       << exponential;
-  EXPECT_TRUE(Contains(text, "closed-loop success rate · replay speed"));
+  EXPECT_TRUE(Contains(text, "closed-loop success rate · root tracking · replay speed"));
 }
 
 TEST(MonteCarloReport, SuccessAgainstThePerturbationRadius) {

@@ -45,7 +45,10 @@ TEST(ScenarioChoices, EveryEnumRoundTripsThroughItsSpelling) {
   ExpectRoundTrip(kExplicitIntegrators, ParseExplicitIntegrator,
                   {"euler", "rk4", "adaptive"});
   ExpectRoundTrip(kPredictors, ParsePredictor,
-                  {"herders", "previous", "linear", "quadratic", "tangent"});
+                  {"herders", "previous", "linear", "quadratic", "tangent",
+                   "nearest"});
+  ExpectRoundTrip(kStepLimits, ParseStepLimit,
+                  {"none", "reachable-box", "penalty"});
   ExpectRoundTrip(kReferenceKinds, ParseReferenceKind,
                   {"static", "sinusoid", "waypoints"});
   ExpectRoundTrip(kReferenceAssignments, ParseReferenceAssignment,
@@ -148,7 +151,7 @@ TEST(ScenarioChoices, BadWordsNameTheFieldAndTheAllowedSpellings) {
        "'zero' (from --set controller.warm_start=zero)"},
       {"controller.predictor", "cubic",
        "choices.yaml: field 'controller.predictor': expected one of: herders, "
-       "previous, linear, quadratic, tangent; got "
+       "previous, linear, quadratic, tangent, nearest; got "
        "'cubic' (from --set controller.predictor=cubic)"},
       {"reference.type", "circle",
        "choices.yaml: field 'reference.type': expected one of: static, "

@@ -461,7 +461,7 @@ TEST(ScenarioFileTest, UnknownChoices) {
   ExpectError(Minimal() + "controller: {warm_start: linear}\n", "controller.warm_start",
               {"herders, previous"});
   ExpectError(Minimal() + "controller: {predictor: cubic}\n", "controller.predictor",
-              {"herders, previous, linear, quadratic, tangent"});
+              {"herders, previous, linear, quadratic, tangent, nearest"});
   ExpectError(Minimal() + "controller: {predictor: linear, warm_start: herders}\n",
               "controller.warm_start", {"give controller.predictor only"});
   ExpectError(Minimal() + "defaults: {model: linear}\n", "defaults.model",

@@ -167,6 +167,24 @@ def read_montecarlo_sweep(path):
     return out
 
 
+def read_root_tracking(path):
+    """Read root-tracking.csv into {scenario: [(method, rate, low, high)]} in
+    file order."""
+    columns = ["scenario", "method", "rate", "ci_low", "ci_high"]
+    header, rows = read_csv(path, columns)
+    col = {c: header.index(c) for c in columns}
+    out = {}
+    for k, row in enumerate(rows):
+        line = k + 2
+        values = [to_float(path, line, c, row[col[c]])
+                  for c in ("rate", "ci_low", "ci_high")]
+        if not all(0 <= v <= 1 for v in values):
+            raise InputError(path, f"line {line}: expected rates in [0, 1]")
+        out.setdefault(row[col["scenario"]].strip(), []).append(
+            (row[col["method"]].strip(), *values))
+    return out
+
+
 class DataDir:
     """Reads each input file once and remembers the result or the error."""
 
@@ -216,6 +234,12 @@ class DataDir:
         if self.header_only("montecarlo-sweep.csv"):
             return None
         return self._get("montecarlo-sweep.csv", read_montecarlo_sweep)
+
+    def root_tracking(self):
+        """The tracking grid's success rates, or None without tracking rows."""
+        if self.header_only("root-tracking.csv"):
+            return None
+        return self._get("root-tracking.csv", read_root_tracking)
 
     def testset_profile(self):
         """The test-set profile, or None when the run had no testset/ entries."""
