@@ -40,6 +40,24 @@ inline std::string TrackingExplicit(const std::string& scenario,
                                     const std::string& integrator) {
   return kTrackingFamily + scenario + "/explicit/" + integrator;
 }
+/// tracking/<scenario>/closed_loop/<solver>/<predictor>/<step_limit>: one
+/// unperturbed closed loop (Table II's experiment at the file's T) of a
+/// grid configuration.
+inline std::string TrackingClosedLoop(const std::string& scenario,
+                                      const std::string& solver,
+                                      const std::string& predictor,
+                                      const std::string& step_limit) {
+  return kTrackingFamily + scenario + "/closed_loop/" + solver + "/" +
+         predictor + "/" + step_limit;
+}
+/// tracking/robotarium/<experiment>/<solver>/recommended: a Robotarium
+/// experiment with the recommended tracked configuration (SuiteConfig),
+/// whose backend is <solver>.
+inline std::string TrackingRobotarium(const std::string& experiment,
+                                      const std::string& solver) {
+  return std::string(kTrackingFamily) + "robotarium/" + experiment + "/" +
+         solver + "/recommended";
+}
 /// tracking/<scenario>/recommended: scenarios/tracking/<scenario>.yaml.
 inline std::string TrackingRecommended(const std::string& scenario) {
   return kTrackingFamily + scenario + "/recommended";

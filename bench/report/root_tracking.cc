@@ -172,6 +172,99 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
     out += "\n";
   }
 
+  // Each backend's best configuration (its highest Monte Carlo rate, then
+  // the lower tau) as one unperturbed closed loop: Table II's experiment.
+  bool any_closed_loop = false;
+  std::string closed;
+  closed += "### The unperturbed closed loop of each backend's best "
+            "configuration\n\n";
+  closed +=
+      "Table II's experiment (the scenario's own start, one run) with the "
+      "configuration whose Monte Carlo rate above is the backend's highest.\n\n";
+  closed += Header({"herd", "configuration", "Monte Carlo rate", "success",
+                    "final error max (m)", "k̄", "τ̄ (µs)", "root jump p95 (m)",
+                    "saturated share"});
+  for (const std::string& scenario : scenarios) {
+    std::vector<std::string> solvers;
+    for (const TrackingRow& r : rows) {
+      if (r.scenario == scenario && !r.solver.empty() &&
+          r.predictor != "nearest" &&
+          std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end()) {
+        solvers.push_back(r.solver);
+      }
+    }
+    for (const std::string& solver : solvers) {
+      const TrackingRow* top = nullptr;
+      for (const TrackingRow& r : rows) {
+        if (r.scenario != scenario || r.solver != solver ||
+            r.predictor == "nearest" || !r.summary->ok) {
+          continue;
+        }
+        if (top == nullptr || Rate(r) > Rate(*top) ||
+            (Rate(r) == Rate(*top) && Tau(r) < Tau(*top))) {
+          top = &r;
+        }
+      }
+      if (top == nullptr) continue;
+      const BenchmarkSummary& c = index.Get(bench_names::TrackingClosedLoop(
+          scenario, top->solver, top->predictor, top->step_limit));
+      if (!c.present) continue;
+      any_closed_loop = true;
+      if (!c.ok) {
+        closed += Row({ScenarioTitle(scenario), Method(*top), Num(Rate(*top)),
+                       NotRun(c), "", "", "", "", ""});
+        continue;
+      }
+      closed += Row({ScenarioTitle(scenario), Method(*top), Num(Rate(*top)),
+                     c.Get(counter::kSuccess) > 0 ? "yes" : "no",
+                     Num(c.Get(counter::kFinalErrorMax)),
+                     Num(c.Get(counter::kKMean)), Us(c.Get(counter::kTauMean)),
+                     Num(c.Get(counter::kRootJumpP95)),
+                     Num(c.Get(counter::kSaturatedShare))});
+    }
+  }
+  if (any_closed_loop) out += closed + "\n";
+
+  // The recommended configuration on the Robotarium experiments, next to
+  // the same backend's plain row of the Robotarium family.
+  bool any_robot = false;
+  std::string robot =
+      "### The recommended configuration on the Robotarium experiments\n\n";
+  robot +=
+      "The emulated Robotarium experiments (warm-start, the family's "
+      "per-solve time limit) with the recommended configuration's overrides, "
+      "next to the same backend's row without them.\n\n";
+  robot += Header({"experiment", "run", "success", "final error max (m)",
+                   "τ̄ (µs)", "deadline misses", "root jump p95 (m)",
+                   "saturated share"});
+  const std::string robot_prefix =
+      std::string(bench_names::kTrackingFamily) + "robotarium/";
+  for (const std::string& name : index.WithPrefix(robot_prefix)) {
+    // tracking/robotarium/<experiment>/<solver>/recommended
+    const std::vector<std::string> parts = Split(name);
+    if (parts.size() != 5 || parts[4] != "recommended") continue;
+    const std::string& exp = parts[2];
+    const std::string& solver = parts[3];
+    any_robot = true;
+    const auto line = [&](const std::string& what, const BenchmarkSummary& s) {
+      if (!s.ok) {
+        robot += Row({exp, what, NotRun(s), "", "", "", "", ""});
+        return;
+      }
+      robot += Row({exp, what, s.Get(counter::kSuccess) > 0 ? "yes" : "no",
+                    Num(s.Get(counter::kFinalErrorMax)),
+                    Us(s.Get(counter::kTauMean)),
+                    Int(s.Get(counter::kDeadlineMisses)),
+                    Num(s.Get(counter::kRootJumpP95)),
+                    Num(s.Get(counter::kSaturatedShare))});
+    };
+    line("recommended (`" + solver + "`)", index.Get(name));
+    const BenchmarkSummary& plain = index.Get(bench_names::RobotariumImplicit(
+        exp, solver, bench_names::kProfiles[0]));
+    if (plain.present) line("`" + solver + "` without it", plain);
+  }
+  if (any_robot) out += robot + "\n";
+
   // The verdict, from the rows above.
   out += "### Verdict\n\n";
   out += "Goal: a tracked implicit configuration with success ≥ " +
@@ -223,10 +316,10 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
            " succeeds in " + Int(s.Get(counter::kSuccesses)) + " of " +
            Int(s.Get(counter::kRuns)) + " runs (" + RateWithInterval(s) +
            "). In its median run a share " + Median(saturated) +
-           " of the samples saturated, i.e. had no root found within one "
-           "sample's reach v_max T = " +
+           " of the samples saturated, i.e. had no root found with all herders "
+           "within one sample's reach v_max T = " +
            Num(reach * 1e3) +
-           " mm of every herder, and the 95th percentile of the distance to "
+           " mm, and the 95th percentile of the distance to "
            "the nearest root found is " +
            Median(s.Get(counter::kMedianRootJumpP95)) + " m";
     const auto e = explicit_rate.find(sc);

@@ -156,6 +156,14 @@ struct SuiteConfig {
   std::vector<std::string> tracking_predictors = {"herders", "tangent",
                                                   "quadratic"};
   std::string tracking_reference_solver = "lm-adaptive";
+  /// The recommended tracked configuration (the grid's best on both herds
+  /// in the committed measurements; scenarios/tracking/ holds the same,
+  /// which a test checks), also run on every Robotarium experiment.
+  std::vector<std::pair<std::string, std::string>> tracking_recommended = {
+      {"solver.name", "lm"},
+      {"controller.predictor", "herders"},
+      {"controller.step_limit", "penalty"},
+      {"controller.penalty_weight", "0.003"}};
   /// Table II closed loops not run in --quick (registered, reported as not
   /// run with the reason): one Ipopt closed loop at T = 10 ms took 9-95 s on
   /// the reference machine (2000 solves; 94 s under library-defaults on the

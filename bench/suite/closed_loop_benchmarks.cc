@@ -11,6 +11,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -140,6 +142,41 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
                           {"controller.integrator", integrator}},
                          ""},
                         config.closed_loop_repetitions);
+    }
+  }
+  // The root-tracking grid's configurations, one unperturbed closed loop
+  // each on the scenario file as written (full runs only; the report shows
+  // each backend's best Monte Carlo configuration).
+  if (!config.quick) {
+    for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+      for (const std::string& solver : config.tracking_solvers) {
+        if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
+            config.solvers.end()) {
+          continue;
+        }
+        const auto made = MakeRootSolver(solver);
+        if (!made || !made->available()) continue;
+        for (const std::string& predictor : config.tracking_predictors) {
+          for (const StepLimit limit : kStepLimits) {
+            if ((limit == StepLimit::kReachableBox &&
+                 !made->capabilities().bounds) ||
+                (limit == StepLimit::kPenalty &&
+                 !made->capabilities().tall_systems)) {
+              continue;
+            }
+            const std::string limit_name(ToString(limit));
+            count += Register(
+                bench_names::TrackingClosedLoop(stem, solver, predictor,
+                                                limit_name),
+                {std::string("paper/") + stem,
+                 {{"solver.name", solver},
+                  {"controller.predictor", predictor},
+                  {"controller.step_limit", limit_name}},
+                 ""},
+                1);
+          }
+        }
+      }
     }
   }
   // Fig. 4: the time-varying reference, 500 s, both designs.

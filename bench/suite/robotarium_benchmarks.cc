@@ -114,6 +114,21 @@ int RegisterRobotariumBenchmarks(const SuiteConfig& config) {
                           {"solver.time_limit", kSolveTimeLimit}}},
                         1);
     }
+    // The recommended tracked configuration on the same experiment (full
+    // runs), with the family's per-solve time limit.
+    if (!config.quick) {
+      std::vector<ScenarioOverride> tracked = {
+          {"controller.design", "implicit"},
+          {"solver.profile", profile},
+          {"solver.time_limit", kSolveTimeLimit}};
+      std::string solver = "lm";
+      for (const auto& [path, value] : config.tracking_recommended) {
+        tracked.push_back({path, value});
+        if (path == "solver.name") solver = value;
+      }
+      count += Register(bench_names::TrackingRobotarium(exp, solver),
+                        {exp, std::move(tracked)}, 1);
+    }
   }
   return count;
 }
