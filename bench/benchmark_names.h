@@ -58,6 +58,14 @@ inline std::string TrackingRobotarium(const std::string& experiment,
   return std::string(kTrackingFamily) + "robotarium/" + experiment + "/" +
          solver + "/recommended";
 }
+/// tracking/replay/<scenario>/<solver>/<step_limit>: the replay's recorded
+/// sequence (mid level, warm-start) with every solve under a step limit.
+inline std::string TrackingReplay(const std::string& scenario,
+                                  const std::string& solver,
+                                  const std::string& step_limit) {
+  return std::string(kTrackingFamily) + "replay/" + scenario + "/" + solver +
+         "/" + step_limit;
+}
 /// tracking/<scenario>/recommended: scenarios/tracking/<scenario>.yaml.
 inline std::string TrackingRecommended(const std::string& scenario) {
   return kTrackingFamily + scenario + "/recommended";

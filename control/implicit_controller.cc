@@ -1,7 +1,5 @@
 #include "control/implicit_controller.h"
 
-#include "models/dimension.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "models/dimension.h"
 
 namespace herdbench {
 
@@ -73,7 +73,8 @@ ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int j = 2; j < options_.multistart_starts; ++j) {
       for (int i = 0; i + 1 < n; i += kDim) {
-        const double r = std::sqrt(unit(rng)), a = 2 * M_PI * unit(rng);
+        const double r = std::sqrt(unit(rng));
+        const double a = 2.0 * std::acos(-1.0) * unit(rng);
         offsets_(i, j) = r * std::cos(a);
         offsets_(i + 1, j) = r * std::sin(a);
       }
@@ -171,13 +172,8 @@ SolveReport ImplicitController::LimitedSolve(Eigen::VectorXd& point) {
       penalized_.SetAnchor(point);
       report = solver_->Solve(penalized_, point);
       // The verdict is that of h alone (the comparison's convergence test).
-      const double h_norm = ResidualNorm(point);
-      report.residual_norm = h_norm;
-      if (h_norm <= solver_->common_options().residual_tolerance) {
-        report.status = SolveStatus::kConverged;
-      } else if (report.status == SolveStatus::kConverged) {
-        report.status = SolveStatus::kStalled;  // the penalty's compromise
-      }
+      JudgeOnTheResidualAlone(report, ResidualNorm(point),
+                              solver_->common_options().residual_tolerance);
       break;
     }
   }

@@ -35,4 +35,14 @@ bool PenalizedResidual::Evaluate(const double* u, double* r, double* J) {
   return true;
 }
 
+void JudgeOnTheResidualAlone(SolveReport& report, double h_norm,
+                             double tolerance) {
+  report.residual_norm = h_norm;
+  if (h_norm <= tolerance) {
+    report.status = SolveStatus::kConverged;
+  } else if (report.status == SolveStatus::kConverged) {
+    report.status = SolveStatus::kStalled;
+  }
+}
+
 }  // namespace herdbench

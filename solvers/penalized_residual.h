@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "solvers/residual_function.h"
+#include "solvers/solve_report.h"
 
 namespace herdbench {
 
@@ -44,5 +45,13 @@ class PenalizedResidual final : public ResidualFunction {
   Eigen::VectorXd anchor_;
   Eigen::MatrixXd inner_jacobian_;  // m x n, h's J before stacking
 };
+
+/// The verdict of a penalised solve on h alone: residual_norm becomes
+/// `h_norm` (||h|| at the returned point; NaN or infinity when it could not
+/// be evaluated) and the status kConverged when h_norm <= tolerance; a
+/// solve the library called converged that is no root becomes kStalled
+/// (it ended on the penalty's compromise). Other statuses stay.
+void JudgeOnTheResidualAlone(SolveReport& report, double h_norm,
+                             double tolerance);
 
 }  // namespace herdbench

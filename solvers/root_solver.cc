@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "solvers/backend_descriptions.h"
+
 namespace herdbench {
 namespace {
 
@@ -61,11 +63,15 @@ std::string RootSolver::CannotSolve(const ProblemSize& size) const {
   }
   if (size.num_equations > size.num_unknowns &&
       !capabilities().tall_systems) {
+    std::string tall;
+    for (const BackendDescription& d : kAllBackends) {
+      if (!d.capabilities.tall_systems) continue;
+      tall += (tall.empty() ? "" : ", ") + std::string(d.name);
+    }
     return who + ": " + std::to_string(size.num_equations) + " equations in " +
            std::to_string(size.num_unknowns) +
            " unknowns is overdetermined; it needs m <= n (least-squares "
-           "backends take m > n: lm, lm-adaptive, ceres, ceres-tiny, "
-           "nlopt-lsq)";
+           "backends take m > n: " + tall + ")";
   }
   if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
     return who + " solves square systems only, but the problem has " +

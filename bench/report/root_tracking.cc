@@ -265,6 +265,53 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
   }
   if (any_robot) out += robot + "\n";
 
+  // The replay's recorded inputs under the step limits, next to the plain
+  // replay of the same backend.
+  const std::string replay_prefix =
+      std::string(bench_names::kTrackingFamily) + "replay/";
+  std::string replay =
+      "### Solve cost under the step limits, on the replay's inputs\n\n"
+      "The replay's recorded sequence of each herd (mid level, warm-start): "
+      "every solve starts at the recorded u_k, bounded to one sample's reach "
+      "or penalised towards it. Converged: ‖h‖ within the level's tolerance "
+      "at the returned point, so under a step limit only the samples with a "
+      "root within reach (box), or whose compromise is a root (penalty), "
+      "count.\n\n";
+  replay += Header({"herd", "backend", "step limit", "converged share",
+                    "τ mean (µs)", "τ median (µs)", "iterations per solve"});
+  bool any_replay = false;
+  std::vector<std::string> replay_plain_done;
+  for (const std::string& name : index.WithPrefix(replay_prefix)) {
+    // tracking/replay/<scenario>/<solver>/<step_limit>
+    const std::vector<std::string> parts = Split(name);
+    if (parts.size() != 5) continue;
+    const std::string &scenario = parts[2], &solver = parts[3];
+    const auto line = [&](const std::string& limit, const BenchmarkSummary& r) {
+      if (!r.ok) {
+        replay += Row({ScenarioTitle(scenario), "`" + solver + "`", limit,
+                       NotRun(r), "", "", ""});
+        return;
+      }
+      replay += Row({ScenarioTitle(scenario), "`" + solver + "`", limit,
+                     Num(r.Get(counter::kSuccessRate)),
+                     Us(r.Get(counter::kTauMean)),
+                     Us(r.Get(counter::kTauMedian)),
+                     Num(r.Get(counter::kSolverIterations))});
+    };
+    const std::string key = scenario + "/" + solver;
+    if (std::find(replay_plain_done.begin(), replay_plain_done.end(), key) ==
+        replay_plain_done.end()) {
+      replay_plain_done.push_back(key);
+      const BenchmarkSummary& plain =
+          index.Get(bench_names::Replay(scenario, solver, bench_names::kProfiles[0],
+                                        bench_names::kDefaultLevel));
+      if (plain.present) line("none", plain);
+    }
+    any_replay = true;
+    line(parts[4], index.Get(name));
+  }
+  if (any_replay) out += replay + "\n";
+
   // The verdict, from the rows above.
   out += "### Verdict\n\n";
   out += "Goal: a tracked implicit configuration with success ≥ " +

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -30,6 +31,8 @@
 #include "bench/suite/problem_sets.h"
 #include "bench/results/replay_label.h"
 #include "control/herding_residual.h"
+#include "sim/scenario.h"
+#include "solvers/penalized_residual.h"
 #include "solvers/solution_quality.h"
 #include "solvers/solver_registry.h"
 
@@ -41,6 +44,9 @@ struct ReplayCase {
   int iteration_cap = 0;
   int stride = 1;
   double residual_tolerance = 0, step_tolerance = 0;
+  /// tracking/replay/: each solve under the controller's step limit around
+  /// the recorded u_k (scenario defaults kappa and mu).
+  StepLimit step_limit = StepLimit::kNone;
 };
 
 void RunReplay(benchmark::State& state, const ReplayCase& c) {
@@ -73,14 +79,21 @@ void RunReplay(benchmark::State& state, const ReplayCase& c) {
     if (!ParseSettingsProfile(c.profile, &common.profile)) {
       throw std::invalid_argument("unknown profile " + c.profile);
     }
-    solver->Setup({problem->action_size(), problem->state_size()}, common,
-                  std::move(backend));
+    const bool penalty = c.step_limit == StepLimit::kPenalty;
+    solver->Setup({problem->action_size(),
+                   problem->state_size() + (penalty ? problem->action_size() : 0)},
+                  common, std::move(backend));
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;
   }
   HerdingResidual residual(*problem);
+  const ScenarioController defaults;
+  PenalizedResidual penalized(residual, defaults.penalty_weight);
+  const double reach =
+      defaults.step_limit_factor * seq->scenario.v_max * seq->scenario.T;
   Eigen::VectorXd u(problem->action_size());
+  Eigen::VectorXd lower(u.size()), upper(u.size()), h(problem->state_size());
   PerSolveStats stats;
   std::vector<double> first_pass_residuals;
   bool first_pass = true;
@@ -91,11 +104,27 @@ void RunReplay(benchmark::State& state, const ReplayCase& c) {
       const RecordedSample& s = seq->samples[k];
       problem->SetSample(s.x, s.t);
       u = s.u;
+      if (c.step_limit == StepLimit::kReachableBox) {
+        lower = s.u.array() - reach;
+        upper = s.u.array() + reach;
+        solver->SetBounds(lower, upper);
+      }
+      if (c.step_limit == StepLimit::kPenalty) penalized.SetAnchor(s.u);
       const auto t0 = std::chrono::steady_clock::now();
-      const SolveReport report = solver->Solve(residual, u);
+      SolveReport report = c.step_limit == StepLimit::kPenalty
+                               ? solver->Solve(penalized, u)
+                               : solver->Solve(residual, u);
       const double tau = std::chrono::duration<double>(
                              std::chrono::steady_clock::now() - t0)
                              .count();
+      if (c.step_limit == StepLimit::kPenalty) {
+        // Judged on h alone, as the controller does (outside the time).
+        const bool ok = residual.Evaluate(u.data(), h.data(), nullptr);
+        JudgeOnTheResidualAlone(
+            report,
+            ok ? h.norm() : std::numeric_limits<double>::infinity(),
+            c.residual_tolerance);
+      }
       pass_time += tau;
       stats.Add(report, tau);
       if (first_pass) {
@@ -138,6 +167,53 @@ int RegisterReplayBenchmarks(const SuiteConfig& config) {
           c.step_tolerance = level.step_tolerance;
           benchmark::RegisterBenchmark(
               bench_names::Replay(stem, solver, profile, level.name).c_str(),
+              RunReplay, std::move(c))
+              ->UseManualTime()
+              ->MinTime(config.min_time)
+              ->Repetitions(config.RepetitionsOf(solver, config.repetitions))
+              ->Unit(benchmark::kMillisecond);
+          ++count;
+        }
+      }
+    }
+  }
+  // The controller's step limits on the same inputs (full runs, mid level,
+  // warm-start): the cost of a bounded or penalised solve, per backend that
+  // can take it (tracking/replay/<scenario>/<solver>/<step_limit>).
+  if (!config.quick) {
+    const bench_names::AccuracyLevel* mid = nullptr;
+    for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+      if (std::string(level.name) == bench_names::kDefaultLevel) mid = &level;
+    }
+    for (const char* stem : {"table1-inverse", "table1-exponential"}) {
+      for (const std::string& solver : config.tracking_solvers) {
+        if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
+            config.solvers.end()) {
+          continue;
+        }
+        const auto made = MakeRootSolver(solver);
+        if (!made || !made->available() || mid == nullptr) continue;
+        for (const StepLimit limit :
+             {StepLimit::kReachableBox, StepLimit::kPenalty}) {
+          if ((limit == StepLimit::kReachableBox &&
+               !made->capabilities().bounds) ||
+              (limit == StepLimit::kPenalty &&
+               !made->capabilities().tall_systems)) {
+            continue;
+          }
+          ReplayCase c;
+          c.stem = stem;
+          c.solver = solver;
+          c.profile = bench_names::kProfiles[0];
+          c.iteration_cap = config.iteration_cap;
+          c.stride = 1;
+          c.residual_tolerance = mid->residual_tolerance;
+          c.step_tolerance = mid->step_tolerance;
+          c.step_limit = limit;
+          benchmark::RegisterBenchmark(
+              bench_names::TrackingReplay(stem, solver,
+                                          std::string(ToString(limit)))
+                  .c_str(),
               RunReplay, std::move(c))
               ->UseManualTime()
               ->MinTime(config.min_time)

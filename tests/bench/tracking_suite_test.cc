@@ -44,6 +44,11 @@ TEST(TrackingSuite, TheGridHasEveryStepLimitABackendCanTake) {
                   made->capabilities().tall_systems);
         EXPECT_TRUE(Listed(full.out, bench_names::TrackingClosedLoop(
                                          stem, solver, predictor, "none")));
+        EXPECT_EQ(Listed(full.out,
+                         bench_names::TrackingReplay(stem, solver, "reachable-box")),
+                  made->capabilities().bounds);
+        EXPECT_EQ(Listed(full.out, bench_names::TrackingReplay(stem, solver, "penalty")),
+                  made->capabilities().tall_systems);
       }
     }
     EXPECT_TRUE(Listed(full.out, bench_names::TrackingExplicit(stem, "euler")));

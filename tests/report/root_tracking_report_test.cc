@@ -34,9 +34,9 @@ std::string Row(const std::string& name, int successes, double low,
   return Repetition(name + "/iterations:1/repeats:1", 0, 900, text);
 }
 
-std::string File(int lm_penalty_exponential_successes) {
+std::string File(int lm_penalty_exponential_successes,
+                 std::vector<std::string> entries = {}) {
   namespace n = bench_names;
-  std::vector<std::string> entries;
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     const bool exponential = std::string(stem) == "table1-exponential";
     entries.push_back(Row(n::TrackingImplicit(stem, "lm", "herders", "none"),
@@ -115,6 +115,28 @@ TEST(RootTrackingReport, CsvListsTheRowsThatRan) {
   EXPECT_TRUE(Contains(csv, "scenario,method,runs,successes,rate,ci_low,ci_high\n"));
   EXPECT_TRUE(Contains(csv, "table1-inverse,lm / herders / penalty,100,97,0.97,"));
   EXPECT_FALSE(Contains(csv, "recommended"));  // it did not run
+}
+
+TEST(RootTrackingReport, ReplayUnderStepLimitsNextToThePlainReplay) {
+  namespace n = bench_names;
+  const std::string s = Section(File(
+      60,
+      {Repetition(n::Replay("table1-inverse", "lm", "warm-start", "mid") +
+                      "/iterations:1/repeats:1",
+                  0, 20,
+                  "\"success_rate\": 1, \"tau_mean\": 2e-06, "
+                  "\"tau_median\": 1.5e-06, \"solver_iterations\": 3"),
+       Repetition(n::TrackingReplay("table1-inverse", "lm", "penalty") +
+                      "/iterations:1/repeats:1",
+                  0, 40,
+                  "\"success_rate\": 0.25, \"tau_mean\": 9e-06, "
+                  "\"tau_median\": 8e-06, \"solver_iterations\": 20")}));
+  const auto plain = s.find("| Inverse | `lm` | none | 1.00 | 2.00 | 1.50 | 3.00 |");
+  const auto penalty =
+      s.find("| Inverse | `lm` | penalty | 0.25 | 9.00 | 8.00 | 20.0 |");
+  EXPECT_NE(plain, std::string::npos) << s;
+  EXPECT_NE(penalty, std::string::npos) << s;
+  EXPECT_LT(plain, penalty);
 }
 
 TEST(RootTrackingReport, NoSectionWithoutTrackingRows) {
