@@ -89,8 +89,9 @@ TEST_F(TrackingCli, BadSettingsExitTwoNamingTheField) {
       {{"--set", "controller.multistart_starts=1"}, {"controller.multistart_starts"}},
       {{"--solver", "eigen-hybrid", "--set", "controller.step_limit=reachable-box"},
        {"controller.step_limit", "takes bounds", "'eigen-hybrid' does not"}},
-      {{"--solver", "kinsol", "--set", "controller.step_limit=penalty"},
-       {"controller.step_limit", "least-squares"}},
+      // eigen-hybrid is always built in (a minimal build has no kinsol).
+      {{"--solver", "eigen-hybrid", "--set", "controller.step_limit=penalty"},
+       {"controller.step_limit", "least-squares", "overdetermined"}},
   };
   for (const auto& c : cases) {
     const std::string out = dir_ + "/bad";
