@@ -183,7 +183,7 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
       "configuration whose Monte Carlo rate above is the backend's highest.\n\n";
   closed += Header({"herd", "configuration", "Monte Carlo rate", "success",
                     "final error max (m)", "k̄", "τ̄ (µs)", "root jump p95 (m)",
-                    "saturated share"});
+                    "saturated share", "unconverged samples"});
   for (const std::string& scenario : scenarios) {
     std::vector<std::string> solvers;
     for (const TrackingRow& r : rows) {
@@ -212,18 +212,28 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
       any_closed_loop = true;
       if (!c.ok) {
         closed += Row({ScenarioTitle(scenario), Method(*top), Num(Rate(*top)),
-                       NotRun(c), "", "", "", "", ""});
+                       NotRun(c), "", "", "", "", "", ""});
         continue;
       }
+      // status:<name> counters are shares of the samples; a run without a
+      // converged sample has no status:converged counter.
+      const double converged =
+          c.Get(std::string(bench_names::kStatusPrefix) + "converged");
       closed += Row({ScenarioTitle(scenario), Method(*top), Num(Rate(*top)),
                      c.Get(counter::kSuccess) > 0 ? "yes" : "no",
                      Num(c.Get(counter::kFinalErrorMax)),
                      Num(c.Get(counter::kKMean)), Us(c.Get(counter::kTauMean)),
                      Num(c.Get(counter::kRootJumpP95)),
-                     Num(c.Get(counter::kSaturatedShare))});
+                     Num(c.Get(counter::kSaturatedShare)),
+                     Num(1.0 - (std::isnan(converged) ? 0.0 : converged))});
     }
   }
-  if (any_closed_loop) out += closed + "\n";
+  if (any_closed_loop) {
+    out += closed +
+           "\nUnconverged samples: ‖h‖ above the tolerance at the returned "
+           "point; under `penalty` these are the samples that ended on the "
+           "penalty's compromise.\n\n";
+  }
 
   // The recommended configuration on the Robotarium experiments, next to
   // the same backend's plain row of the Robotarium family.

@@ -139,6 +139,29 @@ TEST(RootTrackingReport, ReplayUnderStepLimitsNextToThePlainReplay) {
   EXPECT_LT(plain, penalty);
 }
 
+TEST(RootTrackingReport, ClosedLoopOfEachBackendsBestConfiguration) {
+  namespace n = bench_names;
+  const std::string s = Section(File(
+      60, {Repetition(n::TrackingClosedLoop("table1-inverse", "lm", "herders",
+                                             "penalty") +
+                          "/iterations:1/repeats:1",
+                      0, 20,
+                      "\"success\": 1, \"final_error_max\": 0.03, "
+                      "\"k_mean\": 7, \"tau_mean\": 8e-06, "
+                      "\"root_jump_p95_m\": 0.8, \"saturated_share\": 0.3, "
+                      "\"status:converged\": 0.25, \"status:stalled\": 0.75"),
+           // Not the backend's best configuration: not shown.
+           Repetition(n::TrackingClosedLoop("table1-inverse", "lm", "herders",
+                                             "none") +
+                          "/iterations:1/repeats:1",
+                      0, 20, "\"success\": 0")}));
+  EXPECT_TRUE(Contains(s, "| Inverse | `lm / herders / penalty` | 0.97 | yes | "
+                          "0.03 | 7.00 | 8.00 | 0.8 | 0.3 | 0.75 |"))
+      << s;
+  EXPECT_FALSE(Contains(s, "| Inverse | `lm / herders / none` | 0.54 |")) << s;
+  EXPECT_TRUE(Contains(s, "ended on the penalty's compromise"));
+}
+
 TEST(RootTrackingReport, NoSectionWithoutTrackingRows) {
   const results::BenchmarkResults results = Parse(ResultsFile(
       {Repetition(bench_names::MonteCarloExplicit("table1-inverse", "euler") +
