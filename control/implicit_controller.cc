@@ -8,9 +8,22 @@
 #include <string>
 #include <utility>
 
+#include "models/agent_distance.h"
 #include "models/dimension.h"
 
 namespace herdbench {
+
+bool TakesStepLimit(const SolverCapabilities& capabilities, StepLimit limit) {
+  switch (limit) {
+    case StepLimit::kNone:
+      return true;
+    case StepLimit::kReachableBox:
+      return capabilities.bounds;
+    case StepLimit::kPenalty:
+      return capabilities.tall_systems;
+  }
+  return false;
+}
 
 ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
                                        std::unique_ptr<RootSolver> solver,
@@ -46,12 +59,13 @@ ImplicitController::ImplicitController(std::unique_ptr<HerdingProblem> problem,
   if (!(sample_time_ > 0)) {
     throw std::invalid_argument("implicit controller: T must be > 0");
   }
+  if (!TakesStepLimit(solver_->capabilities(), options_.step_limit)) {
+    throw std::invalid_argument(
+        "implicit controller: solver '" + std::string(solver_->name()) +
+        "' cannot take the step limit " +
+        std::string(ToString(options_.step_limit)));
+  }
   if (options_.step_limit == StepLimit::kReachableBox) {
-    if (!solver_->capabilities().bounds) {
-      throw std::invalid_argument("implicit controller: solver '" +
-                                  std::string(solver_->name()) +
-                                  "' takes no bounds (reachable-box)");
-    }
     if (!(options_.step_limit_factor > 0) || !(options_.v_max > 0)) {
       throw std::invalid_argument(
           "implicit controller: reachable-box needs kappa > 0 and v_max > 0");
@@ -180,15 +194,6 @@ SolveReport ImplicitController::LimitedSolve(Eigen::VectorXd& point) {
   return report;
 }
 
-double ImplicitController::HerderDistance(const Eigen::VectorXd& a,
-                                          const Eigen::VectorXd& b) const {
-  double worst = 0;
-  for (int i = 0; i + 1 < a.size(); i += kDim) {
-    worst = std::max(worst, std::hypot(a[i] - b[i], a[i + 1] - b[i + 1]));
-  }
-  return std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
-}
-
 SolveReport ImplicitController::NearestRoot(const Eigen::VectorXd& u) {
   // Start 0 is u_k, start 1 the last root, the others u_k + R d_j: every
   // start's solve, the converged root nearest u_k (max over herders) wins;
@@ -213,7 +218,7 @@ SolveReport ImplicitController::NearestRoot(const Eigen::VectorXd& u) {
     total.jacobian_evaluations += r.jacobian_evaluations;
     if (IsHardFailure(r.status)) continue;
     const bool converged = r.status == SolveStatus::kConverged;
-    const double distance = HerderDistance(candidate_, u);
+    const double distance = LargestAgentDistance(candidate_, u);
     const double residual =
         std::isfinite(r.residual_norm) ? r.residual_norm
                                        : std::numeric_limits<double>::infinity();

@@ -31,6 +31,10 @@ struct ImplicitControllerOptions {
   double multistart_radius = 3.0;
 };
 
+/// Whether a backend with `capabilities` can run `limit`: reachable-box
+/// needs bounds, penalty a least-squares backend (tall systems).
+bool TakesStepLimit(const SolverCapabilities& capabilities, StepLimit limit);
+
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
 /// any RootSolver, started from a prediction of the root, and command
 /// v_k = (u_root - u_k) / T.
@@ -126,9 +130,6 @@ class ImplicitController final : public Controller {
   SolveReport LimitedSolve(Eigen::VectorXd& point);
   /// The nearest predictor's multi-start; the chosen point into guess_.
   SolveReport NearestRoot(const Eigen::VectorXd& u);
-  /// max over herders of ||a_i - b_i|| (infinity when not finite).
-  double HerderDistance(const Eigen::VectorXd& a,
-                        const Eigen::VectorXd& b) const;
   /// ||h(x_k, v, t_k)||, infinity when not finite.
   double ResidualNorm(const Eigen::VectorXd& v);
   /// u_dot at the current sample and root (tangent); false when singular

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "models/agent_distance.h"
 #include "models/dimension.h"
 
 namespace herdbench {
@@ -33,15 +34,6 @@ int BinOf(double v, int bins) {
 double UpperEdge(int b, int bins) {
   if (b >= bins - 1) return std::numeric_limits<double>::infinity();
   return kSmallest * std::pow(kBinRatio, b);
-}
-
-/// max over herders of the distance between two stacked position vectors.
-double LargestAgentDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  double largest = 0;
-  for (Eigen::Index i = 0; i + kDim <= a.size(); i += kDim) {
-    largest = std::max(largest, (a.segment<kDim>(i) - b.segment<kDim>(i)).norm());
-  }
-  return largest;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <utility>
 
+#include "control/implicit_controller.h"
 #include "sim/robot_scenario_file.h"
 #include "sim/scenario_cost.h"
 #include "sim/scenario_field.h"
@@ -317,11 +318,14 @@ void CheckSolverTakesStepLimit(const Field& top, const Scenario& s) {
   const Field field(YAML::Node(), "controller.step_limit", top.file());
   const auto solver = MakeRootSolver(s.solver.name);
   const int n = kDim * s.num_herders(), m = kDim * s.num_evaders();
-  const auto capable = [&](auto takes) {
+  const auto capable = [&] {
     Names names;
     for (const auto& name : RegisteredSolverNames()) {
       const auto other = MakeRootSolver(name);
-      if (other && takes(*other)) names.push_back(name);
+      if (other &&
+          TakesStepLimit(other->capabilities(), s.controller.step_limit)) {
+        names.push_back(name);
+      }
     }
     return JoinNames(names);
   };
@@ -329,24 +333,19 @@ void CheckSolverTakesStepLimit(const Field& top, const Scenario& s) {
     case StepLimit::kNone:
       return;
     case StepLimit::kReachableBox:
-      if (solver->capabilities().bounds) return;
+      if (TakesStepLimit(solver->capabilities(), s.controller.step_limit)) {
+        return;
+      }
       field.Fail("reachable-box needs a solver that takes bounds; '" +
                  s.solver.name + "' does not (solvers with bounds: " +
-                 capable([](const RootSolver& r) {
-                   return r.capabilities().bounds;
-                 }) +
-                 ")");
+                 capable() + ")");
     case StepLimit::kPenalty: {
       const std::string reason = solver->CannotSolve({n, m + n});
       if (reason.empty()) return;
       field.Fail("penalty solves " + std::to_string(m + n) +
                  " equations (h and the penalty) in " + std::to_string(n) +
                  " unknowns, a least-squares problem; " + reason +
-                 " (solvers for it: " +
-                 capable([](const RootSolver& r) {
-                   return r.capabilities().tall_systems;
-                 }) +
-                 ")");
+                 " (solvers for it: " + capable() + ")");
     }
   }
 }
