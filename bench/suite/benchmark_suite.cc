@@ -2,12 +2,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <thread>
 
 #include "bench/benchmark_names.h"
+#include "control/implicit_controller.h"
 #include "sim/build_info.h"
 #include "solvers/solver_registry.h"
 
@@ -199,6 +201,26 @@ void AddSuiteContext(const SuiteConfig& config) {
   benchmark::AddCustomContext(
       "montecarlo_run_cpu_limit_s",
       std::to_string(config.montecarlo_run_cpu_limit_s));
+}
+
+std::vector<TrackingConfiguration> TrackingGrid(const SuiteConfig& config) {
+  std::vector<TrackingConfiguration> grid;
+  for (const std::string& solver : config.tracking_solvers) {
+    if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
+        config.solvers.end()) {
+      continue;
+    }
+    const auto made = MakeRootSolver(solver);
+    if (!made || !made->available()) continue;
+    for (const std::string& predictor : config.tracking_predictors) {
+      for (const StepLimit limit : kStepLimits) {
+        if (TakesStepLimit(made->capabilities(), limit)) {
+          grid.push_back({solver, predictor, limit});
+        }
+      }
+    }
+  }
+  return grid;
 }
 
 }  // namespace herdbench::bench

@@ -57,6 +57,8 @@
 #include <utility>
 #include <vector>
 
+#include "control/controller_choices.h"
+
 namespace herdbench::bench {
 
 struct SuiteConfig {
@@ -196,6 +198,16 @@ struct SuiteConfig {
 
 /// The default configuration of a full or a quick run.
 SuiteConfig DefaultSuiteConfig(bool quick);
+
+/// One configuration of the root-tracking grid.
+struct TrackingConfiguration {
+  std::string solver, predictor;
+  StepLimit step_limit = StepLimit::kNone;
+};
+/// The grid of the tracking/ family: tracking_solvers (those in `solvers`
+/// and built in) x tracking_predictors x every step limit the backend can
+/// take (TakesStepLimit), in that order.
+std::vector<TrackingConfiguration> TrackingGrid(const SuiteConfig& config);
 
 /// Registers every family; returns the number of benchmarks registered.
 int RegisterSuite(const SuiteConfig& config);

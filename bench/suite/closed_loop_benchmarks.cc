@@ -149,33 +149,16 @@ int RegisterClosedLoopBenchmarks(const SuiteConfig& config) {
   // each backend's best Monte Carlo configuration).
   if (!config.quick) {
     for (const char* stem : {"table1-inverse", "table1-exponential"}) {
-      for (const std::string& solver : config.tracking_solvers) {
-        if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
-            config.solvers.end()) {
-          continue;
-        }
-        const auto made = MakeRootSolver(solver);
-        if (!made || !made->available()) continue;
-        for (const std::string& predictor : config.tracking_predictors) {
-          for (const StepLimit limit : kStepLimits) {
-            if ((limit == StepLimit::kReachableBox &&
-                 !made->capabilities().bounds) ||
-                (limit == StepLimit::kPenalty &&
-                 !made->capabilities().tall_systems)) {
-              continue;
-            }
-            const std::string limit_name(ToString(limit));
-            count += Register(
-                bench_names::TrackingClosedLoop(stem, solver, predictor,
-                                                limit_name),
-                {std::string("paper/") + stem,
-                 {{"solver.name", solver},
-                  {"controller.predictor", predictor},
-                  {"controller.step_limit", limit_name}},
-                 ""},
-                1);
-          }
-        }
+      for (const TrackingConfiguration& t : TrackingGrid(config)) {
+        const std::string limit(ToString(t.step_limit));
+        count += Register(
+            bench_names::TrackingClosedLoop(stem, t.solver, t.predictor, limit),
+            {std::string("paper/") + stem,
+             {{"solver.name", t.solver},
+              {"controller.predictor", t.predictor},
+              {"controller.step_limit", limit}},
+             ""},
+            1);
       }
     }
   }

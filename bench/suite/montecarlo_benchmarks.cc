@@ -156,22 +156,6 @@ MonteCarloCase MakeTrackingCase(const SuiteConfig& config,
   return c;
 }
 
-/// Whether `solver` can run `limit` (a box needs bounds, a penalty a
-/// least-squares backend): the grid registers only what can run.
-bool Takes(const std::string& solver, StepLimit limit) {
-  const auto s = MakeRootSolver(solver);
-  if (!s || !s->available()) return false;
-  switch (limit) {
-    case StepLimit::kNone:
-      return true;
-    case StepLimit::kReachableBox:
-      return s->capabilities().bounds;
-    case StepLimit::kPenalty:
-      return s->capabilities().tall_systems;
-  }
-  return false;
-}
-
 }  // namespace
 
 int RegisterTrackingBenchmarks(const SuiteConfig& config) {
@@ -179,24 +163,14 @@ int RegisterTrackingBenchmarks(const SuiteConfig& config) {
   int count = 0;
   for (const char* stem : {"table1-inverse", "table1-exponential"}) {
     const std::string paper = std::string("paper/") + stem;
-    for (const std::string& solver : config.tracking_solvers) {
-      if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
-          config.solvers.end()) {
-        continue;
-      }
-      for (const std::string& predictor : config.tracking_predictors) {
-        for (const StepLimit limit : kStepLimits) {
-          if (!Takes(solver, limit)) continue;
-          const std::string limit_name(ToString(limit));
-          count += Register(
-              bench_names::TrackingImplicit(stem, solver, predictor,
-                                            limit_name),
-              MakeTrackingCase(config, paper,
-                               {{"solver.name", solver},
-                                {"controller.predictor", predictor},
-                                {"controller.step_limit", limit_name}}));
-        }
-      }
+    for (const TrackingConfiguration& t : TrackingGrid(config)) {
+      const std::string limit(ToString(t.step_limit));
+      count += Register(
+          bench_names::TrackingImplicit(stem, t.solver, t.predictor, limit),
+          MakeTrackingCase(config, paper,
+                           {{"solver.name", t.solver},
+                            {"controller.predictor", t.predictor},
+                            {"controller.step_limit", limit}}));
     }
     const std::string& reference = config.tracking_reference_solver;
     count += Register(

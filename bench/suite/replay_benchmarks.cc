@@ -147,9 +147,39 @@ void RunReplay(benchmark::State& state, const ReplayCase& c) {
 
 }  // namespace
 
+namespace {
+
+ReplayCase MakeReplayCase(const SuiteConfig& config, const std::string& stem,
+                          const std::string& solver, const std::string& profile,
+                          const bench_names::AccuracyLevel& level, int stride) {
+  ReplayCase c;
+  c.stem = stem;
+  c.solver = solver;
+  c.profile = profile;
+  c.iteration_cap = config.iteration_cap;
+  c.stride = stride;
+  c.residual_tolerance = level.residual_tolerance;
+  c.step_tolerance = level.step_tolerance;
+  return c;
+}
+
+void Register(const SuiteConfig& config, const std::string& name,
+              ReplayCase c) {
+  const int repetitions = config.RepetitionsOf(c.solver, config.repetitions);
+  benchmark::RegisterBenchmark(name.c_str(), RunReplay, std::move(c))
+      ->UseManualTime()
+      ->MinTime(config.min_time)
+      ->Repetitions(repetitions)
+      ->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
 int RegisterReplayBenchmarks(const SuiteConfig& config) {
   int count = 0;
+  const bench_names::AccuracyLevel* mid = nullptr;
   for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
+    if (std::string(level.name) == bench_names::kDefaultLevel) mid = &level;
     // --quick (and so the CI gate) runs the mid level only.
     if (config.quick && std::string(level.name) != bench_names::kDefaultLevel) {
       continue;
@@ -157,21 +187,9 @@ int RegisterReplayBenchmarks(const SuiteConfig& config) {
     for (const char* stem : {"table1-inverse", "table1-exponential"}) {
       for (const std::string& solver : config.solvers) {
         for (const char* profile : bench_names::kProfiles) {
-          ReplayCase c;
-          c.stem = stem;
-          c.solver = solver;
-          c.profile = profile;
-          c.iteration_cap = config.iteration_cap;
-          c.stride = std::max(1, config.replay_stride);
-          c.residual_tolerance = level.residual_tolerance;
-          c.step_tolerance = level.step_tolerance;
-          benchmark::RegisterBenchmark(
-              bench_names::Replay(stem, solver, profile, level.name).c_str(),
-              RunReplay, std::move(c))
-              ->UseManualTime()
-              ->MinTime(config.min_time)
-              ->Repetitions(config.RepetitionsOf(solver, config.repetitions))
-              ->Unit(benchmark::kMillisecond);
+          Register(config, bench_names::Replay(stem, solver, profile, level.name),
+                   MakeReplayCase(config, stem, solver, profile, level,
+                                  std::max(1, config.replay_stride)));
           ++count;
         }
       }
@@ -179,48 +197,24 @@ int RegisterReplayBenchmarks(const SuiteConfig& config) {
   }
   // The controller's step limits on the same inputs (full runs, mid level,
   // warm-start): the cost of a bounded or penalised solve, per backend that
-  // can take it (tracking/replay/<scenario>/<solver>/<step_limit>).
-  if (!config.quick) {
-    const bench_names::AccuracyLevel* mid = nullptr;
-    for (const bench_names::AccuracyLevel& level : bench_names::kAccuracyLevels) {
-      if (std::string(level.name) == bench_names::kDefaultLevel) mid = &level;
-    }
+  // can take it (tracking/replay/<scenario>/<solver>/<step_limit>). The
+  // replay starts every solve at the recorded u_k, so the grid's predictor
+  // plays no part: its first one stands for all.
+  if (!config.quick && mid != nullptr) {
     for (const char* stem : {"table1-inverse", "table1-exponential"}) {
-      for (const std::string& solver : config.tracking_solvers) {
-        if (std::find(config.solvers.begin(), config.solvers.end(), solver) ==
-            config.solvers.end()) {
+      for (const TrackingConfiguration& t : TrackingGrid(config)) {
+        if (t.step_limit == StepLimit::kNone ||
+            t.predictor != config.tracking_predictors.front()) {
           continue;
         }
-        const auto made = MakeRootSolver(solver);
-        if (!made || !made->available() || mid == nullptr) continue;
-        for (const StepLimit limit :
-             {StepLimit::kReachableBox, StepLimit::kPenalty}) {
-          if ((limit == StepLimit::kReachableBox &&
-               !made->capabilities().bounds) ||
-              (limit == StepLimit::kPenalty &&
-               !made->capabilities().tall_systems)) {
-            continue;
-          }
-          ReplayCase c;
-          c.stem = stem;
-          c.solver = solver;
-          c.profile = bench_names::kProfiles[0];
-          c.iteration_cap = config.iteration_cap;
-          c.stride = 1;
-          c.residual_tolerance = mid->residual_tolerance;
-          c.step_tolerance = mid->step_tolerance;
-          c.step_limit = limit;
-          benchmark::RegisterBenchmark(
-              bench_names::TrackingReplay(stem, solver,
-                                          std::string(ToString(limit)))
-                  .c_str(),
-              RunReplay, std::move(c))
-              ->UseManualTime()
-              ->MinTime(config.min_time)
-              ->Repetitions(config.RepetitionsOf(solver, config.repetitions))
-              ->Unit(benchmark::kMillisecond);
-          ++count;
-        }
+        ReplayCase c = MakeReplayCase(config, stem, t.solver,
+                                      bench_names::kProfiles[0], *mid, 1);
+        c.step_limit = t.step_limit;
+        Register(config,
+                 bench_names::TrackingReplay(stem, t.solver,
+                                             std::string(ToString(t.step_limit))),
+                 std::move(c));
+        ++count;
       }
     }
   }
