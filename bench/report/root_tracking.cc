@@ -8,6 +8,8 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
+#include "sim/root_tracking.h"
+#include "sim/scenario.h"
 
 namespace herdbench::report {
 namespace {
@@ -42,6 +44,13 @@ bool MeetsGoal(const TrackingRow& r, double explicit_rate) {
 }
 
 std::string Method(const TrackingRow& r) { return "`" + r.method + "`"; }
+
+/// A setting as written in a scenario file ("1", "0.01", "3").
+std::string Plain(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 }  // namespace
 
@@ -93,6 +102,7 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
   const std::vector<TrackingRow> rows = TrackingRows(index);
   if (rows.empty()) return "";
   const auto& results = index.results();
+  const ScenarioController defaults;  // the grid runs the scenario defaults
   std::string out = "## Root tracking\n\n";
   out +=
       "Which root the implicit controller follows. Every row is a Monte "
@@ -105,18 +115,25 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
       results.Context("montecarlo_perturb", "?") + " m, seed " +
       results.Context("montecarlo_seed", "?") +
       ") as the explicit design's row. `reachable-box` bounds every "
-      "coordinate to one sample's reach (κ = 1: v_max T) and runs on the "
-      "backends that take bounds; `penalty` minimises ‖h‖² + μ‖u − u_pred‖² "
-      "(μ = 1e-2 s⁻²) on the least-squares backends, and a sample that ends "
-      "on the penalty's compromise counts as unconverged. `nearest` is a "
-      "slow reference, not a predictor: at every sample it solves from u_k, "
-      "the last root and 62 fixed points within 3 m of each herder, and "
-      "keeps the converged root nearest the herders. Tracking columns are "
-      "medians over the runs of each run's value: the 95th percentile of "
-      "the distance from the herders to the root (root jump), the share of "
-      "samples whose command saturated, and the samples whose root moved by "
-      "more than 10 v_max T (branch switches). τ̄ is the mean solve time "
-      "per sample (the reference's sums its solves).\n\n";
+      "coordinate to κ v_max T (κ = " +
+      Plain(defaults.step_limit_factor) +
+      ", the scenario default) and runs on the backends that take bounds; "
+      "`penalty` minimises ‖h‖² + μ‖u − u_pred‖² (μ = " +
+      Plain(defaults.penalty_weight) +
+      " s⁻², the scenario default) on the least-squares backends, and a "
+      "sample that ends on the penalty's compromise counts as unconverged. "
+      "`nearest` is a slow reference, not a predictor: at every sample it "
+      "solves from u_k, the last root and " +
+      std::to_string(defaults.multistart_starts - 2) +
+      " fixed points within " + Plain(defaults.multistart_radius) +
+      " m of each herder, and keeps the converged root nearest the herders. "
+      "Tracking columns are medians over the runs of each run's value: the "
+      "95th percentile of the distance from the herders to the root (root "
+      "jump), the share of samples whose command saturated, and the samples "
+      "whose root moved by more than " +
+      Plain(kBranchSwitchReach) +
+      " v_max T (branch switches). τ̄ is the mean solve time per sample (the "
+      "reference's sums its solves).\n\n";
   std::vector<std::string> scenarios;
   for (const TrackingRow& r : rows) {
     if (std::find(scenarios.begin(), scenarios.end(), r.scenario) ==
