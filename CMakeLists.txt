@@ -9,10 +9,11 @@ option(HERDBENCH_WITH_IPOPT "Build the Ipopt backend" ON)
 option(HERDBENCH_WITH_KINSOL "Build the SUNDIALS KINSOL backend" ON)
 option(HERDBENCH_WITH_DLIB "Build the dlib QP backend and the Hungarian target assignment" ON)
 option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
-# OFF leaves out the benchmark programs herdbench-bench and herdbench-workload
-# (and the tests that run them); the `herdbench` command, which runs the
-# suite in-process, is always built (docs/benchmarks.md).
-option(HERDBENCH_BUILD_BENCHMARKS "Build the benchmark programs herdbench-bench and herdbench-workload" ON)
+# OFF leaves out the benchmark suite and everything that needs Google
+# Benchmark: herdbench-bench, herdbench-workload, the suite's tests, and the
+# `run` / `baseline` commands of `herdbench` (which then refuse, exit code 2;
+# docs/benchmarks.md).
+option(HERDBENCH_BUILD_BENCHMARKS "Build the benchmark suite (needs Google Benchmark)" ON)
 option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
 option(HERDBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # libFuzzer targets (tests/fuzz/, tools/fuzz.sh); needs clang.
@@ -89,28 +90,19 @@ add_feature_info(ipopt HERDBENCH_WITH_IPOPT "ipopt backend")
 add_feature_info(kinsol HERDBENCH_WITH_KINSOL "kinsol backend")
 add_feature_info(dlib HERDBENCH_WITH_DLIB "dlib QP backend, Hungarian target assignment")
 
-# Git commit recorded in outputs.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE HERDBENCH_GIT_COMMIT
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT HERDBENCH_GIT_COMMIT)
-  set(HERDBENCH_GIT_COMMIT "unknown")
-else()
-  # Results name the commit they were measured at; say so when tracked files
-  # differ from it (re-evaluated at every configure; tools/*.sh configure).
-  execute_process(COMMAND git status --porcelain --untracked-files=no
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE _herdbench_git_changes
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(_herdbench_git_changes)
-    string(APPEND HERDBENCH_GIT_COMMIT "-dirty")
-  endif()
-endif()
-# One generated source holds it (sim/build_info.h), rewritten only when it
-# changes, so a new commit recompiles one file.
-configure_file(${PROJECT_SOURCE_DIR}/sim/build_info.cc.in
-               ${PROJECT_BINARY_DIR}/generated/build_info.cc @ONLY)
+# Git commit recorded in outputs: written at every build (not at configure
+# time) into one generated source (sim/build_info.h), rewritten only when it
+# changes, so a new commit recompiles one file and a rebuild after a commit
+# never labels results with the old one.
+set(HERDBENCH_BUILD_INFO_SOURCE ${PROJECT_BINARY_DIR}/generated/build_info.cc)
+add_custom_target(herdbench_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DTEMPLATE=${PROJECT_SOURCE_DIR}/sim/build_info.cc.in
+          -DOUTPUT=${HERDBENCH_BUILD_INFO_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${HERDBENCH_BUILD_INFO_SOURCE}
+  COMMENT "Recording the git commit"
+  VERBATIM)
 
 add_subdirectory(models)
 add_subdirectory(solvers)

@@ -1,31 +1,33 @@
 # The programs: the `herdbench` command and, with HERDBENCH_BUILD_BENCHMARKS
 # (default ON), the benchmark programs herdbench-bench (the suite as a plain
 # Google Benchmark binary) and herdbench-workload (the gate's callgrind
-# workload). Each is a main and its command-line parsing over the libraries
+# workload). With it OFF, nothing needs Google Benchmark and `herdbench run`
+# / `herdbench baseline` refuse with exit code 2. Each is a main and its command-line parsing over the libraries
 # of bench/ and sim/ (docs/architecture.md).
 
 add_executable(herdbench
   cli_main.cc
   cli_simulate.cc
   cli_list.cc
-  cli_run.cc
   cli_report.cc
   cli_compare.cc
-  cli_baseline.cc
   cli_merge.cc
   cli_montecarlo.cc
   cli_scenario_flags.cc
   cli_seed.cc
   cli_testset.cc
-  progress_reporter.cc
 )
-target_link_libraries(herdbench PRIVATE herdbench_suite herdbench_report
-                      herdbench_gate herdbench_shard herdbench_analysis
-                      herdbench_testset herdbench_sim CLI11::CLI11)
+target_link_libraries(herdbench PRIVATE herdbench_report herdbench_shard
+                      herdbench_analysis herdbench_testset herdbench_sim
+                      CLI11::CLI11)
 
 if(NOT HERDBENCH_BUILD_BENCHMARKS)
+  # No suite, no Google Benchmark: `run` and `baseline` say so (exit 2).
+  target_sources(herdbench PRIVATE cli_without_benchmarks.cc)
   return()
 endif()
+target_sources(herdbench PRIVATE cli_run.cc cli_baseline.cc progress_reporter.cc)
+target_link_libraries(herdbench PRIVATE herdbench_suite herdbench_gate)
 
 add_executable(herdbench-bench benchmark_main.cc)
 target_link_libraries(herdbench-bench PRIVATE herdbench_suite)

@@ -1,7 +1,6 @@
 # bench/: the benchmark suite and the code that reads its results, one
 # library per concept; the programs built from them are in apps/. The layers
 # and the data flow between them are in docs/architecture.md.
-find_package(benchmark REQUIRED)
 
 # Starting helper programs and waiting for them (the gate's valgrind and
 # herdbench-bench, the report's plotting script).
@@ -29,9 +28,37 @@ add_library(herdbench_testset STATIC ${HERDBENCH_TESTSET_SOURCES})
 target_link_libraries(herdbench_testset PUBLIC herdbench_sim
                       PRIVATE nlohmann_json::nlohmann_json)
 
-# The Google Benchmark families. The `herdbench` command runs them
-# in-process (`herdbench run`), so this library is built with or without
-# HERDBENCH_BUILD_BENCHMARKS.
+# REPORT.md and its figures from a results file (the figure trajectories
+# are simulated, the test-set tables read the test set).
+file(GLOB HERDBENCH_REPORT_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc)
+add_library(herdbench_report STATIC ${HERDBENCH_REPORT_SOURCES})
+target_link_libraries(herdbench_report PUBLIC herdbench_analysis herdbench_testset
+                      PRIVATE herdbench_process nlohmann_json::nlohmann_json)
+target_compile_definitions(herdbench_report PRIVATE
+  HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The suite's shards: the plan, the costs, running one shard, the merge
+# (which regenerates the report).
+# Running one shard (suite_shard.cc) needs the suite; the plan, the costs and
+# the merge do not.
+file(GLOB HERDBENCH_SHARD_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
+list(REMOVE_ITEM HERDBENCH_SHARD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/shard/suite_shard.cc)
+add_library(herdbench_shard STATIC ${HERDBENCH_SHARD_SOURCES})
+target_link_libraries(herdbench_shard PUBLIC herdbench_analysis
+                      PRIVATE herdbench_report nlohmann_json::nlohmann_json)
+
+# ---- The suite: only with HERDBENCH_BUILD_BENCHMARKS ------------------------
+# Everything below needs Google Benchmark; a build with the option OFF never
+# looks for it.
+if(NOT HERDBENCH_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+
+# The Google Benchmark families; `herdbench run` runs them in-process,
+# herdbench-bench as a plain Google Benchmark program.
 file(GLOB HERDBENCH_SUITE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cc)
 add_library(herdbench_suite STATIC ${HERDBENCH_SUITE_SOURCES})
@@ -67,16 +94,6 @@ if(HERDBENCH_WITH_KINSOL)
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 endif()
 
-# REPORT.md and its figures from a results file (the figure trajectories
-# are simulated, the test-set tables read the test set).
-file(GLOB HERDBENCH_REPORT_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc)
-add_library(herdbench_report STATIC ${HERDBENCH_REPORT_SOURCES})
-target_link_libraries(herdbench_report PUBLIC herdbench_analysis herdbench_testset
-                      PRIVATE herdbench_process nlohmann_json::nlohmann_json)
-target_compile_definitions(herdbench_report PRIVATE
-  HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 # The regression gate: the instruction workload, callgrind's output, the
 # baseline file (`herdbench baseline` runs the suite and the workload).
 file(GLOB HERDBENCH_GATE_SOURCES CONFIGURE_DEPENDS
@@ -85,11 +102,5 @@ add_library(herdbench_gate STATIC ${HERDBENCH_GATE_SOURCES})
 target_link_libraries(herdbench_gate PUBLIC herdbench_analysis herdbench_suite
                       PRIVATE herdbench_process nlohmann_json::nlohmann_json)
 
-# The suite's shards: the plan, the costs, running one shard, the merge
-# (which regenerates the report).
-file(GLOB HERDBENCH_SHARD_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/shard/*.cc)
-add_library(herdbench_shard STATIC ${HERDBENCH_SHARD_SOURCES})
-target_link_libraries(herdbench_shard PUBLIC herdbench_analysis
-                      PRIVATE herdbench_report benchmark::benchmark
-                              nlohmann_json::nlohmann_json)
+target_sources(herdbench_shard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/shard/suite_shard.cc)
+target_link_libraries(herdbench_shard PRIVATE herdbench_suite benchmark::benchmark)

@@ -34,8 +34,10 @@ add_library(herdbench_sim
   trajectory.cc
   worker_processes.cc
   yaml_document.cc
-  ${PROJECT_BINARY_DIR}/generated/build_info.cc
+  ${HERDBENCH_BUILD_INFO_SOURCE}
 )
+# The commit stamp is written at build time, before this library compiles.
+add_dependencies(herdbench_sim herdbench_build_info)
 target_link_libraries(herdbench_sim PUBLIC herdbench_control herdbench_text
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(herdbench_sim PRIVATE

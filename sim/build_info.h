@@ -1,13 +1,14 @@
 #pragma once
 
-// Facts about the build, fixed when CMake configures (a generated source,
-// sim/build_info.cc.in, so only that one file recompiles when they change).
+// Facts about the build, written at every build into one generated source
+// (sim/build_info.cc.in, cmake/write_build_info.cmake), which is rewritten
+// and recompiled only when they change.
 
 namespace herdbench {
 
-/// The git commit the build was configured from (12 hex digits, "-dirty"
-/// when tracked files differed from it), or "unknown" outside a checkout.
-/// Configure-time: reconfigure (tools/*.sh do) to refresh it.
+/// The git commit the build was made from (12 hex digits, "-dirty" when
+/// tracked files differed from it at build time), or "unknown" outside a
+/// checkout.
 const char* BuildCommit();
 
 }  // namespace herdbench

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "solvers/native_message.h"
+
 namespace herdbench {
 
 /// Uniform outcome of one RootSolver::Solve, shared by every backend.
@@ -57,11 +59,11 @@ std::optional<SolveStatus> ParseSolveStatus(std::string_view name);
 /// Everything one solve produced, besides u itself.
 struct SolveReport {
   SolveStatus status = SolveStatus::kNotRun;
-  /// The library's own return code and message, unchanged (for reports).
-  /// The message points to static or solver-owned storage valid until the
-  /// next call on the same solver.
+  /// The library's own return code and message (for reports). The message
+  /// is a copy the report owns (at most NativeMessage::kCapacity
+  /// characters), valid for as long as the report.
   int native_code = 0;
-  std::string_view native_message;
+  NativeMessage native_message;
   /// Iterations as the backend counts them (for `lm`: updates applied).
   int iterations = 0;
   /// Calls to ResidualFunction::Evaluate with h (resp. J) requested, counted

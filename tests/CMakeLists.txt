@@ -13,9 +13,13 @@ if(TARGET herdbench-bench)
     HERDBENCH_BENCH_PATH="$<TARGET_FILE:herdbench-bench>")
 endif()
 
-# Tests that run the benchmark programs (herdbench-bench, or herdbench-workload
-# through `herdbench baseline`): left out with HERDBENCH_BUILD_BENCHMARKS=OFF.
+# Tests that need the benchmark suite: they run the benchmark programs
+# (herdbench-bench, or herdbench-workload through `herdbench baseline`),
+# `herdbench run`, or link the suite's library. Left out with
+# HERDBENCH_BUILD_BENCHMARKS=OFF, as are the folders bench/ and gate/.
 set(HERDBENCH_TESTS_OF_BENCHMARK_PROGRAMS
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/report_cli_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/shards/suite_shard_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_binary_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/montecarlo_suite_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/tracking_suite_test.cc
@@ -75,7 +79,9 @@ if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.
   add_dependencies(herdbench_cli_tests herdbench)
 endif()
-herdbench_add_test_folder(gate herdbench_gate nlohmann_json::nlohmann_json)
+if(HERDBENCH_BUILD_BENCHMARKS)
+  herdbench_add_test_folder(gate herdbench_gate nlohmann_json::nlohmann_json)
+endif()
 if(TARGET herdbench_gate_tests AND TARGET herdbench-workload)
   # baseline_cli_test runs `herdbench baseline`, which runs the workload.
   add_dependencies(herdbench_gate_tests herdbench)
@@ -86,18 +92,22 @@ if(TARGET herdbench_compare_tests)
   # The exit-code tests run the real command.
   add_dependencies(herdbench_compare_tests herdbench)
 endif()
-herdbench_add_test_folder(bench herdbench_suite herdbench_analysis)
+if(HERDBENCH_BUILD_BENCHMARKS)
+  herdbench_add_test_folder(bench herdbench_suite herdbench_analysis)
+endif()
 if(TARGET herdbench_bench_tests AND TARGET herdbench-bench)
   # suite_binary_test runs the real herdbench-bench.
   add_dependencies(herdbench_bench_tests herdbench-bench)
 endif()
-herdbench_add_test_folder(report herdbench_report herdbench_suite
+herdbench_add_test_folder(report herdbench_report
+                          $<TARGET_NAME_IF_EXISTS:herdbench_suite>
                           nlohmann_json::nlohmann_json)
 if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
 endif()
-herdbench_add_test_folder(shards herdbench_shard herdbench_suite)
+herdbench_add_test_folder(shards herdbench_shard
+                          $<TARGET_NAME_IF_EXISTS:herdbench_suite>)
 if(TARGET herdbench_shards_tests)
   # The merge tests run the real command.
   add_dependencies(herdbench_shards_tests herdbench)
@@ -119,4 +129,18 @@ endif()
 herdbench_add_test_folder(fuzz herdbench_analysis herdbench_shard)
 if(TARGET herdbench_fuzz_tests)
   target_sources(herdbench_fuzz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_entries.cc)
+endif()
+
+# A build without the suite (HERDBENCH_BUILD_BENCHMARKS=OFF; the minimal
+# preset, which also forbids finding Google Benchmark at all): `run` and
+# `baseline` refuse and say why.
+if(NOT HERDBENCH_BUILD_BENCHMARKS)
+  foreach(_command run baseline)
+    add_test(NAME cli_${_command}_without_benchmarks
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:herdbench>
+                     -DCOMMAND=${_command} -DEXPECTED_EXIT=2
+                     -DEXPECTED_TEXT=HERDBENCH_BUILD_BENCHMARKS=OFF
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_exit.cmake)
+    set_tests_properties(cli_${_command}_without_benchmarks PROPERTIES LABELS cli)
+  endforeach()
 endif()

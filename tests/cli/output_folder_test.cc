@@ -378,14 +378,17 @@ TEST_F(OutputFolder, EmptyOutIsRefused) {
                  "1", "--jobs", "1", "--set", "duration=0.1", "--out", ""},
                 {}, dir_),
       {"--out"});
-  ExpectExit2(Herdbench({"run", "--quick", "--no-report", "--filter", "none",
-                         "--out", ""},
-                        {}, dir_),
-              {"--out"});
+  if (testing::SuiteBuiltIn()) {
+    ExpectExit2(Herdbench({"run", "--quick", "--no-report", "--filter", "none",
+                           "--out", ""},
+                          {}, dir_),
+                {"--out"});
+    ExpectExit2(Herdbench({"baseline", "--out", ""}, {}, dir_),
+                {"--out", "empty"});
+  }
   // Refused before any input is read or any measuring starts.
   ExpectExit2(Herdbench({"compare", "a.json", "b.json", "--out", ""}, {}, dir_),
               {"--out", "empty"});
-  ExpectExit2(Herdbench({"baseline", "--out", ""}, {}, dir_), {"--out", "empty"});
   for (const char* flag : {"--out", "--figures-dir", "--trajectories"}) {
     ExpectExit2(Herdbench({"report", "r.json", flag, ""}, {}, dir_),
                 {flag, "empty"});

@@ -30,6 +30,14 @@ std::string BenchBinaryPath() {
 #endif
 }
 
+bool SuiteBuiltIn() {
+#ifdef HERDBENCH_BENCH_PATH
+  return true;
+#else
+  return false;
+#endif
+}
+
 std::string MakeTempDir(const std::string& tag) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() /

@@ -13,6 +13,10 @@ std::string CliPath();
 /// Absolute path of the built `herdbench-bench` (the Google Benchmark suite).
 std::string BenchBinaryPath();
 
+/// Whether this build has the benchmark suite (HERDBENCH_BUILD_BENCHMARKS):
+/// without it, `herdbench run` and `herdbench baseline` refuse to run.
+bool SuiteBuiltIn();
+
 /// A fresh, empty temporary folder for one test (removed by the caller if it
 /// wants; kept on failure for inspection).
 std::string MakeTempDir(const std::string& tag);
