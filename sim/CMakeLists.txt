@@ -25,11 +25,13 @@ add_library(herdbench_sim
   scenario.cc
   scenario_choices.cc
   scenario_cost.cc
+  scenario_error.cc
   scenario_field.cc
   scenario_file.cc
   scenario_overrides.cc
   scenario_reference_schema.cc
   scenario_schema.cc
+  scenarios_directory.cc
   stale_temporaries.cc
   trajectory.cc
   worker_processes.cc

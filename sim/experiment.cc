@@ -8,7 +8,7 @@
 #include "models/static_reference.h"
 #include "models/waypoint_reference.h"
 #include "sim/closed_loop_simulator.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario_error.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench {

@@ -23,7 +23,7 @@
 #include "sim/monte_carlo.h"
 #include "sim/monte_carlo_aggregate.h"
 #include "sim/scenario.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario_override.h"
 
 namespace herdbench {
 

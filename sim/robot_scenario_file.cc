@@ -13,7 +13,7 @@
 #include "control/unicycle_mapping.h"
 #include "models/dimension.h"
 #include "sim/scenario_field.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario_error.h"
 #include "solvers/qp/dense_qp.h"
 
 namespace herdbench {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "sim/scenario_field.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario_error.h"
 
 namespace herdbench::scenario_reading {
 namespace {

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "models/dimension.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario_error.h"
 
 namespace herdbench::scenario_reading {
 

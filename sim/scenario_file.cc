@@ -20,10 +20,6 @@
 #include "sim/text_safety.h"
 #include "sim/yaml_document.h"
 
-#ifndef HERDBENCH_SCENARIOS_DIR
-#define HERDBENCH_SCENARIOS_DIR "scenarios"
-#endif
-
 namespace herdbench {
 namespace {
 
@@ -34,13 +30,6 @@ using scenario_reading::kMaxScenarioFileBytes;
 using scenario_reading::LoadDocument;
 using scenario_reading::Quote;
 using scenario_reading::RethrowNamingOverride;
-
-std::string ComposeWhat(const std::string& file, const std::string& field,
-                        const std::string& message) {
-  const std::string where = Excerpt(file, 200);
-  if (field.empty()) return where + ": " + message;
-  return where + ": field '" + Excerpt(field, 120) + "': " + message;
-}
 
 /// What `path` is when it exists (or is a link) but is not a regular file
 /// one can read a scenario from, following symbolic links; "" for a
@@ -73,19 +62,6 @@ std::string NotAFile(const std::string& path) {
 }
 
 }  // namespace
-
-ScenarioError::ScenarioError(std::string file, std::string field,
-                             std::string message)
-    : std::runtime_error(ComposeWhat(file, field, message)),
-      file_(std::move(file)),
-      field_(std::move(field)),
-      message_(std::move(message)) {}
-
-std::string ScenariosDirectory() {
-  const char* env = std::getenv("HERDBENCH_SCENARIOS");
-  if (env && *env) return env;
-  return HERDBENCH_SCENARIOS_DIR;
-}
 
 std::string ResolveScenarioPath(const std::string& argument) {
   if (argument.empty()) {

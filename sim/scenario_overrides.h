@@ -1,7 +1,7 @@
 #pragma once
 
 // Applying `--set path=value` overrides (ScenarioOverride, ParseOverride in
-// sim/scenario_file.h) to a scenario's YAML tree. Internal to the scenario
+// sim/scenario_override.h) to a scenario's YAML tree. Internal to the scenario
 // reader.
 
 #include <yaml-cpp/yaml.h>
@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_file.h"
+#include "sim/scenario_error.h"
+#include "sim/scenario_override.h"
 
 namespace herdbench::scenario_reading {
 

@@ -16,6 +16,7 @@
 #include "sim/robot_scenario_file.h"
 #include "sim/scenario_cost.h"
 #include "sim/scenario_field.h"
+#include "sim/scenarios_directory.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::scenario_reading {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sim/scenario_field.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario_error.h"
 
 namespace herdbench::scenario_reading {
 namespace {
