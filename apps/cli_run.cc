@@ -23,6 +23,7 @@
 #include "bench/shard/suite_shard.h"
 #include "bench/suite/benchmark_suite.h"
 #include "sim/atomic_file.h"
+#include "sim/output/staged_write.h"
 
 namespace herdbench::cli {
 namespace {
@@ -123,7 +124,6 @@ Command AddRunCommand(CLI::App& app) {
       const fs::path folder = fs::path(results_path).parent_path();
       PrepareOutputDirectory(folder.empty() ? "." : folder.string());
     }
-    const std::string partial = results_path + ".partial";
 
     const int total = bench::RegisterSuite(config);
     bench::AddSuiteContext(config);
@@ -158,6 +158,10 @@ Command AddRunCommand(CLI::App& app) {
           spec.count, expected, selection.names.size(),
           selection.plan.load[static_cast<std::size_t>(spec.index - 1)]);
     }
+    // Google Benchmark writes the results under a staging name, which
+    // becomes the results file once the file is complete and reads back.
+    StagedEntry staged_results(results_path + ".partial", results_path);
+    const std::string partial = staged_results.path().string();
     std::vector<std::string> flags = {
         "herdbench run", "--benchmark_out=" + partial,
         "--benchmark_out_format=json", "--benchmark_list_tests=false"};
@@ -171,7 +175,7 @@ Command AddRunCommand(CLI::App& app) {
     benchmark::Shutdown();
     std::error_code ec;
     if (ran == 0) {
-      fs::remove(partial, ec);
+      staged_results.Discard();
       std::fprintf(stderr, "herdbench run: error: no benchmark matched\n");
       return 2;
     }
@@ -186,12 +190,12 @@ Command AddRunCommand(CLI::App& app) {
                 " benchmarks, its plan has " + std::to_string(expected));
       }
     } catch (const results::ResultsError& e) {
-      fs::remove(partial, ec);
+      staged_results.Discard();
       std::fprintf(stderr, "herdbench run: internal error: %s\n", e.what());
       return 3;
     }
-    fs::rename(partial, results_path, ec);
-    if (ec) {
+    if (!staged_results.Publish(ec)) {
+      staged_results.Keep();  // the complete results, under the staging name
       throw OutputError(results_path + ": cannot write (" + ec.message() + ")");
     }
     std::printf("results: %s\n", results_path.c_str());

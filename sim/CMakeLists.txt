@@ -12,6 +12,7 @@ add_library(herdbench_sim
   monte_carlo.cc
   monte_carlo_aggregate.cc
   monte_carlo_file.cc
+  output/staged_write.cc
   output_folder.cc
   run_metrics.cc
   robot_scenario_file.cc

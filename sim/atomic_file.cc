@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "sim/output/staged_write.h"
 #include "sim/output_folder.h"
 #include "sim/stale_temporaries.h"
 
@@ -17,9 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string TempName(const fs::path& path) {
-  return (path.parent_path() / ("." + path.filename().string() + ".tmp." +
-                                std::to_string(static_cast<long>(::getpid()))))
-      .string();
+  return StagingPathBeside(path).string();
 }
 
 }  // namespace
@@ -73,20 +72,14 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   RemoveDeadTemporaries(
       file.parent_path().empty() ? "." : file.parent_path().string(),
       {"." + file.filename().string() + ".tmp."});
-  const std::string temp = TempName(file);
-  std::FILE* f = std::fopen(temp.c_str(), "wb");
-  if (f == nullptr) {
-    throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
-  }
-  const bool written =
-      std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
-  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !flushed || !closed ||
-      std::rename(temp.c_str(), path.c_str()) != 0) {
+  StagedEntry staged(StagingPathBeside(file), file);
+  if (!WriteSynced(staged.path().string(), contents)) {
     const std::string reason = std::strerror(errno);
-    std::remove(temp.c_str());
     throw OutputError("cannot write '" + path + "': " + reason);
+  }
+  std::error_code ec;
+  if (!staged.Publish(ec)) {
+    throw OutputError("cannot write '" + path + "': " + ec.message());
   }
 }
 

@@ -1,15 +1,10 @@
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
-namespace herdbench {
+#include "sim/output/output_error.h"
 
-/// An output that could not be written: names the path and the reason.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace herdbench {
 
 /// Creates `directory` (and parents) if needed, following symbolic links
 /// (a link to a missing folder creates the target), removes probe files of
@@ -24,8 +19,8 @@ void PrepareOutputDirectory(const std::string& directory);
 /// OutputError naming the path and the reason.
 void CheckOutputFile(const std::string& path);
 
-/// Writes `contents` to `path` atomically: a temporary file
-/// `.<name>.tmp.<pid>` in the same folder, flushed, then renamed over
+/// Writes `contents` to `path` atomically (sim/output/staged_write.h): a
+/// temporary file `.<name>.tmp.<pid>` in the same folder, flushed, then renamed over
 /// `path`; such temporaries of dead processes are removed first. On failure the
 /// temporary file is removed and an existing `path` is left untouched. Throws
 /// OutputError.

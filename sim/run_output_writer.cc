@@ -15,6 +15,7 @@
 
 #include "models/dimension.h"
 #include "sim/atomic_file.h"
+#include "sim/output/staged_write.h"
 #include "sim/output_folder.h"
 #include "sim/run_outputs.h"
 #include "sim/run_publish.h"
@@ -133,9 +134,7 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int m, int n,
   bool inside = exists && IsMountPoint(dir);
   std::string reason;
   if (!inside) {
-    temp_ = (parent / ("." + dir.filename().string() + ".tmp." +
-                       std::to_string(static_cast<long>(::getpid()))))
-                .string();
+    temp_ = StagingPathBeside(dir).string();
     fs::remove_all(temp_, ec);
     if (::mkdir(temp_.c_str(), 0777) != 0) {
       reason = "cannot write in '" + parent.string() + "': " + Errno();

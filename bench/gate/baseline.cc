@@ -18,6 +18,7 @@
 #include "bench/process/child_process.h"
 #include "bench/suite/benchmark_suite.h"
 #include "sim/atomic_file.h"
+#include "sim/output/staged_write.h"
 #include "sim/json_input.h"
 #include "solvers/solver_registry.h"
 
@@ -98,36 +99,15 @@ std::string HostName() {
   return ::gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
 }
 
-// A fresh temporary folder, removed on destruction unless Keep() was called.
-class TempFolder {
- public:
-  TempFolder() {
-    std::string pattern =
-        (fs::temp_directory_path() / "herdbench-baseline.XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      throw OutputError("cannot create a temporary folder under " +
-                        fs::temp_directory_path().string());
-    }
-    path_ = pattern;
-  }
-  ~TempFolder() {
-    if (!keep_) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  std::string File(const std::string& name) const {
-    return (fs::path(path_) / name).string();
-  }
-  void Keep() { keep_ = true; }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  bool keep_ = false;
-};
+// A fresh scratch folder under the system's temporary folder, removed on
+// destruction unless Keep() was called.
+using TempFolder = StagedEntry;
+TempFolder NewTempFolder() {
+  return StagedEntry::NewFolder(fs::temp_directory_path(),
+                                "herdbench-baseline.",
+                                "cannot create a temporary folder under " +
+                                    fs::temp_directory_path().string());
+}
 
 // The environment the workload runs in: fixed, so that neither its content
 // nor its size (which moves the client's stack, and with it some
@@ -227,7 +207,7 @@ bool MeasureInstructions(const std::string& valgrind,
     tmp.Keep();
     Fail("instructions/" + backend + ": " + kWorkloadProgram +
          " under valgrind failed (exit " + std::to_string(rc) +
-         "); logs kept in " + tmp.path() + "\n" + Tail(stderr_file, 5) +
+         "); logs kept in " + tmp.path().string() + "\n" + Tail(stderr_file, 5) +
          Tail(log, 5));
     return false;
   }
@@ -239,7 +219,7 @@ bool MeasureInstructions(const std::string& valgrind,
   } catch (const std::exception& e) {
     tmp.Keep();
     Fail("instructions/" + backend + ": " + e.what() + " (logs kept in " +
-         tmp.path() + ")");
+         tmp.path().string() + ")");
     return false;
   }
   std::printf(
@@ -309,7 +289,7 @@ int Measure(const BaselineOptions& options) {
                  "never commit its results as a baseline\n");
   }
 
-  TempFolder tmp;
+  TempFolder tmp = NewTempFolder();
   const auto start = Clock::now();
   std::string suite_json;
   if (run_suite) {

@@ -13,6 +13,7 @@
 #include "bench/report/testset_report.h"
 #include "bench/results/benchmark_results.h"
 #include "sim/atomic_file.h"
+#include "sim/output/staged_write.h"
 
 #ifndef HERDBENCH_SOURCE_DIR
 #define HERDBENCH_SOURCE_DIR "."
@@ -40,15 +41,13 @@ int Spawn(const std::vector<std::string>& args, bool quiet,
 }
 
 /// A fresh, empty folder next to `near` (same file system, so renames out
-/// of it are atomic). Throws OutputError.
-std::string MakeStagingDir(const fs::path& near, const std::string& tag) {
+/// of it are atomic), removed when it goes out of scope. Throws OutputError.
+StagedEntry MakeStagingDir(const fs::path& near, const std::string& tag) {
   std::error_code ec;
   fs::create_directories(near, ec);
-  std::string pattern = (near / (".herdbench-" + tag + "-XXXXXX")).string();
-  if (mkdtemp(pattern.data()) == nullptr) {
-    throw OutputError(near.string() + ": cannot create a temporary folder");
-  }
-  return pattern;
+  return StagedEntry::NewFolder(
+      near, ".herdbench-" + tag + "-",
+      near.string() + ": cannot create a temporary folder");
 }
 
 /// Draws every figure into `figures_dir`: the plot data and trajectories
@@ -66,13 +65,10 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
   const fs::path parent = fs::path(figures_dir).parent_path().empty()
                               ? fs::path(".")
                               : fs::path(figures_dir).parent_path();
-  const std::string data = MakeStagingDir(parent, "figdata");
-  const std::string out = MakeStagingDir(parent, "figures");
-  auto cleanup = [&]() {
-    std::error_code ec;
-    fs::remove_all(data, ec);
-    fs::remove_all(out, ec);
-  };
+  const StagedEntry data_dir = MakeStagingDir(parent, "figdata");
+  const StagedEntry out_dir = MakeStagingDir(parent, "figures");
+  const std::string data = data_dir.path().string();
+  const std::string out = out_dir.path().string();
   try {
     for (const auto& entry : fs::directory_iterator(files.trajectories_dir)) {
       if (entry.path().extension() == ".csv") {
@@ -102,13 +98,8 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
       fs::rename(entry.path(), fs::path(figures_dir) / entry.path().filename());
     }
   } catch (const fs::filesystem_error& e) {
-    cleanup();
     throw OutputError(std::string("figures: ") + e.what());
-  } catch (...) {
-    cleanup();
-    throw;
   }
-  cleanup();
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "bench/results/raw_json_scanner.h"
 #include "bench/shard/file_names.h"
 #include "sim/atomic_file.h"
+#include "sim/output/staged_write.h"
 #include "sim/json_input.h"
 
 namespace herdbench::bench {
@@ -190,12 +191,12 @@ std::string Indent(const std::string& text) {
 void CopyTrajectories(const std::string& from, const std::string& to) {
   const std::string partial = to + ".partial";
   std::error_code ec;
-  fs::remove_all(partial, ec);
+  fs::remove_all(partial, ec);  // left by a merge that was killed
+  StagedEntry staged(partial, to);
   fs::copy(from, partial, fs::copy_options::recursive, ec);
   if (!ec) fs::remove_all(to, ec);
-  if (!ec) fs::rename(partial, to, ec);
-  if (ec) {
-    fs::remove_all(partial);
+  if (!ec) staged.Publish(ec);
+  if (ec) {  // the staged copy is removed
     throw OutputError(to + ": cannot copy the figure trajectories from " +
                       from + " (" + ec.message() + ")");
   }
