@@ -32,6 +32,7 @@ add_library(herdbench_sim
   scenario_overrides.cc
   scenario_reference_schema.cc
   scenario_schema.cc
+  scenario_solver_options.cc
   scenarios_directory.cc
   stale_temporaries.cc
   trajectory.cc

@@ -9,37 +9,30 @@
 #include "models/waypoint_reference.h"
 #include "sim/closed_loop_simulator.h"
 #include "sim/scenario_error.h"
+#include "sim/scenario_solver_options.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench {
 namespace {
 
 std::unique_ptr<HerdingProblem> MakeProblem(const Scenario& s) {
-  return std::make_unique<HerdingProblem>(
-      MakeModelHerd(s), s.num_herders(), MakeReference(s), s.controller.k_f,
-      s.controller.jacobian);
-}
-
-/// Maps a solver's setup error onto the scenario field that caused it.
-/// The scenario field an option error of `solver`'s Setup belongs to.
-std::string SolverField(const std::string& solver, const OptionError& error) {
-  const std::string& option = error.option();
-  if (option == "residual_tolerance" || option == "step_tolerance") {
-    return "solver." + option;
-  }
-  if (option == "max_iterations") return "solver.k_max";
-  if (option == "time_limit_s") return "solver.time_limit";
-  return "solver.options." + solver + "." + option;
+  return std::make_unique<HerdingProblem>(MakeModelHerd(s), s.num_herders(),
+                                          MakeReference(s), s.controller.k_f,
+                                          s.controller.jacobian);
 }
 
 std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   auto solver = MakeRootSolverOrThrow(s.solver.name);
-  CommonOptions common;
-  common.residual_tolerance = s.solver.residual_tolerance;
-  common.step_tolerance = s.solver.step_tolerance;
-  common.max_iterations = s.solver.k_max;
-  common.time_limit_s = s.solver.time_limit;
-  common.profile = s.solver.profile;
+  const CommonOptions common = CommonOptionsOf(s.solver);
+  // Checked here, so that an option error of Setup below is one of the
+  // backend's options: each error names the field it came from.
+  try {
+    ValidateCommonOptions(common);
+  } catch (const OptionError& error) {
+    throw ScenarioError(s.source_file,
+                        ScenarioFieldOfCommonOption(error.option()),
+                        error.what());
+  }
   auto problem = MakeProblem(s);
   try {
     // Under penalty the solver minimises the stacked residual [h; penalty]:
@@ -51,12 +44,15 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
     solver->Setup({problem->action_size(), equations}, common,
                   BackendOptions(s.solver.SelectedOptions()));
   } catch (const OptionError& error) {
-    throw ScenarioError(s.source_file, SolverField(s.solver.name, error), error.what());
+    throw ScenarioError(s.source_file,
+                        ScenarioFieldOfBackendOption(s.solver, error.option()),
+                        error.what());
   } catch (const CannotSolveError& error) {
     throw ScenarioError(s.source_file, "solver.name", error.what());
   } catch (const std::invalid_argument& error) {
     // The library refused a combination of otherwise valid options.
-    throw ScenarioError(s.source_file, "solver.options." + s.solver.name, error.what());
+    throw ScenarioError(s.source_file, "solver.options." + s.solver.name,
+                        error.what());
   }
   e.solver_name = s.solver.name;
   e.solver_library = solver->library_version();
@@ -123,7 +119,8 @@ Experiment Experiment::Build(const Scenario& s) {
   e.x0.resize(kDim * s.num_evaders());
   e.u0.resize(kDim * s.num_herders());
   for (int j = 0; j < s.num_evaders(); ++j) {
-    for (int c = 0; c < kDim; ++c) e.x0[kDim * j + c] = s.evaders[j].position[c];
+    for (int c = 0; c < kDim; ++c)
+      e.x0[kDim * j + c] = s.evaders[j].position[c];
   }
   for (int i = 0; i < s.num_herders(); ++i) {
     for (int c = 0; c < kDim; ++c) e.u0[kDim * i + c] = s.herders[i][c];
@@ -165,14 +162,16 @@ class Tee : public ClosedLoopObserver {
 
 }  // namespace
 
-RunMetrics RunExperimentStreamed(const Scenario& s, Experiment& e, ClosedLoopObserver& observer,
+RunMetrics RunExperimentStreamed(const Scenario& s, Experiment& e,
+                                 ClosedLoopObserver& observer,
                                  RobotRunReport* robot) {
   RunMetricsAccumulator metrics(e.controller->sample_time(), s.success_radius);
   Tee both(metrics, observer);
   const ClosedLoopOutcome outcome =
-      NeedsRobotLoop(s)
-          ? RunRobotLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, s, both, robot)
-          : RunClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, SettingsOf(s), both);
+      NeedsRobotLoop(s) ? RunRobotLoop(*e.controller, e.plant, *e.reference,
+                                       e.x0, e.u0, s, both, robot)
+                        : RunClosedLoop(*e.controller, e.plant, *e.reference,
+                                        e.x0, e.u0, SettingsOf(s), both);
   return metrics.Finish(outcome);
 }
 
@@ -182,8 +181,10 @@ ExperimentResult RunExperiment(const Scenario& s) {
   ExperimentResult result;
   result.trajectory =
       NeedsRobotLoop(s)
-          ? SimulateRobotLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, s, &result.robot)
-          : SimulateClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0, settings);
+          ? SimulateRobotLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0,
+                              s, &result.robot)
+          : SimulateClosedLoop(*e.controller, e.plant, *e.reference, e.x0, e.u0,
+                               settings);
   result.metrics = ComputeRunMetrics(result.trajectory, s.success_radius);
   result.solver_name = e.solver_name;
   result.solver_library = e.solver_library;

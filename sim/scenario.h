@@ -73,10 +73,15 @@ struct ScenarioController {
   double multistart_radius = 3.0;
 };
 
-/// Root-solver settings of the implicit design.
+/// Root-solver settings of the implicit design. The defaults are the
+/// paper's protocol, defined here only (the schema reads each field with
+/// its default, and the common options of a solve are these fields,
+/// sim/scenario_solver_options.h): k_max iterations per solve, epsilon and
+/// the residual test. CommonOptions' own defaults (solvers/solver_options.h)
+/// serve a solver set up without a scenario.
 struct ScenarioSolver {
   std::string name = "lm";
-  int k_max = 20;                     ///< max iterations per solve
+  int k_max = 20;                     ///< max_iterations per solve
   double step_tolerance = 1e-3;       ///< epsilon (m)
   double residual_tolerance = 1e-3;   ///< converged when ||h||_2 <= this
   double time_limit = 0.0;            ///< seconds per solve, 0 = none

@@ -72,11 +72,17 @@ struct SuiteConfig {
   /// Google Benchmark min time (seconds) of the fast, per-solve families.
   double min_time = 0.2;
   /// Safety cap on iterations per solve where the protocol removes k_max
-  /// (Table II closed loops, replay, scaling).
+  /// (Table II closed loops, replay, scaling): not a k_max (the scenario's
+  /// solver.k_max, sim/scenario.h), but the max_iterations those solves get
+  /// instead, high enough that the residual test decides.
   int iteration_cap = 1000;
   /// The comparison's convergence test ||h||_2 <= residual_tolerance (m/s)
   /// and step tolerance (m) for Table II, replay and scaling: tight enough
   /// that eta is on the paper's scale, epsilon small so the residual binds.
+  /// The comparison's own protocol (recorded in the results' context), not
+  /// the scenario defaults: the closed loops get it as overrides of
+  /// solver.residual_tolerance and solver.step_tolerance
+  /// (bench/suite/comparison_overrides.cc).
   double residual_tolerance = 1e-3;
   double step_tolerance = 1e-6;
   /// replay/: solve every replay_stride-th recorded sample (1 = all 2000).
