@@ -6,8 +6,8 @@
 
 #include "apps/cli_commands.h"
 #include "models/jacobian_method.h"
-#include "sim/scenario_file.h"
-#include "sim/text_safety.h"
+#include "sim/scenario/scenario_file.h"
+#include "sim/text/text_safety.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::cli {

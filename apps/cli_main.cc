@@ -7,9 +7,9 @@
 
 #include "apps/cli_commands.h"
 #include "bench/results/benchmark_results.h"
-#include "sim/atomic_file.h"
-#include "sim/scenario_file.h"
-#include "sim/text_safety.h"
+#include "sim/output/atomic_file.h"
+#include "sim/scenario/scenario_file.h"
+#include "sim/text/text_safety.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 // (bench/shard/shard_merge.h). Exit 0 merged, 2 refused (files of different
 // runs, overlaps, missing parts, unreadable input; the message names the
 // files). Monte Carlo files ("format": "herdbench-montecarlo", from
-// `herdbench montecarlo --shard K/N`) are merged by sim/monte_carlo_file.h
+// `herdbench montecarlo --shard K/N`) are merged by sim/montecarlo/monte_carlo_file.h
 // into --out FILE.
 #include <cstdio>
 #include <memory>
@@ -13,8 +13,8 @@
 
 #include "apps/cli_commands.h"
 #include "bench/shard/shard_merge.h"
-#include "sim/monte_carlo_file.h"
-#include "sim/scenario_file.h"
+#include "sim/montecarlo/monte_carlo_file.h"
+#include "sim/scenario/scenario_file.h"
 
 namespace herdbench::cli {
 namespace {

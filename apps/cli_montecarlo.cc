@@ -10,12 +10,12 @@
 #include "apps/cli_commands.h"
 #include "apps/cli_scenario_flags.h"
 #include "apps/cli_seed.h"
-#include "sim/atomic_file.h"
-#include "sim/experiment.h"
-#include "sim/monte_carlo.h"
-#include "sim/monte_carlo_file.h"
-#include "sim/scenario_file.h"
-#include "sim/text_safety.h"
+#include "sim/output/atomic_file.h"
+#include "sim/experiment/experiment.h"
+#include "sim/montecarlo/monte_carlo.h"
+#include "sim/montecarlo/monte_carlo_file.h"
+#include "sim/scenario/scenario_file.h"
+#include "sim/text/text_safety.h"
 
 namespace herdbench::cli {
 namespace {

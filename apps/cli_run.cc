@@ -22,7 +22,7 @@
 #include "bench/shard/shard_costs.h"
 #include "bench/shard/suite_shard.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/atomic_file.h"
+#include "sim/output/atomic_file.h"
 #include "sim/output/staged_write.h"
 
 namespace herdbench::cli {

@@ -16,7 +16,7 @@
 
 #include "bench/gate/instruction_workload.h"
 #include "sim/build_info.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario_file.h"
 
 #if HERDBENCH_HAVE_CALLGRIND
 #include <valgrind/callgrind.h>

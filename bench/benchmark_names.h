@@ -237,7 +237,7 @@ inline constexpr char kMedianFinalErrorMax[] = "median_final_error_max";
 inline constexpr char kMedianKMean[] = "median_k_mean";
 inline constexpr char kMedianSettlingTime[] = "median_settling_time";
 inline constexpr char kMedianTauMean[] = "median_tau_mean";
-/// Root tracking of the implicit design (sim/root_tracking.h): per closed
+/// Root tracking of the implicit design (sim/closed_loop/root_tracking.h): per closed
 /// loop and, as medians over the runs, per Monte Carlo row.
 inline constexpr char kRootJumpP95[] = "root_jump_p95_m";
 inline constexpr char kSaturatedShare[] = "saturated_share";
@@ -279,7 +279,7 @@ inline constexpr char kStayedSuccessRate[] = "stayed_success_rate";
 inline constexpr char kStayedCiLow[] = "stayed_ci_low";
 inline constexpr char kStayedCiHigh[] = "stayed_ci_high";
 /// Monte Carlo runs per failure class: this prefix + the class's name
-/// (runs_near_miss, runs_lost_herd, ...; sim/failure_class.h).
+/// (runs_near_miss, runs_lost_herd, ...; sim/closed_loop/failure_class.h).
 inline constexpr char kRunsOfClassPrefix[] = "runs_";
 inline constexpr char kTauMean[] = "tau_mean";
 inline constexpr char kTauMedian[] = "tau_median";

@@ -16,7 +16,7 @@ namespace herdbench {
 ///
 /// Sample time: a controller is built for one sample time T (its command is
 /// a rate over one sample) and is the owner of T during a run — the
-/// simulators (sim/closed_loop_simulator.h, sim/robotarium_simulator.h) and
+/// simulators (sim/closed_loop/closed_loop_simulator.h, sim/robotarium/robotarium_simulator.h) and
 /// the run metrics take T from sample_time(), so the controller's T and the
 /// simulator's cannot disagree.
 class Controller {

@@ -4,7 +4,7 @@
 // one ToString — the spelling in scenario files and in every output
 // (summary.json, Monte Carlo files, benchmark labels) — and one Parse, its
 // inverse, used only where text is read (the scenario reader:
-// sim/scenario_schema.cc, sim/robot_scenario_file.cc).
+// sim/scenario/scenario_schema.cc, sim/scenario/robot_scenario_file.cc).
 
 #include <array>
 #include <optional>

@@ -2,7 +2,7 @@
 
 // Parsing an enum by its ToString spelling, so each enum's Parse is the
 // exact inverse of its ToString (control/controller_choices.h,
-// sim/scenario_choices.h).
+// sim/scenario/scenario_choices.h).
 
 #include <array>
 #include <cstddef>

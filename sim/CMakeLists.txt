@@ -1,43 +1,52 @@
-# Checks and cuts for user text (sim/text_safety.h), on its own so the
-# JSON-only analysis library (bench/) can use it without the simulation.
-add_library(herdbench_text STATIC text_safety.cc json_input.cc)
+# sim/ by concern (docs/architecture.md): text/ (user text checks, its own
+# library herdbench_text so the JSON-only analysis library, bench/, can use
+# it without the simulation), scenario/, closed_loop/, robotarium/,
+# experiment/, montecarlo/ and output/ in herdbench_sim.
+add_library(herdbench_text STATIC text/text_safety.cc text/json_input.cc)
 target_link_libraries(herdbench_text PUBLIC herdbench_flags)
 
-# Closed-loop simulation, scenario files, trajectories, metrics, outputs.
 add_library(herdbench_sim
-  atomic_file.cc
-  closed_loop_simulator.cc
-  experiment.cc
-  failure_class.cc
-  monte_carlo.cc
-  monte_carlo_aggregate.cc
-  monte_carlo_file.cc
+  # Scenario files: finding, reading, overriding and validating them (the
+  # public API is scenario/scenario_file.h; ScenarioError at the bottom).
+  scenario/robot_scenario_file.cc
+  scenario/scenario.cc
+  scenario/scenario_choices.cc
+  scenario/scenario_cost.cc
+  scenario/scenario_error.cc
+  scenario/scenario_field.cc
+  scenario/scenario_file.cc
+  scenario/scenario_overrides.cc
+  scenario/scenario_reference_schema.cc
+  scenario/scenario_schema.cc
+  scenario/scenario_solver_options.cc
+  scenario/scenarios_directory.cc
+  scenario/yaml_document.cc
+  # The closed loop of point agents: the simulator, its trajectory, the
+  # metrics and failure classes of a run, its progress lines.
+  closed_loop/closed_loop_simulator.cc
+  closed_loop/failure_class.cc
+  closed_loop/root_tracking.cc
+  closed_loop/run_metrics.cc
+  closed_loop/run_progress.cc
+  closed_loop/trajectory.cc
+  # The robot loop of the Robotarium emulation and its summary keys.
+  robotarium/robot_summary.cc
+  robotarium/robotarium_simulator.cc
+  # A scenario turned into runnable parts, and one run of it.
+  experiment/experiment.cc
+  # Monte Carlo experiments, their worker processes and montecarlo.json.
+  montecarlo/monte_carlo.cc
+  montecarlo/monte_carlo_aggregate.cc
+  montecarlo/monte_carlo_file.cc
+  montecarlo/worker_processes.cc
+  # Output transactions: staged writes, the run folder and its pair.
+  output/atomic_file.cc
+  output/output_folder.cc
+  output/run_output_writer.cc
+  output/run_outputs.cc
+  output/run_publish.cc
   output/staged_write.cc
-  output_folder.cc
-  run_metrics.cc
-  robot_scenario_file.cc
-  robot_summary.cc
-  robotarium_simulator.cc
-  root_tracking.cc
-  run_outputs.cc
-  run_output_writer.cc
-  run_progress.cc
-  run_publish.cc
-  scenario.cc
-  scenario_choices.cc
-  scenario_cost.cc
-  scenario_error.cc
-  scenario_field.cc
-  scenario_file.cc
-  scenario_overrides.cc
-  scenario_reference_schema.cc
-  scenario_schema.cc
-  scenario_solver_options.cc
-  scenarios_directory.cc
-  stale_temporaries.cc
-  trajectory.cc
-  worker_processes.cc
-  yaml_document.cc
+  output/stale_temporaries.cc
   ${PROJECT_BINARY_DIR}/generated/build_info.cc
 )
 target_link_libraries(herdbench_sim PUBLIC herdbench_control herdbench_text

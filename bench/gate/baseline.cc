@@ -17,9 +17,9 @@
 #include "bench/gate/instruction_workload.h"
 #include "bench/process/child_process.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/atomic_file.h"
+#include "sim/output/atomic_file.h"
 #include "sim/output/staged_write.h"
-#include "sim/json_input.h"
+#include "sim/text/json_input.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::gate {

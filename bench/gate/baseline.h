@@ -40,7 +40,7 @@ inline constexpr int kBaselineToolFailed = 3;  ///< a tool missing or failing
 
 /// Runs the measurement, printing progress on stdout and problems on
 /// stderr, and returns one of the exit codes above. Throws OutputError
-/// (sim/atomic_file.h) when the output cannot be written.
+/// (sim/output/atomic_file.h) when the output cannot be written.
 int RunBaseline(const BaselineOptions& options);
 
 }  // namespace herdbench::gate

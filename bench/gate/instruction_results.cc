@@ -7,7 +7,7 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/results/raw_json_scanner.h"
-#include "sim/json_input.h"
+#include "sim/text/json_input.h"
 
 namespace herdbench::gate {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "bench/suite/problem_sets.h"
 #include "control/herding_residual.h"
-#include "sim/json_input.h"
+#include "sim/text/json_input.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::gate {

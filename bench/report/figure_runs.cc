@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "sim/atomic_file.h"
-#include "sim/experiment.h"
-#include "sim/run_outputs.h"
-#include "sim/scenario_file.h"
+#include "sim/output/atomic_file.h"
+#include "sim/experiment/experiment.h"
+#include "sim/output/run_outputs.h"
+#include "sim/scenario/scenario_file.h"
 
 namespace herdbench::report {
 

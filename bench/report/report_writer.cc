@@ -12,7 +12,7 @@
 #include "bench/report/report_markdown.h"
 #include "bench/report/testset_report.h"
 #include "bench/results/benchmark_results.h"
-#include "sim/atomic_file.h"
+#include "sim/output/atomic_file.h"
 #include "sim/output/staged_write.h"
 
 #ifndef HERDBENCH_SOURCE_DIR

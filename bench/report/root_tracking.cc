@@ -8,8 +8,8 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
-#include "sim/root_tracking.h"
-#include "sim/scenario.h"
+#include "sim/closed_loop/root_tracking.h"
+#include "sim/scenario/scenario.h"
 
 namespace herdbench::report {
 namespace {

@@ -89,7 +89,7 @@ struct BenchmarkResults {
 
 /// Reads and validates a file. Throws ResultsError when the file cannot be
 /// read, is not a regular file, is larger than 512 MiB or nested deeper
-/// than 64 levels (sim/json_input.h), is not JSON (NaN/Infinity tokens
+/// than 64 levels (sim/text/json_input.h), is not JSON (NaN/Infinity tokens
 /// allowed), has no "benchmarks"
 /// array, or an entry lacks a string "name", has a wrongly typed known
 /// field, an unknown time_unit or run_type, a counter that is not a number

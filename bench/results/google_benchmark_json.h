@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/json_input.h"
+#include "sim/text/json_input.h"
 
 namespace herdbench::results {
 
@@ -29,7 +29,7 @@ namespace herdbench::results {
 inline constexpr char kDuplicateMark[] = "\x01#";
 
 /// Google Benchmark files nest 3 levels deep; anything deeper than this is
-/// refused before parsing (sim/json_input.h; deeper documents would also be
+/// refused before parsing (sim/text/json_input.h; deeper documents would also be
 /// printed and freed recursively), and again by the builder.
 inline constexpr std::size_t kMaxDepth = kMaxJsonDepth;
 

@@ -13,9 +13,9 @@
 #include "bench/results/benchmark_results.h"
 #include "bench/results/raw_json_scanner.h"
 #include "bench/shard/file_names.h"
-#include "sim/atomic_file.h"
+#include "sim/output/atomic_file.h"
 #include "sim/output/staged_write.h"
-#include "sim/json_input.h"
+#include "sim/text/json_input.h"
 
 namespace herdbench::bench {
 namespace {
@@ -54,7 +54,7 @@ std::vector<Span> Elements(const std::string& text, const Span& span,
 }
 
 // The text of a results or Monte Carlo file, within the limits of every
-// JSON input (sim/json_input.h: a regular file, its size, its nesting).
+// JSON input (sim/text/json_input.h: a regular file, its size, its nesting).
 std::string ReadText(const std::string& path) {
   try {
     std::string text =

@@ -73,7 +73,7 @@ struct SuiteConfig {
   double min_time = 0.2;
   /// Safety cap on iterations per solve where the protocol removes k_max
   /// (Table II closed loops, replay, scaling): not a k_max (the scenario's
-  /// solver.k_max, sim/scenario.h), but the max_iterations those solves get
+  /// solver.k_max, sim/scenario/scenario.h), but the max_iterations those solves get
   /// instead, high enough that the residual test decides.
   int iteration_cap = 1000;
   /// The comparison's convergence test ||h||_2 <= residual_tolerance (m/s)

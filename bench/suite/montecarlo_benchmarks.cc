@@ -1,7 +1,7 @@
 // montecarlo/...: one iteration = a whole Monte Carlo experiment, N
 // closed-loop runs of a Table I scenario from initial positions perturbed
 // uniformly in a disc of SuiteConfig::montecarlo_perturb metres, seeded per
-// run (sim/monte_carlo.h), in worker processes.
+// run (sim/montecarlo/monte_carlo.h), in worker processes.
 //
 // montecarlo/<scenario>/implicit/<solver>/<profile>: Table II's protocol at
 // T = 10 ms (ComparisonOverrides). montecarlo/<scenario>/explicit/
@@ -22,9 +22,9 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/comparison_overrides.h"
 #include "bench/suite/problem_sets.h"
-#include "sim/monte_carlo.h"
-#include "sim/monte_carlo_aggregate.h"
-#include "sim/scenario_file.h"
+#include "sim/montecarlo/monte_carlo.h"
+#include "sim/montecarlo/monte_carlo_aggregate.h"
+#include "sim/scenario/scenario_file.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {

@@ -13,7 +13,7 @@
 #include "bench/testset/quality_stats.h"
 #include "bench/testset/test_set_runner.h"
 #include "solvers/solution_quality.h"
-#include "sim/run_metrics.h"
+#include "sim/closed_loop/run_metrics.h"
 #include "solvers/solve_report.h"
 
 namespace herdbench::bench {

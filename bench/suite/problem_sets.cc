@@ -7,8 +7,8 @@
 
 #include "control/implicit_controller.h"
 #include "models/static_reference.h"
-#include "sim/experiment.h"
-#include "sim/scenario_file.h"
+#include "sim/experiment/experiment.h"
+#include "sim/scenario/scenario_file.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {

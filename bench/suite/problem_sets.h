@@ -15,8 +15,8 @@
 #include <Eigen/Core>
 
 #include "models/herding_problem.h"
-#include "sim/scenario.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/scenario_file.h"
 #include "solvers/root_solver.h"
 #include "solvers/solver_options.h"
 

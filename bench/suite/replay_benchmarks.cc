@@ -31,7 +31,7 @@
 #include "bench/suite/problem_sets.h"
 #include "bench/results/replay_label.h"
 #include "control/herding_residual.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 #include "solvers/penalized_residual.h"
 #include "solvers/solution_quality.h"
 #include "solvers/solver_registry.h"

@@ -23,8 +23,8 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
-#include "sim/experiment.h"
-#include "sim/scenario_file.h"
+#include "sim/experiment/experiment.h"
+#include "sim/scenario/scenario_file.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {

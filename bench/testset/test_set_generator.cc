@@ -15,7 +15,7 @@
 #include "control/herding_residual.h"
 #include "control/implicit_controller.h"
 #include "models/static_reference.h"
-#include "sim/closed_loop_simulator.h"
+#include "sim/closed_loop/closed_loop_simulator.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::testset {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/atomic_file.h"
+#include "sim/output/atomic_file.h"
 
 namespace herdbench::testset {
 namespace {

@@ -3,12 +3,13 @@
 // Staged writes: an output is built under a temporary name in the folder
 // it will live in, flushed to disk, and only then renamed over its final
 // name, so a reader sees the earlier output or the new one, never half of
-// one, and a failed writer leaves no stray entry behind. Every writer of
-// herdbench that replaces a file or a folder goes through this:
-// WriteFileAtomically (sim/atomic_file.h) for one file, the run folder
-// (sim/run_output_writer.cc, published by sim/run_publish.h as one pair),
-// the results file of `herdbench run`, the report's figure folders, the
-// merged shard's trajectories and the gate's scratch folder.
+// one, and a failed writer leaves no stray entry behind. The staged
+// writers of herdbench use this: WriteFileAtomically
+// (sim/output/atomic_file.h) for one file, the run folder
+// (sim/output/run_output_writer.cc; sim/output/run_publish.h publishes its
+// pair in one step), the results file of `herdbench run`, the report's
+// figure folders, the merged shard's trajectories and the gate's scratch
+// folder.
 
 #include <filesystem>
 #include <string>
@@ -18,7 +19,7 @@ namespace herdbench {
 
 /// `.<name>.tmp.<pid>` beside `target`: the name a file or folder that will
 /// replace `target` is staged under (the same folder, so the final rename
-/// is atomic; RemoveDeadTemporaries, sim/stale_temporaries.h, recognises
+/// is atomic; RemoveDeadTemporaries, sim/output/stale_temporaries.h, recognises
 /// those of dead processes by the prefix `.<name>.tmp.`).
 std::filesystem::path StagingPathBeside(const std::filesystem::path& target);
 

@@ -9,7 +9,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/monte_carlo_aggregate.h"
+#include "sim/montecarlo/monte_carlo_aggregate.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"

@@ -13,7 +13,7 @@
 
 #include "control/herding_residual.h"
 #include "models/dimension.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario_file.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {

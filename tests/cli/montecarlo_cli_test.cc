@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/monte_carlo_file.h"
+#include "sim/montecarlo/monte_carlo_file.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -1,4 +1,4 @@
-// The limits every results input goes through (sim/json_input.h): only a
+// The limits every results input goes through (sim/text/json_input.h): only a
 // regular file is read, at most 512 MiB of it, nested at most 64 levels.
 // `herdbench report /dev/zero` used to read until memory ran out; `merge`
 // crashed on a Monte Carlo file nested 100 000 arrays deep.
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "bench/results/benchmark_results.h"
-#include "sim/json_input.h"
+#include "sim/text/json_input.h"
 #include "tests/compare/results_json.h"
 #include "tests/support/bounded_run.h"
 #include "tests/support/test_paths.h"

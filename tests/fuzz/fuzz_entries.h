@@ -22,7 +22,7 @@ int FuzzCompare(const std::uint8_t* data, std::size_t size);
 
 /// `merge`'s input: up to 4 files separated by NULs, written to a
 /// temporary folder and merged as `herdbench merge` does: each file's kind
-/// detected, then Monte Carlo files read and merged (sim/monte_carlo_file.h)
+/// detected, then Monte Carlo files read and merged (sim/montecarlo/monte_carlo_file.h)
 /// or suite shards merged (bench/shard/shard_merge.h) into a file there.
 int FuzzMerge(const std::uint8_t* data, std::size_t size);
 

@@ -1,8 +1,8 @@
-// montecarlo.json and its merge (sim/monte_carlo_file.h): the keys of the
+// montecarlo.json and its merge (sim/montecarlo/monte_carlo_file.h): the keys of the
 // contract, shards that merge into exactly the unsharded file, and every
 // refusal — overlap, missing runs, mismatched experiments, damaged files —
 // with a message naming the file and nothing written.
-#include "sim/monte_carlo_file.h"
+#include "sim/montecarlo/monte_carlo_file.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario_file.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

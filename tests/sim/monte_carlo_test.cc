@@ -1,9 +1,9 @@
-// Monte Carlo closed loop (sim/monte_carlo.h, sim/monte_carlo_aggregate.h,
-// sim/worker_processes.h): the Wilson interval against published values,
+// Monte Carlo closed loop (sim/montecarlo/monte_carlo.h, sim/montecarlo/monte_carlo_aggregate.h,
+// sim/montecarlo/worker_processes.h): the Wilson interval against published values,
 // medians with runs that never settle, per-run seeds that depend on (seed,
 // run) only, shards that partition the runs, the perturbation, and rows that
 // are the same whatever the number of worker processes or the shard.
-#include "sim/monte_carlo.h"
+#include "sim/montecarlo/monte_carlo.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <random>
 #include <set>
 
-#include "sim/monte_carlo_aggregate.h"
-#include "sim/scenario_file.h"
-#include "sim/worker_processes.h"
+#include "sim/montecarlo/monte_carlo_aggregate.h"
+#include "sim/scenario/scenario_file.h"
+#include "sim/montecarlo/worker_processes.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

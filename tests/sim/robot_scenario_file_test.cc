@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "control/target_assignment.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario_file.h"
 
 namespace herdbench {
 namespace {

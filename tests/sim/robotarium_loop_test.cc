@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/experiment.h"
-#include "sim/robotarium_simulator.h"
-#include "sim/run_outputs.h"
-#include "sim/scenario_file.h"
+#include "sim/experiment/experiment.h"
+#include "sim/robotarium/robotarium_simulator.h"
+#include "sim/output/run_outputs.h"
+#include "sim/scenario/scenario_file.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -1,7 +1,7 @@
 // The closed sets of words of a scenario as enums: each enum's ToString is
 // the spelling of the files and outputs, its Parse the exact inverse, and a
 // scenario file (or --set) with each spelling gives that enum value.
-#include "sim/scenario_choices.h"
+#include "sim/scenario/scenario_choices.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "control/controller_choices.h"
 #include "control/unicycle_mapping.h"
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario_file.h"
 
 namespace herdbench {
 namespace {

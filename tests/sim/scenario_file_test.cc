@@ -1,4 +1,4 @@
-#include "sim/scenario_file.h"
+#include "sim/scenario/scenario_file.h"
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>

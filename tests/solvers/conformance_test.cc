@@ -18,8 +18,8 @@
 
 #include "control/herding_residual.h"
 #include "models/herding_problem.h"
-#include "sim/experiment.h"
-#include "sim/scenario_file.h"
+#include "sim/experiment/experiment.h"
+#include "sim/scenario/scenario_file.h"
 #include "solvers/penalized_residual.h"
 #include "solvers/solver_registry.h"
 #include "tests/support/planted_problems.h"

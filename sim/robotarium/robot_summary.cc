@@ -1,0 +1,43 @@
+#include "sim/robotarium/robot_summary.h"
+
+namespace herdbench {
+namespace {
+
+nlohmann::ordered_json Checks(const RobotariumChecks& c) {
+  nlohmann::ordered_json j;
+  j["outside_arena"] = c.outside_arena;
+  j["too_close"] = c.too_close;
+  j["wheel_limit"] = c.wheel_limit;
+  return j;
+}
+
+}  // namespace
+
+void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
+                     nlohmann::ordered_json& j) {
+  j["robot_model"] = std::string(ToString(s.robot.model));
+  j["si_to_unicycle"] = s.robot.unicycle()
+                            ? std::string(ToString(s.robot.mapping))
+                            : std::string("none");
+  j["arena"] = s.arena.enabled;
+  j["barrier"] = s.barrier.enabled
+                     ? std::string(ToString(s.barrier.certificate))
+                     : std::string("none");
+  j["robotarium_checks"] = Checks(r.checks);
+  j["barrier_active_fraction"] = r.barrier_active_fraction;
+  j["barrier_failures"] = r.barrier_failures;
+  j["max_applied_wheel_speed"] = r.max_applied_wheel_speed;
+  j["min_pair_distance"] = r.min_pair_distance;
+  j["stopped_when_herded_at_s"] = r.stopped_at_s >= 0.0
+                                      ? nlohmann::ordered_json(r.stopped_at_s)
+                                      : nlohmann::ordered_json(nullptr);
+  nlohmann::ordered_json init;
+  init["time_s"] = r.initialisation_time_s;
+  init["reached"] = r.initialisation_reached;
+  init["checks"] = Checks(r.initialisation_checks);
+  j["initialisation"] = init;
+  j["assignment"] = std::string(ToString(s.reference.assignment));
+  j["assigned"] = s.reference.assigned;
+}
+
+}  // namespace herdbench
