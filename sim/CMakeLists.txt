@@ -38,6 +38,7 @@ add_library(herdbench_sim
   montecarlo/monte_carlo.cc
   montecarlo/monte_carlo_aggregate.cc
   montecarlo/monte_carlo_file.cc
+  montecarlo/monte_carlo_file_writer.cc
   montecarlo/worker_processes.cc
   # Output transactions: staged writes, the run folder and its pair.
   output/atomic_file.cc

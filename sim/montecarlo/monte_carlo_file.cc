@@ -1,3 +1,5 @@
+// Reading montecarlo.json back and merging the files of one experiment's
+// shards (sim/montecarlo/monte_carlo_file.h).
 #include "sim/montecarlo/monte_carlo_file.h"
 
 #include <algorithm>
@@ -6,141 +8,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/montecarlo/monte_carlo_json.h"
 #include "sim/output/atomic_file.h"
 #include "sim/text/json_input.h"
-
-#ifndef HERDBENCH_GIT_COMMIT
-#define HERDBENCH_GIT_COMMIT "unknown"
-#endif
 
 namespace herdbench {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-constexpr const char* kFormat = "herdbench-montecarlo";
-// The keys every shard of one experiment shares, in file order.
-const char* const kIdentityKeys[] = {
-    "scenario", "settings", "overrides",        "seed",
-    "runs",     "perturb",  "herdbench_commit", "solver_library"};
-
-Json Optional(const std::optional<double>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
-
-Json RowJson(const MonteCarloRow& r) {
-  Json j;
-  j["run"] = r.run;
-  j["seed"] = r.seed;
-  j["success"] = r.success;
-  j["final_error_max"] = r.final_error_max;
-  j["settling_time_s"] = Optional(r.settling_time_s);
-  j["k_mean"] = r.k_mean;
-  j["eta_mean"] = r.eta_mean;
-  j["tau_mean_s"] = r.tau_mean_s;
-  j["failures"] = r.failures;
-  j["cpu_limited"] = r.cpu_limited;
-  j["failure_class"] = std::string(ToString(r.failure_class));
-  j["settled_and_stayed"] = r.settled_and_stayed;
-  j["root_jump_p95_m"] = Optional(r.root_jump_p95_m);
-  j["saturated_share"] = Optional(r.saturated_share);
-  j["branch_switches"] =
-      r.branch_switches ? Json(*r.branch_switches) : Json(nullptr);
-  return j;
-}
-
-Json AggregateJson(const MonteCarloAggregate& a) {
-  Json j;
-  j["runs"] = a.runs;
-  j["successes"] = a.successes;
-  j["success_rate"] = a.success_rate;
-  j["success_ci95"] = Json::array({a.success_ci95.low, a.success_ci95.high});
-  j["stayed_successes"] = a.stayed_successes;
-  j["stayed_success_rate"] = a.stayed_success_rate;
-  j["stayed_success_ci95"] =
-      Json::array({a.stayed_success_ci95.low, a.stayed_success_ci95.high});
-  Json classes = Json::object();
-  for (FailureClass c : kFailureClasses) {
-    classes[std::string(ToString(c))] =
-        a.failure_classes[static_cast<std::size_t>(c)];
-  }
-  j["failure_classes"] = std::move(classes);
-  j["settled_runs"] = a.settled_runs;
-  j["cpu_limited_runs"] = a.cpu_limited_runs;
-  j["median_final_error_max"] = Optional(a.median_final_error_max);
-  j["median_settling_time_s"] = Optional(a.median_settling_time_s);
-  j["median_k_mean"] = Optional(a.median_k_mean);
-  j["median_eta_mean"] = Optional(a.median_eta_mean);
-  j["median_tau_mean_s"] = Optional(a.median_tau_mean_s);
-  j["median_root_jump_p95_m"] = Optional(a.median_root_jump_p95_m);
-  j["median_saturated_share"] = Optional(a.median_saturated_share);
-  j["median_branch_switches"] = Optional(a.median_branch_switches);
-  return j;
-}
-
-Json SettingsJson(const Scenario& s) {
-  const bool implicit = s.controller.design != ControllerDesign::kExplicit;
-  Json j;
-  j["controller"] = std::string(ToString(s.controller.design));
-  j["solver"] = implicit ? s.solver.name : "none";
-  j["profile"] = implicit ? std::string(ToString(s.solver.profile)) : "none";
-  j["integrator"] =
-      implicit ? "none" : std::string(ToString(s.controller.integrator));
-  j["jacobian"] = std::string(ToString(s.controller.jacobian));
-  j["T"] = s.T;
-  j["duration"] = s.duration;
-  j["steps"] = s.steps();
-  j["v_max"] = s.v_max;
-  j["success_radius"] = s.success_radius;
-  j["K_f"] = s.controller.k_f;
-  if (implicit) {
-    j["predictor"] = std::string(ToString(s.controller.predictor));
-    j["step_limit"] = std::string(ToString(s.controller.step_limit));
-    if (s.controller.step_limit == StepLimit::kReachableBox) {
-      j["step_limit_factor"] = s.controller.step_limit_factor;
-    }
-    if (s.controller.step_limit == StepLimit::kPenalty) {
-      j["penalty_weight"] = s.controller.penalty_weight;
-    }
-    if (s.controller.predictor == Predictor::kNearest) {
-      j["multistart_starts"] = s.controller.multistart_starts;
-      j["multistart_radius"] = s.controller.multistart_radius;
-    }
-    j["k_max"] = s.solver.k_max;
-    j["residual_tolerance"] = s.solver.residual_tolerance;
-    j["step_tolerance"] = s.solver.step_tolerance;
-    j["time_limit"] = s.solver.time_limit;
-    j["solver_options"] = Json::object();
-    for (const auto& [key, value] : s.solver.SelectedOptions()) {
-      j["solver_options"][key] = value;
-    }
-  } else {
-    j["K_h"] = s.controller.k_h;
-    j["mu"] = s.controller.mu;
-    j["integrator_abs_tol"] = s.controller.integrator_abs_tol;
-    j["integrator_rel_tol"] = s.controller.integrator_rel_tol;
-  }
-  return j;
-}
-
-/// The whole file from its identity keys, shard and rows.
-std::string Compose(const Json& identity, const MonteCarloShard& shard,
-                    const MonteCarloRunRange& range,
-                    const std::vector<MonteCarloRow>& rows) {
-  Json j;
-  j["format"] = kFormat;
-  j["format_version"] = kMonteCarloFormatVersion;
-  for (const char* key : kIdentityKeys) j[key] = identity.at(key);
-  j["shard"] = Json{{"index", shard.index},
-                    {"count", shard.count},
-                    {"first_run", range.first},
-                    {"end_run", range.end}};
-  j["timing_keys"] = MonteCarloTimingKeys();
-  j["rows"] = Json::array();
-  for (const MonteCarloRow& r : rows) j["rows"].push_back(RowJson(r));
-  j["aggregate"] = AggregateJson(AggregateMonteCarlo(rows));
-  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-}
+using monte_carlo_json::Compose;
+using monte_carlo_json::Json;
+using monte_carlo_json::kFormat;
+using monte_carlo_json::kIdentityKeys;
 
 // ---- Reading ------------------------------------------------------------
 
@@ -403,33 +281,6 @@ std::string Runs(int first, int end) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& MonteCarloTimingKeys() {
-  static const std::vector<std::string> keys = {"rows.tau_mean_s",
-                                                "aggregate.median_tau_mean_s"};
-  return keys;
-}
-
-std::string FormatMonteCarloJson(const Scenario& scenario,
-                                 const std::vector<ScenarioOverride>& overrides,
-                                 const MonteCarloSettings& settings,
-                                 const MonteCarloResult& result) {
-  Json identity;
-  identity["scenario"] = scenario.name;
-  identity["settings"] = SettingsJson(scenario);
-  identity["settings"]["run_cpu_limit_s"] = settings.run_cpu_limit_s;
-  identity["overrides"] = Json::array();
-  for (const ScenarioOverride& o : overrides) {
-    identity["overrides"].push_back(o.path + "=" + o.value);
-  }
-  identity["seed"] = settings.seed;
-  identity["runs"] = settings.runs;
-  identity["perturb"] = settings.perturb;
-  identity["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
-  identity["solver_library"] = result.solver_library;
-  return Compose(identity, settings.shard,
-                 ShardRunRange(settings.runs, settings.shard), result.rows);
-}
 
 MonteCarloFileContents ReadMonteCarloFile(const std::string& path) {
   MonteCarloFileContents contents;
