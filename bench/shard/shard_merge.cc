@@ -13,8 +13,9 @@
 #include "bench/results/benchmark_results.h"
 #include "bench/results/raw_json_scanner.h"
 #include "bench/shard/file_names.h"
-#include "sim/atomic_file.h"
-#include "sim/json_input.h"
+#include "sim/output/atomic_file.h"
+#include "sim/output/staged_write.h"
+#include "sim/text/json_input.h"
 
 namespace herdbench::bench {
 namespace {
@@ -53,7 +54,7 @@ std::vector<Span> Elements(const std::string& text, const Span& span,
 }
 
 // The text of a results or Monte Carlo file, within the limits of every
-// JSON input (sim/json_input.h: a regular file, its size, its nesting).
+// JSON input (sim/text/json_input.h: a regular file, its size, its nesting).
 std::string ReadText(const std::string& path) {
   try {
     std::string text =
@@ -190,12 +191,12 @@ std::string Indent(const std::string& text) {
 void CopyTrajectories(const std::string& from, const std::string& to) {
   const std::string partial = to + ".partial";
   std::error_code ec;
-  fs::remove_all(partial, ec);
+  fs::remove_all(partial, ec);  // left by a merge that was killed
+  StagedEntry staged(partial, to);
   fs::copy(from, partial, fs::copy_options::recursive, ec);
   if (!ec) fs::remove_all(to, ec);
-  if (!ec) fs::rename(partial, to, ec);
-  if (ec) {
-    fs::remove_all(partial);
+  if (!ec) staged.Publish(ec);
+  if (ec) {  // the staged copy is removed
     throw OutputError(to + ": cannot copy the figure trajectories from " +
                       from + " (" + ec.message() + ")");
   }
