@@ -124,7 +124,8 @@ add_subdirectory(apps)
 # herdbench::solvers, herdbench::control and herdbench::sim (docs/architecture.md).
 include(CMakePackageConfigHelpers)
 set(_herdbench_libraries herdbench_flags herdbench_models herdbench_solvers
-                         herdbench_control herdbench_text herdbench_sim)
+                         herdbench_control herdbench_text herdbench_metric_schema
+                         herdbench_sim)
 foreach(_target IN LISTS _herdbench_libraries)
   string(REPLACE "herdbench_" "" _export_name "${_target}")
   set_target_properties(${_target} PROPERTIES EXPORT_NAME ${_export_name})

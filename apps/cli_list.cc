@@ -1,11 +1,14 @@
 // `herdbench list`: scenarios, solvers (with capabilities and library
-// versions), integrators and Jacobian methods.
+// versions), integrators and Jacobian methods; `herdbench list --metrics`:
+// the metric schema.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "apps/cli_commands.h"
 #include "models/jacobian_method.h"
+#include "sim/metric_schema.h"
 #include "sim/scenario_file.h"
 #include "sim/text_safety.h"
 #include "solvers/solver_registry.h"
@@ -49,8 +52,8 @@ void ListScenarios() {
 void ListSolvers() {
   std::printf("\nRoot solvers (implicit design):\n");
   std::printf("  %-13s %-9s %-6s %-6s %-11s %-10s %-7s %-6s %s\n", "name",
-              "available", "wide", "thread", "alloc-free", "jacobian",
-              "bounds", "tall", "library");
+              "available", "wide", "thread", "alloc-free", "jacobian", "bounds",
+              "tall", "library");
   for (const std::string& name : RegisteredSolverNames()) {
     auto solver = MakeRootSolver(name);
     const SolverCapabilities c = solver->capabilities();
@@ -66,10 +69,19 @@ void ListSolvers() {
 }  // namespace
 
 Command AddListCommand(CLI::App& app) {
-  app.add_subcommand("list",
-                     "List scenarios, root solvers (capabilities, library "
-                     "versions), integrators and Jacobian methods");
-  return []() {
+  CLI::App* list = app.add_subcommand(
+      "list",
+      "List scenarios, root solvers (capabilities, library versions), "
+      "integrators and Jacobian methods");
+  auto metrics_only = std::make_shared<bool>(false);
+  list->add_flag("--metrics", *metrics_only,
+                 "print the metric schema instead (sim/metric_schema.h): one "
+                 "tab-separated line per metric, after a header line");
+  return [metrics_only]() {
+    if (*metrics_only) {
+      std::fputs(metrics::MetricSchemaTable().c_str(), stdout);
+      return 0;
+    }
     ListScenarios();
     ListSolvers();
     std::printf(

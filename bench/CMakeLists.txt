@@ -10,17 +10,19 @@ target_link_libraries(herdbench_process PUBLIC herdbench_flags)
 
 # The JSON-only analysis: the results-file reader, the raw JSON scanner, the
 # comparison and its statistics. It needs no solver, no simulation and no
-# suite; tests/analysis/ proves it by linking against nothing else, and the
+# suite (the metric schema's look-ups are a library of their own);
+# tests/analysis/ proves it by linking against nothing else, and the
 # check below refuses any other dependency at configure time.
 file(GLOB HERDBENCH_ANALYSIS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cc)
 add_library(herdbench_analysis STATIC ${HERDBENCH_ANALYSIS_SOURCES})
 target_link_libraries(herdbench_analysis PUBLIC herdbench_flags herdbench_text
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      herdbench_metric_schema PRIVATE nlohmann_json::nlohmann_json)
 include(${PROJECT_SOURCE_DIR}/cmake/herdbench_link_check.cmake)
 herdbench_check_links_only(herdbench_analysis
-  ALLOWED herdbench_flags herdbench_text nlohmann_json::nlohmann_json)
+  ALLOWED herdbench_flags herdbench_text herdbench_metric_schema
+          nlohmann_json::nlohmann_json)
 
 # Test sets of root problems (herd-v1): generator, runner, JSON export.
 file(GLOB HERDBENCH_TESTSET_SOURCES CONFIGURE_DEPENDS

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "sim/metric_schema.h"
+
 namespace herdbench::bench_names {
 
 /// The settings profiles in report order (solver.profile values).
@@ -121,8 +123,7 @@ inline std::string TableII(const std::string& scenario,
 /// replay/<scenario>/<solver>/<profile>/<level> (kAccuracyLevels); an
 /// empty level gives the name of files written before the levels.
 inline std::string Replay(const std::string& scenario,
-                          const std::string& solver,
-                          const std::string& profile,
+                          const std::string& solver, const std::string& profile,
                           const std::string& level) {
   return "replay/" + scenario + "/" + solver + "/" + profile +
          (level.empty() ? "" : "/" + level);
@@ -185,10 +186,10 @@ inline std::string TestSet(const std::string& solver,
 
 /// Counter prefix of the share of solves each stopping test ended
 /// ("stopped_by:residual", "stopped_by:KIN_LINESEARCH_NONCONV", ...).
-inline const char kStoppedByPrefix[] = "stopped_by:";
+inline constexpr char kStoppedByPrefix[] = "stopped_by:";
 /// Counter prefix of the share of solves per uniform status
 /// ("status:converged", "status:stalled", ...).
-inline const char kStatusPrefix[] = "status:";
+inline constexpr char kStatusPrefix[] = "status:";
 
 /// The Robotarium emulation's experiments (scenarios/robotarium/).
 inline const char* const kRobotariumExperiments[] = {
@@ -213,79 +214,126 @@ inline constexpr char kSettingsContextPrefix[] = "settings:";
 
 /// The counters the suite writes and the report reads (docs/benchmarks.md
 /// gives their meaning per family); the gate's instruction entries carry
-/// kInstructions.
+/// kInstructions. Each is its metric's counter in the metric schema
+/// (sim/metric_schema.h), which holds the names.
 namespace counter {
-inline constexpr char kActive[] = "active";
-inline constexpr char kApplicable[] = "applicable";
-inline constexpr char kBarrierActiveFraction[] = "barrier_active_fraction";
-inline constexpr char kChanged[] = "changed";
-inline constexpr char kConstraints[] = "constraints";
-inline constexpr char kCpuLimitedRuns[] = "cpu_limited_runs";
-inline constexpr char kCpuTimePerRun[] = "cpu_time_per_run";
-inline constexpr char kDeadlineMisses[] = "deadline_misses";
-inline constexpr char kEtaMean[] = "eta_mean";
-inline constexpr char kEtaStd[] = "eta_std";
-inline constexpr char kFailures[] = "failures";
-inline constexpr char kFinalErrorMax[] = "final_error_max";
-inline constexpr char kInitialisationTime[] = "initialisation_time";
-inline constexpr char kInstructions[] = "instructions";
-inline constexpr char kJacobianEvals[] = "jacobian_evals";
-inline constexpr char kKMean[] = "k_mean";
-inline constexpr char kKStd[] = "k_std";
-inline constexpr char kMaxError[] = "max_error";
-inline constexpr char kMedianFinalErrorMax[] = "median_final_error_max";
-inline constexpr char kMedianKMean[] = "median_k_mean";
-inline constexpr char kMedianSettlingTime[] = "median_settling_time";
-inline constexpr char kMedianTauMean[] = "median_tau_mean";
+using metrics::CounterName;
+using metrics::Metric;
+inline constexpr const char* kActive = CounterName(Metric::kActive);
+inline constexpr const char* kApplicable = CounterName(Metric::kApplicable);
+inline constexpr const char* kBarrierActiveFraction =
+    CounterName(Metric::kBarrierActiveFraction);
+inline constexpr const char* kChanged = CounterName(Metric::kChanged);
+inline constexpr const char* kConstraints = CounterName(Metric::kConstraints);
+inline constexpr const char* kCpuLimitedRuns =
+    CounterName(Metric::kCpuLimitedRuns);
+inline constexpr const char* kCpuTimePerRun =
+    CounterName(Metric::kCpuTimePerRun);
+inline constexpr const char* kDeadlineMisses =
+    CounterName(Metric::kDeadlineMisses);
+inline constexpr const char* kEtaMean = CounterName(Metric::kEtaMean);
+inline constexpr const char* kEtaStd = CounterName(Metric::kEtaStd);
+inline constexpr const char* kFailures = CounterName(Metric::kFailures);
+inline constexpr const char* kFinalErrorMax =
+    CounterName(Metric::kFinalErrorMax);
+inline constexpr const char* kInitialisationTime =
+    CounterName(Metric::kInitialisationTime);
+inline constexpr const char* kInstructions = CounterName(Metric::kInstructions);
+inline constexpr const char* kJacobianEvals =
+    CounterName(Metric::kJacobianEvals);
+inline constexpr const char* kKMean = CounterName(Metric::kKMean);
+inline constexpr const char* kKStd = CounterName(Metric::kKStd);
+inline constexpr const char* kMaxError = CounterName(Metric::kMaxError);
+inline constexpr const char* kMedianFinalErrorMax =
+    CounterName(Metric::kMedianFinalErrorMax);
+inline constexpr const char* kMedianKMean = CounterName(Metric::kMedianKMean);
+inline constexpr const char* kMedianSettlingTime =
+    CounterName(Metric::kMedianSettlingTime);
+inline constexpr const char* kMedianTauMean =
+    CounterName(Metric::kMedianTauMean);
 /// Root tracking of the implicit design (sim/root_tracking.h): per closed
 /// loop and, as medians over the runs, per Monte Carlo row.
-inline constexpr char kRootJumpP95[] = "root_jump_p95_m";
-inline constexpr char kSaturatedShare[] = "saturated_share";
-inline constexpr char kBranchSwitches[] = "branch_switches";
-inline constexpr char kMedianRootJumpP95[] = "median_root_jump_p95_m";
-inline constexpr char kMedianSaturatedShare[] = "median_saturated_share";
-inline constexpr char kMedianBranchSwitches[] = "median_branch_switches";
+inline constexpr const char* kRootJumpP95 = CounterName(Metric::kRootJumpP95);
+inline constexpr const char* kSaturatedShare =
+    CounterName(Metric::kSaturatedShare);
+inline constexpr const char* kBranchSwitches =
+    CounterName(Metric::kBranchSwitches);
+inline constexpr const char* kMedianRootJumpP95 =
+    CounterName(Metric::kMedianRootJumpP95);
+inline constexpr const char* kMedianSaturatedShare =
+    CounterName(Metric::kMedianSaturatedShare);
+inline constexpr const char* kMedianBranchSwitches =
+    CounterName(Metric::kMedianBranchSwitches);
 /// Quality of the returned points (test set and replay): the medians over
 /// the unsolved problems of ||h||_2 and ||J_u^T h||_2, over all of
 /// ||u - u_start||_2, and the SGM of ||h||_2 (shift 1e-6 m/s).
-inline constexpr char kMedianResidualUnsolved[] = "median_residual_unsolved";
-inline constexpr char kMedianStationarityUnsolved[] =
-    "median_stationarity_unsolved";
-inline constexpr char kMedianStepFromStart[] = "median_step_from_start";
-inline constexpr char kResidualSgm[] = "residual_sgm";
+inline constexpr const char* kMedianResidualUnsolved =
+    CounterName(Metric::kMedianResidualUnsolved);
+inline constexpr const char* kMedianStationarityUnsolved =
+    CounterName(Metric::kMedianStationarityUnsolved);
+inline constexpr const char* kMedianStepFromStart =
+    CounterName(Metric::kMedianStepFromStart);
+inline constexpr const char* kResidualSgm = CounterName(Metric::kResidualSgm);
 /// The solves whose quality was measured (replay: one pass) and of them the
 /// unconverged.
-inline constexpr char kQualitySolves[] = "quality_solves";
-inline constexpr char kQualityUnsolved[] = "quality_unsolved";
-inline constexpr char kNotApplicable[] = "not_applicable";
-inline constexpr char kOutsideArena[] = "outside_arena";
-inline constexpr char kQpIterations[] = "qp_iterations";
-inline constexpr char kResidualEvals[] = "residual_evals";
-inline constexpr char kRuns[] = "runs";
-inline constexpr char kSettlingTime[] = "settling_time";
-inline constexpr char kSgmIterations[] = "sgm_iterations";
-inline constexpr char kTimeLimited[] = "time_limited";
-inline constexpr char kSgmTimeS[] = "sgm_time_s";
-inline constexpr char kSgmTimeSolvedS[] = "sgm_time_solved_s";
-inline constexpr char kSolved[] = "solved";
-inline constexpr char kSolverIterations[] = "solver_iterations";
-inline constexpr char kSuccess[] = "success";
-inline constexpr char kSuccessCiHigh[] = "success_ci_high";
-inline constexpr char kSuccessCiLow[] = "success_ci_low";
-inline constexpr char kSuccessRate[] = "success_rate";
-inline constexpr char kSuccesses[] = "successes";
-inline constexpr char kStayedSuccesses[] = "stayed_successes";
-inline constexpr char kStayedSuccessRate[] = "stayed_success_rate";
-inline constexpr char kStayedCiLow[] = "stayed_ci_low";
-inline constexpr char kStayedCiHigh[] = "stayed_ci_high";
+inline constexpr const char* kQualitySolves =
+    CounterName(Metric::kQualitySolves);
+inline constexpr const char* kQualityUnsolved =
+    CounterName(Metric::kQualityUnsolved);
+inline constexpr const char* kNotApplicable =
+    CounterName(Metric::kNotApplicable);
+inline constexpr const char* kOutsideArena = CounterName(Metric::kOutsideArena);
+inline constexpr const char* kQpIterations = CounterName(Metric::kQpIterations);
+inline constexpr const char* kResidualEvals =
+    CounterName(Metric::kResidualEvals);
+inline constexpr const char* kRuns = CounterName(Metric::kRuns);
+inline constexpr const char* kSettlingTime = CounterName(Metric::kSettlingTime);
+inline constexpr const char* kSgmIterations =
+    CounterName(Metric::kSgmIterations);
+inline constexpr const char* kTimeLimited = CounterName(Metric::kTimeLimited);
+inline constexpr const char* kSgmTimeS = CounterName(Metric::kSgmTime);
+inline constexpr const char* kSgmTimeSolvedS =
+    CounterName(Metric::kSgmTimeSolved);
+inline constexpr const char* kSolved = CounterName(Metric::kSolved);
+inline constexpr const char* kSolverIterations =
+    CounterName(Metric::kSolverIterations);
+inline constexpr const char* kSuccess = CounterName(Metric::kSuccess);
+inline constexpr const char* kSuccessCiHigh =
+    CounterName(Metric::kSuccessCiHigh);
+inline constexpr const char* kSuccessCiLow = CounterName(Metric::kSuccessCiLow);
+inline constexpr const char* kSuccessRate = CounterName(Metric::kSuccessRate);
+inline constexpr const char* kSuccesses = CounterName(Metric::kSuccesses);
+inline constexpr const char* kStayedSuccesses =
+    CounterName(Metric::kStayedSuccesses);
+inline constexpr const char* kStayedSuccessRate =
+    CounterName(Metric::kStayedSuccessRate);
+inline constexpr const char* kStayedCiLow = CounterName(Metric::kStayedCiLow);
+inline constexpr const char* kStayedCiHigh = CounterName(Metric::kStayedCiHigh);
 /// Monte Carlo runs per failure class: this prefix + the class's name
 /// (runs_near_miss, runs_lost_herd, ...; sim/failure_class.h).
 inline constexpr char kRunsOfClassPrefix[] = "runs_";
-inline constexpr char kTauMean[] = "tau_mean";
-inline constexpr char kTauMedian[] = "tau_median";
-inline constexpr char kTauSgm[] = "tau_sgm";
-inline constexpr char kTooClose[] = "too_close";
-inline constexpr char kWheelLimit[] = "wheel_limit";
+inline constexpr const char* kTauMean = CounterName(Metric::kTauMean);
+inline constexpr const char* kTauMedian = CounterName(Metric::kTauMedian);
+inline constexpr const char* kTauSgm = CounterName(Metric::kTauSgm);
+inline constexpr const char* kTooClose = CounterName(Metric::kTooClose);
+inline constexpr const char* kWheelLimit = CounterName(Metric::kWheelLimit);
 }  // namespace counter
+
+namespace detail {
+constexpr bool StartsWith(const char* text, const char* prefix) {
+  for (; *prefix != '\0'; ++prefix, ++text) {
+    if (*text != *prefix) return false;
+  }
+  return true;
+}
+}  // namespace detail
+static_assert(
+    detail::StartsWith(metrics::CounterName(metrics::Metric::kStoppedByShare),
+                       kStoppedByPrefix) &&
+        detail::StartsWith(metrics::CounterName(metrics::Metric::kStatusShare),
+                           kStatusPrefix) &&
+        detail::StartsWith(metrics::CounterName(metrics::Metric::kRunsOfClass),
+                           counter::kRunsOfClassPrefix),
+    "the counter prefixes are those of the schema's patterns");
 
 }  // namespace herdbench::bench_names

@@ -8,6 +8,7 @@
 
 #include "sim/atomic_file.h"
 #include "sim/json_input.h"
+#include "sim/metric_schema.h"
 
 #ifndef HERDBENCH_GIT_COMMIT
 #define HERDBENCH_GIT_COMMIT "unknown"
@@ -24,6 +25,13 @@ const char* const kIdentityKeys[] = {
     "scenario", "settings", "overrides",        "seed",
     "runs",     "perturb",  "herdbench_commit", "solver_library"};
 
+using metrics::Metric;
+
+/// A metric's key in the rows or the aggregate (sim/metric_schema.h).
+const char* Key(Metric id) {
+  return metrics::Spec(id).montecarlo_key;
+}
+
 Json Optional(const std::optional<double>& v) {
   return v ? Json(*v) : Json(nullptr);
 }
@@ -32,31 +40,31 @@ Json RowJson(const MonteCarloRow& r) {
   Json j;
   j["run"] = r.run;
   j["seed"] = r.seed;
-  j["success"] = r.success;
-  j["final_error_max"] = r.final_error_max;
-  j["settling_time_s"] = Optional(r.settling_time_s);
-  j["k_mean"] = r.k_mean;
-  j["eta_mean"] = r.eta_mean;
-  j["tau_mean_s"] = r.tau_mean_s;
-  j["failures"] = r.failures;
+  j[Key(Metric::kSuccess)] = r.success;
+  j[Key(Metric::kFinalErrorMax)] = r.final_error_max;
+  j[Key(Metric::kSettlingTime)] = Optional(r.settling_time_s);
+  j[Key(Metric::kKMean)] = r.k_mean;
+  j[Key(Metric::kEtaMean)] = r.eta_mean;
+  j[Key(Metric::kTauMean)] = r.tau_mean_s;
+  j[Key(Metric::kFailures)] = r.failures;
   j["cpu_limited"] = r.cpu_limited;
   j["failure_class"] = std::string(ToString(r.failure_class));
-  j["settled_and_stayed"] = r.settled_and_stayed;
-  j["root_jump_p95_m"] = Optional(r.root_jump_p95_m);
-  j["saturated_share"] = Optional(r.saturated_share);
-  j["branch_switches"] =
+  j[Key(Metric::kSettledAndStayed)] = r.settled_and_stayed;
+  j[Key(Metric::kRootJumpP95)] = Optional(r.root_jump_p95_m);
+  j[Key(Metric::kSaturatedShare)] = Optional(r.saturated_share);
+  j[Key(Metric::kBranchSwitches)] =
       r.branch_switches ? Json(*r.branch_switches) : Json(nullptr);
   return j;
 }
 
 Json AggregateJson(const MonteCarloAggregate& a) {
   Json j;
-  j["runs"] = a.runs;
-  j["successes"] = a.successes;
-  j["success_rate"] = a.success_rate;
+  j[Key(Metric::kRuns)] = a.runs;
+  j[Key(Metric::kSuccesses)] = a.successes;
+  j[Key(Metric::kSuccessRate)] = a.success_rate;
   j["success_ci95"] = Json::array({a.success_ci95.low, a.success_ci95.high});
-  j["stayed_successes"] = a.stayed_successes;
-  j["stayed_success_rate"] = a.stayed_success_rate;
+  j[Key(Metric::kStayedSuccesses)] = a.stayed_successes;
+  j[Key(Metric::kStayedSuccessRate)] = a.stayed_success_rate;
   j["stayed_success_ci95"] =
       Json::array({a.stayed_success_ci95.low, a.stayed_success_ci95.high});
   Json classes = Json::object();
@@ -65,16 +73,16 @@ Json AggregateJson(const MonteCarloAggregate& a) {
         a.failure_classes[static_cast<std::size_t>(c)];
   }
   j["failure_classes"] = std::move(classes);
-  j["settled_runs"] = a.settled_runs;
-  j["cpu_limited_runs"] = a.cpu_limited_runs;
-  j["median_final_error_max"] = Optional(a.median_final_error_max);
-  j["median_settling_time_s"] = Optional(a.median_settling_time_s);
-  j["median_k_mean"] = Optional(a.median_k_mean);
-  j["median_eta_mean"] = Optional(a.median_eta_mean);
-  j["median_tau_mean_s"] = Optional(a.median_tau_mean_s);
-  j["median_root_jump_p95_m"] = Optional(a.median_root_jump_p95_m);
-  j["median_saturated_share"] = Optional(a.median_saturated_share);
-  j["median_branch_switches"] = Optional(a.median_branch_switches);
+  j[Key(Metric::kSettledRuns)] = a.settled_runs;
+  j[Key(Metric::kCpuLimitedRuns)] = a.cpu_limited_runs;
+  j[Key(Metric::kMedianFinalErrorMax)] = Optional(a.median_final_error_max);
+  j[Key(Metric::kMedianSettlingTime)] = Optional(a.median_settling_time_s);
+  j[Key(Metric::kMedianKMean)] = Optional(a.median_k_mean);
+  j[Key(Metric::kMedianEtaMean)] = Optional(a.median_eta_mean);
+  j[Key(Metric::kMedianTauMean)] = Optional(a.median_tau_mean_s);
+  j[Key(Metric::kMedianRootJumpP95)] = Optional(a.median_root_jump_p95_m);
+  j[Key(Metric::kMedianSaturatedShare)] = Optional(a.median_saturated_share);
+  j[Key(Metric::kMedianBranchSwitches)] = Optional(a.median_branch_switches);
   return j;
 }
 
@@ -302,18 +310,19 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
                      " of seed " + std::to_string(out->seed));
     }
     r.seed = rs.get<std::uint64_t>();
-    const Json& success = Field(path, row, "success", where);
+    const Json& success = Field(path, row, Key(Metric::kSuccess), where);
     if (!success.is_boolean()) {
-      Fail(path, "field '" + where + "success': expected true or false");
+      Fail(path, "field '" + where + Key(Metric::kSuccess) +
+                     "': expected true or false");
     }
     r.success = success.get<bool>();
-    r.final_error_max = Real(path, row, "final_error_max", where);
-    const double settle = Real(path, row, "settling_time_s", where);
+    r.final_error_max = Real(path, row, Key(Metric::kFinalErrorMax), where);
+    const double settle = Real(path, row, Key(Metric::kSettlingTime), where);
     if (!std::isnan(settle)) r.settling_time_s = settle;
-    r.k_mean = Real(path, row, "k_mean", where);
-    r.eta_mean = Real(path, row, "eta_mean", where);
-    r.tau_mean_s = Real(path, row, "tau_mean_s", where);
-    r.failures = Int(path, row, "failures", where, 0);
+    r.k_mean = Real(path, row, Key(Metric::kKMean), where);
+    r.eta_mean = Real(path, row, Key(Metric::kEtaMean), where);
+    r.tau_mean_s = Real(path, row, Key(Metric::kTauMean), where);
+    r.failures = Int(path, row, Key(Metric::kFailures), where, 0);
     if (row.is_object() && row.contains("cpu_limited")) {  // absent: false
       const Json& limited = row.at("cpu_limited");
       if (!limited.is_boolean()) {
@@ -335,28 +344,28 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
                Excerpt(cls));
     }
     r.failure_class = *parsed;
-    const Json& stayed = Field(path, row, "settled_and_stayed", where);
+    const Json& stayed =
+        Field(path, row, Key(Metric::kSettledAndStayed), where);
     if (!stayed.is_boolean() || (stayed.get<bool>() && !r.success)) {
-      Fail(path, "field '" + where +
-                     "settled_and_stayed': expected true or false (true only "
-                     "for a success)");
+      Fail(path, "field '" + where + Key(Metric::kSettledAndStayed) +
+                     "': expected true or false (true only for a success)");
     }
     r.settled_and_stayed = stayed.get<bool>();
     // The tracking metrics: null for the explicit design (absent in files
     // written before they were recorded).
-    for (const char* key : {"root_jump_p95_m", "saturated_share"}) {
+    for (const Metric id : {Metric::kRootJumpP95, Metric::kSaturatedShare}) {
+      const char* key = Key(id);
       if (!row.contains(key) || row.at(key).is_null()) continue;
       const double v = Real(path, row, key, where);
-      if (!(v >= 0) || (std::string(key) == "saturated_share" && v > 1)) {
+      if (!(v >= 0) || (id == Metric::kSaturatedShare && v > 1)) {
         Fail(path, "field '" + where + key +
                        "': expected null or a number >= 0 (a share <= 1)");
       }
-      (std::string(key) == "root_jump_p95_m" ? r.root_jump_p95_m
-                                             : r.saturated_share) = v;
+      (id == Metric::kRootJumpP95 ? r.root_jump_p95_m : r.saturated_share) = v;
     }
-    if (row.contains("branch_switches") &&
-        !row.at("branch_switches").is_null()) {
-      r.branch_switches = Int(path, row, "branch_switches", where, 0);
+    const char* switches = Key(Metric::kBranchSwitches);
+    if (row.contains(switches) && !row.at(switches).is_null()) {
+      r.branch_switches = Int(path, row, switches, where, 0);
     }
     out->rows.push_back(r);
   }
@@ -405,8 +414,24 @@ std::string Runs(int first, int end) {
 }  // namespace
 
 const std::vector<std::string>& MonteCarloTimingKeys() {
-  static const std::vector<std::string> keys = {"rows.tau_mean_s",
-                                                "aggregate.median_tau_mean_s"};
+  // The timed metrics of the schema: the rows' first, then the aggregate's.
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    for (const auto place : {metrics::MonteCarloPlace::kRow,
+                             metrics::MonteCarloPlace::kAggregate}) {
+      for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
+        if (spec.kind != metrics::MetricKind::kTimed ||
+            spec.montecarlo_place != place) {
+          continue;
+        }
+        out.push_back(std::string(place == metrics::MonteCarloPlace::kRow
+                                      ? "rows."
+                                      : "aggregate.") +
+                      spec.montecarlo_key);
+      }
+    }
+    return out;
+  }();
   return keys;
 }
 

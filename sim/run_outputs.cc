@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -9,7 +11,9 @@
 #include "models/dimension.h"
 #include "models/jacobian_method.h"
 #include "sim/build_info.h"
+#include "sim/metric_schema.h"
 #include "sim/robot_summary.h"
+#include "sim/run_metric_values.h"
 
 namespace herdbench {
 namespace {
@@ -28,6 +32,50 @@ void AppendAgentHeaders(std::string& out, char prefix, int count) {
       out += ',';
       out += prefix;
       out += std::to_string(a) + "_" + kAxes[c];
+    }
+  }
+}
+
+/// The RunMetrics rows of the metric schema that have a summary key, in the
+/// schema's order: a number, a whole number, a boolean or null, and the
+/// records.
+void AddRunMetrics(const RunMetrics& m, nlohmann::ordered_json& j) {
+  using metrics::Metric;
+  for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
+    if (*spec.summary_key == '\0') continue;
+    nlohmann::ordered_json& out = j[spec.summary_key];
+    if (spec.type == metrics::ValueType::kRecord) {
+      switch (spec.id) {
+        case Metric::kErrorAt:
+          out = nlohmann::ordered_json::object();
+          for (const auto& [second, value] : m.error_at) {
+            out[std::to_string(second)] = value;
+          }
+          break;
+        case Metric::kStatusCounts:
+          out = m.status_counts;
+          break;
+        case Metric::kRunStatus:
+          out = m.non_finite_state ? "non_finite_state" : "completed";
+          break;
+        case Metric::kStoppedBy:
+          out = m.stopped_by;
+          break;
+        default:
+          throw std::logic_error(std::string("summary.json: no writer for ") +
+                                 spec.name);
+      }
+      continue;
+    }
+    const std::optional<double> value = metrics::RunMetricValue(spec.id, m);
+    if (!value) {
+      out = nullptr;
+    } else if (spec.type == metrics::ValueType::kFlag) {
+      out = *value != 0;
+    } else if (spec.type == metrics::ValueType::kCount) {
+      out = static_cast<long long>(*value);
+    } else {
+      out = *value;
     }
   }
 }
@@ -127,35 +175,7 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m,
   j["n"] = static_cast<int>(m.final_h.size()) / kDim;
   j["final_p"] = m.final_p;
   j["final_h"] = m.final_h;
-  j["final_error_norm"] = m.final_error_norm;
-  j["final_error_max"] = m.final_error_max;
-  nlohmann::ordered_json error_at = nlohmann::ordered_json::object();
-  for (const auto& [second, value] : m.error_at) {
-    error_at[std::to_string(second)] = value;
-  }
-  j["error_at"] = error_at;
-  j["settling_time_s"] = m.settling_time_s
-                             ? nlohmann::ordered_json(*m.settling_time_s)
-                             : nlohmann::ordered_json(nullptr);
-  j["success"] = m.success;
-  j["k_mean"] = m.k_mean;
-  j["k_std"] = m.k_std;
-  j["k_max_seen"] = m.k_max_seen;
-  j["eta_mean"] = m.eta_mean;
-  j["eta_std"] = m.eta_std;
-  j["tau_mean_s"] = m.tau_mean_s;
-  j["tau_std_s"] = m.tau_std_s;
-  j["failures"] = m.failures;
-  j["deadline_misses"] = m.deadline_misses;
-  j["status_counts"] = m.status_counts;
-  j["run_status"] = m.non_finite_state ? "non_finite_state" : "completed";
-  j["stopped_by"] = m.stopped_by;
-  const auto or_null = [](const auto& v) {
-    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-  };
-  j["root_jump_p95_m"] = or_null(m.root_jump_p95_m);
-  j["saturated_share"] = or_null(m.saturated_share);
-  j["branch_switches"] = or_null(m.branch_switches);
+  AddRunMetrics(m, j);
   j["profile"] = s.controller.design == ControllerDesign::kImplicit
                      ? std::string(ToString(s.solver.profile))
                      : std::string("none");

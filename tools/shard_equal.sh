@@ -3,11 +3,12 @@
 # on everything that does not depend on timing:
 #  - the same benchmarks, entries in the same order, the same errors
 #    (error_occurred and error_message of every entry);
-#  - every deterministic counter the regression gate knows (iterations,
-#    residual/Jacobian evaluations, k_mean, k_max_seen, failures, success,
-#    success_rate, final_error_max; bench/compare/compare_results.h) equal:
+#  - every counter the regression gate checks equal: the rows of the metric
+#    schema (sim/metric_schema.h, printed by `herdbench list --metrics`)
+#    whose gate is higher-is-worse, lower-is-worse or final-error.
 #    `herdbench compare` passes in both directions, with a zero final-error
-#    tolerance, so no counter is worse either way.
+#    tolerance, so no such counter is worse either way. The script lists the
+#    counters it checks, read from the schema.
 # Usage: tools/shard_equal.sh UNSHARDED.json MERGED.json
 # Environment: HERDBENCH (default build/release/apps/herdbench).
 # Exit 0 equal, 1 different, 2 bad usage.
@@ -29,6 +30,14 @@ if a != b:
     sys.exit(1)
 print(f"shard_equal: {len(a)} entries, same names, order and errors")
 PY
+# The deterministic counters of the schema (columns: name, ..., counter 8,
+# gate 10; see the header line of `herdbench list --metrics`).
+gated=$("$herdbench" list --metrics | awk -F'\t' '
+  NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  $col["gate"] ~ /^(higher-is-worse|lower-is-worse|final-error)$/ {
+    printf "%s%s", sep, $col["counter"]; sep = ", " }')
+[ -n "$gated" ] || { echo "shard_equal: no gated counter in '$herdbench list --metrics'" >&2; exit 2; }
+echo "shard_equal: gated counters compared: $gated"
 for pair in "$1 $2" "$2 $1"; do
   # shellcheck disable=SC2086
   if ! out=$("$herdbench" compare $pair --final-error-tolerance 0); then

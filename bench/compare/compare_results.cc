@@ -6,9 +6,11 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <utility>
+#include <vector>
 
-#include "bench/benchmark_names.h"
 #include "bench/compare/compare_values.h"
+#include "sim/metric_schema.h"
 
 namespace herdbench::compare {
 namespace {
@@ -28,23 +30,40 @@ struct DeterministicMetric {
   bool mean;  // compared within kMeanSlack (else exactly)
 };
 
-constexpr DeterministicMetric kDeterministicMetrics[] = {
-    {"solver_iterations", Direction::kHigherIsWorse, true},
-    {"residual_evals", Direction::kHigherIsWorse, true},
-    {"jacobian_evals", Direction::kHigherIsWorse, true},
-    {"k_mean", Direction::kHigherIsWorse, true},
-    {"k_max_seen", Direction::kHigherIsWorse, false},
-    {"failures", Direction::kHigherIsWorse, false},
-    {"success", Direction::kLowerIsWorse, false},
-    {"success_rate", Direction::kLowerIsWorse, true},
-    {"stayed_success_rate", Direction::kLowerIsWorse, true},
-    {"final_error_max", Direction::kFinalError, false},
-};
+/// The deterministic gate's counters, from the metric schema
+/// (sim/metric_schema.h): its higher-is-worse rows, then its lower-is-worse
+/// rows, then final_error_max, each group in the schema's order.
+const std::vector<DeterministicMetric>& DeterministicMetrics() {
+  static const std::vector<DeterministicMetric> list = [] {
+    using metrics::GateRule;
+    std::vector<DeterministicMetric> out;
+    for (const auto& [rule, direction] :
+         {std::pair{GateRule::kHigherIsWorse, Direction::kHigherIsWorse},
+          std::pair{GateRule::kLowerIsWorse, Direction::kLowerIsWorse},
+          std::pair{GateRule::kFinalError, Direction::kFinalError}}) {
+      for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
+        if (spec.gate != rule) continue;
+        out.push_back({spec.counter, direction,
+                       spec.tolerance == metrics::GateTolerance::kRelative1e9});
+      }
+    }
+    return out;
+  }();
+  return list;
+}
 
-constexpr const char* kInstructions = bench_names::counter::kInstructions;
+/// The counters of the schema's rows with `rule`.
+std::vector<const char*> CountersWithRule(metrics::GateRule rule) {
+  std::vector<const char*> out;
+  for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
+    if (spec.gate == rule) out.push_back(spec.counter);
+  }
+  return out;
+}
+
 // Results decided by a per-solve wall-time limit (testset/): not gated.
-constexpr const char* kTimeLimited = bench_names::counter::kTimeLimited;
-constexpr char kDeadlineMisses[] = "deadline_misses";
+const std::vector<const char*> kTimeLimitedCounters =
+    CountersWithRule(metrics::GateRule::kSuppressesVerdicts);
 
 // ---- Rows -------------------------------------------------------------------
 
@@ -58,12 +77,20 @@ class BenchmarkComparison {
   void Run() {
     NameCollisions();
     if (!Status()) return;
-    for (const DeterministicMetric& m : kDeterministicMetrics) {
+    for (const DeterministicMetric& m : DeterministicMetrics()) {
       Deterministic(m);
     }
-    Instructions();
-    DeadlineMisses();
-    if (!base_.Has(kInstructions) && !cur_.Has(kInstructions)) WallTime();
+    bool instructions = false;
+    for (const char* counter :
+         CountersWithRule(metrics::GateRule::kInstructions)) {
+      Instructions(counter);
+      instructions |= base_.Has(counter) || cur_.Has(counter);
+    }
+    for (const char* counter :
+         CountersWithRule(metrics::GateRule::kReportedIfChanged)) {
+      ReportedIfChanged(counter);
+    }
+    if (!instructions) WallTime();
   }
 
  private:
@@ -254,8 +281,8 @@ class BenchmarkComparison {
       // on a faster or quieter machine: the counter is not deterministic.
       verdict = Verdict::kWarning;
       note = "a per-solve time limit decided " +
-             FormatValue(MaxOf(base_, kTimeLimited)) + " (baseline) / " +
-             FormatValue(MaxOf(cur_, kTimeLimited)) +
+             FormatValue(TimeLimitedMax(base_)) + " (baseline) / " +
+             FormatValue(TimeLimitedMax(cur_)) +
              " (current) results: depends on the machine's load, not gated";
     }
     if (verdict != Verdict::kUnchanged) {
@@ -272,38 +299,47 @@ class BenchmarkComparison {
     return most;
   }
 
-  /// Whether a time limit decided any result of either side.
-  bool TimeLimited() const {
-    return MaxOf(base_, kTimeLimited) > 0 || MaxOf(cur_, kTimeLimited) > 0;
+  /// The largest value of the time-limit counters over a side (0 if none).
+  static double TimeLimitedMax(const Side& side) {
+    double most = 0;
+    for (const char* counter : kTimeLimitedCounters) {
+      most = std::max(most, MaxOf(side, counter));
+    }
+    return most;
   }
 
-  void Instructions() {
-    if (!base_.Has(kInstructions)) return;
-    if (!cur_.Has(kInstructions)) {
-      MissingValue(kInstructions, Gate::kInstructions,
-                   Median(base_.Values(kInstructions)),
+  /// Whether a time limit decided any result of either side.
+  bool TimeLimited() const {
+    return TimeLimitedMax(base_) > 0 || TimeLimitedMax(cur_) > 0;
+  }
+
+  void Instructions(const char* counter) {
+    if (!base_.Has(counter)) return;
+    if (!cur_.Has(counter)) {
+      MissingValue(counter, Gate::kInstructions, Median(base_.Values(counter)),
                    "counter missing in current", Verdict::kWarning);
       return;
     }
-    const double b = Median(base_.Values(kInstructions));
-    const double c = Median(cur_.Values(kInstructions));
-    if (NotANumber(kInstructions, Gate::kInstructions, b, c)) return;
+    const double b = Median(base_.Values(counter));
+    const double c = Median(cur_.Values(counter));
+    if (NotANumber(counter, Gate::kInstructions, b, c)) return;
     const double t = options_.threshold_instructions;
     Verdict verdict = Verdict::kUnchanged;
     if (c > b * (1 + t)) verdict = Verdict::kRegression;
     if (c < b * (1 - t)) verdict = Verdict::kImprovement;
     if (verdict != Verdict::kUnchanged) {
-      Add(kInstructions, Gate::kInstructions, verdict, b, c,
+      Add(counter, Gate::kInstructions, verdict, b, c,
           "threshold " + Printf("%g", 100 * t) + " %");
     }
   }
 
-  void DeadlineMisses() {
-    if (!base_.Has(kDeadlineMisses) || !cur_.Has(kDeadlineMisses)) return;
-    const double b = base_.First(kDeadlineMisses);
-    const double c = cur_.First(kDeadlineMisses);
+  /// A timed counter the gate reports when it changed (deadline_misses).
+  void ReportedIfChanged(const char* counter) {
+    if (!base_.Has(counter) || !cur_.Has(counter)) return;
+    const double b = base_.First(counter);
+    const double c = cur_.First(counter);
     if (SameValue(b, c, false)) return;
-    Add(kDeadlineMisses, Gate::kOther, Verdict::kReported, b, c,
+    Add(counter, Gate::kOther, Verdict::kReported, b, c,
         "not gated: depends on wall time");
   }
 

@@ -8,6 +8,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/results/raw_json_scanner.h"
 #include "sim/json_input.h"
+#include "sim/metric_schema.h"
 
 namespace herdbench::gate {
 namespace {
@@ -95,7 +96,8 @@ std::string FormatInstructionEntry(const InstructionCount& c) {
       {"cpu_time", "0"},
       {"time_unit", "\"ns\""},
       {bench_names::counter::kInstructions, std::to_string(c.instructions)},
-      {"solves", std::to_string(c.solves)},
+      {metrics::CounterName(metrics::Metric::kSolves),
+       std::to_string(c.solves)},
   };
   std::string out = "    {";
   const char* separator = "\n";

@@ -8,6 +8,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
+#include "sim/metric_schema.h"
 #include "sim/root_tracking.h"
 #include "sim/scenario.h"
 
@@ -383,7 +384,9 @@ std::string RootTracking(const ResultsIndex& index, const ReportLinks& links) {
     const auto it = reference.find(sc);
     if (it == reference.end()) continue;
     const BenchmarkSummary& s = *it->second->summary;
-    const double reach = s.Get("v_max") * s.Get("T");
+    const double reach =
+        s.Get(metrics::CounterName(metrics::Metric::kVMax)) *
+        s.Get(metrics::CounterName(metrics::Metric::kSampleTime));
     const double saturated = s.Get(counter::kMedianSaturatedShare);
     out += "What limits it, " + ScenarioTitle(sc) +
            ": the multi-start reference " + Method(*it->second) +

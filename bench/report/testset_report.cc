@@ -12,6 +12,7 @@
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
+#include "sim/metric_schema.h"
 
 namespace herdbench::report {
 namespace {
@@ -47,9 +48,15 @@ std::string Percent(double share) {
 
 /// "rate · SGM" of one class, "n/a" when nothing of it was applicable.
 std::string ClassCell(const BenchmarkSummary& s, const std::string& prefix) {
-  if (!(s.Get(prefix + "applicable") > 0)) return "n/a";
-  return Percent(s.Get(prefix + "success_rate")) + " · " +
-         Fmt("%.3g", s.Get(prefix + "sgm_time_s") * 1e6);
+  using metrics::CounterSuffix;
+  using metrics::Metric;
+  if (!(s.Get(prefix + CounterSuffix(Metric::kClassApplicable)) > 0)) {
+    return "n/a";
+  }
+  return Percent(s.Get(prefix + CounterSuffix(Metric::kClassSuccessRate))) +
+         " · " +
+         Fmt("%.3g",
+             s.Get(prefix + CounterSuffix(Metric::kClassSgmTime)) * 1e6);
 }
 
 }  // namespace

@@ -12,7 +12,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -24,6 +23,7 @@
 #include "bench/suite/comparison_overrides.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
+#include "bench/suite/run_metric_counters.h"
 #include "sim/experiment.h"
 #include "sim/scenario_file.h"
 #include "solvers/solver_registry.h"
@@ -38,38 +38,25 @@ struct ClosedLoopCase {
   std::string skip_reason;
 };
 
+/// The shared closed-loop counters (run_metric_counters.h), the run totals
+/// of the evaluations and the shares of samples per stopping test and
+/// status.
 void SetCounters(benchmark::State& state, const Scenario& s,
                  const ExperimentResult& r) {
-  const RunMetrics& m = r.metrics;
+  SetRunMetricCounters(state, s, r, ClosedLoopFamily::kClosedLoop);
   long residual_evals = 0, jacobian_evals = 0;
   for (const SolveReport& rep : r.trajectory.reports) {
     residual_evals += rep.residual_evaluations;
     jacobian_evals += rep.jacobian_evaluations;
   }
   auto& c = state.counters;
-  c[bench_names::counter::kKMean] = m.k_mean;
-  c[bench_names::counter::kKStd] = m.k_std;
-  c["k_max_seen"] = m.k_max_seen;
-  c[bench_names::counter::kEtaMean] = m.eta_mean;
-  c[bench_names::counter::kEtaStd] = m.eta_std;
-  c[bench_names::counter::kTauMean] = m.tau_mean_s;
-  c["tau_std"] = m.tau_std_s;
-  c[bench_names::counter::kSuccess] = m.success ? 1.0 : 0.0;
-  c[bench_names::counter::kFailures] = m.failures;
-  c[bench_names::counter::kDeadlineMisses] = m.deadline_misses;
-  c[bench_names::counter::kFinalErrorMax] = m.final_error_max;
-  c["final_error_norm"] = m.final_error_norm;
-  // -1 when the error never settles below 5 cm (a NaN would not be JSON).
-  c[bench_names::counter::kSettlingTime] =
-      m.settling_time_s ? *m.settling_time_s : -1.0;
-  c["samples"] = r.trajectory.steps;
   c[bench_names::counter::kResidualEvals] = static_cast<double>(residual_evals);
   c[bench_names::counter::kJacobianEvals] = static_cast<double>(jacobian_evals);
-  c["T"] = s.T;
-  SetTrackingCounters(state, m);
   const double samples = static_cast<double>(r.trajectory.reports.size());
   std::map<std::string, double> stopped, statuses;
-  for (const auto& [label, count] : m.stopped_by) stopped[label] = count;
+  for (const auto& [label, count] : r.metrics.stopped_by) {
+    stopped[label] = count;
+  }
   for (const SolveReport& rep : r.trajectory.reports) {
     statuses[std::string(ToString(rep.status))] += 1.0;
   }

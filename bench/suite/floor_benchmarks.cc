@@ -36,6 +36,7 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/problem_sets.h"
 #include "control/herding_residual.h"
+#include "sim/metric_schema.h"
 #include "solvers/small_dense_kernels.h"
 
 namespace herdbench::bench {
@@ -283,10 +284,10 @@ void RunFloor(benchmark::State& state, Path path, int m, int n) {
     benchmark::DoNotOptimize(J.data());
     benchmark::ClobberMemory();
   }
-  state.counters["m"] = m;
-  state.counters["n"] = n;
-  state.counters["k"] = k;
-  state.counters["step_norm"] = d.norm();
+  state.counters[metrics::CounterName(metrics::Metric::kEvaders)] = m;
+  state.counters[metrics::CounterName(metrics::Metric::kHerders)] = n;
+  state.counters[metrics::CounterName(metrics::Metric::kFloorK)] = k;
+  state.counters[metrics::CounterName(metrics::Metric::kStepNorm)] = d.norm();
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/comparison_overrides.h"
 #include "bench/suite/problem_sets.h"
+#include "sim/metric_schema.h"
 #include "sim/monte_carlo.h"
 #include "sim/monte_carlo_aggregate.h"
 #include "sim/scenario_file.h"
@@ -46,6 +47,8 @@ double OrMinusOne(const std::optional<double>& v) {
 void SetCounters(benchmark::State& state, const Scenario& s,
                  const MonteCarloCase& c, const MonteCarloAggregate& a,
                  double cpu_seconds) {
+  using metrics::CounterName;
+  using metrics::Metric;
   auto& k = state.counters;
   k[bench_names::counter::kRuns] = a.runs;
   k[bench_names::counter::kSuccesses] = a.successes;
@@ -62,15 +65,15 @@ void SetCounters(benchmark::State& state, const Scenario& s,
       std::string(ToString(fc))] =
         a.failure_classes[static_cast<std::size_t>(fc)];
   }
-  k["settled_runs"] = a.settled_runs;
+  k[CounterName(Metric::kSettledRuns)] = a.settled_runs;
   k[bench_names::counter::kCpuLimitedRuns] = a.cpu_limited_runs;
-  k["run_cpu_limit_s"] = c.settings.run_cpu_limit_s;
+  k[CounterName(Metric::kRunCpuLimit)] = c.settings.run_cpu_limit_s;
   k[bench_names::counter::kMedianFinalErrorMax] =
       OrMinusOne(a.median_final_error_max);
   k[bench_names::counter::kMedianSettlingTime] =
       OrMinusOne(a.median_settling_time_s);
   k[bench_names::counter::kMedianKMean] = OrMinusOne(a.median_k_mean);
-  k["median_eta_mean"] = OrMinusOne(a.median_eta_mean);
+  k[CounterName(Metric::kMedianEtaMean)] = OrMinusOne(a.median_eta_mean);
   k[bench_names::counter::kMedianTauMean] = OrMinusOne(a.median_tau_mean_s);
   k[bench_names::counter::kMedianRootJumpP95] =
       OrMinusOne(a.median_root_jump_p95_m);
@@ -78,13 +81,13 @@ void SetCounters(benchmark::State& state, const Scenario& s,
       OrMinusOne(a.median_saturated_share);
   k[bench_names::counter::kMedianBranchSwitches] =
       OrMinusOne(a.median_branch_switches);
-  k["perturb"] = c.settings.perturb;
+  k[CounterName(Metric::kPerturb)] = c.settings.perturb;
   // CPU seconds of one run (mean; all worker processes): the cost of a run,
   // little affected by other load on the machine.
   k[bench_names::counter::kCpuTimePerRun] =
       a.runs > 0 ? cpu_seconds / a.runs : 0.0;
-  k["T"] = s.T;
-  k["v_max"] = s.v_max;
+  k[CounterName(Metric::kSampleTime)] = s.T;
+  k[CounterName(Metric::kVMax)] = s.v_max;
 }
 
 void RunMonteCarloBenchmark(benchmark::State& state, const MonteCarloCase& c) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bench/benchmark_names.h"
+#include "sim/metric_schema.h"
 
 namespace herdbench::bench {
 
@@ -21,22 +22,9 @@ void PerSolveStats::Add(const SolveReport& report, double tau) {
 
 void PerSolveStats::AddQuality(const SolveReport& report,
                                const SolutionQuality& quality) {
-  quality_.Add(report.status == SolveStatus::kConverged,
-               quality.residual_norm, quality.stationarity, report.step_norm);
+  quality_.Add(report.status == SolveStatus::kConverged, quality.residual_norm,
+               quality.stationarity, report.step_norm);
   has_quality_ = true;
-}
-
-void SetTrackingCounters(benchmark::State& state, const RunMetrics& m) {
-  auto& c = state.counters;
-  if (m.root_jump_p95_m) {
-    c[bench_names::counter::kRootJumpP95] = *m.root_jump_p95_m;
-  }
-  if (m.saturated_share) {
-    c[bench_names::counter::kSaturatedShare] = *m.saturated_share;
-  }
-  if (m.branch_switches) {
-    c[bench_names::counter::kBranchSwitches] = *m.branch_switches;
-  }
 }
 
 void SetShareCounters(benchmark::State& state, const std::string& prefix,
@@ -69,7 +57,7 @@ void PerSolveStats::SetCounters(benchmark::State& state) const {
   c[bench_names::counter::kTauMedian] = median;
   c[bench_names::counter::kTauSgm] =
       std::exp(log_sum / n) - testset::kTimeShift;
-  c["solves"] = n;
+  c[metrics::CounterName(metrics::Metric::kSolves)] = n;
   if (has_quality_) {
     c[bench_names::counter::kResidualSgm] = quality_.sgm_residual();
     c[bench_names::counter::kMedianResidualUnsolved] =

@@ -12,8 +12,8 @@
 
 #include "bench/testset/quality_stats.h"
 #include "bench/testset/test_set_runner.h"
-#include "solvers/solution_quality.h"
 #include "sim/run_metrics.h"
+#include "solvers/solution_quality.h"
 #include "solvers/solve_report.h"
 
 namespace herdbench::bench {
@@ -51,10 +51,6 @@ class PerSolveStats {
   testset::QualityStats quality_;
   bool has_quality_ = false;
 };
-
-/// root_jump_p95_m, saturated_share and branch_switches of an implicit run
-/// (none for the explicit design, which has no root to track).
-void SetTrackingCounters(benchmark::State& state, const RunMetrics& metrics);
 
 /// Adds `<prefix><key>` = count / total for every entry of `counts`.
 void SetShareCounters(benchmark::State& state, const std::string& prefix,

@@ -21,6 +21,7 @@
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
 #include "control/barrier_certificate.h"
+#include "sim/metric_schema.h"
 #include "solvers/qp/dense_qp.h"
 
 namespace herdbench::bench {
@@ -108,7 +109,7 @@ void RunQpBarrier(benchmark::State& state, const std::string& qp_solver,
       static_cast<double>(active) / count;
   state.counters[bench_names::counter::kQpIterations] =
       static_cast<double>(iterations) / count;
-  state.counters["N"] = n;
+  state.counters[metrics::CounterName(metrics::Metric::kRobots)] = n;
   state.counters[bench_names::counter::kConstraints] = n * (n - 1) / 2;
 }
 

@@ -10,9 +10,9 @@
 // per-solve time limit of one sample time (kSolveTimeLimit): a solve that
 // runs longer has missed its deadline on the robot, and without a limit
 // nlopt-slsqp loops without end inside one call on some fig5b samples
-// (NLopt checks its maxtime between evaluations). Counters: those of the closed_loop
-// family plus the Robotarium checks (samples), the barrier activity and the
-// initialisation time.
+// (NLopt checks its maxtime between evaluations). Counters: those of the
+// closed_loop family plus the Robotarium checks (samples), the barrier activity
+// and the initialisation time.
 
 #include <benchmark/benchmark.h>
 
@@ -21,9 +21,10 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
-#include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
+#include "bench/suite/run_metric_counters.h"
 #include "sim/experiment.h"
+#include "sim/metric_schema.h"
 #include "sim/scenario_file.h"
 #include "solvers/solver_registry.h"
 
@@ -38,37 +39,26 @@ struct RobotariumCase {
   std::vector<ScenarioOverride> overrides;
 };
 
+/// The shared closed-loop counters (run_metric_counters.h) and the
+/// Robotarium checks, barrier activity and initialisation.
 void SetCounters(benchmark::State& state, const Scenario& s,
                  const ExperimentResult& r) {
-  const RunMetrics& m = r.metrics;
+  using metrics::CounterName;
+  using metrics::Metric;
+  SetRunMetricCounters(state, s, r, ClosedLoopFamily::kRobotarium);
   auto& c = state.counters;
-  c[bench_names::counter::kKMean] = m.k_mean;
-  c[bench_names::counter::kKStd] = m.k_std;
-  c["k_max_seen"] = m.k_max_seen;
-  c[bench_names::counter::kEtaMean] = m.eta_mean;
-  c[bench_names::counter::kTauMean] = m.tau_mean_s;
-  c["tau_std"] = m.tau_std_s;
-  c[bench_names::counter::kSuccess] = m.success ? 1.0 : 0.0;
-  c[bench_names::counter::kFailures] = m.failures;
-  c[bench_names::counter::kDeadlineMisses] = m.deadline_misses;
-  c[bench_names::counter::kFinalErrorMax] = m.final_error_max;
-  c["final_error_norm"] = m.final_error_norm;
-  c[bench_names::counter::kSettlingTime] =
-      m.settling_time_s ? *m.settling_time_s : -1.0;
-  c["samples"] = r.trajectory.steps;
-  c["T"] = s.T;
-  SetTrackingCounters(state, m);
-  c[bench_names::counter::kOutsideArena] =
+  c[CounterName(Metric::kOutsideArena)] =
       static_cast<double>(r.robot.checks.outside_arena);
-  c[bench_names::counter::kTooClose] =
+  c[CounterName(Metric::kTooClose)] =
       static_cast<double>(r.robot.checks.too_close);
-  c[bench_names::counter::kWheelLimit] =
+  c[CounterName(Metric::kWheelLimit)] =
       static_cast<double>(r.robot.checks.wheel_limit);
-  c[bench_names::counter::kBarrierActiveFraction] =
+  c[CounterName(Metric::kBarrierActiveFraction)] =
       r.robot.barrier_active_fraction;
-  c["barrier_failures"] = static_cast<double>(r.robot.barrier_failures);
-  c[bench_names::counter::kInitialisationTime] = r.robot.initialisation_time_s;
-  c["min_pair_distance"] = r.robot.min_pair_distance;
+  c[CounterName(Metric::kBarrierFailures)] =
+      static_cast<double>(r.robot.barrier_failures);
+  c[CounterName(Metric::kInitialisationTime)] = r.robot.initialisation_time_s;
+  c[CounterName(Metric::kMinPairDistance)] = r.robot.min_pair_distance;
 }
 
 void RunRobotarium(benchmark::State& state, const RobotariumCase& c) {

@@ -15,6 +15,7 @@
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "control/herding_residual.h"
+#include "sim/metric_schema.h"
 #include "solvers/solver_registry.h"
 
 namespace herdbench::bench {
@@ -69,8 +70,8 @@ void RunScaling(benchmark::State& state, const std::string& solver_name, int m,
     state.SetIterationTime(total / kInstances);
   }
   stats.SetCounters(state);
-  state.counters["m"] = m;
-  state.counters["n"] = n;
+  state.counters[metrics::CounterName(metrics::Metric::kEvaders)] = m;
+  state.counters[metrics::CounterName(metrics::Metric::kHerders)] = n;
   state.SetLabel(solver->library_version());
 }
 

@@ -39,6 +39,7 @@
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
+#include "sim/metric_schema.h"
 
 namespace herdbench::bench {
 namespace {
@@ -74,11 +75,19 @@ bool InClass(const TestProblem& p, const void* context) {
 
 void SetClassCounters(benchmark::State& state, const std::string& prefix,
                       const ClassStats& s) {
-  state.counters[prefix + "applicable"] = s.applicable;
-  state.counters[prefix + "solved"] = s.solved;
-  state.counters[prefix + "success_rate"] = s.success_rate;
-  state.counters[prefix + "sgm_time_s"] = s.sgm_time_s;
-  state.counters[prefix + "sgm_iterations"] = s.sgm_iterations;
+  state.counters[prefix +
+                 metrics::CounterSuffix(metrics::Metric::kClassApplicable)] =
+      s.applicable;
+  state.counters[prefix + metrics::CounterSuffix(
+                              metrics::Metric::kClassSolved)] = s.solved;
+  state.counters[prefix +
+                 metrics::CounterSuffix(metrics::Metric::kClassSuccessRate)] =
+      s.success_rate;
+  state.counters[prefix + metrics::CounterSuffix(
+                              metrics::Metric::kClassSgmTime)] = s.sgm_time_s;
+  state.counters[prefix +
+                 metrics::CounterSuffix(metrics::Metric::kClassSgmIterations)] =
+      s.sgm_iterations;
 }
 
 void RunTestSet(benchmark::State& state, const TestSetCase& c) {
@@ -114,7 +123,8 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
     results[i].time_s = times[times.size() / 2];
   }
   const ClassStats all = testset::Summarise(*set, results, c.settings);
-  state.counters["problems"] = all.problems;
+  state.counters[metrics::CounterName(metrics::Metric::kProblems)] =
+      all.problems;
   state.counters[bench_names::counter::kNotApplicable] = all.not_applicable;
   state.counters[bench_names::counter::kApplicable] = all.applicable;
   state.counters[bench_names::counter::kSolved] = all.solved;
@@ -137,8 +147,10 @@ void RunTestSet(benchmark::State& state, const TestSetCase& c) {
   state.counters[bench_names::counter::kTimeLimited] = static_cast<double>(
       std::count_if(results.begin(), results.end(),
                     [](const ProblemResult& r) { return r.time_limited; }));
-  state.counters["passes"] = static_cast<double>(passes.size());
-  state.counters["generation_time_s"] = set->generation_time_s;
+  state.counters[metrics::CounterName(metrics::Metric::kPasses)] =
+      static_cast<double>(passes.size());
+  state.counters[metrics::CounterName(metrics::Metric::kGenerationTime)] =
+      set->generation_time_s;
   std::vector<ClassFilter> classes;
   for (const auto& [m, n] : testset::HerdV1Sizes()) {
     classes.push_back({"size", std::to_string(m) + "x" + std::to_string(n)});
