@@ -19,6 +19,7 @@ set(HERDBENCH_TESTS_OF_BENCHMARK_PROGRAMS
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_binary_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/montecarlo_suite_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/tracking_suite_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/metric_schema_suite_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/gate/baseline_cli_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/testset_cli/testset_family_test.cc)
 

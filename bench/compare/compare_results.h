@@ -7,16 +7,19 @@
 // per-repetition ("iteration") entries; aggregates in the files are not read.
 // A benchmark's repetitions are "successful" when error_occurred is false.
 //
-// Gates (a regression in any of them fails the comparison):
+// Gates (a regression in any of them fails the comparison). Which counter
+// gets which rule is the gate column of the metric schema
+// (sim/metric_schema.h); today:
 //  - deterministic counters, from the first successful repetition of each
 //    side:
-//      higher is worse: iterations, residual_evals, jacobian_evals, k_mean,
-//                       k_max_seen, failures;
-//      lower is worse:  success, success_rate;
+//      higher is worse: solver_iterations, residual_evals, jacobian_evals,
+//                       k_mean, k_max_seen, failures;
+//      lower is worse:  success, success_rate, stayed_success_rate;
 //      final_error_max: worse when current > baseline + final_error_tolerance,
 //                       better when current < baseline - tolerance.
-//    Equality is exact, except for the means (iterations, residual_evals,
-//    jacobian_evals, k_mean, success_rate), equal within a relative 1e-9.
+//    Equality is exact, except for the means (solver_iterations,
+//    residual_evals, jacobian_evals, k_mean, success_rate,
+//    stayed_success_rate), equal within a relative 1e-9.
 //    Repetitions of one side that disagree on one of these counters give a
 //    warning row. A counter in the baseline but missing in current gives a
 //    warning row; one new in current is ignored. A benchmark whose counter
