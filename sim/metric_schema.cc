@@ -1,6 +1,7 @@
 #include "sim/metric_schema.h"
 
 #include <cstring>
+#include <utility>
 
 namespace herdbench::metrics {
 namespace {
@@ -42,6 +43,28 @@ const MetricSpec* FindMetricByCounter(const char* name) {
     if (IsPattern(spec.counter) && CounterMatches(spec, name)) return &spec;
   }
   return nullptr;
+}
+
+std::vector<const MetricSpec*> RowsWithGate(GateRule rule) {
+  std::vector<const MetricSpec*> out;
+  for (const MetricSpec& spec : kMetricSchema) {
+    if (spec.gate == rule) out.push_back(&spec);
+  }
+  return out;
+}
+
+std::vector<std::string> TimedMonteCarloKeys() {
+  std::vector<std::string> out;
+  for (const auto& [place, prefix] :
+       {std::pair{MonteCarloPlace::kRow, "rows."},
+        std::pair{MonteCarloPlace::kAggregate, "aggregate."}}) {
+    for (const MetricSpec& spec : kMetricSchema) {
+      if (spec.kind == MetricKind::kTimed && spec.montecarlo_place == place) {
+        out.push_back(prefix + std::string(spec.montecarlo_key));
+      }
+    }
+  }
+  return out;
 }
 
 const char* ToString(MetricKind kind) {

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace herdbench::metrics {
 
@@ -372,6 +373,13 @@ bool CounterMatches(const MetricSpec& spec, const char* name);
 /// The row whose counter `name` is, or nullptr: exact counters first, then
 /// the patterns.
 const MetricSpec* FindMetricByCounter(const char* name);
+
+/// The rows whose gate is `rule`, in the table's order.
+std::vector<const MetricSpec*> RowsWithGate(GateRule rule);
+
+/// The montecarlo.json paths of the timed metrics ("rows.<key>" of the
+/// rows' first, then "aggregate.<key>"), in the table's order.
+std::vector<std::string> TimedMonteCarloKeys();
 
 /// The schema as a tab-separated table, one header line and one line per
 /// row (`herdbench list --metrics`).

@@ -414,24 +414,8 @@ std::string Runs(int first, int end) {
 }  // namespace
 
 const std::vector<std::string>& MonteCarloTimingKeys() {
-  // The timed metrics of the schema: the rows' first, then the aggregate's.
-  static const std::vector<std::string> keys = [] {
-    std::vector<std::string> out;
-    for (const auto place : {metrics::MonteCarloPlace::kRow,
-                             metrics::MonteCarloPlace::kAggregate}) {
-      for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
-        if (spec.kind != metrics::MetricKind::kTimed ||
-            spec.montecarlo_place != place) {
-          continue;
-        }
-        out.push_back(std::string(place == metrics::MonteCarloPlace::kRow
-                                      ? "rows."
-                                      : "aggregate.") +
-                      spec.montecarlo_key);
-      }
-    }
-    return out;
-  }();
+  // The timed metrics of the schema (sim/metric_schema.h).
+  static const std::vector<std::string> keys = metrics::TimedMonteCarloKeys();
   return keys;
 }
 

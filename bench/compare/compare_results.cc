@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bench/compare/compare_values.h"
-#include "sim/metric_schema.h"
+#include "bench/compare/gate_rules.h"
 
 namespace herdbench::compare {
 namespace {
@@ -21,49 +21,6 @@ using results::BenchmarkResults;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // At most this many repetition values are quoted in a warning.
 constexpr std::size_t kQuotedValues = 6;
-
-enum class Direction { kHigherIsWorse, kLowerIsWorse, kFinalError };
-
-struct DeterministicMetric {
-  const char* name;
-  Direction direction;
-  bool mean;  // compared within kMeanSlack (else exactly)
-};
-
-/// The deterministic gate's counters, from the metric schema
-/// (sim/metric_schema.h): its higher-is-worse rows, then its lower-is-worse
-/// rows, then final_error_max, each group in the schema's order.
-const std::vector<DeterministicMetric>& DeterministicMetrics() {
-  static const std::vector<DeterministicMetric> list = [] {
-    using metrics::GateRule;
-    std::vector<DeterministicMetric> out;
-    for (const auto& [rule, direction] :
-         {std::pair{GateRule::kHigherIsWorse, Direction::kHigherIsWorse},
-          std::pair{GateRule::kLowerIsWorse, Direction::kLowerIsWorse},
-          std::pair{GateRule::kFinalError, Direction::kFinalError}}) {
-      for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
-        if (spec.gate != rule) continue;
-        out.push_back({spec.counter, direction,
-                       spec.tolerance == metrics::GateTolerance::kRelative1e9});
-      }
-    }
-    return out;
-  }();
-  return list;
-}
-
-/// The counters of the schema's rows with `rule`.
-std::vector<const char*> CountersWithRule(metrics::GateRule rule) {
-  std::vector<const char*> out;
-  for (const metrics::MetricSpec& spec : metrics::kMetricSchema) {
-    if (spec.gate == rule) out.push_back(spec.counter);
-  }
-  return out;
-}
-
-// Results decided by a per-solve wall-time limit (testset/): not gated.
-const std::vector<const char*> kTimeLimitedCounters =
-    CountersWithRule(metrics::GateRule::kSuppressesVerdicts);
 
 // ---- Rows -------------------------------------------------------------------
 
@@ -81,13 +38,11 @@ class BenchmarkComparison {
       Deterministic(m);
     }
     bool instructions = false;
-    for (const char* counter :
-         CountersWithRule(metrics::GateRule::kInstructions)) {
+    for (const char* counter : InstructionCounters()) {
       Instructions(counter);
       instructions |= base_.Has(counter) || cur_.Has(counter);
     }
-    for (const char* counter :
-         CountersWithRule(metrics::GateRule::kReportedIfChanged)) {
+    for (const char* counter : ReportedCounters()) {
       ReportedIfChanged(counter);
     }
     if (!instructions) WallTime();
@@ -302,7 +257,7 @@ class BenchmarkComparison {
   /// The largest value of the time-limit counters over a side (0 if none).
   static double TimeLimitedMax(const Side& side) {
     double most = 0;
-    for (const char* counter : kTimeLimitedCounters) {
+    for (const char* counter : TimeLimitedCounters()) {
       most = std::max(most, MaxOf(side, counter));
     }
     return most;
