@@ -153,6 +153,18 @@ TEST_F(Cli, ListShowsScenariosAndSolvers) {
   }
 }
 
+TEST_F(Cli, ListMetricsPrintsTheSchemaOnly) {
+  // tools/shard_equal.sh reads the gate and counter columns by header name.
+  const Result r = RunCli("list --metrics");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("name\tunit\tkind\t", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("\tcounter\t"), std::string::npos);
+  EXPECT_NE(r.output.find("\tgate\t"), std::string::npos);
+  EXPECT_NE(r.output.find("\nfinal_error_max\tm\tdeterministic\t"),
+            std::string::npos);
+  EXPECT_EQ(r.output.find("paper/table1-inverse"), std::string::npos);
+}
+
 TEST_F(Cli, HelpOnEveryCommand) {
   for (const char* cmd : {"--help", "simulate --help", "list --help", "run --help"}) {
     const Result r = RunCli(cmd);
