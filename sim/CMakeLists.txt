@@ -1,9 +1,16 @@
 # sim/ by concern (docs/architecture.md): text/ (user text checks, its own
 # library herdbench_text so the JSON-only analysis library, bench/, can use
 # it without the simulation), scenario/, closed_loop/, robotarium/,
-# experiment/, montecarlo/ and output/ in herdbench_sim.
+# experiment/, montecarlo/ and output/ in herdbench_sim; metrics/ (the
+# metric schema) its own library herdbench_metric_schema.
 add_library(herdbench_text STATIC text/text_safety.cc text/json_input.cc)
 target_link_libraries(herdbench_text PUBLIC herdbench_flags)
+
+# The metric schema (metrics/metric_schema.h): the table is header-only;
+# this library holds its look-ups, so the JSON-only analysis library (the
+# gate) reads it without the simulation.
+add_library(herdbench_metric_schema STATIC metrics/metric_schema.cc)
+target_link_libraries(herdbench_metric_schema PUBLIC herdbench_flags)
 
 add_library(herdbench_sim
   # Scenario files: finding, reading, overriding and validating them (the
@@ -27,6 +34,7 @@ add_library(herdbench_sim
   closed_loop/failure_class.cc
   closed_loop/root_tracking.cc
   closed_loop/run_metrics.cc
+  closed_loop/run_metric_values.cc
   closed_loop/run_progress.cc
   closed_loop/trajectory.cc
   # The robot loop of the Robotarium emulation and its summary keys.
@@ -53,6 +61,7 @@ add_library(herdbench_sim
 # The commit stamp is written at build time, before this library compiles.
 add_dependencies(herdbench_sim herdbench_build_info)
 target_link_libraries(herdbench_sim PUBLIC herdbench_control herdbench_text
+                      herdbench_metric_schema
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(herdbench_sim PRIVATE
   HERDBENCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -15,8 +15,10 @@
 namespace herdbench {
 namespace {
 
+using metrics::Metric;
 using monte_carlo_json::Compose;
 using monte_carlo_json::Json;
+using monte_carlo_json::Key;
 using monte_carlo_json::kFormat;
 using monte_carlo_json::kIdentityKeys;
 
@@ -180,18 +182,19 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
                      " of seed " + std::to_string(out->seed));
     }
     r.seed = rs.get<std::uint64_t>();
-    const Json& success = Field(path, row, "success", where);
+    const Json& success = Field(path, row, Key(Metric::kSuccess), where);
     if (!success.is_boolean()) {
-      Fail(path, "field '" + where + "success': expected true or false");
+      Fail(path, "field '" + where + Key(Metric::kSuccess) +
+                     "': expected true or false");
     }
     r.success = success.get<bool>();
-    r.final_error_max = Real(path, row, "final_error_max", where);
-    const double settle = Real(path, row, "settling_time_s", where);
+    r.final_error_max = Real(path, row, Key(Metric::kFinalErrorMax), where);
+    const double settle = Real(path, row, Key(Metric::kSettlingTime), where);
     if (!std::isnan(settle)) r.settling_time_s = settle;
-    r.k_mean = Real(path, row, "k_mean", where);
-    r.eta_mean = Real(path, row, "eta_mean", where);
-    r.tau_mean_s = Real(path, row, "tau_mean_s", where);
-    r.failures = Int(path, row, "failures", where, 0);
+    r.k_mean = Real(path, row, Key(Metric::kKMean), where);
+    r.eta_mean = Real(path, row, Key(Metric::kEtaMean), where);
+    r.tau_mean_s = Real(path, row, Key(Metric::kTauMean), where);
+    r.failures = Int(path, row, Key(Metric::kFailures), where, 0);
     if (row.is_object() && row.contains("cpu_limited")) {  // absent: false
       const Json& limited = row.at("cpu_limited");
       if (!limited.is_boolean()) {
@@ -213,28 +216,28 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
                Excerpt(cls));
     }
     r.failure_class = *parsed;
-    const Json& stayed = Field(path, row, "settled_and_stayed", where);
+    const Json& stayed =
+        Field(path, row, Key(Metric::kSettledAndStayed), where);
     if (!stayed.is_boolean() || (stayed.get<bool>() && !r.success)) {
-      Fail(path, "field '" + where +
-                     "settled_and_stayed': expected true or false (true only "
-                     "for a success)");
+      Fail(path, "field '" + where + Key(Metric::kSettledAndStayed) +
+                     "': expected true or false (true only for a success)");
     }
     r.settled_and_stayed = stayed.get<bool>();
     // The tracking metrics: null for the explicit design (absent in files
     // written before they were recorded).
-    for (const char* key : {"root_jump_p95_m", "saturated_share"}) {
+    for (const Metric id : {Metric::kRootJumpP95, Metric::kSaturatedShare}) {
+      const char* key = Key(id);
       if (!row.contains(key) || row.at(key).is_null()) continue;
       const double v = Real(path, row, key, where);
-      if (!(v >= 0) || (std::string(key) == "saturated_share" && v > 1)) {
+      if (!(v >= 0) || (id == Metric::kSaturatedShare && v > 1)) {
         Fail(path, "field '" + where + key +
                        "': expected null or a number >= 0 (a share <= 1)");
       }
-      (std::string(key) == "root_jump_p95_m" ? r.root_jump_p95_m
-                                             : r.saturated_share) = v;
+      (id == Metric::kRootJumpP95 ? r.root_jump_p95_m : r.saturated_share) = v;
     }
-    if (row.contains("branch_switches") &&
-        !row.at("branch_switches").is_null()) {
-      r.branch_switches = Int(path, row, "branch_switches", where, 0);
+    const char* switches = Key(Metric::kBranchSwitches);
+    if (row.contains(switches) && !row.at(switches).is_null()) {
+      r.branch_switches = Int(path, row, switches, where, 0);
     }
     out->rows.push_back(r);
   }

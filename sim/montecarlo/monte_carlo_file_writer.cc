@@ -15,7 +15,11 @@
 namespace herdbench {
 namespace {
 
+using metrics::Metric;
 using monte_carlo_json::Json;
+using monte_carlo_json::Key;
+using monte_carlo_json::kFormat;
+using monte_carlo_json::kIdentityKeys;
 
 Json Optional(const std::optional<double>& v) {
   return v ? Json(*v) : Json(nullptr);
@@ -25,31 +29,31 @@ Json RowJson(const MonteCarloRow& r) {
   Json j;
   j["run"] = r.run;
   j["seed"] = r.seed;
-  j["success"] = r.success;
-  j["final_error_max"] = r.final_error_max;
-  j["settling_time_s"] = Optional(r.settling_time_s);
-  j["k_mean"] = r.k_mean;
-  j["eta_mean"] = r.eta_mean;
-  j["tau_mean_s"] = r.tau_mean_s;
-  j["failures"] = r.failures;
+  j[Key(Metric::kSuccess)] = r.success;
+  j[Key(Metric::kFinalErrorMax)] = r.final_error_max;
+  j[Key(Metric::kSettlingTime)] = Optional(r.settling_time_s);
+  j[Key(Metric::kKMean)] = r.k_mean;
+  j[Key(Metric::kEtaMean)] = r.eta_mean;
+  j[Key(Metric::kTauMean)] = r.tau_mean_s;
+  j[Key(Metric::kFailures)] = r.failures;
   j["cpu_limited"] = r.cpu_limited;
   j["failure_class"] = std::string(ToString(r.failure_class));
-  j["settled_and_stayed"] = r.settled_and_stayed;
-  j["root_jump_p95_m"] = Optional(r.root_jump_p95_m);
-  j["saturated_share"] = Optional(r.saturated_share);
-  j["branch_switches"] =
+  j[Key(Metric::kSettledAndStayed)] = r.settled_and_stayed;
+  j[Key(Metric::kRootJumpP95)] = Optional(r.root_jump_p95_m);
+  j[Key(Metric::kSaturatedShare)] = Optional(r.saturated_share);
+  j[Key(Metric::kBranchSwitches)] =
       r.branch_switches ? Json(*r.branch_switches) : Json(nullptr);
   return j;
 }
 
 Json AggregateJson(const MonteCarloAggregate& a) {
   Json j;
-  j["runs"] = a.runs;
-  j["successes"] = a.successes;
-  j["success_rate"] = a.success_rate;
+  j[Key(Metric::kRuns)] = a.runs;
+  j[Key(Metric::kSuccesses)] = a.successes;
+  j[Key(Metric::kSuccessRate)] = a.success_rate;
   j["success_ci95"] = Json::array({a.success_ci95.low, a.success_ci95.high});
-  j["stayed_successes"] = a.stayed_successes;
-  j["stayed_success_rate"] = a.stayed_success_rate;
+  j[Key(Metric::kStayedSuccesses)] = a.stayed_successes;
+  j[Key(Metric::kStayedSuccessRate)] = a.stayed_success_rate;
   j["stayed_success_ci95"] =
       Json::array({a.stayed_success_ci95.low, a.stayed_success_ci95.high});
   Json classes = Json::object();
@@ -58,16 +62,16 @@ Json AggregateJson(const MonteCarloAggregate& a) {
         a.failure_classes[static_cast<std::size_t>(c)];
   }
   j["failure_classes"] = std::move(classes);
-  j["settled_runs"] = a.settled_runs;
-  j["cpu_limited_runs"] = a.cpu_limited_runs;
-  j["median_final_error_max"] = Optional(a.median_final_error_max);
-  j["median_settling_time_s"] = Optional(a.median_settling_time_s);
-  j["median_k_mean"] = Optional(a.median_k_mean);
-  j["median_eta_mean"] = Optional(a.median_eta_mean);
-  j["median_tau_mean_s"] = Optional(a.median_tau_mean_s);
-  j["median_root_jump_p95_m"] = Optional(a.median_root_jump_p95_m);
-  j["median_saturated_share"] = Optional(a.median_saturated_share);
-  j["median_branch_switches"] = Optional(a.median_branch_switches);
+  j[Key(Metric::kSettledRuns)] = a.settled_runs;
+  j[Key(Metric::kCpuLimitedRuns)] = a.cpu_limited_runs;
+  j[Key(Metric::kMedianFinalErrorMax)] = Optional(a.median_final_error_max);
+  j[Key(Metric::kMedianSettlingTime)] = Optional(a.median_settling_time_s);
+  j[Key(Metric::kMedianKMean)] = Optional(a.median_k_mean);
+  j[Key(Metric::kMedianEtaMean)] = Optional(a.median_eta_mean);
+  j[Key(Metric::kMedianTauMean)] = Optional(a.median_tau_mean_s);
+  j[Key(Metric::kMedianRootJumpP95)] = Optional(a.median_root_jump_p95_m);
+  j[Key(Metric::kMedianSaturatedShare)] = Optional(a.median_saturated_share);
+  j[Key(Metric::kMedianBranchSwitches)] = Optional(a.median_branch_switches);
   return j;
 }
 
@@ -141,8 +145,8 @@ std::string Compose(const Json& identity, const MonteCarloShard& shard,
 }  // namespace monte_carlo_json
 
 const std::vector<std::string>& MonteCarloTimingKeys() {
-  static const std::vector<std::string> keys = {"rows.tau_mean_s",
-                                                "aggregate.median_tau_mean_s"};
+  // The timed metrics of the schema (sim/metrics/metric_schema.h).
+  static const std::vector<std::string> keys = metrics::TimedMonteCarloKeys();
   return keys;
 }
 
@@ -163,9 +167,8 @@ std::string FormatMonteCarloJson(const Scenario& scenario,
   identity["perturb"] = settings.perturb;
   identity["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
   identity["solver_library"] = result.solver_library;
-  return monte_carlo_json::Compose(identity, settings.shard,
-                                   ShardRunRange(settings.runs, settings.shard),
-                                   result.rows);
+  return Compose(identity, settings.shard,
+                 ShardRunRange(settings.runs, settings.shard), result.rows);
 }
 
 }  // namespace herdbench

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/metrics/metric_schema.h"
 #include "sim/montecarlo/monte_carlo.h"
 
 namespace herdbench::monte_carlo_json {
@@ -20,6 +21,11 @@ inline constexpr const char* kFormat = "herdbench-montecarlo";
 inline constexpr const char* kIdentityKeys[] = {
     "scenario", "settings", "overrides",        "seed",
     "runs",     "perturb",  "herdbench_commit", "solver_library"};
+
+/// A metric's key in the rows or the aggregate (sim/metrics/metric_schema.h).
+inline const char* Key(metrics::Metric id) {
+  return metrics::Spec(id).montecarlo_key;
+}
 
 /// The whole file from its identity keys, shard and rows.
 std::string Compose(const Json& identity, const MonteCarloShard& shard,
