@@ -49,17 +49,24 @@ void ListScenarios() {
 void ListSolvers() {
   std::printf("\nRoot solvers (implicit design):\n");
   std::printf("  %-13s %-9s %-6s %-6s %-11s %-10s %-7s %-6s %s\n", "name",
-              "available", "wide", "thread", "alloc-free", "jacobian",
-              "bounds", "tall", "library");
+              "available", "wide", "thread", "alloc-free", "jacobian", "bounds",
+              "tall", "library");
   for (const std::string& name : RegisteredSolverNames()) {
     auto solver = MakeRootSolver(name);
-    const SolverCapabilities c = solver->capabilities();
-    std::printf(
-        "  %-13s %-9s %-6s %-6s %-11s %-10s %-7s %-6s %s\n", name.c_str(),
-        solver->available() ? "yes" : "no", c.wide_systems ? "yes" : "square",
-        c.thread_safe ? "safe" : "no", c.allocation_free ? "yes" : "no",
-        c.needs_jacobian ? "needed" : "no", c.bounds ? "yes" : "no",
-        c.tall_systems ? "yes" : "no", solver->library_version().c_str());
+    const CapabilitySet c = solver->capabilities();
+    const auto has = [&](Capability capability, const char* yes,
+                         const char* no) {
+      return c.Has(capability) ? yes : no;
+    };
+    std::printf("  %-13s %-9s %-6s %-6s %-11s %-10s %-7s %-6s %s\n",
+                name.c_str(), solver->available() ? "yes" : "no",
+                has(Capability::kWideSystems, "yes", "square"),
+                has(Capability::kThreadSafe, "safe", "no"),
+                has(Capability::kAllocationFree, "yes", "no"),
+                has(Capability::kNeedsJacobian, "needed", "no"),
+                has(Capability::kBounds, "yes", "no"),
+                has(Capability::kTallSystems, "yes", "no"),
+                solver->library_version().c_str());
   }
 }
 

@@ -13,14 +13,14 @@
 
 namespace herdbench {
 
-bool TakesStepLimit(const SolverCapabilities& capabilities, StepLimit limit) {
+bool TakesStepLimit(CapabilitySet capabilities, StepLimit limit) {
   switch (limit) {
     case StepLimit::kNone:
       return true;
     case StepLimit::kReachableBox:
-      return capabilities.bounds;
+      return capabilities.Has(Capability::kBounds);
     case StepLimit::kPenalty:
-      return capabilities.tall_systems;
+      return capabilities.Has(Capability::kTallSystems);
   }
   return false;
 }

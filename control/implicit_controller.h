@@ -33,7 +33,7 @@ struct ImplicitControllerOptions {
 
 /// Whether a backend with `capabilities` can run `limit`: reachable-box
 /// needs bounds, penalty a least-squares backend (tall systems).
-bool TakesStepLimit(const SolverCapabilities& capabilities, StepLimit limit);
+bool TakesStepLimit(CapabilitySet capabilities, StepLimit limit);
 
 /// The implicit design: at every sample solve h(x_k, u, t_k) = 0 for u with
 /// any RootSolver, started from a prediction of the root, and command
@@ -66,7 +66,7 @@ bool TakesStepLimit(const SolverCapabilities& capabilities, StepLimit limit);
 ///   none           the solve may return any root;
 ///   reachable-box  the solver is given the bounds u_k +- kappa v_max T per
 ///                  coordinate (RootSolver::SetBounds; the solver needs
-///                  capabilities().bounds), the start is projected into it;
+///                  capabilities().Has(Capability::kBounds)), the start is projected into it;
 ///   penalty        the solver minimises ||[h; sqrt(mu) (u - u_pred)]||^2
 ///                  (PenalizedResidual, u_pred the prediction; the solver is
 ///                  set up for m + n equations and needs tall_systems). The

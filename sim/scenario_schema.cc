@@ -300,9 +300,10 @@ void CheckSolverFitsHerd(const Field& top, const Scenario& s) {
   if (s.controller.design != ControllerDesign::kImplicit) return;
   const Field field(YAML::Node(), "solver.name", top.file());
   const auto solver = MakeRootSolver(s.solver.name);
-  const std::string reason =
+  const auto refusal =
       solver->CannotSolve({kDim * s.num_herders(), kDim * s.num_evaders()});
-  if (reason.empty()) return;
+  if (!refusal) return;
+  const std::string reason = refusal->Message();
   if (!solver->available()) {
     field.Fail(reason + "; built-in solvers: " + JoinNames(BuiltInSolvers()));
   }
@@ -340,8 +341,9 @@ void CheckSolverTakesStepLimit(const Field& top, const Scenario& s) {
                  s.solver.name + "' does not (solvers with bounds: " +
                  capable() + ")");
     case StepLimit::kPenalty: {
-      const std::string reason = solver->CannotSolve({n, m + n});
-      if (reason.empty()) return;
+      const auto refusal = solver->CannotSolve({n, m + n});
+      if (!refusal) return;
+      const std::string reason = refusal->Message();
       field.Fail("penalty solves " + std::to_string(m + n) +
                  " equations (h and the penalty) in " + std::to_string(n) +
                  " unknowns, a least-squares problem; " + reason +

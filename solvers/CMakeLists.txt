@@ -2,7 +2,11 @@
 # its own file family; when its library is off, its no_<library>.cc stub
 # defines the same factory so every build has the same API and registry.
 add_library(herdbench_solvers
+  backend_descriptor.cc
+  builtin_backends.cc
+  capability.cc
   root_solver.cc
+  solve_refusal.cc
   solve_report.cc
   solver_errors.cc
   solver_options.cc

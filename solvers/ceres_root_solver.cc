@@ -8,7 +8,7 @@
 #include <utility>
 #include <stdexcept>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -118,9 +118,13 @@ SolveStatus MapTermination(const ceres::Solver::Summary& summary,
 CeresRootSolver::CeresRootSolver() = default;
 CeresRootSolver::~CeresRootSolver() = default;
 
-std::string CeresRootSolver::library_version() const {
+namespace {
+std::string CeresVersion() {
   return std::string("Ceres Solver ") + CERES_VERSION_STRING;
 }
+}  // namespace
+
+std::string CeresRootSolver::library_version() const { return CeresVersion(); }
 
 void CeresRootSolver::DoSetup(const ProblemSize& size,
                               const CommonOptions& common,
@@ -264,8 +268,24 @@ void CeresRootSolver::DoSolve(ResidualFunction& problem,
       std::max(0, static_cast<int>(s.iterations.size()) - 1);
 }
 
-std::unique_ptr<RootSolver> MakeCeresRootSolver() {
-  return std::make_unique<CeresRootSolver>();
+const BackendDescriptor& CeresBackendDescriptor() {
+  static const BackendDescriptor descriptor = [] {
+    BackendDescriptor d = kCeresIdentity;
+    d.version = &CeresVersion;
+    d.make_solver = [] {
+      return std::unique_ptr<RootSolver>(std::make_unique<CeresRootSolver>());
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+std::string_view CeresRootSolver::name() const {
+  return CeresBackendDescriptor().name;
+}
+
+CapabilitySet CeresRootSolver::capabilities() const {
+  return CeresBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

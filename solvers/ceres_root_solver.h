@@ -4,10 +4,27 @@
 #include <memory>
 #include <string>
 
-#include "solvers/backend_descriptions.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// The fields of the `ceres` descriptor that need no library: the
+/// backend's file adds its factories, its library's stub
+/// (no_<library>.cc) uses them as they are.
+inline constexpr OptionSpec kCeresOptions[] = {
+    {"linear_solver", "choice", "dense_qr | dense_normal_cholesky | sparse_normal_cholesky", "dense_qr", "sparse_normal_cholesky", "dense_normal_cholesky"},
+    {"trust_region", "choice", "levenberg_marquardt | dogleg", "levenberg_marquardt", "levenberg_marquardt", "dogleg"},
+    {"initial_trust_region_radius", "double", "[1e-12, 1e32]", "1", "1e4", "10"},
+    {"function_tolerance", "double", "[0, 1]", "1e-15", "1e-6", "1e-12"},
+    {"gradient_tolerance", "double", "[0, 1]", "1e-16", "1e-10", "1e-12"},
+    {"parameter_tolerance", "double", "[0, 1]", "", "", "1e-10"},
+};
+inline constexpr BackendDescriptor kCeresIdentity{
+    "ceres", "Ceres Solver", "HERDBENCH_WITH_CERES",
+    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kBounds, Capability::kTallSystems},
+    nullptr, nullptr, OptionSchema::Of(kCeresOptions)};
+
 
 namespace ceres_detail {
 struct Workspace;  // ceres::Problem, cost function, callback; see the .cc
@@ -68,10 +85,8 @@ class CeresRootSolver final : public RootSolver {
   CeresRootSolver();
   ~CeresRootSolver() override;
 
-  std::string_view name() const override { return kCeresBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kCeresBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
  private:

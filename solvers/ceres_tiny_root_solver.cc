@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -209,20 +209,26 @@ constexpr int kEvaluationFailedCode = 5;
 CeresTinyRootSolver::CeresTinyRootSolver() = default;
 CeresTinyRootSolver::~CeresTinyRootSolver() = default;
 
-SolverCapabilities CeresTinyRootSolver::capabilities() const {
-  SolverCapabilities capabilities = kCeresTinyBackend.capabilities;
-  capabilities.allocation_free = !engine_ || fixed_size();
-  return capabilities;
+const BackendDescriptor& CeresTinyBackendDescriptor();  // below
+
+CapabilitySet CeresTinyRootSolver::capabilities() const {
+  const CapabilitySet declared = CeresTinyBackendDescriptor().capabilities;
+  return !engine_ || fixed_size() ? declared
+                                  : declared.Without(Capability::kAllocationFree);
 }
 
 bool CeresTinyRootSolver::fixed_size() const {
   return engine_ && engine_->fixed_size();
 }
 
-std::string CeresTinyRootSolver::library_version() const {
+namespace {
+std::string CeresTinyVersion() {
   return std::string("Ceres Solver ") + CERES_VERSION_STRING +
          " TinySolver";
 }
+}  // namespace
+
+std::string CeresTinyRootSolver::library_version() const { return CeresTinyVersion(); }
 
 void CeresTinyRootSolver::DoSetup(const ProblemSize& size,
                                   const CommonOptions& common,
@@ -292,8 +298,20 @@ void CeresTinyRootSolver::DoSolve(ResidualFunction& problem,
   report.native_message = StatusMessage(out.status);
 }
 
-std::unique_ptr<RootSolver> MakeCeresTinyRootSolver() {
-  return std::make_unique<CeresTinyRootSolver>();
+const BackendDescriptor& CeresTinyBackendDescriptor() {
+  static const BackendDescriptor descriptor = [] {
+    BackendDescriptor d = kCeresTinyIdentity;
+    d.version = &CeresTinyVersion;
+    d.make_solver = [] {
+      return std::unique_ptr<RootSolver>(std::make_unique<CeresTinyRootSolver>());
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+std::string_view CeresTinyRootSolver::name() const {
+  return CeresTinyBackendDescriptor().name;
 }
 
 }  // namespace herdbench

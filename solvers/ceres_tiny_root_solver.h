@@ -4,10 +4,25 @@
 #include <memory>
 #include <string>
 
-#include "solvers/backend_descriptions.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// The fields of the `ceres-tiny` descriptor that need no library: the
+/// backend's file adds its factories, its library's stub
+/// (no_<library>.cc) uses them as they are.
+inline constexpr OptionSpec kCeresTinyOptions[] = {
+    {"gradient_tolerance", "double", "[0, 1]", "1e-14", "1e-10", "1e-12"},
+    {"function_tolerance", "double", "[0, 1]", "0", "1e-6", "1e-12"},
+    {"initial_trust_region_radius", "double", "[1e-12, 1e32]", "1", "1e4", "10"},
+    {"parameter_tolerance", "double", "[0, 1]", "", "", "1e-10"},
+};
+inline constexpr BackendDescriptor kCeresTinyIdentity{
+    "ceres-tiny", "Ceres Solver", "HERDBENCH_WITH_CERES",
+    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kAllocationFree, Capability::kTallSystems},
+    nullptr, nullptr, OptionSchema::Of(kCeresTinyOptions)};
+
 
 namespace ceres_tiny_detail {
 class Engine;  // a ceres::TinySolver instantiation, see the .cc
@@ -68,15 +83,15 @@ class Engine;  // a ceres::TinySolver instantiation, see the .cc
 /// herders for as many evaders); for those Solve does not touch the heap.
 /// (A wider table, every even m <= n <= 12 and squares to 20, took 8.5 min
 /// to compile at -O2, so it was cut.) Other sizes use the
-/// dynamic-size TinySolver and do allocate; capabilities().allocation_free
+/// dynamic-size TinySolver and do allocate; capabilities().Has(Capability::kAllocationFree)
 /// reports false once such a size has been set up.
 class CeresTinyRootSolver final : public RootSolver {
  public:
   CeresTinyRootSolver();
   ~CeresTinyRootSolver() override;
 
-  std::string_view name() const override { return kCeresTinyBackend.name; }
-  SolverCapabilities capabilities() const override;
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
   /// True when the set-up size uses a compile-time-size TinySolver.

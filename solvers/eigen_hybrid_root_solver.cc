@@ -7,7 +7,7 @@
 
 #include <chrono>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -140,12 +140,16 @@ Verdict MapStatus(HStatus status) {
 EigenHybridRootSolver::EigenHybridRootSolver() = default;
 EigenHybridRootSolver::~EigenHybridRootSolver() = default;
 
-std::string EigenHybridRootSolver::library_version() const {
+namespace {
+std::string EigenHybridVersion() {
   return "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
          std::to_string(EIGEN_MAJOR_VERSION) + "." +
          std::to_string(EIGEN_MINOR_VERSION) +
          " unsupported/NonLinearOptimization (MINPACK hybrj port)";
 }
+}  // namespace
+
+std::string EigenHybridRootSolver::library_version() const { return EigenHybridVersion(); }
 
 void EigenHybridRootSolver::DoSetup(const ProblemSize& size,
                                     const CommonOptions& common,
@@ -227,8 +231,29 @@ void EigenHybridRootSolver::DoSolve(ResidualFunction& problem,
   }
 }
 
-std::unique_ptr<RootSolver> MakeEigenHybridRootSolver() {
-  return std::make_unique<EigenHybridRootSolver>();
+namespace {
+constexpr OptionSpec kEigenHybridOptions[] = {
+    {"factor", "double", "[1e-6, 1e6]", "0.1", "100", "1"},
+    {"xtol", "double", "[0, 1]", "", "", "1e-10"},
+};
+}  // namespace
+
+const BackendDescriptor& EigenHybridBackendDescriptor() {
+  static const BackendDescriptor descriptor{
+      "eigen-hybrid", "Eigen (unsupported NonLinearOptimization)", "",
+      {Capability::kNeedsJacobian, Capability::kThreadSafe},
+      &EigenHybridVersion,
+      [] { return std::unique_ptr<RootSolver>(std::make_unique<EigenHybridRootSolver>()); },
+      OptionSchema::Of(kEigenHybridOptions), nullptr};
+  return descriptor;
+}
+
+std::string_view EigenHybridRootSolver::name() const {
+  return EigenHybridBackendDescriptor().name;
+}
+
+CapabilitySet EigenHybridRootSolver::capabilities() const {
+  return EigenHybridBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

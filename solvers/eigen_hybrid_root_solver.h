@@ -4,7 +4,6 @@
 #include <memory>
 #include <string>
 
-#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -68,10 +67,8 @@ class EigenHybridRootSolver final : public RootSolver {
   EigenHybridRootSolver();
   ~EigenHybridRootSolver() override;
 
-  std::string_view name() const override { return kEigenHybridBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kEigenHybridBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   /// "Eigen 3.4.0 unsupported/NonLinearOptimization (MINPACK hybrj port)".
   std::string library_version() const override;
 

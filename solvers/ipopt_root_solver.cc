@@ -13,7 +13,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -341,9 +341,13 @@ struct IpoptRootSolver::Native {
 IpoptRootSolver::IpoptRootSolver() = default;
 IpoptRootSolver::~IpoptRootSolver() = default;
 
-std::string IpoptRootSolver::library_version() const {
+namespace {
+std::string IpoptVersion() {
   return std::string("Ipopt ") + IPOPT_VERSION + " (MUMPS)";
 }
+}  // namespace
+
+std::string IpoptRootSolver::library_version() const { return IpoptVersion(); }
 
 namespace {
 
@@ -493,8 +497,24 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   }
 }
 
-std::unique_ptr<RootSolver> MakeIpoptRootSolver() {
-  return std::make_unique<IpoptRootSolver>();
+const BackendDescriptor& IpoptBackendDescriptor() {
+  static const BackendDescriptor descriptor = [] {
+    BackendDescriptor d = kIpoptIdentity;
+    d.version = &IpoptVersion;
+    d.make_solver = [] {
+      return std::unique_ptr<RootSolver>(std::make_unique<IpoptRootSolver>());
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+std::string_view IpoptRootSolver::name() const {
+  return IpoptBackendDescriptor().name;
+}
+
+CapabilitySet IpoptRootSolver::capabilities() const {
+  return IpoptBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 #if SUNDIALS_VERSION_MAJOR != 6
@@ -125,9 +125,13 @@ Verdict MapFlag(int flag) {
 KinsolRootSolver::KinsolRootSolver() = default;
 KinsolRootSolver::~KinsolRootSolver() = default;
 
-std::string KinsolRootSolver::library_version() const {
+namespace {
+std::string KinsolVersion() {
   return std::string("SUNDIALS KINSOL ") + SUNDIALS_VERSION;
 }
+}  // namespace
+
+std::string KinsolRootSolver::library_version() const { return KinsolVersion(); }
 
 void KinsolRootSolver::DoSetup(const ProblemSize& size,
                                const CommonOptions& common,
@@ -280,8 +284,24 @@ void KinsolRootSolver::DoSolve(ResidualFunction& problem,
   }
 }
 
-std::unique_ptr<RootSolver> MakeKinsolRootSolver() {
-  return std::make_unique<KinsolRootSolver>();
+const BackendDescriptor& KinsolBackendDescriptor() {
+  static const BackendDescriptor descriptor = [] {
+    BackendDescriptor d = kKinsolIdentity;
+    d.version = &KinsolVersion;
+    d.make_solver = [] {
+      return std::unique_ptr<RootSolver>(std::make_unique<KinsolRootSolver>());
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+std::string_view KinsolRootSolver::name() const {
+  return KinsolBackendDescriptor().name;
+}
+
+CapabilitySet KinsolRootSolver::capabilities() const {
+  return KinsolBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

@@ -5,10 +5,25 @@
 #include <memory>
 #include <string_view>
 
-#include "solvers/backend_descriptions.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// The fields of the `kinsol` descriptor that need no library: the
+/// backend's file adds its factories, its library's stub
+/// (no_<library>.cc) uses them as they are.
+inline constexpr OptionSpec kKinsolOptions[] = {
+    {"strategy", "choice", "linesearch | none", "linesearch", "linesearch", "none"},
+    {"max_setup_calls", "int", "[1, 1000]", "1", "10", "5"},
+    {"max_newton_step", "double", "[0, 1e300]", "1", "0", "2"},
+    {"max_newton_5x", "choice", "failure | improved_iterate", "improved_iterate", "improved_iterate", "failure"},
+};
+inline constexpr BackendDescriptor kKinsolIdentity{
+    "kinsol", "SUNDIALS KINSOL", "HERDBENCH_WITH_KINSOL",
+    {Capability::kNeedsJacobian, Capability::kThreadSafe},
+    nullptr, nullptr, OptionSchema::Of(kKinsolOptions)};
+
 
 /// `kinsol`: SUNDIALS 6.4.1 KINSOL Newton iteration on h(u) = 0, square
 /// systems only (m == n), with the dense direct linear solver
@@ -56,7 +71,7 @@ namespace herdbench {
 /// after a failed evaluation. KINSOL's error messages are disabled
 /// (KINSetErrFile(NULL)); nothing is printed.
 ///
-/// Limits: square only (capabilities().wide_systems = false); KINSOL's step
+/// Limits: square only (capabilities().Has(Capability::kWideSystems) = false); KINSOL's step
 /// test is relative to |u|; its default max Newton step is 1000 ||u_0||
 /// (at least 1000), so far-away roots may end as KIN_MXNEWT_5X_EXCEEDED.
 /// Solve() does not allocate in KINSOL itself, but is not declared
@@ -66,10 +81,8 @@ class KinsolRootSolver final : public RootSolver {
   KinsolRootSolver();
   ~KinsolRootSolver() override;
 
-  std::string_view name() const override { return kKinsolBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kKinsolBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
  private:

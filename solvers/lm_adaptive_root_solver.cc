@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/lower_normal_product.h"
 #include "solvers/small_dense_kernels.h"
 
@@ -57,11 +57,15 @@ bool EvaluateFinite(ResidualFunction& problem, const double* u,
 
 }  // namespace
 
-std::string LmAdaptiveRootSolver::library_version() const {
+namespace {
+std::string LmAdaptiveVersion() {
   return "built-in (Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
          std::to_string(EIGEN_MAJOR_VERSION) + "." +
          std::to_string(EIGEN_MINOR_VERSION) + ")";
 }
+}  // namespace
+
+std::string LmAdaptiveRootSolver::library_version() const { return LmAdaptiveVersion(); }
 
 void LmAdaptiveRootSolver::DoSetup(const ProblemSize& size,
                                    const CommonOptions&,
@@ -276,8 +280,29 @@ void LmAdaptiveRootSolver::DoSolve(ResidualFunction& problem,
   Finish(report, 3);
 }
 
-std::unique_ptr<RootSolver> MakeLmAdaptiveRootSolver() {
-  return std::make_unique<LmAdaptiveRootSolver>();
+namespace {
+constexpr OptionSpec kLmAdaptiveOptions[] = {
+    {"lambda", "double", "[1e-12, 1e12]", "0.1", "0.1", "0.5"},
+    {"rule", "choice", "marquardt | nielsen", "marquardt", "marquardt", "nielsen"},
+};
+}  // namespace
+
+const BackendDescriptor& LmAdaptiveBackendDescriptor() {
+  static const BackendDescriptor descriptor{
+      "lm-adaptive", "", "",
+      {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kAllocationFree, Capability::kBounds, Capability::kTallSystems},
+      &LmAdaptiveVersion,
+      [] { return std::unique_ptr<RootSolver>(std::make_unique<LmAdaptiveRootSolver>()); },
+      OptionSchema::Of(kLmAdaptiveOptions), nullptr};
+  return descriptor;
+}
+
+std::string_view LmAdaptiveRootSolver::name() const {
+  return LmAdaptiveBackendDescriptor().name;
+}
+
+CapabilitySet LmAdaptiveRootSolver::capabilities() const {
+  return LmAdaptiveBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

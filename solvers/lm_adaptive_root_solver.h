@@ -5,7 +5,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -67,10 +66,8 @@ class LmAdaptiveRootSolver final : public RootSolver {
  public:
   enum class Rule { kMarquardt, kNielsen };
 
-  std::string_view name() const override { return kLmAdaptiveBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kLmAdaptiveBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
   double initial_lambda() const { return lambda0_; }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/lower_normal_product.h"
 #include "solvers/small_dense_kernels.h"
 
@@ -27,7 +27,8 @@ void TestSlowdown() {
 
 }  // namespace
 
-std::string LmRootSolver::library_version() const {
+namespace {
+std::string LmVersion() {
   std::string version = "built-in (Eigen " +
                         std::to_string(EIGEN_WORLD_VERSION) + "." +
                         std::to_string(EIGEN_MAJOR_VERSION) + "." +
@@ -37,6 +38,9 @@ std::string LmRootSolver::library_version() const {
 #endif
   return version;
 }
+}  // namespace
+
+std::string LmRootSolver::library_version() const { return LmVersion(); }
 
 void LmRootSolver::DoSetup(const ProblemSize& size, const CommonOptions&,
                            BackendOptions& options) {
@@ -240,8 +244,29 @@ void LmRootSolver::DoSolve(ResidualFunction& problem,
       AnySizeFinite);
 }
 
-std::unique_ptr<RootSolver> MakeLmRootSolver() {
-  return std::make_unique<LmRootSolver>();
+namespace {
+constexpr OptionSpec kLmOptions[] = {
+    {"lambda", "double", "[2.2e-308, 1e12]", "0.1", "0.1", "0.5"},
+    {"stop_on_residual", "bool", "true | false", "true", "true", "true"},
+};
+}  // namespace
+
+const BackendDescriptor& LmBackendDescriptor() {
+  static const BackendDescriptor descriptor{
+      "lm", "", "",
+      {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kAllocationFree, Capability::kBounds, Capability::kTallSystems},
+      &LmVersion,
+      [] { return std::unique_ptr<RootSolver>(std::make_unique<LmRootSolver>()); },
+      OptionSchema::Of(kLmOptions), nullptr};
+  return descriptor;
+}
+
+std::string_view LmRootSolver::name() const {
+  return LmBackendDescriptor().name;
+}
+
+CapabilitySet LmRootSolver::capabilities() const {
+  return LmBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

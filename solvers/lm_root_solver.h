@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "solvers/backend_descriptions.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
@@ -43,10 +42,8 @@ namespace herdbench {
 /// Allocation-free after Setup.
 class LmRootSolver final : public RootSolver {
  public:
-  std::string_view name() const override { return kLmBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kLmBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
   double lambda() const { return lambda_; }

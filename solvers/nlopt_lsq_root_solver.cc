@@ -4,7 +4,7 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
 #include "solvers/warm_start_settings.h"
 
@@ -24,9 +24,13 @@ nlopt::algorithm AlgorithmFromName(const std::string& name) {
 NloptLsqRootSolver::NloptLsqRootSolver() = default;
 NloptLsqRootSolver::~NloptLsqRootSolver() = default;
 
-std::string NloptLsqRootSolver::library_version() const {
+namespace {
+std::string NloptLsqVersion() {
   return nlopt_internal::LibraryVersion();
 }
+}  // namespace
+
+std::string NloptLsqRootSolver::library_version() const { return NloptLsqVersion(); }
 
 void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
                                  const CommonOptions& common,
@@ -111,8 +115,24 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
                               u, report);
 }
 
-std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {
-  return std::make_unique<NloptLsqRootSolver>();
+const BackendDescriptor& NloptLsqBackendDescriptor() {
+  static const BackendDescriptor descriptor = [] {
+    BackendDescriptor d = kNloptLsqIdentity;
+    d.version = &NloptLsqVersion;
+    d.make_solver = [] {
+      return std::unique_ptr<RootSolver>(std::make_unique<NloptLsqRootSolver>());
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+std::string_view NloptLsqRootSolver::name() const {
+  return NloptLsqBackendDescriptor().name;
+}
+
+CapabilitySet NloptLsqRootSolver::capabilities() const {
+  return NloptLsqBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
-#include "solvers/backend_descriptions.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -15,6 +15,22 @@ class opt;
 }
 
 namespace herdbench {
+
+/// The fields of the `nlopt-lsq` descriptor that need no library: the
+/// backend's file adds its factories, its library's stub
+/// (no_<library>.cc) uses them as they are.
+inline constexpr OptionSpec kNloptLsqOptions[] = {
+    {"algorithm", "choice", "slsqp | lbfgs | tnewton-precond-restart", "slsqp", "slsqp", "lbfgs"},
+    {"max_evaluations", "int", "[0, 1000000000]", "0", "0", "1000"},
+    {"vector_storage", "int", "[1, 10000]", "20", "20", "10"},
+    {"box_half_width", "double", "[0, 1e9]", "0", "0", "2"},
+    {"xtol_abs", "double", "[0, 1e9]", "step_tolerance", "0", "1e-10"},
+};
+inline constexpr BackendDescriptor kNloptLsqIdentity{
+    "nlopt-lsq", "NLopt", "HERDBENCH_WITH_NLOPT",
+    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kBounds, Capability::kTallSystems},
+    nullptr, nullptr, OptionSchema::Of(kNloptLsqOptions)};
+
 
 /// `nlopt-lsq`: unconstrained least squares on h with a gradient-based
 /// NLopt 2.7.1 algorithm:
@@ -70,10 +86,8 @@ class NloptLsqRootSolver final : public RootSolver {
   NloptLsqRootSolver();
   ~NloptLsqRootSolver() override;
 
-  std::string_view name() const override { return kNloptLsqBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kNloptLsqBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
   const std::string& algorithm() const { return algorithm_; }

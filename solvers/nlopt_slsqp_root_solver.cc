@@ -7,7 +7,7 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/backend_factories.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -159,9 +159,13 @@ void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
 NloptSlsqpRootSolver::NloptSlsqpRootSolver() = default;
 NloptSlsqpRootSolver::~NloptSlsqpRootSolver() = default;
 
-std::string NloptSlsqpRootSolver::library_version() const {
+namespace {
+std::string NloptSlsqpVersion() {
   return nlopt_internal::LibraryVersion() + " (LD_SLSQP)";
 }
+}  // namespace
+
+std::string NloptSlsqpRootSolver::library_version() const { return NloptSlsqpVersion(); }
 
 void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
                                    const CommonOptions& common,
@@ -260,8 +264,24 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
                               u, report);
 }
 
-std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {
-  return std::make_unique<NloptSlsqpRootSolver>();
+const BackendDescriptor& NloptSlsqpBackendDescriptor() {
+  static const BackendDescriptor descriptor = [] {
+    BackendDescriptor d = kNloptSlsqpIdentity;
+    d.version = &NloptSlsqpVersion;
+    d.make_solver = [] {
+      return std::unique_ptr<RootSolver>(std::make_unique<NloptSlsqpRootSolver>());
+    };
+    return d;
+  }();
+  return descriptor;
+}
+
+std::string_view NloptSlsqpRootSolver::name() const {
+  return NloptSlsqpBackendDescriptor().name;
+}
+
+CapabilitySet NloptSlsqpRootSolver::capabilities() const {
+  return NloptSlsqpBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

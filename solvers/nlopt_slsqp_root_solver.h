@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solvers/backend_descriptions.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -13,6 +13,20 @@ class opt;
 }
 
 namespace herdbench {
+
+/// The fields of the `nlopt-slsqp` descriptor that need no library: the
+/// backend's file adds its factories, its library's stub
+/// (no_<library>.cc) uses them as they are.
+inline constexpr OptionSpec kNloptSlsqpOptions[] = {
+    {"max_evaluations", "int", "[0, 1000000000]", "0", "0", "1000"},
+    {"box_half_width", "double", "[0, 1e9]", "0", "0", "2"},
+    {"xtol_abs", "double", "[0, 1e9]", "step_tolerance", "0", "1e-10"},
+};
+inline constexpr BackendDescriptor kNloptSlsqpIdentity{
+    "nlopt-slsqp", "NLopt", "HERDBENCH_WITH_NLOPT",
+    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kBounds},
+    nullptr, nullptr, OptionSchema::Of(kNloptSlsqpOptions)};
+
 
 namespace nlopt_internal {
 
@@ -167,10 +181,8 @@ class NloptSlsqpRootSolver final : public RootSolver {
   NloptSlsqpRootSolver();
   ~NloptSlsqpRootSolver() override;
 
-  std::string_view name() const override { return kNloptSlsqpBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kNloptSlsqpBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   std::string library_version() const override;
 
  private:

@@ -1,16 +1,17 @@
-// Built when HERDBENCH_WITH_CERES=OFF: the Ceres backends exist with their
-// real names and capabilities but report available() == false.
-#include "solvers/backend_factories.h"
-#include "solvers/unavailable_root_solver.h"
+// Built when HERDBENCH_WITH_CERES=OFF: the backends of this library keep
+// their descriptors without factories, so the registry makes
+// UnavailableRootSolver stand-ins with the same names and capabilities.
+#include "solvers/ceres_root_solver.h"
+#include "solvers/ceres_tiny_root_solver.h"
 
 namespace herdbench {
 
-std::unique_ptr<RootSolver> MakeCeresTinyRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(kCeresTinyBackend);
+const BackendDescriptor& CeresTinyBackendDescriptor() {
+  return kCeresTinyIdentity;
 }
 
-std::unique_ptr<RootSolver> MakeCeresRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(kCeresBackend);
+const BackendDescriptor& CeresBackendDescriptor() {
+  return kCeresIdentity;
 }
 
 }  // namespace herdbench

@@ -1,11 +1,12 @@
-// Built when HERDBENCH_WITH_IPOPT=OFF.
-#include "solvers/backend_factories.h"
-#include "solvers/unavailable_root_solver.h"
+// Built when HERDBENCH_WITH_IPOPT=OFF: the backends of this library keep
+// their descriptors without factories, so the registry makes
+// UnavailableRootSolver stand-ins with the same names and capabilities.
+#include "solvers/ipopt_root_solver.h"
 
 namespace herdbench {
 
-std::unique_ptr<RootSolver> MakeIpoptRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(kIpoptBackend);
+const BackendDescriptor& IpoptBackendDescriptor() {
+  return kIpoptIdentity;
 }
 
 }  // namespace herdbench

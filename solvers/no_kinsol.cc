@@ -1,11 +1,12 @@
-// Built when HERDBENCH_WITH_KINSOL=OFF.
-#include "solvers/backend_factories.h"
-#include "solvers/unavailable_root_solver.h"
+// Built when HERDBENCH_WITH_KINSOL=OFF: the backends of this library keep
+// their descriptors without factories, so the registry makes
+// UnavailableRootSolver stand-ins with the same names and capabilities.
+#include "solvers/kinsol_root_solver.h"
 
 namespace herdbench {
 
-std::unique_ptr<RootSolver> MakeKinsolRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(kKinsolBackend);
+const BackendDescriptor& KinsolBackendDescriptor() {
+  return kKinsolIdentity;
 }
 
 }  // namespace herdbench

@@ -1,15 +1,17 @@
-// Built when HERDBENCH_WITH_NLOPT=OFF.
-#include "solvers/backend_factories.h"
-#include "solvers/unavailable_root_solver.h"
+// Built when HERDBENCH_WITH_NLOPT=OFF: the backends of this library keep
+// their descriptors without factories, so the registry makes
+// UnavailableRootSolver stand-ins with the same names and capabilities.
+#include "solvers/nlopt_lsq_root_solver.h"
+#include "solvers/nlopt_slsqp_root_solver.h"
 
 namespace herdbench {
 
-std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(kNloptSlsqpBackend);
+const BackendDescriptor& NloptSlsqpBackendDescriptor() {
+  return kNloptSlsqpIdentity;
 }
 
-std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {
-  return std::make_unique<UnavailableRootSolver>(kNloptLsqBackend);
+const BackendDescriptor& NloptLsqBackendDescriptor() {
+  return kNloptLsqIdentity;
 }
 
 }  // namespace herdbench

@@ -12,7 +12,7 @@ namespace herdbench {
 ///  - Sizes are fixed for the lifetime of the object: num_equations() = m,
 ///    num_unknowns() = n, with 1 <= m <= n (square when m == n, wide when m <
 ///    n); m > n (tall) only for least-squares backends
-///    (SolverCapabilities::tall_systems).
+///    (Capability::kTallSystems).
 ///  - Evaluate(u, h, J): u has n entries. When h is non-null it receives the m
 ///    residuals; when J is non-null it receives the m x n Jacobian in
 ///    column-major order (leading dimension m, so Eigen::Map<MatrixXd>(J, m, n)

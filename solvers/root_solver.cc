@@ -6,7 +6,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "solvers/backend_descriptions.h"
 
 namespace herdbench {
 namespace {
@@ -53,41 +52,40 @@ StopTest DefaultStopTest(SolveStatus status) {
 
 }  // namespace
 
-std::string RootSolver::CannotSolve(const ProblemSize& size) const {
-  const std::string who = "solver '" + std::string(name()) + "'";
+std::optional<SolveRefusal> RootSolver::CannotSolve(
+    const ProblemSize& size) const {
+  SolveRefusal refusal;
+  refusal.solver = std::string(name());
+  refusal.size = size;
   if (!available()) {
-    return who + " is not built into this binary; " + how_to_enable();
+    refusal.cause = SolveRefusal::Cause::kNotBuiltIn;
+    refusal.how_to_enable = how_to_enable();
+    return refusal;
   }
   if (size.num_equations < 1 || size.num_unknowns < 1) {
-    return who + ": problem sizes must be positive";
+    refusal.cause = SolveRefusal::Cause::kNonPositiveSize;
+    return refusal;
   }
+  const CapabilitySet caps = capabilities();
   if (size.num_equations > size.num_unknowns &&
-      !capabilities().tall_systems) {
-    std::string tall;
-    for (const BackendDescription& d : kAllBackends) {
-      if (!d.capabilities.tall_systems) continue;
-      tall += (tall.empty() ? "" : ", ") + std::string(d.name);
-    }
-    return who + ": " + std::to_string(size.num_equations) + " equations in " +
-           std::to_string(size.num_unknowns) +
-           " unknowns is overdetermined; it needs m <= n (least-squares "
-           "backends take m > n: " + tall + ")";
+      !caps.Has(Capability::kTallSystems)) {
+    refusal.missing = Capability::kTallSystems;
+    return refusal;
   }
-  if (size.num_equations < size.num_unknowns && !capabilities().wide_systems) {
-    return who + " solves square systems only, but the problem has " +
-           std::to_string(size.num_equations) + " equations in " +
-           std::to_string(size.num_unknowns) +
-           " unknowns (more herders than evaders); choose a solver that "
-           "accepts wide systems";
+  if (size.num_equations < size.num_unknowns &&
+      !caps.Has(Capability::kWideSystems)) {
+    refusal.missing = Capability::kWideSystems;
+    return refusal;
   }
-  return "";
+  return std::nullopt;
 }
 
 void RootSolver::Setup(const ProblemSize& size, const CommonOptions& common,
                        BackendOptions backend_options) {
   set_up_ = false;
-  const std::string reason = CannotSolve(size);
-  if (!reason.empty()) throw CannotSolveError(reason);
+  if (const auto refusal = CannotSolve(size)) {
+    throw CannotSolveError(refusal->Message());
+  }
   ValidateCommonOptions(common);
   DoSetup(size, common, backend_options);
   backend_options.RejectUnknown(std::string(name()));
@@ -109,7 +107,7 @@ void RootSolver::SetBounds(const Eigen::Ref<const Eigen::VectorXd>& lower,
     throw std::invalid_argument("solver '" + std::string(name()) + "' " +
                                 what);
   };
-  if (!capabilities().bounds) fail("does not take bounds");
+  if (!capabilities().Has(Capability::kBounds)) fail("does not take bounds");
   if (!set_up_) fail("got bounds before Setup");
   if (lower.size() != size_.num_unknowns ||
       upper.size() != size_.num_unknowns) {
@@ -136,7 +134,7 @@ SolveReport RootSolver::Solve(ResidualFunction& problem,
     return report;
   }
   if (has_bounds_) {
-    if (!capabilities().bounds) {  // unreachable through SetBounds
+    if (!capabilities().Has(Capability::kBounds)) {  // unreachable through SetBounds
       report.native_message = "solver does not take bounds";
       return report;
     }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -8,18 +9,12 @@
 
 #include "solvers/residual_function.h"
 #include "solvers/solve_report.h"
-#include "solvers/solver_capabilities.h"
+#include "solvers/capability.h"
+#include "solvers/solve_refusal.h"
 #include "solvers/solver_errors.h"
 #include "solvers/solver_options.h"
 
 namespace herdbench {
-
-/// Sizes of the systems a solver instance will be given.
-struct ProblemSize {
-  int num_unknowns = 0;   ///< n
-  int num_equations = 0;  ///< m: 1 <= m <= n, or m > n for a least-squares
-                          ///< backend (capabilities().tall_systems)
-};
 
 /// A root finder for h(u) = 0 (see ResidualFunction), one instance per
 /// problem size, reused across many warm-started solves.
@@ -39,7 +34,7 @@ class RootSolver {
 
   /// Registry name, e.g. "lm".
   virtual std::string_view name() const = 0;
-  virtual SolverCapabilities capabilities() const = 0;
+  virtual CapabilitySet capabilities() const = 0;
   /// False for a stub whose library was not built in.
   virtual bool available() const { return true; }
   /// For a stub: how to build the library in (e.g. "reconfigure with
@@ -49,12 +44,13 @@ class RootSolver {
   /// backends written here.
   virtual std::string library_version() const = 0;
 
-  /// Why this backend cannot take a problem of `size`, or "" when it can:
-  /// the backend is not built in, a size is not positive, m > n for a
-  /// backend that is not a least-squares method (tall_systems), or m < n
-  /// for a square-only backend. The one such check: Setup throws it, and the
-  /// scenario loader and the suite ask it before building anything.
-  std::string CannotSolve(const ProblemSize& size) const;
+  /// Why this backend cannot take a problem of `size`, or nothing when it
+  /// can: the backend is not built in, a size is not positive, m > n for a
+  /// backend that is not a least-squares method (kTallSystems missing), or
+  /// m < n for a square-only backend (kWideSystems missing). The one such
+  /// check: Setup throws its Message(), and the scenario loader and the
+  /// suite ask it before building anything.
+  std::optional<SolveRefusal> CannotSolve(const ProblemSize& size) const;
 
   /// Validates and stores the options and allocates everything Solve needs.
   /// Throws CannotSolveError (the CannotSolve reason) or OptionError naming
@@ -82,7 +78,7 @@ class RootSolver {
 
   /// Bounds lower <= u <= upper (per coordinate) for the following solves,
   /// until ClearBounds; e.g. the reach of the herders in one sample. Needs
-  /// Setup() and capabilities().bounds; the sizes must be n and lower <=
+  /// Setup() and Capability::kBounds; the sizes must be n and lower <=
   /// upper everywhere (infinities allowed). Throws std::invalid_argument
   /// otherwise, leaving the bounds as they were.
   void SetBounds(const Eigen::Ref<const Eigen::VectorXd>& lower,

@@ -3,31 +3,31 @@
 #include <string>
 #include <string_view>
 
-#include "solvers/backend_descriptions.h"
+#include "solvers/backend_descriptor.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
 
-/// Stand-in for a backend whose library was not built in. It has the real
-/// backend's name and capabilities (the same BackendDescription the real
-/// class reads), reports available() == false, and its Setup throws
-/// CannotSolveError saying how to enable it.
+/// Stand-in for a backend whose library was not built in (the registry
+/// makes one for a descriptor without make_solver). It has the backend's
+/// name and capabilities, reports available() == false, and its Setup
+/// throws CannotSolveError saying how to enable it.
 class UnavailableRootSolver final : public RootSolver {
  public:
-  explicit UnavailableRootSolver(const BackendDescription& description)
-      : description_(description) {}
+  explicit UnavailableRootSolver(const BackendDescriptor& descriptor)
+      : descriptor_(descriptor) {}
 
-  std::string_view name() const override { return description_.name; }
-  SolverCapabilities capabilities() const override {
-    return description_.capabilities;
+  std::string_view name() const override { return descriptor_.name; }
+  CapabilitySet capabilities() const override {
+    return descriptor_.capabilities;
   }
   bool available() const override { return false; }
   std::string how_to_enable() const override {
-    return "reconfigure with -D" + std::string(description_.cmake_option) +
+    return "reconfigure with -D" + std::string(descriptor_.cmake_option) +
            "=ON";
   }
   std::string library_version() const override {
-    return "not built (" + std::string(description_.cmake_option) + "=OFF)";
+    return descriptor_.LibraryVersion();
   }
 
  private:
@@ -39,7 +39,7 @@ class UnavailableRootSolver final : public RootSolver {
     report.status = SolveStatus::kNotRun;
   }
 
-  BackendDescription description_;
+  const BackendDescriptor& descriptor_;  // registry-owned, never moves
 };
 
 }  // namespace herdbench

@@ -46,7 +46,8 @@ CommonOptions PerSolveOptions(const Scenario& s, int iteration_cap) {
 }
 
 std::string CannotRunReason(const RootSolver& solver, int m, int n) {
-  return solver.CannotSolve({kDim * n, kDim * m});
+  const auto refusal = solver.CannotSolve({kDim * n, kDim * m});
+  return refusal ? refusal->Message() : "";
 }
 
 std::optional<Scenario> LoadRunnableScenario(

@@ -53,7 +53,7 @@ TestSetRunner::TestSetRunner(const TestSet& set, std::vector<int> indices,
       }
       library_version_ = solver->library_version();
       RootSolver* raw = nullptr;
-      if (!p.wide() || solver->capabilities().wide_systems) {
+      if (!p.wide() || solver->capabilities().Has(Capability::kWideSystems)) {
         BackendOptions backend;
         if (settings.solver == "lm") backend.Set("stop_on_residual", "true");
         solver->Setup({kDim * p.num_herders, kDim * p.num_evaders()}, common,

@@ -38,17 +38,17 @@ TEST(TrackingSuite, TheGridHasEveryStepLimitABackendCanTake) {
                                          stem, solver, predictor, "none")));
         EXPECT_EQ(Listed(full.out, bench_names::TrackingImplicit(
                                        stem, solver, predictor, "reachable-box")),
-                  made->capabilities().bounds);
+                  made->capabilities().Has(Capability::kBounds));
         EXPECT_EQ(Listed(full.out, bench_names::TrackingImplicit(
                                        stem, solver, predictor, "penalty")),
-                  made->capabilities().tall_systems);
+                  made->capabilities().Has(Capability::kTallSystems));
         EXPECT_TRUE(Listed(full.out, bench_names::TrackingClosedLoop(
                                          stem, solver, predictor, "none")));
         EXPECT_EQ(Listed(full.out,
                          bench_names::TrackingReplay(stem, solver, "reachable-box")),
-                  made->capabilities().bounds);
+                  made->capabilities().Has(Capability::kBounds));
         EXPECT_EQ(Listed(full.out, bench_names::TrackingReplay(stem, solver, "penalty")),
-                  made->capabilities().tall_systems);
+                  made->capabilities().Has(Capability::kTallSystems));
       }
     }
     EXPECT_TRUE(Listed(full.out, bench_names::TrackingExplicit(stem, "euler")));

@@ -508,13 +508,13 @@ TEST(ScenarioFileTest, StepLimitsAndTheirSolvers) {
     if (!solver->available()) continue;
     SCOPED_TRACE(name);
     const std::string with = Minimal() + "solver: {name: " + name + "}\n";
-    if (!solver->capabilities().bounds) {
+    if (!solver->capabilities().Has(Capability::kBounds)) {
       ExpectError(with + "controller: {step_limit: reachable-box}\n", "controller.step_limit",
                   {"takes bounds", "'" + name + "' does not", "lm, lm-adaptive"});
     } else {
       EXPECT_NO_THROW(Parse(with + "controller: {step_limit: reachable-box}\n"));
     }
-    if (!solver->capabilities().tall_systems) {
+    if (!solver->capabilities().Has(Capability::kTallSystems)) {
       ExpectError(with + "controller: {step_limit: penalty}\n", "controller.step_limit",
                   {"least-squares", "8 equations", "lm, lm-adaptive"});
     } else {
@@ -527,7 +527,7 @@ TEST(ScenarioFileTest, SquareOnlySolverNeedsASquareHerd) {
   std::string square_only;
   for (const auto& name : RegisteredSolverNames()) {
     const auto solver = MakeRootSolver(name);
-    if (solver->available() && !solver->capabilities().wide_systems) square_only = name;
+    if (solver->available() && !solver->capabilities().Has(Capability::kWideSystems)) square_only = name;
   }
   if (square_only.empty()) GTEST_SKIP() << "no square-only backend is built in";
   const std::string wide = Replace(Minimal(), "  - [-1.5, 3.0]\n", "  - [-1.5, 3.0]\n  - [3.0, 0.0]\n");

@@ -136,7 +136,7 @@ void ExpectAllocationFreePlanted(const std::string& name,
                  std::to_string(size.n));
     auto solver = SetUpSolver(name, size.m, size.n);
     ASSERT_NE(solver, nullptr);
-    EXPECT_TRUE(solver->capabilities().allocation_free);
+    EXPECT_TRUE(solver->capabilities().Has(Capability::kAllocationFree));
     PlantedProblem problem(size.m, size.n, 77u + size.n);
     const CountedSolves c = SolvePlanted(*solver, problem, 3);
     EXPECT_EQ(c.allocations, 0);
@@ -167,7 +167,7 @@ TEST(AllocationFree, CeresTinyPlantedAtThePapersSizes) {
 TEST(AllocationFree, CeresTinyDynamicSizesSayTheyAllocate) {
   auto solver = SetUpSolver("ceres-tiny", 12, 12);
   if (!solver) GTEST_SKIP() << "ceres-tiny not available";
-  EXPECT_FALSE(solver->capabilities().allocation_free);
+  EXPECT_FALSE(solver->capabilities().Has(Capability::kAllocationFree));
 }
 
 // ---- Herding snapshots ------------------------------------------------------
@@ -220,7 +220,7 @@ void ExpectAllocationFreeHerding(const std::string& name,
   common.step_tolerance = 1e-14;
   common.max_iterations = 100;
   solver->Setup({problem.action_size(), problem.state_size()}, common);
-  EXPECT_TRUE(solver->capabilities().allocation_free);
+  EXPECT_TRUE(solver->capabilities().Has(Capability::kAllocationFree));
 
   // The residual adapter itself.
   Eigen::VectorXd h(problem.state_size());
@@ -282,7 +282,7 @@ TEST(AllocationCounter, SeesAllocationsInsideSharedLibraries) {
   SKIP_WITHOUT_COUNTING();
   auto solver = SetUpSolver("ceres", 10, 10);
   if (!solver) GTEST_SKIP() << "ceres not available";
-  EXPECT_FALSE(solver->capabilities().allocation_free);
+  EXPECT_FALSE(solver->capabilities().Has(Capability::kAllocationFree));
   PlantedProblem problem(10, 10, 5);
   const CountedSolves c = SolvePlanted(*solver, problem, 2);
   EXPECT_GT(c.allocations, 10);

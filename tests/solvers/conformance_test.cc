@@ -38,6 +38,12 @@ bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+/// The refusal's prose, or "" when the solver takes the size.
+std::string Refusal(const RootSolver& solver, const ProblemSize& size) {
+  const auto refusal = solver.CannotSolve(size);
+  return refusal ? refusal->Message() : "";
+}
+
 bool IsOneOf(SolveStatus s, std::initializer_list<SolveStatus> allowed) {
   return std::find(allowed.begin(), allowed.end(), s) != allowed.end();
 }
@@ -72,7 +78,7 @@ class Conformance : public ::testing::TestWithParam<std::string> {
 
   const std::string& name() const { return GetParam(); }
   bool IsNlopt() const { return name().rfind("nlopt-", 0) == 0; }
-  bool Wide() const { return solver_->capabilities().wide_systems; }
+  bool Wide() const { return solver_->capabilities().Has(Capability::kWideSystems); }
 
   /// Backend options of a generous budget: none any more, since every
   /// backend counts iterations (not evaluations) against max_iterations.
@@ -166,7 +172,7 @@ class Conformance : public ::testing::TestWithParam<std::string> {
         EXPECT_LT(r.step_norm, 1e-6);  // started at the solution
       }
       if (r.status == SolveStatus::kConverged && solve == 0 &&
-          solver_->capabilities().needs_jacobian) {
+          solver_->capabilities().Has(Capability::kNeedsJacobian)) {
         EXPECT_GT(r.jacobian_evaluations, 0);
       }
     }
@@ -244,7 +250,7 @@ const std::vector<SnapshotSample>& CertifiedSamples(const std::string& path) {
   for (const char* name : {"lm-adaptive", "eigen-hybrid"}) {
     auto solver = MakeRootSolverOrThrow(name);
     if (residual.num_equations() < residual.num_unknowns() &&
-        !solver->capabilities().wide_systems) {
+        !solver->capabilities().Has(Capability::kWideSystems)) {
       continue;
     }
     solver->Setup({residual.num_unknowns(), residual.num_equations()}, common);
@@ -811,36 +817,36 @@ TEST_P(Conformance, CommonOptionsOutOfRangeThrow) {
 TEST_P(Conformance, CapabilitiesAreHonest) {
   EXPECT_EQ(solver_->name(), name());
   EXPECT_FALSE(solver_->library_version().empty());
-  const SolverCapabilities caps = solver_->capabilities();
+  const CapabilitySet caps = solver_->capabilities();
   // Only Ipopt (+ MUMPS) is documented as not thread safe.
-  EXPECT_EQ(caps.thread_safe, name() != "ipopt");
+  EXPECT_EQ(caps.Has(Capability::kThreadSafe), name() != "ipopt");
   // KINSOL and Eigen's hybrj port are square only.
-  EXPECT_EQ(caps.wide_systems, name() != "kinsol" && name() != "eigen-hybrid");
+  EXPECT_EQ(caps.Has(Capability::kWideSystems), name() != "kinsol" && name() != "eigen-hybrid");
   if (name() == "lm" || name() == "lm-adaptive") {
-    EXPECT_TRUE(caps.allocation_free);
+    EXPECT_TRUE(caps.Has(Capability::kAllocationFree));
   }
-  if (caps.wide_systems) {
-    EXPECT_EQ(solver_->CannotSolve({8, 4}), "");
+  if (caps.Has(Capability::kWideSystems)) {
+    EXPECT_FALSE(solver_->CannotSolve({8, 4}));
     EXPECT_NO_THROW(solver_->Setup({8, 4}, CommonOptions{}, Generous(100)));
   } else {
-    EXPECT_TRUE(Contains(solver_->CannotSolve({8, 4}), "square systems only"));
+    EXPECT_TRUE(Contains(Refusal(*solver_, {8, 4}), "square systems only"));
     ExpectSetupRejectsWide({8, 4});
   }
-  EXPECT_EQ(solver_->CannotSolve({4, 4}), "");
-  if (caps.tall_systems) {
-    EXPECT_EQ(solver_->CannotSolve({4, 8}), "");
+  EXPECT_FALSE(solver_->CannotSolve({4, 4}));
+  if (caps.Has(Capability::kTallSystems)) {
+    EXPECT_FALSE(solver_->CannotSolve({4, 8}));
   } else {
-    EXPECT_TRUE(Contains(solver_->CannotSolve({4, 8}), "overdetermined"));
+    EXPECT_TRUE(Contains(Refusal(*solver_, {4, 8}), "overdetermined"));
   }
-  EXPECT_TRUE(Contains(solver_->CannotSolve({0, 0}), "positive"));
+  EXPECT_TRUE(Contains(Refusal(*solver_, {0, 0}), "positive"));
   // Documented: bounds for the projected LMs, Ceres, NLopt and Ipopt;
   // least squares for the LMs, both Ceres backends and nlopt-lsq.
   const std::set<std::string> bounded = {"lm",          "lm-adaptive", "ceres",
                                          "nlopt-slsqp", "nlopt-lsq",   "ipopt"};
   const std::set<std::string> tall = {"lm", "lm-adaptive", "ceres",
                                       "ceres-tiny", "nlopt-lsq"};
-  EXPECT_EQ(caps.bounds, bounded.count(name()) == 1);
-  EXPECT_EQ(caps.tall_systems, tall.count(name()) == 1);
+  EXPECT_EQ(caps.Has(Capability::kBounds), bounded.count(name()) == 1);
+  EXPECT_EQ(caps.Has(Capability::kTallSystems), tall.count(name()) == 1);
 }
 
 // ---- Bounds (reachable steps) -----------------------------------------------
@@ -863,7 +869,7 @@ TEST_P(Conformance, BoundedSolveNeverLeavesTheBox) {
   common.max_iterations = 200;
   ASSERT_NO_THROW(solver_->Setup({n, n}, common, Generous(200)));
   const Eigen::VectorXd root = problem.root();
-  if (!solver_->capabilities().bounds) {
+  if (!solver_->capabilities().Has(Capability::kBounds)) {
     EXPECT_THROW(solver_->SetBounds(root, root), std::invalid_argument);
     return;
   }
@@ -917,7 +923,7 @@ TEST_P(Conformance, BoundedSolveNeverLeavesTheBox) {
 TEST_P(Conformance, PenaltyWithVanishingWeightReturnsThePlainRoot) {
   const int n = 10;
   PlantedProblem problem(n, n, /*seed=*/777u);
-  if (!solver_->capabilities().tall_systems) {
+  if (!solver_->capabilities().Has(Capability::kTallSystems)) {
     try {
       solver_->Setup({n, 2 * n}, CommonOptions{});
       ADD_FAILURE() << name() << " accepted a tall system";

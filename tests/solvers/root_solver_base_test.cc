@@ -30,9 +30,10 @@ class FakeSolver final : public RootSolver {
   explicit FakeSolver(bool wide = true) : wide_(wide) {}
 
   std::string_view name() const override { return "fake"; }
-  SolverCapabilities capabilities() const override {
-    return {/*wide_systems=*/wide_, /*needs_jacobian=*/true,
-            /*thread_safe=*/true, /*allocation_free=*/false};
+  CapabilitySet capabilities() const override {
+    const CapabilitySet base = {Capability::kNeedsJacobian,
+                                Capability::kThreadSafe};
+    return wide_ ? base.With(Capability::kWideSystems) : base;
   }
   std::string library_version() const override { return "test fake"; }
 

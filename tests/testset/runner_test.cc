@@ -81,7 +81,7 @@ TEST(TestSetRunner, SquareOnlyBackendMarksWideProblemsNotApplicable) {
   std::string square_only;
   for (const std::string& name : RegisteredSolverNames()) {
     auto s = MakeRootSolverOrThrow(name);
-    if (s->available() && !s->capabilities().wide_systems) square_only = name;
+    if (s->available() && !s->capabilities().Has(Capability::kWideSystems)) square_only = name;
   }
   if (square_only.empty()) GTEST_SKIP() << "no square-only backend built in";
   const TestSet& set = DefaultTestSet();
