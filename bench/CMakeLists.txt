@@ -43,29 +43,9 @@ target_compile_definitions(herdbench_suite PRIVATE
   HERDBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_herdbench_build_type}}"
   HERDBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   HERDBENCH_BENCHMARK_VERSION="${benchmark_VERSION}")
-# The direct-call family talks to each library itself.
-foreach(_lib CERES NLOPT IPOPT KINSOL)
-  if(HERDBENCH_WITH_${_lib})
-    target_compile_definitions(herdbench_suite PRIVATE HERDBENCH_HAVE_${_lib}=1)
-  else()
-    target_compile_definitions(herdbench_suite PRIVATE HERDBENCH_HAVE_${_lib}=0)
-  endif()
-endforeach()
-if(HERDBENCH_WITH_CERES)
-  target_link_libraries(herdbench_suite PRIVATE Ceres::ceres)
-endif()
-if(HERDBENCH_WITH_NLOPT)
-  target_link_libraries(herdbench_suite PRIVATE NLopt::nlopt)
-endif()
-if(HERDBENCH_WITH_IPOPT)
-  target_link_libraries(herdbench_suite PRIVATE PkgConfig::IPOPT)
-  target_compile_definitions(herdbench_suite PRIVATE HAVE_CSTDDEF)
-endif()
-if(HERDBENCH_WITH_KINSOL)
-  target_link_libraries(herdbench_suite PRIVATE
-    SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
-    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-endif()
+# The direct-call family calls each library through the direct solvers in
+# herdbench_solvers (solvers/direct_solver.h): the suite links no solver
+# library itself.
 
 # REPORT.md and its figures from a results file (the figure trajectories
 # are simulated, the test-set tables read the test set).

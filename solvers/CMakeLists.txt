@@ -17,6 +17,7 @@ add_library(herdbench_solvers
   lm_root_solver.cc
   lm_adaptive_root_solver.cc
   eigen_hybrid_root_solver.cc
+  eigen_hybrid_direct_solver.cc
   qp/dense_qp.cc
   qp/goldfarb_idnani_qp.cc
 )
@@ -33,7 +34,8 @@ if(HERDBENCH_TEST_SLOWDOWN)
 endif()
 
 if(HERDBENCH_WITH_CERES)
-  target_sources(herdbench_solvers PRIVATE ceres_tiny_root_solver.cc ceres_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE ceres_tiny_root_solver.cc ceres_root_solver.cc
+                                           ceres_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE Ceres::ceres)
 else()
   target_sources(herdbench_solvers PRIVATE no_ceres.cc)
@@ -41,6 +43,7 @@ endif()
 
 if(HERDBENCH_WITH_NLOPT)
   target_sources(herdbench_solvers PRIVATE nlopt_slsqp_root_solver.cc nlopt_lsq_root_solver.cc
+                                           nlopt_direct_solver.cc
                                            qp/nlopt_slsqp_qp.cc)
   target_link_libraries(herdbench_solvers PRIVATE NLopt::nlopt)
 else()
@@ -48,7 +51,7 @@ else()
 endif()
 
 if(HERDBENCH_WITH_IPOPT)
-  target_sources(herdbench_solvers PRIVATE ipopt_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE ipopt_root_solver.cc ipopt_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE PkgConfig::IPOPT)
   target_compile_definitions(herdbench_solvers PRIVATE HAVE_CSTDDEF)
 else()
@@ -56,7 +59,7 @@ else()
 endif()
 
 if(HERDBENCH_WITH_KINSOL)
-  target_sources(herdbench_solvers PRIVATE kinsol_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE kinsol_root_solver.cc kinsol_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE
     SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)

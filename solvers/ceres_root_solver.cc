@@ -272,6 +272,7 @@ const BackendDescriptor& CeresBackendDescriptor() {
   static const BackendDescriptor descriptor = [] {
     BackendDescriptor d = kCeresIdentity;
     d.version = &CeresVersion;
+    d.make_direct = &MakeDirectCeres;
     d.make_solver = [] {
       return std::unique_ptr<RootSolver>(std::make_unique<CeresRootSolver>());
     };

@@ -302,6 +302,7 @@ const BackendDescriptor& CeresTinyBackendDescriptor() {
   static const BackendDescriptor descriptor = [] {
     BackendDescriptor d = kCeresTinyIdentity;
     d.version = &CeresTinyVersion;
+    d.make_direct = &MakeDirectCeresTiny;
     d.make_solver = [] {
       return std::unique_ptr<RootSolver>(std::make_unique<CeresTinyRootSolver>());
     };

@@ -5,9 +5,16 @@
 #include <string>
 
 #include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/ceres_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectCeresTiny(const DirectResidual& residual,
+                                           const CommonOptions& common);
 
 /// The fields of the `ceres-tiny` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub

@@ -42,7 +42,7 @@ struct DirectResidual {
 /// residual's data between solves and times each Solve call.
 class DirectSolver {
  public:
-  DirectSolver() = default;
+  explicit DirectSolver(const DirectResidual& residual) : residual_(residual) {}
   virtual ~DirectSolver() = default;
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;
@@ -51,6 +51,9 @@ class DirectSolver {
   /// report.iterations, counted as the backend counts them; the caller
   /// counts evaluations and decides the status.
   virtual void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) = 0;
+
+ protected:
+  const DirectResidual residual_;
 };
 
 /// The direct solver of one backend for the residual's size, set up with

@@ -244,7 +244,7 @@ const BackendDescriptor& EigenHybridBackendDescriptor() {
       {Capability::kNeedsJacobian, Capability::kThreadSafe},
       &EigenHybridVersion,
       [] { return std::unique_ptr<RootSolver>(std::make_unique<EigenHybridRootSolver>()); },
-      OptionSchema::Of(kEigenHybridOptions), nullptr};
+      OptionSchema::Of(kEigenHybridOptions), &MakeDirectEigenHybrid};
   return descriptor;
 }
 

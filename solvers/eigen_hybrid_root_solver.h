@@ -4,9 +4,20 @@
 #include <memory>
 #include <string>
 
+#include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// This backend's descriptor (the registry lists it).
+const BackendDescriptor& EigenHybridBackendDescriptor();
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/eigen_hybrid_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectEigenHybrid(const DirectResidual& residual,
+                                           const CommonOptions& common);
 
 namespace eigen_hybrid_detail {
 struct Workspace;  // Eigen::HybridNonLinearSolver and its functor; see .cc

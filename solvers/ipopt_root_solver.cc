@@ -501,6 +501,7 @@ const BackendDescriptor& IpoptBackendDescriptor() {
   static const BackendDescriptor descriptor = [] {
     BackendDescriptor d = kIpoptIdentity;
     d.version = &IpoptVersion;
+    d.make_direct = &MakeDirectIpopt;
     d.make_solver = [] {
       return std::unique_ptr<RootSolver>(std::make_unique<IpoptRootSolver>());
     };

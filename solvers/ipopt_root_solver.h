@@ -5,9 +5,16 @@
 #include <string_view>
 
 #include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/ipopt_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectIpopt(const DirectResidual& residual,
+                                           const CommonOptions& common);
 
 /// The fields of the `ipopt` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub

@@ -288,6 +288,7 @@ const BackendDescriptor& KinsolBackendDescriptor() {
   static const BackendDescriptor descriptor = [] {
     BackendDescriptor d = kKinsolIdentity;
     d.version = &KinsolVersion;
+    d.make_direct = &MakeDirectKinsol;
     d.make_solver = [] {
       return std::unique_ptr<RootSolver>(std::make_unique<KinsolRootSolver>());
     };

@@ -6,9 +6,16 @@
 #include <string_view>
 
 #include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/kinsol_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectKinsol(const DirectResidual& residual,
+                                           const CommonOptions& common);
 
 /// The fields of the `kinsol` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub

@@ -119,6 +119,7 @@ const BackendDescriptor& NloptLsqBackendDescriptor() {
   static const BackendDescriptor descriptor = [] {
     BackendDescriptor d = kNloptLsqIdentity;
     d.version = &NloptLsqVersion;
+    d.make_direct = &MakeDirectNloptLsq;
     d.make_solver = [] {
       return std::unique_ptr<RootSolver>(std::make_unique<NloptLsqRootSolver>());
     };

@@ -8,6 +8,7 @@
 
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
 #include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -15,6 +16,12 @@ class opt;
 }
 
 namespace herdbench {
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/nlopt_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectNloptLsq(const DirectResidual& residual,
+                                           const CommonOptions& common);
 
 /// The fields of the `nlopt-lsq` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub

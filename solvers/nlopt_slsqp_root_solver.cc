@@ -268,6 +268,7 @@ const BackendDescriptor& NloptSlsqpBackendDescriptor() {
   static const BackendDescriptor descriptor = [] {
     BackendDescriptor d = kNloptSlsqpIdentity;
     d.version = &NloptSlsqpVersion;
+    d.make_direct = &MakeDirectNloptSlsqp;
     d.make_solver = [] {
       return std::unique_ptr<RootSolver>(std::make_unique<NloptSlsqpRootSolver>());
     };

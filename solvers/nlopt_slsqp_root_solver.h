@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -13,6 +14,12 @@ class opt;
 }
 
 namespace herdbench {
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/nlopt_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(const DirectResidual& residual,
+                                           const CommonOptions& common);
 
 /// The fields of the `nlopt-slsqp` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub

@@ -3,8 +3,18 @@ include(GoogleTest)
 
 # Shared test helpers (planted problems, allocation counting, ...).
 file(GLOB HERDBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+list(REMOVE_ITEM HERDBENCH_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support/planted_problems.cc)
+
+# The conformance cases as a library (installed as herdbench::conformance,
+# see the top-level CMakeLists.txt): RootSolver and planted problems only.
+add_library(herdbench_conformance STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/solvers/conformance/conformance_cases.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/planted_problems.cc)
+target_link_libraries(herdbench_conformance PUBLIC herdbench_solvers GTest::gtest)
+set_target_properties(herdbench_conformance PROPERTIES EXPORT_NAME conformance)
+
 add_library(herdbench_test_support STATIC ${HERDBENCH_TEST_SUPPORT})
-target_link_libraries(herdbench_test_support PUBLIC herdbench_sim GTest::gtest)
+target_link_libraries(herdbench_test_support PUBLIC herdbench_sim herdbench_conformance GTest::gtest)
 target_compile_definitions(herdbench_test_support PRIVATE
   HERDBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HERDBENCH_CLI_PATH="$<TARGET_FILE:herdbench>")
@@ -120,3 +130,12 @@ herdbench_add_test_folder(fuzz herdbench_analysis herdbench_shard)
 if(TARGET herdbench_fuzz_tests)
   target_sources(herdbench_fuzz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_entries.cc)
 endif()
+
+# Installed with the package: a project runs the conformance cases on its
+# own backend (tests/install/consumer).
+install(TARGETS herdbench_conformance EXPORT herdbenchTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/solvers/conformance/conformance.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/herdbench/tests/solvers/conformance)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/support/planted_problems.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/herdbench/tests/support)

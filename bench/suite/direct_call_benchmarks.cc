@@ -96,12 +96,12 @@ void RunDirect(benchmark::State& state, const Backend& backend,
                int iteration_cap) {
   Workload w;
   std::unique_ptr<HerdingResidual> residual;
-  std::unique_ptr<DirectSolver> direct;
+  std::unique_ptr<DirectCall> direct;
   std::string label;
   try {
     w = LoadDirectCallWorkload(iteration_cap);
     residual = std::make_unique<HerdingResidual>(*w.problem);
-    direct = backend.make_direct(*residual, w.common);
+    direct = DirectCall::Make(*backend.descriptor, *residual, w.common);
     label = MakeRootSolverOrThrow(backend.name)->library_version();
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());

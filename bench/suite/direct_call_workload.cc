@@ -2,18 +2,16 @@
 
 #include <cstddef>
 
+#include "solvers/solver_registry.h"
+
 namespace herdbench::bench {
 
-const std::vector<DirectCallBackend>& DirectCallBackends() {
-  static const std::vector<DirectCallBackend> backends = {
-      {"ceres-tiny", &MakeDirectCeresTiny},
-      {"ceres", &MakeDirectCeres},
-      {"nlopt-slsqp", &MakeDirectNloptSlsqp},
-      {"nlopt-lsq", &MakeDirectNloptLsq},
-      {"ipopt", &MakeDirectIpopt},
-      {"kinsol", &MakeDirectKinsol},
-      {"eigen-hybrid", &MakeDirectEigenHybrid},
-  };
+std::vector<DirectCallBackend> DirectCallBackends() {
+  std::vector<DirectCallBackend> backends;
+  for (const BackendDescriptor* d : RegisteredBackends()) {
+    if (d->library.empty()) continue;  // code written here: nothing to call
+    backends.push_back({std::string(d->name), d});
+  }
   return backends;
 }
 

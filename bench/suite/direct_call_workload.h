@@ -8,6 +8,7 @@
 // same work.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "bench/suite/direct_call.h"
@@ -22,15 +23,16 @@ inline constexpr const char* kDirectCallScenario = "table1-inverse";
 /// Every kDirectCallSampleStride-th sample of that run is one solve.
 inline constexpr int kDirectCallSampleStride = 10;
 
-/// One library backend of the family: its registry name and its direct
-/// solver.
+/// One library backend of the family.
 struct DirectCallBackend {
-  const char* name;
-  DirectSolverFactory make_direct;
+  std::string name;  ///< the registry name
+  const BackendDescriptor* descriptor;
 };
 
-/// The seven library backends, in benchmark order.
-const std::vector<DirectCallBackend>& DirectCallBackends();
+/// Every registered backend that calls a library (BackendDescriptor::library
+/// not empty), in the registry's order, whether or not the library is built
+/// in (DirectCall::Make is null then).
+std::vector<DirectCallBackend> DirectCallBackends();
 
 /// The problems both halves of a pair solve, in order: each sample's state
 /// and time are set on `problem` and the solve starts from the recorded u.

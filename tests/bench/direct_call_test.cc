@@ -77,7 +77,7 @@ std::vector<Solve> RunWrapped(RootSolver& solver, DirectCallWorkload& w,
   return solves;
 }
 
-std::vector<Solve> RunDirect(DirectSolver& direct, DirectCallWorkload& w,
+std::vector<Solve> RunDirect(DirectCall& direct, DirectCallWorkload& w,
                              int count) {
   std::vector<Solve> solves;
   for (int k = 0; k < count; ++k) {
@@ -103,8 +103,8 @@ TEST_P(DirectCallTest, DirectAndWrappedDoTheSameWork) {
       MakeRootSolverOrThrow(backend.name);
   DirectCallWorkload w = LoadDirectCallWorkload(SuiteConfig{}.iteration_cap);
   HerdingResidual residual(*w.problem);
-  const std::unique_ptr<DirectSolver> direct =
-      backend.make_direct(residual, w.common);
+  const std::unique_ptr<DirectCall> direct =
+      DirectCall::Make(*backend.descriptor, residual, w.common);
   // The direct half exists exactly when the backend is built in.
   ASSERT_EQ(direct != nullptr, solver->available()) << backend.name;
   if (!direct) GTEST_SKIP() << backend.name << " is not built in";

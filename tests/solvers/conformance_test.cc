@@ -1,8 +1,6 @@
-// Conformance of every registered root-solver backend to the RootSolver
-// contract (docs/solvers.md): one parameterised suite, one
-// instance per registry name. Each case checks the harness's recomputed
-// residual_norm against the tolerance, the uniform status, that u stays
-// finite and that the evaluation counts are sensible.
+// The conformance suite (tests/solvers/conformance/) for every registered
+// backend, plus the cases that need herdbench's scenarios and recorded runs
+// or that check what docs/solvers.md documents about named backends.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,31 +20,13 @@
 #include "sim/scenario_file.h"
 #include "solvers/penalized_residual.h"
 #include "solvers/solver_registry.h"
+#include "tests/solvers/conformance/conformance.h"
 #include "tests/support/planted_problems.h"
 #include "tests/support/test_paths.h"
 
 namespace herdbench {
+namespace conformance {
 namespace {
-
-using testing::FailingProblem;
-using testing::NearSingularProblem;
-using testing::PlantedProblem;
-using testing::SingularAtRootProblem;
-using testing::UnreachableRootProblem;
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-/// The refusal's prose, or "" when the solver takes the size.
-std::string Refusal(const RootSolver& solver, const ProblemSize& size) {
-  const auto refusal = solver.CannotSolve(size);
-  return refusal ? refusal->Message() : "";
-}
-
-bool IsOneOf(SolveStatus s, std::initializer_list<SolveStatus> allowed) {
-  return std::find(allowed.begin(), allowed.end(), s) != allowed.end();
-}
 
 /// The recorded closed loop of one scenario, run once per process with `lm`.
 struct RecordedRun {
@@ -63,146 +43,6 @@ const RecordedRun& Recorded(const std::string& relative_path) {
     slot->trajectory = RunExperiment(slot->scenario).trajectory;
   }
   return *slot;
-}
-
-class Conformance : public ::testing::TestWithParam<std::string> {
- protected:
-  void SetUp() override {
-    solver_ = MakeRootSolver(GetParam());
-    ASSERT_NE(solver_, nullptr) << GetParam();
-    if (!solver_->available()) {
-      GTEST_SKIP() << GetParam()
-                   << " not available: " << solver_->library_version();
-    }
-  }
-
-  const std::string& name() const { return GetParam(); }
-  bool IsNlopt() const { return name().rfind("nlopt-", 0) == 0; }
-  bool Wide() const { return solver_->capabilities().Has(Capability::kWideSystems); }
-
-  /// Backend options of a generous budget: none any more, since every
-  /// backend counts iterations (not evaluations) against max_iterations.
-  BackendOptions Generous(int /*max_iterations*/) const { return {}; }
-
-  /// The tolerance the planted tests ask for. nlopt-lsq minimises ||h||^2,
-  /// which squares J's conditioning; its documentation measured failures
-  /// at 1e-10 on warm 40x40 sequences and none at 1e-8, so it gets 1e-8.
-  double PlantedTolerance() const {
-    return name() == "nlopt-lsq" ? 1e-8 : 1e-10;
-  }
-
-  /// Checks every solve must pass, whatever its status.
-  void CheckReport(const SolveReport& r, ResidualFunction& problem,
-                   const Eigen::VectorXd& u, double tolerance) {
-    EXPECT_TRUE(u.allFinite()) << u.transpose();
-    EXPECT_NE(r.status, SolveStatus::kNotRun);
-    EXPECT_GT(r.residual_evaluations, 0) << "the backend never evaluated h";
-    EXPECT_GE(r.jacobian_evaluations, 0);
-    EXPECT_GE(r.iterations, 0);
-    EXPECT_GE(r.solve_time_s, 0.0);
-    EXPECT_TRUE(std::isfinite(r.step_norm));
-    // The harness's residual, recomputed here independently.
-    Eigen::VectorXd h(problem.num_equations());
-    const bool ok =
-        problem.Evaluate(u.data(), h.data(), nullptr) && h.allFinite();
-    if (ok) {
-      EXPECT_NEAR(r.residual_norm, h.norm(), 1e-15 + 1e-12 * h.norm());
-    } else {
-      EXPECT_EQ(r.status, SolveStatus::kEvaluationFailed);
-    }
-    if (r.status == SolveStatus::kConverged) {
-      EXPECT_LE(r.residual_norm, tolerance);
-    } else if (ok) {
-      // Never a non-converged verdict while ||h|| meets the target, whatever
-      // the library said.
-      EXPECT_GT(r.residual_norm, tolerance) << ToString(r.status);
-    }
-    EXPECT_NE(r.stopped_by, StopTest::kNone);
-    if (r.status == SolveStatus::kDiverged) {
-      EXPECT_EQ(r.step_norm, 0.0) << "a diverged iterate was returned";
-    }
-  }
-
-  void ExpectSetupRejectsWide(const ProblemSize& size) {
-    try {
-      solver_->Setup(size, CommonOptions{});
-      ADD_FAILURE() << name() << " accepted a wide " << size.num_equations
-                    << "x" << size.num_unknowns << " problem";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_TRUE(Contains(e.what(), "square")) << e.what();
-    }
-  }
-
-  /// Planted root, m x n: a cold solve from distance 1, then warm-started
-  /// solves while the root drifts, then a solve that starts at the solution.
-  void RunPlanted(int m, int n) {
-    if (m < n && !Wide()) {
-      ExpectSetupRejectsWide({n, m});
-      return;
-    }
-    PlantedProblem problem(m, n, /*seed=*/1000u + 17u * m + n);
-    CommonOptions common;
-    common.residual_tolerance = PlantedTolerance();
-    common.step_tolerance = 1e-14;
-    common.max_iterations = 200;
-    ASSERT_NO_THROW(solver_->Setup({n, m}, common, Generous(200)));
-
-    Eigen::VectorXd u = problem.StartAtDistance(1.0, 7);
-    std::mt19937 rng(99);
-    std::normal_distribution<double> normal(0.0, 1.0);
-    for (int solve = 0; solve < 5; ++solve) {
-      SCOPED_TRACE("solve " + std::to_string(solve));
-      if (solve >= 1 && solve <= 3) {
-        Eigen::VectorXd drift(n);
-        for (int i = 0; i < n; ++i) drift[i] = normal(rng);
-        problem.MoveRoot(0.02 * drift / drift.norm());
-      }
-      const SolveReport r = solver_->Solve(problem, u);
-      CheckReport(r, problem, u, common.residual_tolerance);
-      EXPECT_EQ(r.status, SolveStatus::kConverged)
-          << ToString(r.status) << " native " << r.native_code << " '"
-          << r.native_message << "' ||h|| = " << r.residual_norm << " after "
-          << r.iterations << " iterations";
-      if (m == n) {
-        // sigma_min(J) >= ~0.4 near the root, so ||u - u*|| <= ~3 ||h||.
-        EXPECT_LT((u - problem.root()).norm(),
-                  10.0 * common.residual_tolerance + 1e-12);
-      }
-      if (solve == 4 && r.status == SolveStatus::kConverged) {
-        EXPECT_LT(r.step_norm, 1e-6);  // started at the solution
-      }
-      if (r.status == SolveStatus::kConverged && solve == 0 &&
-          solver_->capabilities().Has(Capability::kNeedsJacobian)) {
-        EXPECT_GT(r.jacobian_evaluations, 0);
-      }
-    }
-  }
-
-  std::unique_ptr<RootSolver> solver_;
-};
-
-// ---- Planted roots ----------------------------------------------------------
-
-TEST_P(Conformance, PlantedSquare2x2) {
-  RunPlanted(2, 2);
-}
-TEST_P(Conformance, PlantedSquare10x10) {
-  RunPlanted(10, 10);
-}
-TEST_P(Conformance, PlantedSquare40x40) {
-  RunPlanted(40, 40);
-}
-TEST_P(Conformance, PlantedSquare100x100) {
-  RunPlanted(100, 100);
-}
-TEST_P(Conformance, PlantedWide4x8) {
-  RunPlanted(4, 8);
-}
-TEST_P(Conformance, PlantedWide10x20) {
-  RunPlanted(10, 20);
-}
-TEST_P(Conformance, PlantedWide50x100) {
-  RunPlanted(50, 100);
 }
 
 // ---- Herding snapshots ------------------------------------------------------
@@ -362,218 +202,6 @@ TEST_P(Conformance, HerdingSnapshots) {
   }
 }
 
-// ---- Singular and near-singular Jacobians -----------------------------------
-
-TEST_P(Conformance, SingularJacobianAtTheRoot) {
-  SingularAtRootProblem problem(6, 21);
-  CommonOptions common;
-  common.max_iterations = 200;
-  solver_->Setup({6, 6}, common, Generous(200));
-  Eigen::VectorXd u = problem.StartAtDistance(0.5, 3);
-  const SolveReport r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  EXPECT_TRUE(IsOneOf(
-      r.status, {SolveStatus::kConverged, SolveStatus::kStalled,
-                 SolveStatus::kMaxIterations, SolveStatus::kNumericalFailure}))
-      << ToString(r.status);
-}
-
-TEST_P(Conformance, NearSingularJacobian) {
-  NearSingularProblem problem(8, 22, 1e10);
-  CommonOptions common;
-  common.max_iterations = 200;
-  solver_->Setup({8, 8}, common, Generous(200));
-  Eigen::VectorXd u = problem.StartAtDistance(0.1, 4);
-  const SolveReport r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  EXPECT_TRUE(IsOneOf(
-      r.status, {SolveStatus::kConverged, SolveStatus::kStalled,
-                 SolveStatus::kMaxIterations, SolveStatus::kNumericalFailure}))
-      << ToString(r.status);
-}
-
-// ---- Failing evaluations ----------------------------------------------------
-
-void RunFailing(RootSolver& solver, FailingProblem::Mode mode,
-                int fail_from_call, BackendOptions options) {
-  FailingProblem problem(4, 4, 31, mode, fail_from_call);
-  CommonOptions common;
-  common.max_iterations = 50;
-  solver.Setup({4, 4}, common, std::move(options));
-  const Eigen::VectorXd start = problem.planted().StartAtDistance(1.0, 5);
-  Eigen::VectorXd u = start;
-  const SolveReport r = solver.Solve(problem, u);
-  EXPECT_EQ(r.status, SolveStatus::kEvaluationFailed)
-      << ToString(r.status) << " native " << r.native_code << " '"
-      << r.native_message << "'";
-  EXPECT_TRUE(u.allFinite()) << u.transpose();
-  EXPECT_TRUE(std::isnan(r.residual_norm));  // the harness's check failed too
-  EXPECT_GT(r.residual_evaluations + r.jacobian_evaluations, 0);
-  if (fail_from_call == 1) {
-    // No evaluation ever succeeded: the only finite iterate is the input.
-    EXPECT_EQ(u, start) << "moved to " << u.transpose();
-  }
-}
-
-TEST_P(Conformance, EvaluationReturnsNaN) {
-  RunFailing(*solver_, FailingProblem::Mode::kNaN, 1, Generous(50));
-}
-TEST_P(Conformance, EvaluationReturnsFalse) {
-  RunFailing(*solver_, FailingProblem::Mode::kReturnFalse, 1, Generous(50));
-}
-TEST_P(Conformance, EvaluationReturnsNaNMidSolve) {
-  RunFailing(*solver_, FailingProblem::Mode::kNaN, 3, Generous(50));
-}
-TEST_P(Conformance, EvaluationReturnsFalseMidSolve) {
-  RunFailing(*solver_, FailingProblem::Mode::kReturnFalse, 3, Generous(50));
-}
-
-// ---- No root ----------------------------------------------------------------
-
-TEST_P(Conformance, UnreachableRoot) {
-  UnreachableRootProblem problem(3);
-  CommonOptions common;
-  common.max_iterations = 200;
-  solver_->Setup({3, 3}, common, Generous(200));
-  Eigen::VectorXd u = problem.Start(8);
-  const SolveReport r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  EXPECT_NE(r.status, SolveStatus::kConverged);
-  EXPECT_GE(r.residual_norm, std::sqrt(3.0) - 1e-12);  // ||h|| >= sqrt(n)
-}
-
-// ---- Iteration budget -------------------------------------------------------
-
-TEST_P(Conformance, OneIterationIsNotEnough) {
-  PlantedProblem problem(10, 10, 41);
-  CommonOptions common;
-  common.residual_tolerance = 1e-10;
-  common.max_iterations = 1;
-  solver_->Setup({10, 10}, common);
-  Eigen::VectorXd u = problem.StartAtDistance(1.0, 6);
-  const SolveReport r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  EXPECT_EQ(r.status, SolveStatus::kMaxIterations)
-      << ToString(r.status) << " native " << r.native_code << " '"
-      << r.native_message << "' ||h|| = " << r.residual_norm;
-  EXPECT_LE(r.iterations, 1);
-}
-
-// ---- One convergence test, k_max in iterations (the fair comparison) -------
-
-/// Forwards to a problem and records every point where h was evaluated.
-class RecordingProblem final : public ResidualFunction {
- public:
-  explicit RecordingProblem(ResidualFunction& inner) : inner_(inner) {}
-  int num_unknowns() const override { return inner_.num_unknowns(); }
-  int num_equations() const override { return inner_.num_equations(); }
-  bool Evaluate(const double* u, double* h, double* J) override {
-    const bool ok = inner_.Evaluate(u, h, J);
-    if (ok && h != nullptr) {
-      const Eigen::Map<const Eigen::VectorXd> x(u, num_unknowns());
-      points.emplace_back(x);
-      norms.push_back(
-          Eigen::Map<const Eigen::VectorXd>(h, num_equations()).norm());
-    }
-    return ok;
-  }
-  std::vector<Eigen::VectorXd> points;
-  std::vector<double> norms;
-
- private:
-  ResidualFunction& inner_;
-};
-
-// Every backend stops at the first point it evaluates (or, for libraries
-// that test accepted iterates only, accepts) with ||h||_2 <= tol, returns
-// that point, and evaluates h at no other point afterwards: the one
-// convergence test binds for all, not each library's own rules.
-void ExpectStopsAtFirstPointMeetingTest(RootSolver& solver,
-                                        SettingsProfile profile) {
-  PlantedProblem planted(10, 10, 51);
-  CommonOptions common;
-  common.residual_tolerance = 1e-3;
-  common.step_tolerance = 1e-6;
-  common.max_iterations = 200;
-  common.profile = profile;
-  solver.Setup({10, 10}, common);
-  const Eigen::VectorXd start = planted.StartAtDistance(1.0, 8);
-  Eigen::VectorXd u = start;
-  RecordingProblem problem(planted);
-  const SolveReport r = solver.Solve(problem, u);
-  ASSERT_EQ(r.status, SolveStatus::kConverged)
-      << ToString(r.status) << " '" << r.native_message << "'";
-  EXPECT_EQ(r.stopped_by, StopTest::kResidual) << StopLabel(r);
-  // The last entry is the harness's own check of u.
-  ASSERT_GE(problem.points.size(), 2u);
-  std::size_t first = 0;
-  while (first < problem.points.size() && problem.norms[first] > 1e-3) ++first;
-  ASSERT_LT(first, problem.points.size() - 1);
-  EXPECT_GT(problem.norms[first], 1e-6)
-      << "the test fired late: the first point meeting it is far below tol";
-  for (std::size_t k = first + 1; k < problem.points.size(); ++k) {
-    EXPECT_EQ(problem.points[k], problem.points[first])
-        << "h evaluated at another point after the test was met (evaluation "
-        << k << " of " << problem.points.size() << ", first meeting at "
-        << first << ")";
-  }
-  EXPECT_EQ(u, problem.points[first]);
-}
-
-TEST_P(Conformance, StopsAtFirstPointMeetingResidualTestWarmStart) {
-  ExpectStopsAtFirstPointMeetingTest(*solver_, SettingsProfile::kWarmStart);
-}
-
-TEST_P(Conformance, StopsAtFirstPointMeetingResidualTestLibraryDefaults) {
-  ExpectStopsAtFirstPointMeetingTest(*solver_,
-                                     SettingsProfile::kLibraryDefaults);
-}
-
-// A warm start that already solves h = 0 costs no iteration.
-TEST_P(Conformance, SolvedWarmStartCostsNoIteration) {
-  PlantedProblem problem(6, 6, 52);
-  CommonOptions common;
-  common.residual_tolerance = 1e-3;
-  common.max_iterations = 50;
-  solver_->Setup({6, 6}, common);
-  Eigen::VectorXd u = problem.StartAtDistance(1e-6, 9);
-  const SolveReport r = solver_->Solve(problem, u);
-  EXPECT_EQ(r.status, SolveStatus::kConverged);
-  EXPECT_EQ(r.iterations, 0) << StopLabel(r);
-  EXPECT_EQ(r.step_norm, 0.0);
-}
-
-// k_max counts iterations (accepted or trial steps, one linear solve each),
-// never evaluations: a solve that needs more ends after exactly k_max.
-TEST_P(Conformance, IterationBudgetCountsIterations) {
-  PlantedProblem problem(10, 10, 53);
-  CommonOptions common;
-  common.residual_tolerance = 1e-12;
-  common.step_tolerance = 0.0;
-  common.max_iterations = 3;
-  solver_->Setup({10, 10}, common);
-  Eigen::VectorXd u = problem.StartAtDistance(2.0, 10);
-  const SolveReport r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  ASSERT_EQ(r.status, SolveStatus::kMaxIterations)
-      << ToString(r.status) << " '" << r.native_message << "'";
-  EXPECT_EQ(r.stopped_by, StopTest::kMaxIterations);
-  EXPECT_EQ(r.iterations, 3);
-  if (IsNlopt()) {
-    // One gradient at the start, one per iteration; line-search trials
-    // evaluate h only and are not iterations.
-    EXPECT_EQ(r.jacobian_evaluations, r.iterations + 1);
-  }
-}
-
-// The paper's Table I, Exponential, at t = 0: the herders start 3 m away
-// and 1/2 ||h||^2 has a plateau at infinity (h -> -f* as the herders leave)
-// lower than at the start. With the warm-start settings no backend may walk
-// onto the plateau: whatever it returns stays near the herd and is no worse
-// than the start. (No backend reaches 1e-3 here: lm-adaptive, ceres and
-// ceres-tiny all stop at the same local minimum, ||h|| = 0.0165, where the
-// scared switch makes h discontinuous; the closed loop gets past it as the
-// herd moves.)
 TEST_P(Conformance, TableOneExponentialFromThreeMetres) {
   const Scenario s = LoadScenario(
       testing::SourcePath("scenarios/paper/table1-exponential.yaml"));
@@ -776,47 +404,11 @@ TEST_P(Conformance, ProfilesAndTheirOptions) {
   }
 }
 
-// ---- Options ----------------------------------------------------------------
-
-TEST_P(Conformance, UnknownBackendOptionIsNamed) {
-  BackendOptions options;
-  options.Set("no_such_option_xyz", "1");
-  try {
-    solver_->Setup({4, 4}, CommonOptions{}, options);
-    ADD_FAILURE() << "unknown option accepted";
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.option(), "no_such_option_xyz");
-    EXPECT_FALSE(e.is_common());
-    EXPECT_TRUE(Contains(e.what(), "no_such_option_xyz")) << e.what();
-  }
-  EXPECT_FALSE(solver_->is_set_up());
-}
-
-TEST_P(Conformance, CommonOptionsOutOfRangeThrow) {
-  CommonOptions zero_tolerance;
-  zero_tolerance.residual_tolerance = 0.0;
-  try {
-    solver_->Setup({4, 4}, zero_tolerance);
-    ADD_FAILURE() << "residual_tolerance = 0 accepted";
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.option(), "residual_tolerance");
-    EXPECT_TRUE(e.is_common());
-  }
-  CommonOptions zero_iterations;
-  zero_iterations.max_iterations = 0;
-  try {
-    solver_->Setup({4, 4}, zero_iterations);
-    ADD_FAILURE() << "max_iterations = 0 accepted";
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.option(), "max_iterations");
-  }
-}
-
 // ---- Capabilities -----------------------------------------------------------
 
+// What docs/solvers.md says of the built-in backends (the generic check,
+// DeclaredCapabilitiesAreWhatSetupAccepts, is in the library).
 TEST_P(Conformance, CapabilitiesAreHonest) {
-  EXPECT_EQ(solver_->name(), name());
-  EXPECT_FALSE(solver_->library_version().empty());
   const CapabilitySet caps = solver_->capabilities();
   // Only Ipopt (+ MUMPS) is documented as not thread safe.
   EXPECT_EQ(caps.Has(Capability::kThreadSafe), name() != "ipopt");
@@ -825,20 +417,6 @@ TEST_P(Conformance, CapabilitiesAreHonest) {
   if (name() == "lm" || name() == "lm-adaptive") {
     EXPECT_TRUE(caps.Has(Capability::kAllocationFree));
   }
-  if (caps.Has(Capability::kWideSystems)) {
-    EXPECT_FALSE(solver_->CannotSolve({8, 4}));
-    EXPECT_NO_THROW(solver_->Setup({8, 4}, CommonOptions{}, Generous(100)));
-  } else {
-    EXPECT_TRUE(Contains(Refusal(*solver_, {8, 4}), "square systems only"));
-    ExpectSetupRejectsWide({8, 4});
-  }
-  EXPECT_FALSE(solver_->CannotSolve({4, 4}));
-  if (caps.Has(Capability::kTallSystems)) {
-    EXPECT_FALSE(solver_->CannotSolve({4, 8}));
-  } else {
-    EXPECT_TRUE(Contains(Refusal(*solver_, {4, 8}), "overdetermined"));
-  }
-  EXPECT_TRUE(Contains(Refusal(*solver_, {0, 0}), "positive"));
   // Documented: bounds for the projected LMs, Ceres, NLopt and Ipopt;
   // least squares for the LMs, both Ceres backends and nlopt-lsq.
   const std::set<std::string> bounded = {"lm",          "lm-adaptive", "ceres",
@@ -849,129 +427,16 @@ TEST_P(Conformance, CapabilitiesAreHonest) {
   EXPECT_EQ(caps.Has(Capability::kTallSystems), tall.count(name()) == 1);
 }
 
-// ---- Bounds (reachable steps) -----------------------------------------------
+}  // namespace
+}  // namespace conformance
+}  // namespace herdbench
 
-/// Every returned point in [lower, upper], coordinate by coordinate, exactly.
-void ExpectInside(const Eigen::VectorXd& u, const Eigen::VectorXd& lower,
-                  const Eigen::VectorXd& upper) {
-  for (int j = 0; j < u.size(); ++j) {
-    EXPECT_GE(u[j], lower[j]) << "coordinate " << j;
-    EXPECT_LE(u[j], upper[j]) << "coordinate " << j;
-  }
-}
+HERDBENCH_INSTANTIATE_CONFORMANCE(AllBackends, RegisteredSolverNames());
 
-TEST_P(Conformance, BoundedSolveNeverLeavesTheBox) {
-  const int n = 10;
-  PlantedProblem problem(n, n, /*seed=*/4242u);
-  CommonOptions common;
-  common.residual_tolerance = PlantedTolerance();
-  common.step_tolerance = 1e-14;
-  common.max_iterations = 200;
-  ASSERT_NO_THROW(solver_->Setup({n, n}, common, Generous(200)));
-  const Eigen::VectorXd root = problem.root();
-  if (!solver_->capabilities().Has(Capability::kBounds)) {
-    EXPECT_THROW(solver_->SetBounds(root, root), std::invalid_argument);
-    return;
-  }
-  // Bad bounds are refused and leave none set.
-  EXPECT_THROW(solver_->SetBounds(root.array() + 1.0, root),
-               std::invalid_argument);
-  EXPECT_THROW(solver_->SetBounds(root.head(3), root.head(3)),
-               std::invalid_argument);
-  EXPECT_FALSE(solver_->has_bounds());
+namespace herdbench {
+namespace {
 
-  // (a) The root inside a box the start lies outside: the start is
-  // projected, the root found, the point inside.
-  Eigen::VectorXd lower = root.array() - 0.3, upper = root.array() + 0.5;
-  solver_->SetBounds(lower, upper);
-  Eigen::VectorXd u = problem.StartAtDistance(1.0, 3);
-  SolveReport r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  ExpectInside(u, lower, upper);
-  EXPECT_EQ(r.status, SolveStatus::kConverged)
-      << ToString(r.status) << " '" << r.native_message << "' ||h|| "
-      << r.residual_norm;
-
-  // (b) A small box around a start 1 away from the root: no root inside,
-  // so no convergence, and the best point found stays inside (the box of
-  // the reachable-box step limit: the herders' reach in one sample).
-  const Eigen::VectorXd start = problem.StartAtDistance(1.0, 5);
-  lower = start.array() - 0.05;
-  upper = start.array() + 0.05;
-  solver_->SetBounds(lower, upper);
-  u = start;
-  r = solver_->Solve(problem, u);
-  CheckReport(r, problem, u, common.residual_tolerance);
-  ExpectInside(u, lower, upper);
-  EXPECT_NE(r.status, SolveStatus::kConverged);
-  // It moved towards the root: ||h|| below the start's.
-  Eigen::VectorXd h0(n);
-  ASSERT_TRUE(problem.Evaluate(start.data(), h0.data(), nullptr));
-  if (!IsHardFailure(r.status)) {
-    EXPECT_LT(r.residual_norm, h0.norm());
-  }
-
-  // (c) Cleared: the same start reaches the root.
-  solver_->ClearBounds();
-  u = start;
-  r = solver_->Solve(problem, u);
-  EXPECT_EQ(r.status, SolveStatus::kConverged) << ToString(r.status);
-}
-
-// ---- Tall systems (the penalty step limit) ----------------------------------
-
-TEST_P(Conformance, PenaltyWithVanishingWeightReturnsThePlainRoot) {
-  const int n = 10;
-  PlantedProblem problem(n, n, /*seed=*/777u);
-  if (!solver_->capabilities().Has(Capability::kTallSystems)) {
-    try {
-      solver_->Setup({n, 2 * n}, CommonOptions{});
-      ADD_FAILURE() << name() << " accepted a tall system";
-    } catch (const CannotSolveError& e) {
-      EXPECT_TRUE(Contains(e.what(), "overdetermined")) << e.what();
-    }
-    return;
-  }
-  CommonOptions common;
-  common.residual_tolerance = PlantedTolerance();
-  common.step_tolerance = 1e-14;
-  common.max_iterations = 500;
-  const Eigen::VectorXd start = problem.StartAtDistance(0.5, 11);
-  // The plain solve from the start.
-  ASSERT_NO_THROW(solver_->Setup({n, n}, common, Generous(500)));
-  Eigen::VectorXd plain = start;
-  ASSERT_EQ(solver_->Solve(problem, plain).status, SolveStatus::kConverged);
-  // The penalised one, mu -> 0: the minimiser of ||h||^2 + mu ||u - a||^2
-  // moves from the root by O(mu ||root - a|| / sigma_min(J)^2).
-  auto tall = MakeRootSolver(name());
-  ASSERT_NO_THROW(tall->Setup({n, 2 * n}, common, Generous(500)));
-  double previous_distance = 1e9;
-  for (const double mu : {1e-2, 1e-6, 1e-12}) {
-    SCOPED_TRACE("mu = " + std::to_string(mu));
-    PenalizedResidual penalized(problem, mu);
-    penalized.SetAnchor(start);
-    Eigen::VectorXd u = start;
-    const SolveReport r = tall->Solve(penalized, u);
-    EXPECT_FALSE(IsHardFailure(r.status)) << ToString(r.status);
-    const double distance = (u - plain).norm();
-    EXPECT_LT(distance, previous_distance);
-    previous_distance = distance;
-    if (mu == 1e-2) {
-      EXPECT_GT(distance, 1e-6);  // a real compromise
-    }
-  }
-  EXPECT_LT(previous_distance, 1e-6);
-}
-
-std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
-  std::string out = info.param;
-  std::replace(out.begin(), out.end(), '-', '_');
-  return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(AllBackends, Conformance,
-                         ::testing::ValuesIn(RegisteredSolverNames()),
-                         TestName);
+using conformance::Contains;
 
 // ---- Registry ---------------------------------------------------------------
 

@@ -11,9 +11,9 @@
 // iteration). Iterations are gradient evaluations after the first, as in
 // the backends; u is the point the tests stopped at, else NLopt's x.
 
-#include "bench/suite/direct_call.h"
+#include "solvers/nlopt_lsq_root_solver.h"
+#include "solvers/nlopt_slsqp_root_solver.h"
 
-#if HERDBENCH_HAVE_NLOPT
 #include <nlopt.h>
 
 #include <cmath>
@@ -22,32 +22,29 @@
 #include <vector>
 
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal::CallbackTests
-#endif
 
-namespace herdbench::bench {
+namespace herdbench {
 
-#if HERDBENCH_HAVE_NLOPT
 namespace {
 
 /// Owns an nlopt_opt; the derived classes add the objective and constraints.
 class DirectNlopt : public DirectSolver {
  public:
-  DirectNlopt(HerdingResidual& residual, const CommonOptions& common)
+  DirectNlopt(const DirectResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
-        opt_(nlopt_create(NLOPT_LD_SLSQP, residual.num_unknowns())),
-        x_(residual.num_unknowns()),
-        J_(residual.num_equations(), residual.num_unknowns()) {
+        opt_(nlopt_create(NLOPT_LD_SLSQP, residual.num_unknowns)),
+        x_(residual.num_unknowns),
+        J_(residual.num_equations, residual.num_unknowns) {
     if (opt_ == nullptr) throw std::runtime_error("nlopt_create failed");
     if (common.step_tolerance > 0) {
       Check(nlopt_set_xtol_abs1(opt_, common.step_tolerance), "xtol_abs");
     }
-    tests_.Setup(residual.num_unknowns(), common.residual_tolerance,
+    tests_.Setup(residual.num_unknowns, common.residual_tolerance,
                  common.max_iterations);
   }
   ~DirectNlopt() override { nlopt_destroy(opt_); }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
-    residual_.ResetCounts();
     tests_.Begin();
     BeginSolve(u);
     Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
@@ -60,7 +57,6 @@ class DirectNlopt : public DirectSolver {
       u = Eigen::Map<const Eigen::VectorXd>(x_.data(), u.size());
     }
     report.iterations = tests_.iterations();
-    ReportCounts(report);
   }
 
  protected:
@@ -74,7 +70,7 @@ class DirectNlopt : public DirectSolver {
   /// The callback tests after an evaluation at x with residual h.
   void Test(const double* x, const double* h, bool with_gradient) {
     const double h_norm =
-        Eigen::Map<const Eigen::VectorXd>(h, residual_.num_equations()).norm();
+        Eigen::Map<const Eigen::VectorXd>(h, residual_.num_equations).norm();
     if (tests_.Check(x, h_norm, with_gradient)) nlopt_force_stop(opt_);
   }
 
@@ -89,9 +85,9 @@ class DirectNlopt : public DirectSolver {
 
 class DirectNloptSlsqp final : public DirectNlopt {
  public:
-  DirectNloptSlsqp(HerdingResidual& residual, const CommonOptions& common)
-      : DirectNlopt(residual, common), anchor_(residual.num_unknowns()) {
-    const int m = residual.num_equations();
+  DirectNloptSlsqp(const DirectResidual& residual, const CommonOptions& common)
+      : DirectNlopt(residual, common), anchor_(residual.num_unknowns) {
+    const int m = residual.num_equations;
     Check(nlopt_set_min_objective(opt_, &Objective, this), "objective");
     const std::vector<double> tol(
         m, common.residual_tolerance / std::sqrt(double(m)));
@@ -140,8 +136,8 @@ class DirectNloptSlsqp final : public DirectNlopt {
 
 class DirectNloptLsq final : public DirectNlopt {
  public:
-  DirectNloptLsq(HerdingResidual& residual, const CommonOptions& common)
-      : DirectNlopt(residual, common), h_(residual.num_equations()) {
+  DirectNloptLsq(const DirectResidual& residual, const CommonOptions& common)
+      : DirectNlopt(residual, common), h_(residual.num_equations) {
     Check(nlopt_set_min_objective(opt_, &Objective, this), "objective");
     Check(nlopt_set_stopval(opt_, 0.5 * common.residual_tolerance *
                                       common.residual_tolerance),
@@ -172,28 +168,16 @@ class DirectNloptLsq final : public DirectNlopt {
 }  // namespace
 
 std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(
-    HerdingResidual& residual, const CommonOptions& common) {
+    const DirectResidual& residual, const CommonOptions& common) {
   RequireMirroredOptions(common, "nlopt-slsqp");
   return std::make_unique<DirectNloptSlsqp>(residual, common);
 }
 
-std::unique_ptr<DirectSolver> MakeDirectNloptLsq(HerdingResidual& residual,
+std::unique_ptr<DirectSolver> MakeDirectNloptLsq(const DirectResidual& residual,
                                                  const CommonOptions& common) {
   RequireMirroredOptions(common, "nlopt-lsq");
   return std::make_unique<DirectNloptLsq>(residual, common);
 }
 
-#else  // !HERDBENCH_HAVE_NLOPT
 
-std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(HerdingResidual&,
-                                                   const CommonOptions&) {
-  return nullptr;
-}
-std::unique_ptr<DirectSolver> MakeDirectNloptLsq(HerdingResidual&,
-                                                 const CommonOptions&) {
-  return nullptr;
-}
-
-#endif  // HERDBENCH_HAVE_NLOPT
-
-}  // namespace herdbench::bench
+}  // namespace herdbench

@@ -10,9 +10,8 @@
 // max-norm one); u is then that point. Square systems only. Iterations =
 // KINGetNumNonlinSolvIters.
 
-#include "bench/suite/direct_call.h"
+#include "solvers/kinsol_root_solver.h"
 
-#if HERDBENCH_HAVE_KINSOL
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -25,21 +24,19 @@
 #include <string>
 
 #include "solvers/warm_start_settings.h"
-#endif
 
-namespace herdbench::bench {
+namespace herdbench {
 
-#if HERDBENCH_HAVE_KINSOL
 namespace {
 
 class DirectKinsol final : public DirectSolver {
  public:
-  DirectKinsol(HerdingResidual& residual, const CommonOptions& common)
+  DirectKinsol(const DirectResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
         tolerance_(common.residual_tolerance),
-        converged_u_(residual.num_unknowns()) {
-    const sunindextype n = residual.num_unknowns();
-    if (residual.num_equations() != n) {
+        converged_u_(residual.num_unknowns) {
+    const sunindextype n = residual.num_unknowns;
+    if (residual.num_equations != n) {
       throw std::runtime_error("kinsol: square systems only");
     }
     if (SUNContext_Create(nullptr, &context_) != 0) Fail("SUNContext_Create");
@@ -76,7 +73,6 @@ class DirectKinsol final : public DirectSolver {
   ~DirectKinsol() override { Free(); }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
-    residual_.ResetCounts();
     Eigen::Map<Eigen::VectorXd> uu(N_VGetArrayPointer(u_), u.size());
     uu = u;
     residual_reached_ = false;
@@ -89,7 +85,6 @@ class DirectKinsol final : public DirectSolver {
     long iterations = 0;
     KINGetNumNonlinSolvIters(kinsol_, &iterations);
     report.iterations = static_cast<int>(iterations);
-    ReportCounts(report);
   }
 
  private:
@@ -98,7 +93,7 @@ class DirectKinsol final : public DirectSolver {
     const double* x = N_VGetArrayPointer(u);
     double* r = N_VGetArrayPointer(h);
     if (!self->residual_(x, r, nullptr)) return -1;
-    const int n = self->residual_.num_unknowns();
+    const int n = self->residual_.num_unknowns;
     if (Eigen::Map<const Eigen::VectorXd>(r, n).norm() <= self->tolerance_) {
       self->converged_u_ = Eigen::Map<const Eigen::VectorXd>(x, n);
       self->residual_reached_ = true;
@@ -148,19 +143,11 @@ class DirectKinsol final : public DirectSolver {
 
 }  // namespace
 
-std::unique_ptr<DirectSolver> MakeDirectKinsol(HerdingResidual& residual,
+std::unique_ptr<DirectSolver> MakeDirectKinsol(const DirectResidual& residual,
                                                const CommonOptions& common) {
   RequireMirroredOptions(common, "kinsol");
   return std::make_unique<DirectKinsol>(residual, common);
 }
 
-#else  // !HERDBENCH_HAVE_KINSOL
 
-std::unique_ptr<DirectSolver> MakeDirectKinsol(HerdingResidual&,
-                                               const CommonOptions&) {
-  return nullptr;
-}
-
-#endif  // HERDBENCH_HAVE_KINSOL
-
-}  // namespace herdbench::bench
+}  // namespace herdbench

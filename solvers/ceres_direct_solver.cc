@@ -3,9 +3,9 @@
 // solvers/ceres_root_solver.cc under the warm-start profile with their
 // default backend options.
 
-#include "bench/suite/direct_call.h"
+#include "solvers/ceres_root_solver.h"
+#include "solvers/ceres_tiny_root_solver.h"
 
-#if HERDBENCH_HAVE_CERES
 #include <ceres/ceres.h>
 #include <ceres/tiny_solver.h>
 
@@ -13,11 +13,9 @@
 #include <vector>
 
 #include "solvers/warm_start_settings.h"
-#endif
 
-namespace herdbench::bench {
+namespace herdbench {
 
-#if HERDBENCH_HAVE_CERES
 namespace {
 
 // ---- ceres-tiny: ceres::TinySolver on 1/2 ||h||^2 ------------------------
@@ -32,9 +30,9 @@ template <int M, int N>
 struct TinyFunctor {
   using Scalar = double;
   enum { NUM_RESIDUALS = M, NUM_PARAMETERS = N };
-  CountedResidual* residual = nullptr;
-  int NumResiduals() const { return residual->num_equations(); }
-  int NumParameters() const { return residual->num_unknowns(); }
+  const DirectResidual* residual = nullptr;
+  int NumResiduals() const { return residual->num_equations; }
+  int NumParameters() const { return residual->num_unknowns; }
   bool operator()(const double* x, double* r, double* J) const {
     return (*residual)(x, r, J);
   }
@@ -43,10 +41,10 @@ struct TinyFunctor {
 template <int M, int N>
 class DirectCeresTiny final : public DirectSolver {
  public:
-  DirectCeresTiny(HerdingResidual& residual, const CommonOptions& common)
+  DirectCeresTiny(const DirectResidual& residual, const CommonOptions& common)
       : DirectSolver(residual), step_tolerance_(common.step_tolerance) {
     functor_.residual = &residual_;
-    x_.resize(residual.num_unknowns());
+    x_.resize(residual.num_unknowns);
     auto& o = solver_.options;
     o.max_num_iterations = common.max_iterations + 1;
     o.gradient_tolerance = CeresTinyWarmStart::kGradientTolerance;
@@ -58,7 +56,6 @@ class DirectCeresTiny final : public DirectSolver {
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
-    residual_.ResetCounts();
     solver_.options.parameter_tolerance = step_tolerance_ / (u.norm() + 1.0);
     x_ = u;
     const auto& summary = solver_.Solve(functor_, &x_);
@@ -68,7 +65,6 @@ class DirectCeresTiny final : public DirectSolver {
     report.iterations = summary.status == Solver::HIT_MAX_ITERATIONS
                             ? summary.iterations - 1
                             : summary.iterations;
-    ReportCounts(report);
   }
 
  private:
@@ -93,11 +89,11 @@ using RowMajorMatrix =
 /// h(u) with Ceres' row-major Jacobian, from the column-major one.
 class HerdingCost final : public ceres::CostFunction {
  public:
-  explicit HerdingCost(CountedResidual& residual)
+  explicit HerdingCost(const DirectResidual& residual)
       : residual_(residual),
-        jacobian_(residual.num_equations(), residual.num_unknowns()) {
-    set_num_residuals(residual.num_equations());
-    mutable_parameter_block_sizes()->push_back(residual.num_unknowns());
+        jacobian_(residual.num_equations, residual.num_unknowns) {
+    set_num_residuals(residual.num_equations);
+    mutable_parameter_block_sizes()->push_back(residual.num_unknowns);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
@@ -115,7 +111,7 @@ class HerdingCost final : public ceres::CostFunction {
   }
 
  private:
-  CountedResidual& residual_;
+  const DirectResidual& residual_;
   mutable Eigen::MatrixXd jacobian_;
 };
 
@@ -134,9 +130,9 @@ class StopOnSmallCost final : public ceres::IterationCallback {
 
 class DirectCeres final : public DirectSolver {
  public:
-  DirectCeres(HerdingResidual& residual, const CommonOptions& common)
+  DirectCeres(const DirectResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
-        x_(Eigen::VectorXd::Zero(residual.num_unknowns())),
+        x_(Eigen::VectorXd::Zero(residual.num_unknowns)),
         stop_(0.5 * common.residual_tolerance * common.residual_tolerance),
         step_tolerance_(common.step_tolerance) {
     problem_.AddResidualBlock(new HerdingCost(residual_), nullptr, x_.data());
@@ -155,14 +151,12 @@ class DirectCeres final : public DirectSolver {
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
-    residual_.ResetCounts();
     options_.parameter_tolerance = step_tolerance_ / (u.norm() + 1.0);
     x_ = u;
     ceres::Solve(options_, &problem_, &summary_);
     if (summary_.IsSolutionUsable()) u = x_;
     report.iterations =
         std::max(0, static_cast<int>(summary_.iterations.size()) - 1);
-    ReportCounts(report);
   }
 
  private:
@@ -176,33 +170,21 @@ class DirectCeres final : public DirectSolver {
 
 }  // namespace
 
-std::unique_ptr<DirectSolver> MakeDirectCeresTiny(HerdingResidual& residual,
+std::unique_ptr<DirectSolver> MakeDirectCeresTiny(const DirectResidual& residual,
                                                   const CommonOptions& common) {
   RequireMirroredOptions(common, "ceres-tiny");
-  if (residual.num_equations() == 10 && residual.num_unknowns() == 10) {
+  if (residual.num_equations == 10 && residual.num_unknowns == 10) {
     return std::make_unique<DirectCeresTiny<10, 10>>(residual, common);
   }
   return std::make_unique<DirectCeresTiny<Eigen::Dynamic, Eigen::Dynamic>>(
       residual, common);
 }
 
-std::unique_ptr<DirectSolver> MakeDirectCeres(HerdingResidual& residual,
+std::unique_ptr<DirectSolver> MakeDirectCeres(const DirectResidual& residual,
                                               const CommonOptions& common) {
   RequireMirroredOptions(common, "ceres");
   return std::make_unique<DirectCeres>(residual, common);
 }
 
-#else  // !HERDBENCH_HAVE_CERES
 
-std::unique_ptr<DirectSolver> MakeDirectCeresTiny(HerdingResidual&,
-                                                  const CommonOptions&) {
-  return nullptr;
-}
-std::unique_ptr<DirectSolver> MakeDirectCeres(HerdingResidual&,
-                                              const CommonOptions&) {
-  return nullptr;
-}
-
-#endif  // HERDBENCH_HAVE_CERES
-
-}  // namespace herdbench::bench
+}  // namespace herdbench

@@ -1,4 +1,4 @@
-// direct/eigen-hybrid: Eigen's HybridNonLinearSolver (MINPACK hybrj port)
+// The direct half of the hybrj backend: Eigen's HybridNonLinearSolver (MINPACK hybrj port)
 // called directly, configured as solvers/eigen_hybrid_root_solver.cc under
 // the warm-start profile with its default backend options: factor 0.1,
 // xtol = step_tolerance / (||u_in|| + 1) per solve, maxfev =
@@ -12,16 +12,16 @@
 
 #include <unsupported/Eigen/NonLinearOptimization>
 
-#include "bench/suite/direct_call.h"
+#include "solvers/eigen_hybrid_root_solver.h"
 #include "solvers/warm_start_settings.h"
 
-namespace herdbench::bench {
+namespace herdbench {
 namespace {
 
 /// hybrj's functor concept with the backend's tests; a negative return
 /// aborts hybrj.
 struct HybridFunctor {
-  CountedResidual* residual = nullptr;
+  const DirectResidual* residual = nullptr;
   double residual_tolerance = 0.0;
   long max_trials = 0;
   long evaluations = 0;  // 1 initial + trials
@@ -46,22 +46,21 @@ struct HybridFunctor {
 
 class DirectEigenHybrid final : public DirectSolver {
  public:
-  DirectEigenHybrid(HerdingResidual& residual, const CommonOptions& common)
+  DirectEigenHybrid(const DirectResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
         solver_(functor_),
-        x_(residual.num_unknowns()),
+        x_(residual.num_unknowns),
         step_tolerance_(common.step_tolerance) {
     functor_.residual = &residual_;
     functor_.residual_tolerance = common.residual_tolerance;
     functor_.max_trials = common.max_iterations;
-    functor_.converged_x.resize(residual.num_unknowns());
+    functor_.converged_x.resize(residual.num_unknowns);
     solver_.parameters.factor = EigenHybridWarmStart::kFactor;
     solver_.parameters.maxfev =
         static_cast<Eigen::DenseIndex>(common.max_iterations) + 2;
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
-    residual_.ResetCounts();
     functor_.evaluations = 0;
     functor_.residual_reached = false;
     solver_.parameters.xtol = step_tolerance_ / (u.norm() + 1.0);
@@ -77,7 +76,6 @@ class DirectEigenHybrid final : public DirectSolver {
     }
     report.iterations = static_cast<int>(
         functor_.evaluations > 0 ? functor_.evaluations - 1 : 0);
-    ReportCounts(report);
   }
 
  private:
@@ -90,9 +88,9 @@ class DirectEigenHybrid final : public DirectSolver {
 }  // namespace
 
 std::unique_ptr<DirectSolver> MakeDirectEigenHybrid(
-    HerdingResidual& residual, const CommonOptions& common) {
-  RequireMirroredOptions(common, "eigen-hybrid");
+    const DirectResidual& residual, const CommonOptions& common) {
+  RequireMirroredOptions(common, EigenHybridBackendDescriptor().name);
   return std::make_unique<DirectEigenHybrid>(residual, common);
 }
 
-}  // namespace herdbench::bench
+}  // namespace herdbench

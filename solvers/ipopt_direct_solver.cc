@@ -12,9 +12,8 @@
 // test, which Ipopt lacks), OptimizeTNLP once and ReOptimizeTNLP after a
 // solve that left Ipopt consistent. Iterations = Ipopt's iteration count.
 
-#include "bench/suite/direct_call.h"
+#include "solvers/ipopt_root_solver.h"
 
-#if HERDBENCH_HAVE_IPOPT
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -26,11 +25,9 @@
 #include <IpTNLP.hpp>
 
 #include "solvers/warm_start_settings.h"
-#endif
 
-namespace herdbench::bench {
+namespace herdbench {
 
-#if HERDBENCH_HAVE_IPOPT
 namespace {
 
 using Ipopt::Index;
@@ -43,11 +40,11 @@ constexpr double kNoBound = 2e19;  // |bound| >= 1e19 means none
 /// h(u) = 0 as a TNLP (dense Jacobian, dense lower-triangle Hessian).
 class HerdingTnlp final : public Ipopt::TNLP {
  public:
-  HerdingTnlp(CountedResidual& residual, double residual_tolerance)
+  HerdingTnlp(const DirectResidual& residual, double residual_tolerance)
       : residual_(residual),
         residual_tolerance_(residual_tolerance),
-        m_(residual.num_equations()),
-        n_(residual.num_unknowns()),
+        m_(residual.num_equations),
+        n_(residual.num_unknowns),
         start_(n_),
         x_out_(n_),
         J0_(m_, n_),
@@ -186,7 +183,7 @@ class HerdingTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  CountedResidual& residual_;
+  const DirectResidual& residual_;
   const double residual_tolerance_;
   const int m_, n_;
   Eigen::VectorXd start_, x_out_;
@@ -197,14 +194,14 @@ class HerdingTnlp final : public Ipopt::TNLP {
 
 class DirectIpopt final : public DirectSolver {
  public:
-  DirectIpopt(HerdingResidual& residual, const CommonOptions& common)
+  DirectIpopt(const DirectResidual& residual, const CommonOptions& common)
       : DirectSolver(residual),
         app_(IpoptApplicationFactory()),
         tnlp_(new HerdingTnlp(residual_, common.residual_tolerance)),
         tnlp_owner_(tnlp_) {
     Ipopt::OptionsList& o = *app_->Options();
     const double viol =
-        common.residual_tolerance / std::sqrt(double(residual.num_equations()));
+        common.residual_tolerance / std::sqrt(double(residual.num_equations));
     bool ok =
         o.SetIntegerValue("print_level", 0) && o.SetStringValue("sb", "yes");
     ok = ok && app_->Initialize("") == Ipopt::Solve_Succeeded;
@@ -220,7 +217,6 @@ class DirectIpopt final : public DirectSolver {
   }
 
   void Solve(Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) override {
-    residual_.ResetCounts();
     tnlp_->Begin(u);
     const Ipopt::ApplicationReturnStatus status =
         reoptimize_ ? app_->ReOptimizeTNLP(tnlp_owner_)
@@ -234,7 +230,6 @@ class DirectIpopt final : public DirectSolver {
     if (!flagged) u = tnlp_->solution();
     const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics();
     report.iterations = IsValid(stats) ? stats->IterationCount() : 0;
-    ReportCounts(report);
   }
 
  private:
@@ -246,19 +241,11 @@ class DirectIpopt final : public DirectSolver {
 
 }  // namespace
 
-std::unique_ptr<DirectSolver> MakeDirectIpopt(HerdingResidual& residual,
+std::unique_ptr<DirectSolver> MakeDirectIpopt(const DirectResidual& residual,
                                               const CommonOptions& common) {
   RequireMirroredOptions(common, "ipopt");
   return std::make_unique<DirectIpopt>(residual, common);
 }
 
-#else  // !HERDBENCH_HAVE_IPOPT
 
-std::unique_ptr<DirectSolver> MakeDirectIpopt(HerdingResidual&,
-                                              const CommonOptions&) {
-  return nullptr;
-}
-
-#endif  // HERDBENCH_HAVE_IPOPT
-
-}  // namespace herdbench::bench
+}  // namespace herdbench
