@@ -3,6 +3,9 @@ project(herdbench VERSION 0.1.0 LANGUAGES CXX)
 include(GNUInstallDirs)
 
 # ---- Options ---------------------------------------------------------------
+# The optional libraries, one HERDBENCH_WITH_<LIB> option each; the package
+# config records this list's values (cmake/herdbenchConfig.cmake.in).
+set(HERDBENCH_OPTIONAL_LIBRARIES CERES NLOPT IPOPT KINSOL DLIB)
 option(HERDBENCH_WITH_CERES "Build the Ceres backends (ceres-tiny, ceres) and autodiff Jacobians" ON)
 option(HERDBENCH_WITH_NLOPT "Build the NLopt backends (nlopt-slsqp, nlopt-lsq)" ON)
 option(HERDBENCH_WITH_IPOPT "Build the Ipopt backend" ON)
@@ -123,6 +126,15 @@ add_subdirectory(apps)
 # find_package(herdbench CONFIG REQUIRED) gives herdbench::models,
 # herdbench::solvers, herdbench::control and herdbench::sim (docs/architecture.md).
 include(CMakePackageConfigHelpers)
+set(HERDBENCH_CONFIG_WITH "")
+foreach(_lib IN LISTS HERDBENCH_OPTIONAL_LIBRARIES)
+  if(NOT DEFINED HERDBENCH_WITH_${_lib})
+    message(FATAL_ERROR "HERDBENCH_OPTIONAL_LIBRARIES names ${_lib} without an option")
+  endif()
+  string(APPEND HERDBENCH_CONFIG_WITH "set(herdbench_WITH_${_lib} ${HERDBENCH_WITH_${_lib}})\n")
+endforeach()
+# The conformance cases (herdbench::conformance) are installed with the tests.
+set(HERDBENCH_CONFIG_CONFORMANCE ${HERDBENCH_BUILD_TESTS})
 set(_herdbench_libraries herdbench_flags herdbench_models herdbench_solvers
                          herdbench_control herdbench_text herdbench_sim)
 foreach(_target IN LISTS _herdbench_libraries)

@@ -1,7 +1,9 @@
 // Uses the installed herdbench package: builds a herding problem whose root
-// is planted (the reference is chosen so that h(x, u*) = 0), then solves it
-// with two backends from a start 0.2 m away. Exit 0 only when both converge
-// to ||h|| <= 1e-9 and land on a root.
+// is planted (the reference is chosen so that h(x, u*) = 0), registers the
+// consumer's own backend, then solves the problem through RootSolver with
+// two built-in backends and the registered one from a start 0.2 m away.
+// Exit 0 only when all converge to ||h|| <= 1e-9 and land on a root, and
+// the registry lists the registered backend after the built-in ones.
 #include <cstdio>
 #include <memory>
 #include <string_view>
@@ -10,11 +12,17 @@
 #include <Eigen/Core>
 
 #include "control/herding_residual.h"
+#include "damped_newton.h"
 #include "models/herding_problem.h"
 #include "models/static_reference.h"
 #include "solvers/solver_registry.h"
 
 int main() {
+  consumer::RegisterDampedNewton();
+  if (herdbench::RegisteredSolverNames().back() != "consumer-newton") {
+    std::fprintf(stderr, "consumer: registered backend not listed last\n");
+    return 1;
+  }
   using herdbench::EvaderModelKind;
   using herdbench::EvaderParameters;
   const double k_f = 0.5;
@@ -49,7 +57,7 @@ int main() {
   problem.SetSample(x, 0.0);
 
   int failures = 0;
-  for (const char* name : {"lm-adaptive", "eigen-hybrid"}) {
+  for (const char* name : {"lm-adaptive", "eigen-hybrid", "consumer-newton"}) {
     auto solver = herdbench::MakeRootSolverOrThrow(name);
     herdbench::CommonOptions common;
     common.residual_tolerance = 1e-9;
@@ -63,7 +71,7 @@ int main() {
     const bool ok =
         report.status == herdbench::SolveStatus::kConverged && h.norm() <= 1e-9;
     const std::string_view status = herdbench::ToString(report.status);
-    std::printf("%-13s %-10.*s iterations %3d  ||h|| %.3g  |u - u*| %.3g\n",
+    std::printf("%-16s %-10.*s iterations %3d  ||h|| %.3g  |u - u*| %.3g\n",
                 name, static_cast<int>(status.size()), status.data(),
                 report.iterations, h.norm(), (u - u_star).norm());
     if (!ok) ++failures;
