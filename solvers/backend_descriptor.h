@@ -77,4 +77,22 @@ struct BackendDescriptor {
   std::string LibraryVersion() const;
 };
 
+/// A fresh `Solver` as a RootSolver (a make_solver for a backend's class).
+template <typename Solver>
+std::unique_ptr<RootSolver> MakeSolverOf() {
+  return std::make_unique<Solver>();
+}
+
+/// `identity` (a library backend's fields that need no library, shared with
+/// its stub) completed with the factories of the built-in library.
+template <typename Solver>
+BackendDescriptor WithLibrary(BackendDescriptor identity,
+                              std::string (*version)(),
+                              DirectSolverFactory make_direct) {
+  identity.version = version;
+  identity.make_solver = &MakeSolverOf<Solver>;
+  identity.make_direct = make_direct;
+  return identity;
+}
+
 }  // namespace herdbench

@@ -8,7 +8,6 @@
 #include <utility>
 #include <stdexcept>
 
-#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -118,12 +117,9 @@ SolveStatus MapTermination(const ceres::Solver::Summary& summary,
 CeresRootSolver::CeresRootSolver() = default;
 CeresRootSolver::~CeresRootSolver() = default;
 
-namespace {
-std::string CeresVersion() {
+static std::string CeresVersion() {
   return std::string("Ceres Solver ") + CERES_VERSION_STRING;
 }
-}  // namespace
-
 std::string CeresRootSolver::library_version() const { return CeresVersion(); }
 
 void CeresRootSolver::DoSetup(const ProblemSize& size,
@@ -269,24 +265,9 @@ void CeresRootSolver::DoSolve(ResidualFunction& problem,
 }
 
 const BackendDescriptor& CeresBackendDescriptor() {
-  static const BackendDescriptor descriptor = [] {
-    BackendDescriptor d = kCeresIdentity;
-    d.version = &CeresVersion;
-    d.make_direct = &MakeDirectCeres;
-    d.make_solver = [] {
-      return std::unique_ptr<RootSolver>(std::make_unique<CeresRootSolver>());
-    };
-    return d;
-  }();
+  static const BackendDescriptor descriptor = WithLibrary<CeresRootSolver>(
+      kCeresIdentity, &CeresVersion, &MakeDirectCeres);
   return descriptor;
-}
-
-std::string_view CeresRootSolver::name() const {
-  return CeresBackendDescriptor().name;
-}
-
-CapabilitySet CeresRootSolver::capabilities() const {
-  return CeresBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

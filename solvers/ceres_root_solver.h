@@ -92,8 +92,10 @@ class CeresRootSolver final : public RootSolver {
   CeresRootSolver();
   ~CeresRootSolver() override;
 
-  std::string_view name() const override;
-  CapabilitySet capabilities() const override;
+  std::string_view name() const override { return kCeresIdentity.name; }
+  CapabilitySet capabilities() const override {
+    return kCeresIdentity.capabilities;
+  }
   std::string library_version() const override;
 
  private:

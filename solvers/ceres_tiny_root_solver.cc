@@ -5,7 +5,6 @@
 
 #include <limits>
 
-#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -209,10 +208,8 @@ constexpr int kEvaluationFailedCode = 5;
 CeresTinyRootSolver::CeresTinyRootSolver() = default;
 CeresTinyRootSolver::~CeresTinyRootSolver() = default;
 
-const BackendDescriptor& CeresTinyBackendDescriptor();  // below
-
 CapabilitySet CeresTinyRootSolver::capabilities() const {
-  const CapabilitySet declared = CeresTinyBackendDescriptor().capabilities;
+  const CapabilitySet declared = kCeresTinyIdentity.capabilities;
   return !engine_ || fixed_size() ? declared
                                   : declared.Without(Capability::kAllocationFree);
 }
@@ -221,13 +218,10 @@ bool CeresTinyRootSolver::fixed_size() const {
   return engine_ && engine_->fixed_size();
 }
 
-namespace {
-std::string CeresTinyVersion() {
+static std::string CeresTinyVersion() {
   return std::string("Ceres Solver ") + CERES_VERSION_STRING +
          " TinySolver";
 }
-}  // namespace
-
 std::string CeresTinyRootSolver::library_version() const { return CeresTinyVersion(); }
 
 void CeresTinyRootSolver::DoSetup(const ProblemSize& size,
@@ -299,20 +293,9 @@ void CeresTinyRootSolver::DoSolve(ResidualFunction& problem,
 }
 
 const BackendDescriptor& CeresTinyBackendDescriptor() {
-  static const BackendDescriptor descriptor = [] {
-    BackendDescriptor d = kCeresTinyIdentity;
-    d.version = &CeresTinyVersion;
-    d.make_direct = &MakeDirectCeresTiny;
-    d.make_solver = [] {
-      return std::unique_ptr<RootSolver>(std::make_unique<CeresTinyRootSolver>());
-    };
-    return d;
-  }();
+  static const BackendDescriptor descriptor = WithLibrary<CeresTinyRootSolver>(
+      kCeresTinyIdentity, &CeresTinyVersion, &MakeDirectCeresTiny);
   return descriptor;
-}
-
-std::string_view CeresTinyRootSolver::name() const {
-  return CeresTinyBackendDescriptor().name;
 }
 
 }  // namespace herdbench

@@ -97,7 +97,7 @@ class CeresTinyRootSolver final : public RootSolver {
   CeresTinyRootSolver();
   ~CeresTinyRootSolver() override;
 
-  std::string_view name() const override;
+  std::string_view name() const override { return kCeresTinyIdentity.name; }
   CapabilitySet capabilities() const override;
   std::string library_version() const override;
 

@@ -243,7 +243,7 @@ const BackendDescriptor& EigenHybridBackendDescriptor() {
       "eigen-hybrid", "Eigen (unsupported NonLinearOptimization)", "",
       {Capability::kNeedsJacobian, Capability::kThreadSafe},
       &EigenHybridVersion,
-      [] { return std::unique_ptr<RootSolver>(std::make_unique<EigenHybridRootSolver>()); },
+      &MakeSolverOf<EigenHybridRootSolver>,
       OptionSchema::Of(kEigenHybridOptions), &MakeDirectEigenHybrid};
   return descriptor;
 }

@@ -1,8 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
@@ -16,15 +17,16 @@ const BackendDescriptor& EigenHybridBackendDescriptor();
 /// The library called directly, configured as this backend under the
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/eigen_hybrid_direct_solver.cc, built with the library).
-std::unique_ptr<DirectSolver> MakeDirectEigenHybrid(const DirectResidual& residual,
-                                           const CommonOptions& common);
+std::unique_ptr<DirectSolver> MakeDirectEigenHybrid(
+    const DirectResidual& residual, const CommonOptions& common);
 
 namespace eigen_hybrid_detail {
 struct Workspace;  // Eigen::HybridNonLinearSolver and its functor; see .cc
 }
 
-/// `eigen-hybrid`: Powell's hybrid (dogleg) method for a square system,
-/// Eigen::HybridNonLinearSolver from Eigen 3.4's unsupported
+/// The hybrj backend (registry name: its descriptor,
+/// EigenHybridBackendDescriptor): Powell's hybrid (dogleg) method for a square
+/// system, Eigen::HybridNonLinearSolver from Eigen 3.4's unsupported
 /// NonLinearOptimization module (a port of MINPACK's hybrj), with the
 /// problem's analytic Jacobian. QR of J, dogleg step inside a trust region,
 /// Broyden rank-one updates of the factorization between Jacobian

@@ -12,8 +12,6 @@
 // test, which Ipopt lacks), OptimizeTNLP once and ReOptimizeTNLP after a
 // solve that left Ipopt consistent. Iterations = Ipopt's iteration count.
 
-#include "solvers/ipopt_root_solver.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -24,6 +22,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "solvers/ipopt_root_solver.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -247,5 +246,13 @@ std::unique_ptr<DirectSolver> MakeDirectIpopt(const DirectResidual& residual,
   return std::make_unique<DirectIpopt>(residual, common);
 }
 
+// The descriptor is defined here rather than in ipopt_root_solver.cc (the
+// backend's class), which holds the TNLP: both are built with Ipopt.
+const BackendDescriptor& IpoptBackendDescriptor() {
+  static const BackendDescriptor d = WithLibrary<IpoptRootSolver>(
+      kIpoptIdentity, [] { return IpoptRootSolver().library_version(); },
+      &MakeDirectIpopt);
+  return d;
+}
 
 }  // namespace herdbench

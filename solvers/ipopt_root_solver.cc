@@ -13,7 +13,6 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
-#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -341,13 +340,9 @@ struct IpoptRootSolver::Native {
 IpoptRootSolver::IpoptRootSolver() = default;
 IpoptRootSolver::~IpoptRootSolver() = default;
 
-namespace {
-std::string IpoptVersion() {
+std::string IpoptRootSolver::library_version() const {
   return std::string("Ipopt ") + IPOPT_VERSION + " (MUMPS)";
 }
-}  // namespace
-
-std::string IpoptRootSolver::library_version() const { return IpoptVersion(); }
 
 namespace {
 
@@ -495,27 +490,6 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
     // after a failure can lie a hair outside.
     u = u.cwiseMax(lower_bounds()).cwiseMin(upper_bounds());
   }
-}
-
-const BackendDescriptor& IpoptBackendDescriptor() {
-  static const BackendDescriptor descriptor = [] {
-    BackendDescriptor d = kIpoptIdentity;
-    d.version = &IpoptVersion;
-    d.make_direct = &MakeDirectIpopt;
-    d.make_solver = [] {
-      return std::unique_ptr<RootSolver>(std::make_unique<IpoptRootSolver>());
-    };
-    return d;
-  }();
-  return descriptor;
-}
-
-std::string_view IpoptRootSolver::name() const {
-  return IpoptBackendDescriptor().name;
-}
-
-CapabilitySet IpoptRootSolver::capabilities() const {
-  return IpoptBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

@@ -116,8 +116,10 @@ class IpoptRootSolver final : public RootSolver {
   IpoptRootSolver();
   ~IpoptRootSolver() override;
 
-  std::string_view name() const override;
-  CapabilitySet capabilities() const override;
+  std::string_view name() const override { return kIpoptIdentity.name; }
+  CapabilitySet capabilities() const override {
+    return kIpoptIdentity.capabilities;
+  }
   std::string library_version() const override;
 
  private:

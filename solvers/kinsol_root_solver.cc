@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 #if SUNDIALS_VERSION_MAJOR != 6
@@ -125,12 +124,9 @@ Verdict MapFlag(int flag) {
 KinsolRootSolver::KinsolRootSolver() = default;
 KinsolRootSolver::~KinsolRootSolver() = default;
 
-namespace {
-std::string KinsolVersion() {
+static std::string KinsolVersion() {
   return std::string("SUNDIALS KINSOL ") + SUNDIALS_VERSION;
 }
-}  // namespace
-
 std::string KinsolRootSolver::library_version() const { return KinsolVersion(); }
 
 void KinsolRootSolver::DoSetup(const ProblemSize& size,
@@ -285,24 +281,9 @@ void KinsolRootSolver::DoSolve(ResidualFunction& problem,
 }
 
 const BackendDescriptor& KinsolBackendDescriptor() {
-  static const BackendDescriptor descriptor = [] {
-    BackendDescriptor d = kKinsolIdentity;
-    d.version = &KinsolVersion;
-    d.make_direct = &MakeDirectKinsol;
-    d.make_solver = [] {
-      return std::unique_ptr<RootSolver>(std::make_unique<KinsolRootSolver>());
-    };
-    return d;
-  }();
+  static const BackendDescriptor descriptor = WithLibrary<KinsolRootSolver>(
+      kKinsolIdentity, &KinsolVersion, &MakeDirectKinsol);
   return descriptor;
-}
-
-std::string_view KinsolRootSolver::name() const {
-  return KinsolBackendDescriptor().name;
-}
-
-CapabilitySet KinsolRootSolver::capabilities() const {
-  return KinsolBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

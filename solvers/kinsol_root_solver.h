@@ -88,8 +88,10 @@ class KinsolRootSolver final : public RootSolver {
   KinsolRootSolver();
   ~KinsolRootSolver() override;
 
-  std::string_view name() const override;
-  CapabilitySet capabilities() const override;
+  std::string_view name() const override { return kKinsolIdentity.name; }
+  CapabilitySet capabilities() const override {
+    return kKinsolIdentity.capabilities;
+  }
   std::string library_version() const override;
 
  private:

@@ -292,7 +292,7 @@ const BackendDescriptor& LmAdaptiveBackendDescriptor() {
       "lm-adaptive", "", "",
       {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kAllocationFree, Capability::kBounds, Capability::kTallSystems},
       &LmAdaptiveVersion,
-      [] { return std::unique_ptr<RootSolver>(std::make_unique<LmAdaptiveRootSolver>()); },
+      &MakeSolverOf<LmAdaptiveRootSolver>,
       OptionSchema::Of(kLmAdaptiveOptions), nullptr};
   return descriptor;
 }

@@ -256,7 +256,7 @@ const BackendDescriptor& LmBackendDescriptor() {
       "lm", "", "",
       {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kAllocationFree, Capability::kBounds, Capability::kTallSystems},
       &LmVersion,
-      [] { return std::unique_ptr<RootSolver>(std::make_unique<LmRootSolver>()); },
+      &MakeSolverOf<LmRootSolver>,
       OptionSchema::Of(kLmOptions), nullptr};
   return descriptor;
 }

@@ -4,7 +4,6 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/backend_descriptor.h"
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
 #include "solvers/warm_start_settings.h"
 
@@ -24,12 +23,9 @@ nlopt::algorithm AlgorithmFromName(const std::string& name) {
 NloptLsqRootSolver::NloptLsqRootSolver() = default;
 NloptLsqRootSolver::~NloptLsqRootSolver() = default;
 
-namespace {
-std::string NloptLsqVersion() {
+static std::string NloptLsqVersion() {
   return nlopt_internal::LibraryVersion();
 }
-}  // namespace
-
 std::string NloptLsqRootSolver::library_version() const { return NloptLsqVersion(); }
 
 void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
@@ -116,24 +112,9 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
 }
 
 const BackendDescriptor& NloptLsqBackendDescriptor() {
-  static const BackendDescriptor descriptor = [] {
-    BackendDescriptor d = kNloptLsqIdentity;
-    d.version = &NloptLsqVersion;
-    d.make_direct = &MakeDirectNloptLsq;
-    d.make_solver = [] {
-      return std::unique_ptr<RootSolver>(std::make_unique<NloptLsqRootSolver>());
-    };
-    return d;
-  }();
+  static const BackendDescriptor descriptor = WithLibrary<NloptLsqRootSolver>(
+      kNloptLsqIdentity, &NloptLsqVersion, &MakeDirectNloptLsq);
   return descriptor;
-}
-
-std::string_view NloptLsqRootSolver::name() const {
-  return NloptLsqBackendDescriptor().name;
-}
-
-CapabilitySet NloptLsqRootSolver::capabilities() const {
-  return NloptLsqBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

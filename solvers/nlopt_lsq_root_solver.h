@@ -93,8 +93,10 @@ class NloptLsqRootSolver final : public RootSolver {
   NloptLsqRootSolver();
   ~NloptLsqRootSolver() override;
 
-  std::string_view name() const override;
-  CapabilitySet capabilities() const override;
+  std::string_view name() const override { return kNloptLsqIdentity.name; }
+  CapabilitySet capabilities() const override {
+    return kNloptLsqIdentity.capabilities;
+  }
   std::string library_version() const override;
 
   const std::string& algorithm() const { return algorithm_; }

@@ -7,7 +7,6 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/backend_descriptor.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -159,12 +158,9 @@ void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
 NloptSlsqpRootSolver::NloptSlsqpRootSolver() = default;
 NloptSlsqpRootSolver::~NloptSlsqpRootSolver() = default;
 
-namespace {
-std::string NloptSlsqpVersion() {
+static std::string NloptSlsqpVersion() {
   return nlopt_internal::LibraryVersion() + " (LD_SLSQP)";
 }
-}  // namespace
-
 std::string NloptSlsqpRootSolver::library_version() const { return NloptSlsqpVersion(); }
 
 void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
@@ -265,24 +261,9 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
 }
 
 const BackendDescriptor& NloptSlsqpBackendDescriptor() {
-  static const BackendDescriptor descriptor = [] {
-    BackendDescriptor d = kNloptSlsqpIdentity;
-    d.version = &NloptSlsqpVersion;
-    d.make_direct = &MakeDirectNloptSlsqp;
-    d.make_solver = [] {
-      return std::unique_ptr<RootSolver>(std::make_unique<NloptSlsqpRootSolver>());
-    };
-    return d;
-  }();
+  static const BackendDescriptor descriptor = WithLibrary<NloptSlsqpRootSolver>(
+      kNloptSlsqpIdentity, &NloptSlsqpVersion, &MakeDirectNloptSlsqp);
   return descriptor;
-}
-
-std::string_view NloptSlsqpRootSolver::name() const {
-  return NloptSlsqpBackendDescriptor().name;
-}
-
-CapabilitySet NloptSlsqpRootSolver::capabilities() const {
-  return NloptSlsqpBackendDescriptor().capabilities;
 }
 
 }  // namespace herdbench

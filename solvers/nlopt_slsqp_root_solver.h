@@ -188,8 +188,10 @@ class NloptSlsqpRootSolver final : public RootSolver {
   NloptSlsqpRootSolver();
   ~NloptSlsqpRootSolver() override;
 
-  std::string_view name() const override;
-  CapabilitySet capabilities() const override;
+  std::string_view name() const override { return kNloptSlsqpIdentity.name; }
+  CapabilitySet capabilities() const override {
+    return kNloptSlsqpIdentity.capabilities;
+  }
   std::string library_version() const override;
 
  private:

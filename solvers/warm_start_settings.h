@@ -41,7 +41,8 @@ struct KinsolWarmStart {
   static constexpr double kMaxNewtonStep = 1.0;
 };
 
-/// `eigen-hybrid`: hybrj's initial step bound factor.
+/// The hybrj backend (eigen_hybrid_root_solver.h): its initial step bound
+/// factor.
 struct EigenHybridWarmStart {
   static constexpr double kFactor = 0.1;
 };

@@ -58,6 +58,7 @@
 #include <vector>
 
 #include "control/controller_choices.h"
+#include "solvers/eigen_hybrid_root_solver.h"
 
 namespace herdbench::bench {
 
@@ -153,8 +154,9 @@ struct SuiteConfig {
   /// recommended scenarios/tracking/ files. N = 100: the goal's Wilson
   /// bound of 0.90 at a 0.95 rate needs it.
   int tracking_runs = 100;
-  std::vector<std::string> tracking_solvers = {"lm-adaptive", "ceres-tiny",
-                                               "eigen-hybrid", "lm"};
+  std::vector<std::string> tracking_solvers = {
+      "lm-adaptive", "ceres-tiny",
+      std::string(EigenHybridBackendDescriptor().name), "lm"};
   std::vector<std::string> tracking_predictors = {"herders", "tangent",
                                                   "quadratic"};
   std::string tracking_reference_solver = "lm-adaptive";
