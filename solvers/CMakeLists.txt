@@ -3,6 +3,7 @@
 # defines the same factory so every build has the same API and registry.
 add_library(herdbench_solvers
   backend_descriptor.cc
+  backend_table.cc
   builtin_backends.cc
   capability.cc
   root_solver.cc

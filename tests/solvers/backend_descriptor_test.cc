@@ -4,14 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
+#include "solvers/backend_table.h"
 #include "solvers/builtin_backends.h"
 #include "solvers/solver_errors.h"
 #include "solvers/solver_registry.h"
 #include "solvers/unavailable_root_solver.h"
+#include "tests/support/test_paths.h"
 
 namespace herdbench {
 namespace {
@@ -176,6 +180,31 @@ TEST(OptionError, EveryOptionProblemNamesItsOption) {
     EXPECT_EQ(e.option(), "time_limit_s");
     EXPECT_TRUE(e.is_common());
   }
+}
+
+}  // namespace
+}  // namespace herdbench
+
+namespace herdbench {
+namespace {
+
+// docs/solvers.md's backend table is the one the descriptors give.
+TEST(BackendDescriptors, TheDocsBackendTableIsCurrent) {
+  std::ifstream in(testing::SourcePath("docs/solvers.md"));
+  ASSERT_TRUE(in) << "docs/solvers.md";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string docs = text.str();
+  const std::string begin = "<!-- backend-table: generated -->\n";
+  const std::string end = "<!-- backend-table: end -->";
+  const auto a = docs.find(begin);
+  const auto b = docs.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const std::string expected = MarkdownBackendTable(BuiltInBackends());
+  EXPECT_EQ(docs.substr(a + begin.size(), b - a - begin.size()), expected)
+      << "replace the table in docs/solvers.md with:\n"
+      << expected;
 }
 
 }  // namespace
