@@ -209,3 +209,59 @@ TEST(BackendDescriptors, TheDocsBackendTableIsCurrent) {
 
 }  // namespace
 }  // namespace herdbench
+
+namespace herdbench {
+namespace {
+
+/// A backend registered at run time (what a project using the package does).
+class RegisteredSolver final : public RootSolver {
+ public:
+  std::string_view name() const override { return "test-registered"; }
+  CapabilitySet capabilities() const override {
+    return {Capability::kNeedsJacobian};
+  }
+  std::string library_version() const override { return "test 1"; }
+
+ private:
+  void DoSetup(const ProblemSize&, const CommonOptions&,
+               BackendOptions&) override {}
+  void DoSolve(ResidualFunction&, Eigen::Ref<Eigen::VectorXd>,
+               SolveReport& report) override {
+    report.status = SolveStatus::kStalled;
+  }
+};
+
+TEST(RegisterRootSolver, AddsABackendAfterTheBuiltInOnesAndRefusesDuplicates) {
+  BackendDescriptor d{"test-registered",
+                      "",
+                      "",
+                      {Capability::kNeedsJacobian},
+                      [] { return std::string("test 1"); },
+                      &MakeSolverOf<RegisteredSolver>,
+                      {},
+                      nullptr};
+  const std::size_t before = RegisteredSolverNames().size();
+  RegisterRootSolver(d);
+  ASSERT_EQ(RegisteredSolverNames().size(), before + 1);
+  EXPECT_EQ(RegisteredSolverNames().back(), "test-registered");
+  EXPECT_EQ(RegisteredBackends().back()->name, "test-registered");
+  const auto solver = MakeRootSolver("test-registered");
+  ASSERT_NE(solver, nullptr);
+  EXPECT_EQ(solver->name(), "test-registered");
+  EXPECT_TRUE(solver->available());
+  try {
+    RegisterRootSolver(d);
+    ADD_FAILURE() << "a duplicate name was registered";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_TRUE(Contains(e.what(), "already registered")) << e.what();
+  }
+  d.name = BuiltInBackends().front()->name;  // a built-in name
+  EXPECT_THROW(RegisterRootSolver(d), std::invalid_argument);
+  d.name = "test-no-factory";
+  d.make_solver = nullptr;
+  EXPECT_THROW(RegisterRootSolver(d), std::invalid_argument);
+  EXPECT_EQ(RegisteredSolverNames().size(), before + 1);
+}
+
+}  // namespace
+}  // namespace herdbench
