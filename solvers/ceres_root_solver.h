@@ -1,8 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
@@ -14,24 +15,32 @@ namespace herdbench {
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/ceres_direct_solver.cc, built with the library).
 std::unique_ptr<DirectSolver> MakeDirectCeres(const DirectResidual& residual,
-                                           const CommonOptions& common);
+                                              const CommonOptions& common);
 
 /// The fields of the `ceres` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub
 /// (no_<library>.cc) uses them as they are.
 inline constexpr OptionSpec kCeresOptions[] = {
-    {"linear_solver", "choice", "dense_qr | dense_normal_cholesky | sparse_normal_cholesky", "dense_qr", "sparse_normal_cholesky", "dense_normal_cholesky"},
-    {"trust_region", "choice", "levenberg_marquardt | dogleg", "levenberg_marquardt", "levenberg_marquardt", "dogleg"},
-    {"initial_trust_region_radius", "double", "[1e-12, 1e32]", "1", "1e4", "10"},
+    {"linear_solver", "choice",
+     "dense_qr | dense_normal_cholesky | sparse_normal_cholesky", "dense_qr",
+     "sparse_normal_cholesky", "dense_normal_cholesky"},
+    {"trust_region", "choice", "levenberg_marquardt | dogleg",
+     "levenberg_marquardt", "levenberg_marquardt", "dogleg"},
+    {"initial_trust_region_radius", "double", "[1e-12, 1e32]", "1", "1e4",
+     "10"},
     {"function_tolerance", "double", "[0, 1]", "1e-15", "1e-6", "1e-12"},
     {"gradient_tolerance", "double", "[0, 1]", "1e-16", "1e-10", "1e-12"},
     {"parameter_tolerance", "double", "[0, 1]", "", "", "1e-10"},
 };
 inline constexpr BackendDescriptor kCeresIdentity{
-    "ceres", "Ceres Solver", "HERDBENCH_WITH_CERES",
-    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kBounds, Capability::kTallSystems},
-    nullptr, nullptr, OptionSchema::Of(kCeresOptions)};
-
+    "ceres",
+    "Ceres Solver",
+    "HERDBENCH_WITH_CERES",
+    {Capability::kWideSystems, Capability::kNeedsJacobian,
+     Capability::kThreadSafe, Capability::kBounds, Capability::kTallSystems},
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kCeresOptions)};
 
 namespace ceres_detail {
 struct Workspace;  // ceres::Problem, cost function, callback; see the .cc

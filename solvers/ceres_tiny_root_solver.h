@@ -1,8 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
@@ -13,8 +14,8 @@ namespace herdbench {
 /// The library called directly, configured as this backend under the
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/ceres_direct_solver.cc, built with the library).
-std::unique_ptr<DirectSolver> MakeDirectCeresTiny(const DirectResidual& residual,
-                                           const CommonOptions& common);
+std::unique_ptr<DirectSolver> MakeDirectCeresTiny(
+    const DirectResidual& residual, const CommonOptions& common);
 
 /// The fields of the `ceres-tiny` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub
@@ -22,14 +23,20 @@ std::unique_ptr<DirectSolver> MakeDirectCeresTiny(const DirectResidual& residual
 inline constexpr OptionSpec kCeresTinyOptions[] = {
     {"gradient_tolerance", "double", "[0, 1]", "1e-14", "1e-10", "1e-12"},
     {"function_tolerance", "double", "[0, 1]", "0", "1e-6", "1e-12"},
-    {"initial_trust_region_radius", "double", "[1e-12, 1e32]", "1", "1e4", "10"},
+    {"initial_trust_region_radius", "double", "[1e-12, 1e32]", "1", "1e4",
+     "10"},
     {"parameter_tolerance", "double", "[0, 1]", "", "", "1e-10"},
 };
 inline constexpr BackendDescriptor kCeresTinyIdentity{
-    "ceres-tiny", "Ceres Solver", "HERDBENCH_WITH_CERES",
-    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kAllocationFree, Capability::kTallSystems},
-    nullptr, nullptr, OptionSchema::Of(kCeresTinyOptions)};
-
+    "ceres-tiny",
+    "Ceres Solver",
+    "HERDBENCH_WITH_CERES",
+    {Capability::kWideSystems, Capability::kNeedsJacobian,
+     Capability::kThreadSafe, Capability::kAllocationFree,
+     Capability::kTallSystems},
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kCeresTinyOptions)};
 
 namespace ceres_tiny_detail {
 class Engine;  // a ceres::TinySolver instantiation, see the .cc
@@ -90,8 +97,9 @@ class Engine;  // a ceres::TinySolver instantiation, see the .cc
 /// herders for as many evaders); for those Solve does not touch the heap.
 /// (A wider table, every even m <= n <= 12 and squares to 20, took 8.5 min
 /// to compile at -O2, so it was cut.) Other sizes use the
-/// dynamic-size TinySolver and do allocate; capabilities().Has(Capability::kAllocationFree)
-/// reports false once such a size has been set up.
+/// dynamic-size TinySolver and do allocate;
+/// capabilities().Has(Capability::kAllocationFree) reports false once such a
+/// size has been set up.
 class CeresTinyRootSolver final : public RootSolver {
  public:
   CeresTinyRootSolver();

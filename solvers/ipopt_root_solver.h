@@ -1,8 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
@@ -14,24 +15,30 @@ namespace herdbench {
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/ipopt_direct_solver.cc, built with the library).
 std::unique_ptr<DirectSolver> MakeDirectIpopt(const DirectResidual& residual,
-                                           const CommonOptions& common);
+                                              const CommonOptions& common);
 
 /// The fields of the `ipopt` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub
 /// (no_<library>.cc) uses them as they are.
 inline constexpr OptionSpec kIpoptOptions[] = {
-    {"hessian", "choice", "exact | limited-memory", "exact", "exact", "limited-memory"},
+    {"hessian", "choice", "exact | limited-memory", "exact", "exact",
+     "limited-memory"},
     {"fd_step", "double", "[1e-12, 1e-2]", "1e-7", "1e-7", "1e-6"},
     {"mumps_mem_percent", "int", "[1, 100000]", "100", "1000", "200"},
     {"box_half_width", "double", "[0, 1e9]", "0", "0", "2"},
-    {"infeasible_point", "choice", "discard | use_if_bounded", "use_if_bounded", "use_if_bounded", "discard"},
-    {"nlp_scaling_method", "choice", "none | gradient-based", "none", "gradient-based", "gradient-based"},
+    {"infeasible_point", "choice", "discard | use_if_bounded", "use_if_bounded",
+     "use_if_bounded", "discard"},
+    {"nlp_scaling_method", "choice", "none | gradient-based", "none",
+     "gradient-based", "gradient-based"},
 };
 inline constexpr BackendDescriptor kIpoptIdentity{
-    "ipopt", "Ipopt", "HERDBENCH_WITH_IPOPT",
+    "ipopt",
+    "Ipopt",
+    "HERDBENCH_WITH_IPOPT",
     {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kBounds},
-    nullptr, nullptr, OptionSchema::Of(kIpoptOptions)};
-
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kIpoptOptions)};
 
 /// `ipopt`: Ipopt 3.11.9 (interior point / filter line search; no bounds, so
 /// no barrier term: it is a Newton-type SQP on the KKT system) through a

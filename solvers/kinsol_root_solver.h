@@ -1,9 +1,10 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <chrono>
 #include <memory>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
@@ -15,22 +16,27 @@ namespace herdbench {
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/kinsol_direct_solver.cc, built with the library).
 std::unique_ptr<DirectSolver> MakeDirectKinsol(const DirectResidual& residual,
-                                           const CommonOptions& common);
+                                               const CommonOptions& common);
 
 /// The fields of the `kinsol` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub
 /// (no_<library>.cc) uses them as they are.
 inline constexpr OptionSpec kKinsolOptions[] = {
-    {"strategy", "choice", "linesearch | none", "linesearch", "linesearch", "none"},
+    {"strategy", "choice", "linesearch | none", "linesearch", "linesearch",
+     "none"},
     {"max_setup_calls", "int", "[1, 1000]", "1", "10", "5"},
     {"max_newton_step", "double", "[0, 1e300]", "1", "0", "2"},
-    {"max_newton_5x", "choice", "failure | improved_iterate", "improved_iterate", "improved_iterate", "failure"},
+    {"max_newton_5x", "choice", "failure | improved_iterate",
+     "improved_iterate", "improved_iterate", "failure"},
 };
 inline constexpr BackendDescriptor kKinsolIdentity{
-    "kinsol", "SUNDIALS KINSOL", "HERDBENCH_WITH_KINSOL",
+    "kinsol",
+    "SUNDIALS KINSOL",
+    "HERDBENCH_WITH_KINSOL",
     {Capability::kNeedsJacobian, Capability::kThreadSafe},
-    nullptr, nullptr, OptionSchema::Of(kKinsolOptions)};
-
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kKinsolOptions)};
 
 /// `kinsol`: SUNDIALS 6.4.1 KINSOL Newton iteration on h(u) = 0, square
 /// systems only (m == n), with the dense direct linear solver
@@ -78,11 +84,11 @@ inline constexpr BackendDescriptor kKinsolIdentity{
 /// after a failed evaluation. KINSOL's error messages are disabled
 /// (KINSetErrFile(NULL)); nothing is printed.
 ///
-/// Limits: square only (capabilities().Has(Capability::kWideSystems) = false); KINSOL's step
-/// test is relative to |u|; its default max Newton step is 1000 ||u_0||
-/// (at least 1000), so far-away roots may end as KIN_MXNEWT_5X_EXCEEDED.
-/// Solve() does not allocate in KINSOL itself, but is not declared
-/// allocation-free.
+/// Limits: square only (capabilities().Has(Capability::kWideSystems) = false);
+/// KINSOL's step test is relative to |u|; its default max Newton step is 1000
+/// ||u_0|| (at least 1000), so far-away roots may end as
+/// KIN_MXNEWT_5X_EXCEEDED. Solve() does not allocate in KINSOL itself, but is
+/// not declared allocation-free.
 class KinsolRootSolver final : public RootSolver {
  public:
   KinsolRootSolver();

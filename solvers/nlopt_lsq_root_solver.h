@@ -1,14 +1,15 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
+#include <Eigen/Core>
+
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
+#include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -21,23 +22,28 @@ namespace herdbench {
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/nlopt_direct_solver.cc, built with the library).
 std::unique_ptr<DirectSolver> MakeDirectNloptLsq(const DirectResidual& residual,
-                                           const CommonOptions& common);
+                                                 const CommonOptions& common);
 
 /// The fields of the `nlopt-lsq` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub
 /// (no_<library>.cc) uses them as they are.
 inline constexpr OptionSpec kNloptLsqOptions[] = {
-    {"algorithm", "choice", "slsqp | lbfgs | tnewton-precond-restart", "slsqp", "slsqp", "lbfgs"},
+    {"algorithm", "choice", "slsqp | lbfgs | tnewton-precond-restart", "slsqp",
+     "slsqp", "lbfgs"},
     {"max_evaluations", "int", "[0, 1000000000]", "0", "0", "1000"},
     {"vector_storage", "int", "[1, 10000]", "20", "20", "10"},
     {"box_half_width", "double", "[0, 1e9]", "0", "0", "2"},
     {"xtol_abs", "double", "[0, 1e9]", "step_tolerance", "0", "1e-10"},
 };
 inline constexpr BackendDescriptor kNloptLsqIdentity{
-    "nlopt-lsq", "NLopt", "HERDBENCH_WITH_NLOPT",
-    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kBounds, Capability::kTallSystems},
-    nullptr, nullptr, OptionSchema::Of(kNloptLsqOptions)};
-
+    "nlopt-lsq",
+    "NLopt",
+    "HERDBENCH_WITH_NLOPT",
+    {Capability::kWideSystems, Capability::kNeedsJacobian,
+     Capability::kThreadSafe, Capability::kBounds, Capability::kTallSystems},
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kNloptLsqOptions)};
 
 /// `nlopt-lsq`: unconstrained least squares on h with a gradient-based
 /// NLopt 2.7.1 algorithm:
@@ -113,15 +119,15 @@ class NloptLsqRootSolver final : public RootSolver {
   std::string algorithm_ = "slsqp";
   std::unique_ptr<nlopt::opt> opt_;
   nlopt_internal::CallbackTests tests_;
-  double box_half_width_ = 0.0;        // 0: no bounds
-  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
-  bool bounded_ = false;               // the last solve had a box
+  double box_half_width_ = 0.0;          // 0: no bounds
+  std::vector<double> lower_, upper_;    // the solve's box (SetSolveBox)
+  bool bounded_ = false;                 // the last solve had a box
   ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
   bool evaluation_failed_ = false;
-  std::vector<double> x_;                // NLopt's in/out iterate
-  Eigen::VectorXd last_good_;            // last finitely evaluated point
+  std::vector<double> x_;      // NLopt's in/out iterate
+  Eigen::VectorXd last_good_;  // last finitely evaluated point
   Eigen::VectorXd h_;
-  Eigen::MatrixXd J_;                    // column-major m x n scratch
+  Eigen::MatrixXd J_;  // column-major m x n scratch
 };
 
 }  // namespace herdbench

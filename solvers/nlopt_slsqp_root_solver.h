@@ -1,9 +1,10 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "solvers/backend_descriptor.h"
 #include "solvers/direct_solver.h"
@@ -18,8 +19,8 @@ namespace herdbench {
 /// The library called directly, configured as this backend under the
 /// warm-start profile (solvers/direct_solver.h; defined in
 /// solvers/nlopt_direct_solver.cc, built with the library).
-std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(const DirectResidual& residual,
-                                           const CommonOptions& common);
+std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(
+    const DirectResidual& residual, const CommonOptions& common);
 
 /// The fields of the `nlopt-slsqp` descriptor that need no library: the
 /// backend's file adds its factories, its library's stub
@@ -30,10 +31,14 @@ inline constexpr OptionSpec kNloptSlsqpOptions[] = {
     {"xtol_abs", "double", "[0, 1e9]", "step_tolerance", "0", "1e-10"},
 };
 inline constexpr BackendDescriptor kNloptSlsqpIdentity{
-    "nlopt-slsqp", "NLopt", "HERDBENCH_WITH_NLOPT",
-    {Capability::kWideSystems, Capability::kNeedsJacobian, Capability::kThreadSafe, Capability::kBounds},
-    nullptr, nullptr, OptionSchema::Of(kNloptSlsqpOptions)};
-
+    "nlopt-slsqp",
+    "NLopt",
+    "HERDBENCH_WITH_NLOPT",
+    {Capability::kWideSystems, Capability::kNeedsJacobian,
+     Capability::kThreadSafe, Capability::kBounds},
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kNloptSlsqpOptions)};
 
 namespace nlopt_internal {
 
@@ -208,15 +213,14 @@ class NloptSlsqpRootSolver final : public RootSolver {
   std::unique_ptr<nlopt::opt> opt_;
   ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
   bool evaluation_failed_ = false;
-  double box_half_width_ = 0.0;          // 0: no bounds
-  std::vector<double> x_;                // NLopt's in/out iterate
-  std::vector<double> lower_, upper_;    // the solve's box (SetSolveBox)
-  bool bounded_ = false;                 // the last solve had a box
-  Eigen::VectorXd anchor_;               // u_k
-  Eigen::VectorXd last_good_;            // last finitely evaluated point
-  Eigen::MatrixXd J_;                    // column-major m x n scratch
+  double box_half_width_ = 0.0;        // 0: no bounds
+  std::vector<double> x_;              // NLopt's in/out iterate
+  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
+  bool bounded_ = false;               // the last solve had a box
+  Eigen::VectorXd anchor_;             // u_k
+  Eigen::VectorXd last_good_;          // last finitely evaluated point
+  Eigen::MatrixXd J_;                  // column-major m x n scratch
   nlopt_internal::CallbackTests tests_;
 };
-
 
 }  // namespace herdbench
