@@ -2,7 +2,12 @@
 # its own file family; when its library is off, its no_<library>.cc stub
 # defines the same factory so every build has the same API and registry.
 add_library(herdbench_solvers
+  backend_descriptor.cc
+  backend_table.cc
+  builtin_backends.cc
+  capability.cc
   root_solver.cc
+  solve_refusal.cc
   solve_report.cc
   solver_errors.cc
   solver_options.cc
@@ -13,6 +18,7 @@ add_library(herdbench_solvers
   lm_root_solver.cc
   lm_adaptive_root_solver.cc
   eigen_hybrid_root_solver.cc
+  eigen_hybrid_direct_solver.cc
   qp/dense_qp.cc
   qp/goldfarb_idnani_qp.cc
 )
@@ -29,7 +35,8 @@ if(HERDBENCH_TEST_SLOWDOWN)
 endif()
 
 if(HERDBENCH_WITH_CERES)
-  target_sources(herdbench_solvers PRIVATE ceres_tiny_root_solver.cc ceres_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE ceres_tiny_root_solver.cc ceres_root_solver.cc
+                                           ceres_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE Ceres::ceres)
 else()
   target_sources(herdbench_solvers PRIVATE no_ceres.cc)
@@ -37,6 +44,7 @@ endif()
 
 if(HERDBENCH_WITH_NLOPT)
   target_sources(herdbench_solvers PRIVATE nlopt_slsqp_root_solver.cc nlopt_lsq_root_solver.cc
+                                           nlopt_direct_solver.cc
                                            qp/nlopt_slsqp_qp.cc)
   target_link_libraries(herdbench_solvers PRIVATE NLopt::nlopt)
 else()
@@ -44,7 +52,7 @@ else()
 endif()
 
 if(HERDBENCH_WITH_IPOPT)
-  target_sources(herdbench_solvers PRIVATE ipopt_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE ipopt_root_solver.cc ipopt_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE PkgConfig::IPOPT)
   target_compile_definitions(herdbench_solvers PRIVATE HAVE_CSTDDEF)
 else()
@@ -52,7 +60,7 @@ else()
 endif()
 
 if(HERDBENCH_WITH_KINSOL)
-  target_sources(herdbench_solvers PRIVATE kinsol_root_solver.cc)
+  target_sources(herdbench_solvers PRIVATE kinsol_root_solver.cc kinsol_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE
     SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)

@@ -8,7 +8,6 @@
 #include <utility>
 #include <stdexcept>
 
-#include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -118,9 +117,10 @@ SolveStatus MapTermination(const ceres::Solver::Summary& summary,
 CeresRootSolver::CeresRootSolver() = default;
 CeresRootSolver::~CeresRootSolver() = default;
 
-std::string CeresRootSolver::library_version() const {
+static std::string CeresVersion() {
   return std::string("Ceres Solver ") + CERES_VERSION_STRING;
 }
+std::string CeresRootSolver::library_version() const { return CeresVersion(); }
 
 void CeresRootSolver::DoSetup(const ProblemSize& size,
                               const CommonOptions& common,
@@ -264,8 +264,10 @@ void CeresRootSolver::DoSolve(ResidualFunction& problem,
       std::max(0, static_cast<int>(s.iterations.size()) - 1);
 }
 
-std::unique_ptr<RootSolver> MakeCeresRootSolver() {
-  return std::make_unique<CeresRootSolver>();
+const BackendDescriptor& CeresBackendDescriptor() {
+  static const BackendDescriptor descriptor = WithLibrary<CeresRootSolver>(
+      kCeresIdentity, &CeresVersion, &MakeDirectCeres);
+  return descriptor;
 }
 
 }  // namespace herdbench

@@ -5,7 +5,6 @@
 
 #include <limits>
 
-#include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -209,20 +208,21 @@ constexpr int kEvaluationFailedCode = 5;
 CeresTinyRootSolver::CeresTinyRootSolver() = default;
 CeresTinyRootSolver::~CeresTinyRootSolver() = default;
 
-SolverCapabilities CeresTinyRootSolver::capabilities() const {
-  SolverCapabilities capabilities = kCeresTinyBackend.capabilities;
-  capabilities.allocation_free = !engine_ || fixed_size();
-  return capabilities;
+CapabilitySet CeresTinyRootSolver::capabilities() const {
+  const CapabilitySet declared = kCeresTinyIdentity.capabilities;
+  return !engine_ || fixed_size() ? declared
+                                  : declared.Without(Capability::kAllocationFree);
 }
 
 bool CeresTinyRootSolver::fixed_size() const {
   return engine_ && engine_->fixed_size();
 }
 
-std::string CeresTinyRootSolver::library_version() const {
+static std::string CeresTinyVersion() {
   return std::string("Ceres Solver ") + CERES_VERSION_STRING +
          " TinySolver";
 }
+std::string CeresTinyRootSolver::library_version() const { return CeresTinyVersion(); }
 
 void CeresTinyRootSolver::DoSetup(const ProblemSize& size,
                                   const CommonOptions& common,
@@ -292,8 +292,10 @@ void CeresTinyRootSolver::DoSolve(ResidualFunction& problem,
   report.native_message = StatusMessage(out.status);
 }
 
-std::unique_ptr<RootSolver> MakeCeresTinyRootSolver() {
-  return std::make_unique<CeresTinyRootSolver>();
+const BackendDescriptor& CeresTinyBackendDescriptor() {
+  static const BackendDescriptor descriptor = WithLibrary<CeresTinyRootSolver>(
+      kCeresTinyIdentity, &CeresTinyVersion, &MakeDirectCeresTiny);
+  return descriptor;
 }
 
 }  // namespace herdbench

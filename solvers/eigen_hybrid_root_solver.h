@@ -1,20 +1,32 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
 
-#include "solvers/backend_descriptions.h"
+#include <Eigen/Core>
+
+#include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace herdbench {
+
+/// This backend's descriptor (the registry lists it).
+const BackendDescriptor& EigenHybridBackendDescriptor();
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/eigen_hybrid_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectEigenHybrid(
+    const DirectResidual& residual, const CommonOptions& common);
 
 namespace eigen_hybrid_detail {
 struct Workspace;  // Eigen::HybridNonLinearSolver and its functor; see .cc
 }
 
-/// `eigen-hybrid`: Powell's hybrid (dogleg) method for a square system,
-/// Eigen::HybridNonLinearSolver from Eigen 3.4's unsupported
+/// The hybrj backend (registry name: its descriptor,
+/// EigenHybridBackendDescriptor): Powell's hybrid (dogleg) method for a square
+/// system, Eigen::HybridNonLinearSolver from Eigen 3.4's unsupported
 /// NonLinearOptimization module (a port of MINPACK's hybrj), with the
 /// problem's analytic Jacobian. QR of J, dogleg step inside a trust region,
 /// Broyden rank-one updates of the factorization between Jacobian
@@ -68,10 +80,8 @@ class EigenHybridRootSolver final : public RootSolver {
   EigenHybridRootSolver();
   ~EigenHybridRootSolver() override;
 
-  std::string_view name() const override { return kEigenHybridBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kEigenHybridBackend.capabilities;
-  }
+  std::string_view name() const override;
+  CapabilitySet capabilities() const override;
   /// "Eigen 3.4.0 unsupported/NonLinearOptimization (MINPACK hybrj port)".
   std::string library_version() const override;
 

@@ -13,7 +13,6 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
-#include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -491,10 +490,6 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
     // after a failure can lie a hair outside.
     u = u.cwiseMax(lower_bounds()).cwiseMin(upper_bounds());
   }
-}
-
-std::unique_ptr<RootSolver> MakeIpoptRootSolver() {
-  return std::make_unique<IpoptRootSolver>();
 }
 
 }  // namespace herdbench

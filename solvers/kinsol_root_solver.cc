@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
 
 #if SUNDIALS_VERSION_MAJOR != 6
@@ -125,9 +124,10 @@ Verdict MapFlag(int flag) {
 KinsolRootSolver::KinsolRootSolver() = default;
 KinsolRootSolver::~KinsolRootSolver() = default;
 
-std::string KinsolRootSolver::library_version() const {
+static std::string KinsolVersion() {
   return std::string("SUNDIALS KINSOL ") + SUNDIALS_VERSION;
 }
+std::string KinsolRootSolver::library_version() const { return KinsolVersion(); }
 
 void KinsolRootSolver::DoSetup(const ProblemSize& size,
                                const CommonOptions& common,
@@ -280,8 +280,10 @@ void KinsolRootSolver::DoSolve(ResidualFunction& problem,
   }
 }
 
-std::unique_ptr<RootSolver> MakeKinsolRootSolver() {
-  return std::make_unique<KinsolRootSolver>();
+const BackendDescriptor& KinsolBackendDescriptor() {
+  static const BackendDescriptor descriptor = WithLibrary<KinsolRootSolver>(
+      kKinsolIdentity, &KinsolVersion, &MakeDirectKinsol);
+  return descriptor;
 }
 
 }  // namespace herdbench

@@ -4,7 +4,6 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/backend_factories.h"
 #include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
 #include "solvers/warm_start_settings.h"
 
@@ -24,9 +23,10 @@ nlopt::algorithm AlgorithmFromName(const std::string& name) {
 NloptLsqRootSolver::NloptLsqRootSolver() = default;
 NloptLsqRootSolver::~NloptLsqRootSolver() = default;
 
-std::string NloptLsqRootSolver::library_version() const {
+static std::string NloptLsqVersion() {
   return nlopt_internal::LibraryVersion();
 }
+std::string NloptLsqRootSolver::library_version() const { return NloptLsqVersion(); }
 
 void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
                                  const CommonOptions& common,
@@ -111,8 +111,10 @@ void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
                               u, report);
 }
 
-std::unique_ptr<RootSolver> MakeNloptLsqRootSolver() {
-  return std::make_unique<NloptLsqRootSolver>();
+const BackendDescriptor& NloptLsqBackendDescriptor() {
+  static const BackendDescriptor descriptor = WithLibrary<NloptLsqRootSolver>(
+      kNloptLsqIdentity, &NloptLsqVersion, &MakeDirectNloptLsq);
+  return descriptor;
 }
 
 }  // namespace herdbench

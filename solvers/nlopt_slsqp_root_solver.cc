@@ -7,7 +7,6 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/backend_factories.h"
 #include "solvers/warm_start_settings.h"
 
 namespace herdbench {
@@ -159,9 +158,10 @@ void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
 NloptSlsqpRootSolver::NloptSlsqpRootSolver() = default;
 NloptSlsqpRootSolver::~NloptSlsqpRootSolver() = default;
 
-std::string NloptSlsqpRootSolver::library_version() const {
+static std::string NloptSlsqpVersion() {
   return nlopt_internal::LibraryVersion() + " (LD_SLSQP)";
 }
+std::string NloptSlsqpRootSolver::library_version() const { return NloptSlsqpVersion(); }
 
 void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
                                    const CommonOptions& common,
@@ -260,8 +260,10 @@ void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
                               u, report);
 }
 
-std::unique_ptr<RootSolver> MakeNloptSlsqpRootSolver() {
-  return std::make_unique<NloptSlsqpRootSolver>();
+const BackendDescriptor& NloptSlsqpBackendDescriptor() {
+  static const BackendDescriptor descriptor = WithLibrary<NloptSlsqpRootSolver>(
+      kNloptSlsqpIdentity, &NloptSlsqpVersion, &MakeDirectNloptSlsqp);
+  return descriptor;
 }
 
 }  // namespace herdbench

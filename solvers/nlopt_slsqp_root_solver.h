@@ -1,11 +1,13 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <memory>
 #include <string_view>
 #include <vector>
 
-#include "solvers/backend_descriptions.h"
+#include <Eigen/Core>
+
+#include "solvers/backend_descriptor.h"
+#include "solvers/direct_solver.h"
 #include "solvers/root_solver.h"
 
 namespace nlopt {
@@ -13,6 +15,30 @@ class opt;
 }
 
 namespace herdbench {
+
+/// The library called directly, configured as this backend under the
+/// warm-start profile (solvers/direct_solver.h; defined in
+/// solvers/nlopt_direct_solver.cc, built with the library).
+std::unique_ptr<DirectSolver> MakeDirectNloptSlsqp(
+    const DirectResidual& residual, const CommonOptions& common);
+
+/// The fields of the `nlopt-slsqp` descriptor that need no library: the
+/// backend's file adds its factories, its library's stub
+/// (no_<library>.cc) uses them as they are.
+inline constexpr OptionSpec kNloptSlsqpOptions[] = {
+    {"max_evaluations", "int", "[0, 1000000000]", "0", "0", "1000"},
+    {"box_half_width", "double", "[0, 1e9]", "0", "0", "2"},
+    {"xtol_abs", "double", "[0, 1e9]", "step_tolerance", "0", "1e-10"},
+};
+inline constexpr BackendDescriptor kNloptSlsqpIdentity{
+    "nlopt-slsqp",
+    "NLopt",
+    "HERDBENCH_WITH_NLOPT",
+    {Capability::kWideSystems, Capability::kNeedsJacobian,
+     Capability::kThreadSafe, Capability::kBounds},
+    nullptr,
+    nullptr,
+    OptionSchema::Of(kNloptSlsqpOptions)};
 
 namespace nlopt_internal {
 
@@ -167,9 +193,9 @@ class NloptSlsqpRootSolver final : public RootSolver {
   NloptSlsqpRootSolver();
   ~NloptSlsqpRootSolver() override;
 
-  std::string_view name() const override { return kNloptSlsqpBackend.name; }
-  SolverCapabilities capabilities() const override {
-    return kNloptSlsqpBackend.capabilities;
+  std::string_view name() const override { return kNloptSlsqpIdentity.name; }
+  CapabilitySet capabilities() const override {
+    return kNloptSlsqpIdentity.capabilities;
   }
   std::string library_version() const override;
 
@@ -187,15 +213,14 @@ class NloptSlsqpRootSolver final : public RootSolver {
   std::unique_ptr<nlopt::opt> opt_;
   ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
   bool evaluation_failed_ = false;
-  double box_half_width_ = 0.0;          // 0: no bounds
-  std::vector<double> x_;                // NLopt's in/out iterate
-  std::vector<double> lower_, upper_;    // the solve's box (SetSolveBox)
-  bool bounded_ = false;                 // the last solve had a box
-  Eigen::VectorXd anchor_;               // u_k
-  Eigen::VectorXd last_good_;            // last finitely evaluated point
-  Eigen::MatrixXd J_;                    // column-major m x n scratch
+  double box_half_width_ = 0.0;        // 0: no bounds
+  std::vector<double> x_;              // NLopt's in/out iterate
+  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
+  bool bounded_ = false;               // the last solve had a box
+  Eigen::VectorXd anchor_;             // u_k
+  Eigen::VectorXd last_good_;          // last finitely evaluated point
+  Eigen::MatrixXd J_;                  // column-major m x n scratch
   nlopt_internal::CallbackTests tests_;
 };
-
 
 }  // namespace herdbench

@@ -167,8 +167,9 @@ std::string FormatMonteCarloJson(const Scenario& scenario,
   identity["perturb"] = settings.perturb;
   identity["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
   identity["solver_library"] = result.solver_library;
-  return Compose(identity, settings.shard,
-                 ShardRunRange(settings.runs, settings.shard), result.rows);
+  return monte_carlo_json::Compose(identity, settings.shard,
+                                   ShardRunRange(settings.runs, settings.shard),
+                                   result.rows);
 }
 
 }  // namespace herdbench
