@@ -107,6 +107,19 @@ add_custom_target(herdbench_build_info
   COMMENT "Recording the git commit"
   VERBATIM)
 
+# herdbench_internal_headers(<header>...): headers of the calling folder that
+# are implementation details, left out of the installed package. Paths are
+# relative to the folder; a listed header that does not exist is an error.
+function(herdbench_internal_headers)
+  file(RELATIVE_PATH _folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(_header IN LISTS ARGN)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_header})
+      message(FATAL_ERROR "herdbench_internal_headers: ${_folder}/${_header} does not exist")
+    endif()
+    set_property(GLOBAL APPEND PROPERTY HERDBENCH_INTERNAL_HEADERS ${_folder}/${_header})
+  endforeach()
+endfunction()
+
 add_subdirectory(models)
 add_subdirectory(solvers)
 add_subdirectory(control)
@@ -137,9 +150,22 @@ endforeach()
 install(TARGETS ${_herdbench_libraries} EXPORT herdbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY models solvers control sim
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/herdbench
-        FILES_MATCHING PATTERN "*.h")
+# The public headers: every header of models/, solvers/, control/ and sim/
+# except those a library's CMakeLists.txt declares internal
+# (herdbench_internal_headers: implementation details, third-party includes);
+# no public header includes an internal one (tools/install_test.sh compiles
+# every installed header against the installed package alone).
+get_property(_herdbench_internal GLOBAL PROPERTY HERDBENCH_INTERNAL_HEADERS)
+foreach(_dir models solvers control sim)
+  file(GLOB_RECURSE _headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/${_dir}/*.h)
+  foreach(_header IN LISTS _headers)
+    if(NOT _header IN_LIST _herdbench_internal)
+      get_filename_component(_header_dir ${_header} DIRECTORY)
+      install(FILES ${_header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/herdbench/${_header_dir})
+    endif()
+  endforeach()
+endforeach()
 set(_herdbench_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/herdbench)
 install(EXPORT herdbenchTargets NAMESPACE herdbench:: DESTINATION ${_herdbench_cmake_dir})
 configure_package_config_file(cmake/herdbenchConfig.cmake.in

@@ -65,3 +65,14 @@ target_link_libraries(herdbench_sim PUBLIC herdbench_control herdbench_text
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(herdbench_sim PRIVATE
   HERDBENCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# Not installed: the scenario reader's YAML and schema machinery, the Monte
+# Carlo file's JSON layout and worker processes, the run folder's publishing
+# steps, the Robotarium summary keys and the schema's RunMetrics accessors
+# (some include yaml-cpp or nlohmann/json; no public header includes them).
+herdbench_internal_headers(
+  scenario/yaml_document.h scenario/scenario_field.h scenario/scenario_schema.h
+  scenario/scenario_overrides.h scenario/robot_scenario_file.h
+  montecarlo/monte_carlo_json.h montecarlo/worker_processes.h
+  output/run_publish.h output/stale_temporaries.h
+  robotarium/robot_summary.h closed_loop/run_metric_values.h)

@@ -76,3 +76,14 @@ if(HERDBENCH_WITH_DLIB)
 else()
   target_sources(herdbench_solvers PRIVATE qp/no_dlib_qp.cc)
 endif()
+
+# Not installed (implementation details): the dense kernels, each library's
+# adapter shared by a backend and its direct solver, the warm-start
+# constants, the built-in list and its docs table, the stubs.
+file(GLOB _herdbench_solver_adapters RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_adapter.h)
+herdbench_internal_headers(
+  small_dense_kernels.h lower_normal_product.h warm_start_settings.h
+  builtin_backends.h backend_table.h unavailable_root_solver.h
+  qp/qp_backend_factories.h qp/unavailable_qp_solver.h
+  ${_herdbench_solver_adapters})

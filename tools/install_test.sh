@@ -4,7 +4,8 @@
 # through find_package(herdbench CONFIG REQUIRED) (tests/install/consumer):
 # it registers its own backend, solves a planted root through RootSolver with
 # two built-in backends and its own, and runs the installed conformance
-# cases on its backend. Run by .ci/run.
+# cases on its backend; it also compiles every installed header together
+# (no installed header needs one that is not installed). Run by .ci/run.
 #
 # Usage: tools/install_test.sh   (builds the release preset if needed)
 set -euo pipefail
@@ -22,6 +23,13 @@ trap 'rm -rf "$work"' EXIT
 cmake --install build/release --prefix "$work/prefix" >/dev/null
 test -f "$work/prefix/include/herdbench/solvers/root_solver.h"
 test -f "$work/prefix/include/herdbench/tests/solvers/conformance/conformance.h"
+# Internal headers stay out of the package.
+for internal in solvers/small_dense_kernels.h sim/scenario/yaml_document.h; do
+  if [ -e "$work/prefix/include/herdbench/$internal" ]; then
+    echo "install test: FAILED: internal header $internal was installed" >&2
+    exit 1
+  fi
+done
 test -f "$work/prefix/lib/cmake/herdbench/herdbenchConfig.cmake" ||
   test -f "$work/prefix/lib/$(gcc -print-multiarch)/cmake/herdbench/herdbenchConfig.cmake"
 
