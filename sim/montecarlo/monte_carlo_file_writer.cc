@@ -5,12 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/build_info.h"
 #include "sim/montecarlo/monte_carlo_file.h"
 #include "sim/montecarlo/monte_carlo_json.h"
-
-#ifndef HERDBENCH_GIT_COMMIT
-#define HERDBENCH_GIT_COMMIT "unknown"
-#endif
 
 namespace herdbench {
 namespace {
@@ -165,7 +162,7 @@ std::string FormatMonteCarloJson(const Scenario& scenario,
   identity["seed"] = settings.seed;
   identity["runs"] = settings.runs;
   identity["perturb"] = settings.perturb;
-  identity["herdbench_commit"] = HERDBENCH_GIT_COMMIT;
+  identity["herdbench_commit"] = BuildCommit();
   identity["solver_library"] = result.solver_library;
   return monte_carlo_json::Compose(identity, settings.shard,
                                    ShardRunRange(settings.runs, settings.shard),

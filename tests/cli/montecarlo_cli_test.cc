@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/build_info.h"
 #include "sim/montecarlo/monte_carlo_file.h"
 #include "tests/support/test_paths.h"
 
@@ -130,7 +131,8 @@ TEST_F(MonteCarloCli, SameCommandSameFileWhateverTheJobs) {
   EXPECT_EQ(j["seed"], 1);
   EXPECT_DOUBLE_EQ(j["perturb"].get<double>(), 0.3);  // the default
   EXPECT_EQ(j["settings"]["solver"], "lm");
-  EXPECT_FALSE(j["herdbench_commit"].get<std::string>().empty());
+  // The commit the program was built from, as summary.json records it.
+  EXPECT_EQ(j["herdbench_commit"], BuildCommit());
   ASSERT_EQ(j["rows"].size(), 4u);
   for (int i = 0; i < 4; ++i) {
     const auto& row = j["rows"][i];
