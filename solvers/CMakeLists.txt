@@ -60,7 +60,8 @@ else()
 endif()
 
 if(HERDBENCH_WITH_KINSOL)
-  target_sources(herdbench_solvers PRIVATE kinsol_root_solver.cc kinsol_direct_solver.cc)
+  target_sources(herdbench_solvers PRIVATE kinsol_adapter.cc kinsol_root_solver.cc
+                                           kinsol_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE
     SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <chrono>
 #include <memory>
 #include <string_view>
 
@@ -37,6 +36,10 @@ inline constexpr BackendDescriptor kKinsolIdentity{
     nullptr,
     nullptr,
     OptionSchema::Of(kKinsolOptions)};
+
+namespace kinsol_detail {
+struct Workspace;  // the adapter (kinsol_adapter.h) and checked residual
+}
 
 /// `kinsol`: SUNDIALS 6.4.1 KINSOL Newton iteration on h(u) = 0, square
 /// systems only (m == n), with the dense direct linear solver
@@ -101,32 +104,13 @@ class KinsolRootSolver final : public RootSolver {
   std::string library_version() const override;
 
  private:
-  struct Native;  // SUNDIALS objects, RAII
-
   void DoSetup(const ProblemSize& size, const CommonOptions& common,
                BackendOptions& options) override;
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
 
-  friend struct KinsolCallbacks;  // the C callbacks, in the .cc
-
-  /// Called by the KINSOL callbacks; return 0, or -1 (unrecoverable: KINSOL
-  /// stops) after a failed evaluation or when the time limit has passed.
-  int EvaluateResidual(const double* u, double* h);
-  int EvaluateJacobian(const double* u, double* J);
-  bool TimeUp() const;
-
-  std::unique_ptr<Native> native_;
-  int strategy_ = 1;
-  ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
-  bool residual_failed_ = false;
-  bool jacobian_failed_ = false;
-  bool timed_out_ = false;
-  bool residual_reached_ = false;
+  std::unique_ptr<kinsol_detail::Workspace> ws_;
   bool mxnewt_5x_usable_ = true;
-  std::chrono::steady_clock::time_point start_;
-  Eigen::VectorXd last_good_;
-  Eigen::VectorXd converged_u_;  // the point that passed the residual test
 };
 
 }  // namespace herdbench
