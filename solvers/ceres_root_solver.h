@@ -43,7 +43,7 @@ inline constexpr BackendDescriptor kCeresIdentity{
     OptionSchema::Of(kCeresOptions)};
 
 namespace ceres_detail {
-struct Workspace;  // ceres::Problem, cost function, callback; see the .cc
+struct Workspace;  // the adapter (ceres_adapter.h) and checked residual
 }
 
 /// `ceres`: ceres::Solve (Debian's Ceres 2.1.0) on the least-squares cost
@@ -115,9 +115,6 @@ class CeresRootSolver final : public RootSolver {
 
   std::unique_ptr<ceres_detail::Workspace> ws_;
   bool bounded_ = false;  // the last solve set bounds on the block
-  /// Ceres' parameter_tolerance when fixed; < 0: step_tolerance / (||u|| + 1)
-  /// per solve (warm-start).
-  double relative_step_tolerance_ = -1.0;
 };
 
 }  // namespace herdbench

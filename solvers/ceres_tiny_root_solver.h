@@ -39,7 +39,7 @@ inline constexpr BackendDescriptor kCeresTinyIdentity{
     OptionSchema::Of(kCeresTinyOptions)};
 
 namespace ceres_tiny_detail {
-class Engine;  // a ceres::TinySolver instantiation, see the .cc
+struct Workspace;  // the adapter (ceres_tiny_adapter.h) and checked residual
 }
 
 /// `ceres-tiny`: ceres::TinySolver (Debian's Ceres 2.1.0), a dense
@@ -118,13 +118,7 @@ class CeresTinyRootSolver final : public RootSolver {
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
 
-  double gradient_tolerance_ = 1e-14;
-  double function_tolerance_ = 0.0;
-  double initial_radius_ = 1e4;
-  /// TinySolver's parameter_tolerance when fixed; < 0: step_tolerance /
-  /// (||u|| + 1) per solve (warm-start).
-  double relative_step_tolerance_ = -1.0;
-  std::unique_ptr<ceres_tiny_detail::Engine> engine_;
+  std::unique_ptr<ceres_tiny_detail::Workspace> ws_;
 };
 
 }  // namespace herdbench
