@@ -113,21 +113,11 @@ class NloptLsqRootSolver final : public RootSolver {
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
 
-  static double Objective(unsigned n, const double* x, double* grad,
-                          void* data);
-
   std::string algorithm_ = "slsqp";
-  std::unique_ptr<nlopt::opt> opt_;
-  nlopt_internal::CallbackTests tests_;
-  double box_half_width_ = 0.0;          // 0: no bounds
-  std::vector<double> lower_, upper_;    // the solve's box (SetSolveBox)
-  bool bounded_ = false;                 // the last solve had a box
-  ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
-  bool evaluation_failed_ = false;
-  std::vector<double> x_;      // NLopt's in/out iterate
-  Eigen::VectorXd last_good_;  // last finitely evaluated point
-  Eigen::VectorXd h_;
-  Eigen::MatrixXd J_;  // column-major m x n scratch
+  std::unique_ptr<nlopt_internal::Workspace> ws_;
+  double box_half_width_ = 0.0;        // 0: no bounds
+  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
+  bool bounded_ = false;               // the last solve had a box
 };
 
 }  // namespace herdbench

@@ -7,7 +7,7 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/warm_start_settings.h"
+#include "solvers/nlopt_backend_workspace.h"
 
 namespace herdbench {
 namespace nlopt_internal {
@@ -161,7 +161,9 @@ NloptSlsqpRootSolver::~NloptSlsqpRootSolver() = default;
 static std::string NloptSlsqpVersion() {
   return nlopt_internal::LibraryVersion() + " (LD_SLSQP)";
 }
-std::string NloptSlsqpRootSolver::library_version() const { return NloptSlsqpVersion(); }
+std::string NloptSlsqpRootSolver::library_version() const {
+  return NloptSlsqpVersion();
+}
 
 void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
                                    const CommonOptions& common,
@@ -175,89 +177,31 @@ void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
                                       1e9);  // no bounds in either profile
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
-  const int m = size.num_equations;
   const int n = size.num_unknowns;
-  // A fresh opt each Setup: nlopt::opt's callback data point at the opt
-  // object itself, so it lives behind a pointer and is never copied.
-  opt_ = std::make_unique<nlopt::opt>(nlopt::LD_SLSQP, n);
-  opt_->set_min_objective(&Objective, this);
-  // The constraint tolerance is part of the convergence test's mapping:
-  // |h_i| <= tol / sqrt(m) for all i implies ||h||_2 <= tol.
-  const double tol = common.residual_tolerance / std::sqrt(double(m));
-  opt_->add_equality_mconstraint(&Constraints, this,
-                                 std::vector<double>(m, tol));
-  if (xtol > 0) opt_->set_xtol_abs(xtol);
-  if (max_evaluations > 0) opt_->set_maxeval(max_evaluations);
-  opt_->set_maxtime(common.time_limit_s);
-  tests_.Setup(n, common.residual_tolerance, common.max_iterations);
-  x_.assign(n, 0.0);
+  nlopt_internal::Settings settings;
+  settings.xtol_abs = xtol;
+  settings.max_evaluations = max_evaluations;
+  // A fresh adapter each Setup (NLopt's callback data point into it).
+  ws_ = std::make_unique<nlopt_internal::Workspace>(
+      nlopt_internal::Formulation::kClosestRoot, size.num_equations, n, common,
+      settings);
   lower_.assign(n, -HUGE_VAL);
   upper_.assign(n, HUGE_VAL);
-  anchor_.resize(n);
-  last_good_.resize(n);
-  J_.resize(m, n);
-}
-
-double NloptSlsqpRootSolver::Objective(unsigned n, const double* x,
-                                       double* grad, void* data) {
-  auto* self = static_cast<NloptSlsqpRootSolver*>(data);
-  Eigen::Map<const Eigen::VectorXd> xv(x, n);
-  if (grad != nullptr) {
-    Eigen::Map<Eigen::VectorXd>(grad, n) = xv - self->anchor_;
-  }
-  return 0.5 * (xv - self->anchor_).squaredNorm();
-}
-
-void NloptSlsqpRootSolver::Constraints(unsigned m, double* result, unsigned n,
-                                       const double* x, double* grad,
-                                       void* data) {
-  auto* self = static_cast<NloptSlsqpRootSolver*>(data);
-  double* J = grad != nullptr ? self->J_.data() : nullptr;
-  bool ok = false;
-  try {
-    // A residual whose norm overflows counts as failed too: SLSQP's
-    // subproblem then loops on infinities without calling back.
-    ok = !self->evaluation_failed_ && self->problem_->Evaluate(x, result, J) &&
-         nlopt_internal::AllFinite(result, m) &&
-         std::isfinite(
-             Eigen::Map<const Eigen::VectorXd>(result, m).squaredNorm()) &&
-         (J == nullptr || self->J_.allFinite());
-  } catch (...) {
-    ok = false;
-  }
-  if (!ok) {
-    self->evaluation_failed_ = true;
-    self->opt_->force_stop();
-    for (unsigned i = 0; i < m; ++i) result[i] = HUGE_VAL;
-    return;
-  }
-  self->last_good_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-  if (self->tests_.Check(x, Eigen::Map<const Eigen::VectorXd>(result, m).norm(),
-                         grad != nullptr)) {
-    self->opt_->force_stop();
-  }
-  if (grad != nullptr) {
-    // NLopt wants grad[i * n + j] = dc_i/dx_j (row-major m x n), which is
-    // the memory layout of the column-major n x m matrix J^T.
-    Eigen::Map<Eigen::MatrixXd>(grad, n, m) = self->J_.transpose();
-  }
 }
 
 void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
                                    Eigen::Ref<Eigen::VectorXd> u,
                                    SolveReport& report) {
-  problem_ = &problem;
-  evaluation_failed_ = false;
-  tests_.Begin();
-  anchor_ = u;
-  last_good_ = u;
-  Eigen::Map<Eigen::VectorXd>(x_.data(), u.size()) = u;
-  nlopt_internal::SetSolveBox(*opt_, u, box_half_width_, *this, lower_,
-                              upper_, bounded_);
-  const int code = nlopt_internal::RunOptimize(*opt_, x_);
-  problem_ = nullptr;
-  nlopt_internal::FinishSolve(code, evaluation_failed_, tests_, x_, last_good_,
-                              u, report);
+  nlopt_internal::CheckedResidual& c = ws_->checked;
+  c.problem = &problem;
+  c.failed = false;
+  c.last_good = u;
+  nlopt_internal::SetSolveBox(ws_->adapter.opt(), u, box_half_width_, *this,
+                              lower_, upper_, bounded_);
+  const int code = ws_->adapter.Solve(c, u);
+  c.problem = nullptr;
+  nlopt_internal::FinishSolve(code, c.failed, ws_->adapter.tests(),
+                              ws_->adapter.x(), c.last_good, u, report);
 }
 
 const BackendDescriptor& NloptSlsqpBackendDescriptor() {

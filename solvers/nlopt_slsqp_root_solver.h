@@ -136,6 +136,10 @@ void SetSolveBox(nlopt::opt& opt, const Eigen::Ref<const Eigen::VectorXd>& u,
                  std::vector<double>& lower, std::vector<double>& upper,
                  bool& bounded);
 
+/// The adapter (nlopt_adapter.h) and the checked residual of a backend;
+/// see nlopt_backend_workspace.h.
+struct Workspace;
+
 /// Fills report and u after an NLopt solve that used CallbackTests.
 void FinishSolve(int code, bool evaluation_failed, const CallbackTests& tests,
                  const std::vector<double>& x, const Eigen::VectorXd& last_good,
@@ -205,22 +209,10 @@ class NloptSlsqpRootSolver final : public RootSolver {
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
 
-  static double Objective(unsigned n, const double* x, double* grad,
-                          void* data);
-  static void Constraints(unsigned m, double* result, unsigned n,
-                          const double* x, double* grad, void* data);
-
-  std::unique_ptr<nlopt::opt> opt_;
-  ResidualFunction* problem_ = nullptr;  // valid during DoSolve only
-  bool evaluation_failed_ = false;
+  std::unique_ptr<nlopt_internal::Workspace> ws_;
   double box_half_width_ = 0.0;        // 0: no bounds
-  std::vector<double> x_;              // NLopt's in/out iterate
   std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
   bool bounded_ = false;               // the last solve had a box
-  Eigen::VectorXd anchor_;             // u_k
-  Eigen::VectorXd last_good_;          // last finitely evaluated point
-  Eigen::MatrixXd J_;                  // column-major m x n scratch
-  nlopt_internal::CallbackTests tests_;
 };
 
 }  // namespace herdbench
