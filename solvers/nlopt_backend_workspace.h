@@ -5,6 +5,7 @@
 // Setup. Internal to nlopt_slsqp_root_solver.cc and nlopt_lsq_root_solver.cc.
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -46,17 +47,40 @@ struct CheckedResidual {
   }
 };
 
-/// The checked residual and the adapter, built in Setup.
+/// The checked residual, the adapter and the per-solve box of a backend,
+/// built in Setup.
 struct Workspace {
+  /// box_half_width: the `box_half_width` option (0: no box around u_k).
   Workspace(Formulation formulation, int m, int n, const CommonOptions& common,
-            const Settings& settings)
-      : adapter(formulation, m, n, common, settings) {
+            const Settings& settings, double box_half_width)
+      : adapter(formulation, m, n, common, settings),
+        half_width(box_half_width),
+        lower(n, -HUGE_VAL),
+        upper(n, HUGE_VAL) {
     checked.m = m;
     checked.n = n;
     checked.last_good.resize(n);
   }
+
+  /// One backend solve from u (in/out) with the solver's bounds
+  /// (SetSolveBox), reported by FinishSolve.
+  void Solve(const RootSolver& solver, ResidualFunction& problem,
+             Eigen::Ref<Eigen::VectorXd> u, SolveReport& report) {
+    checked.problem = &problem;
+    checked.failed = false;
+    checked.last_good = u;
+    SetSolveBox(adapter.opt(), u, half_width, solver, lower, upper, bounded);
+    const int code = adapter.Solve(checked, u);
+    checked.problem = nullptr;
+    FinishSolve(code, checked.failed, adapter.tests(), adapter.x(),
+                checked.last_good, u, report);
+  }
+
   CheckedResidual checked;
   Adapter<CheckedResidual> adapter;
+  double half_width;                 // 0: no box
+  std::vector<double> lower, upper;  // the solve's box (SetSolveBox)
+  bool bounded = false;              // the last solve had a box
 };
 
 }  // namespace herdbench::nlopt_internal

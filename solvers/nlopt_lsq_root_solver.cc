@@ -40,11 +40,11 @@ void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
   const int vector_storage = options.GetInt("vector_storage", 20, 1, 10000);
   // warm-start: bounds u_k +- 1 m and the step test in units of u; NLopt's
   // defaults have neither.
-  box_half_width_ = options.GetDouble("box_half_width", 0.0, 0.0,
-                                      1e9);  // no bounds in either profile
+  const double box_half_width =
+      options.GetDouble("box_half_width", 0.0, 0.0,
+                        1e9);  // no bounds in either profile
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
-  const int n = size.num_unknowns;
   nlopt_internal::Settings settings;
   settings.algorithm = AlgorithmFromName(algorithm_);
   settings.xtol_abs = xtol;
@@ -52,25 +52,14 @@ void NloptLsqRootSolver::DoSetup(const ProblemSize& size,
   settings.vector_storage = vector_storage;
   // A fresh adapter each Setup (NLopt's callback data point into it).
   ws_ = std::make_unique<nlopt_internal::Workspace>(
-      nlopt_internal::Formulation::kLeastSquares, size.num_equations, n, common,
-      settings);
-  lower_.assign(n, -HUGE_VAL);
-  upper_.assign(n, HUGE_VAL);
+      nlopt_internal::Formulation::kLeastSquares, size.num_equations,
+      size.num_unknowns, common, settings, box_half_width);
 }
 
 void NloptLsqRootSolver::DoSolve(ResidualFunction& problem,
                                  Eigen::Ref<Eigen::VectorXd> u,
                                  SolveReport& report) {
-  nlopt_internal::CheckedResidual& c = ws_->checked;
-  c.problem = &problem;
-  c.failed = false;
-  c.last_good = u;
-  nlopt_internal::SetSolveBox(ws_->adapter.opt(), u, box_half_width_, *this,
-                              lower_, upper_, bounded_);
-  const int code = ws_->adapter.Solve(c, u);
-  c.problem = nullptr;
-  nlopt_internal::FinishSolve(code, c.failed, ws_->adapter.tests(),
-                              ws_->adapter.x(), c.last_good, u, report);
+  ws_->Solve(*this, problem, u, report);
 }
 
 const BackendDescriptor& NloptLsqBackendDescriptor() {

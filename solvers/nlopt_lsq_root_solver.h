@@ -115,9 +115,6 @@ class NloptLsqRootSolver final : public RootSolver {
 
   std::string algorithm_ = "slsqp";
   std::unique_ptr<nlopt_internal::Workspace> ws_;
-  double box_half_width_ = 0.0;        // 0: no bounds
-  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
-  bool bounded_ = false;               // the last solve had a box
 };
 
 }  // namespace herdbench

@@ -173,35 +173,24 @@ void NloptSlsqpRootSolver::DoSetup(const ProblemSize& size,
       options.GetInt("max_evaluations", 0, 0, 1000000000);
   // warm-start: bounds u_k +- 1 m (SLSQP takes bounds natively) and the
   // step test in units of u; NLopt's defaults have neither.
-  box_half_width_ = options.GetDouble("box_half_width", 0.0, 0.0,
-                                      1e9);  // no bounds in either profile
+  const double box_half_width =
+      options.GetDouble("box_half_width", 0.0, 0.0,
+                        1e9);  // no bounds in either profile
   const double xtol = options.GetDouble(
       "xtol_abs", warm ? common.step_tolerance : 0.0, 0.0, 1e9);
-  const int n = size.num_unknowns;
   nlopt_internal::Settings settings;
   settings.xtol_abs = xtol;
   settings.max_evaluations = max_evaluations;
   // A fresh adapter each Setup (NLopt's callback data point into it).
   ws_ = std::make_unique<nlopt_internal::Workspace>(
-      nlopt_internal::Formulation::kClosestRoot, size.num_equations, n, common,
-      settings);
-  lower_.assign(n, -HUGE_VAL);
-  upper_.assign(n, HUGE_VAL);
+      nlopt_internal::Formulation::kClosestRoot, size.num_equations,
+      size.num_unknowns, common, settings, box_half_width);
 }
 
 void NloptSlsqpRootSolver::DoSolve(ResidualFunction& problem,
                                    Eigen::Ref<Eigen::VectorXd> u,
                                    SolveReport& report) {
-  nlopt_internal::CheckedResidual& c = ws_->checked;
-  c.problem = &problem;
-  c.failed = false;
-  c.last_good = u;
-  nlopt_internal::SetSolveBox(ws_->adapter.opt(), u, box_half_width_, *this,
-                              lower_, upper_, bounded_);
-  const int code = ws_->adapter.Solve(c, u);
-  c.problem = nullptr;
-  nlopt_internal::FinishSolve(code, c.failed, ws_->adapter.tests(),
-                              ws_->adapter.x(), c.last_good, u, report);
+  ws_->Solve(*this, problem, u, report);
 }
 
 const BackendDescriptor& NloptSlsqpBackendDescriptor() {

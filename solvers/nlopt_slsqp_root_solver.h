@@ -210,9 +210,6 @@ class NloptSlsqpRootSolver final : public RootSolver {
                SolveReport& report) override;
 
   std::unique_ptr<nlopt_internal::Workspace> ws_;
-  double box_half_width_ = 0.0;        // 0: no bounds
-  std::vector<double> lower_, upper_;  // the solve's box (SetSolveBox)
-  bool bounded_ = false;               // the last solve had a box
 };
 
 }  // namespace herdbench
