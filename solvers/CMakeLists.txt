@@ -52,7 +52,8 @@ else()
 endif()
 
 if(HERDBENCH_WITH_IPOPT)
-  target_sources(herdbench_solvers PRIVATE ipopt_root_solver.cc ipopt_direct_solver.cc)
+  target_sources(herdbench_solvers PRIVATE ipopt_adapter.cc ipopt_root_solver.cc
+                                           ipopt_direct_solver.cc)
   target_link_libraries(herdbench_solvers PRIVATE PkgConfig::IPOPT)
   target_compile_definitions(herdbench_solvers PRIVATE HAVE_CSTDDEF)
 else()

@@ -40,6 +40,10 @@ inline constexpr BackendDescriptor kIpoptIdentity{
     nullptr,
     OptionSchema::Of(kIpoptOptions)};
 
+namespace ipopt_detail {
+struct Workspace;  // the adapter (ipopt_adapter.h) and checked residual
+}
+
 /// `ipopt`: Ipopt 3.11.9 (interior point / filter line search; no bounds, so
 /// no barrier term: it is a Newton-type SQP on the KKT system) through a
 /// TNLP adapter, with MUMPS as the linear solver (the only one Debian links).
@@ -130,14 +134,12 @@ class IpoptRootSolver final : public RootSolver {
   std::string library_version() const override;
 
  private:
-  struct Native;  // IpoptApplication + TNLP adapter
-
   void DoSetup(const ProblemSize& size, const CommonOptions& common,
                BackendOptions& options) override;
   void DoSolve(ResidualFunction& problem, Eigen::Ref<Eigen::VectorXd> u,
                SolveReport& report) override;
 
-  std::unique_ptr<Native> native_;
+  std::unique_ptr<ipopt_detail::Workspace> ws_;
   /// With a box (box_half_width or SetBounds): Infeasible_Problem_Detected's
   /// point is used as a bounded best effort.
   bool infeasible_use_if_bounded_ = true;  // option infeasible_point
