@@ -80,12 +80,13 @@ else()
 endif()
 
 # Not installed (implementation details): the dense kernels, each library's
-# adapter shared by a backend and its direct solver, the warm-start
+# adapter shared by a backend and its direct solver (and NLopt's backend
+# workspace; these include the libraries' own headers), the warm-start
 # constants, the built-in list and its docs table, the stubs.
 file(GLOB _herdbench_solver_adapters RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_adapter.h)
 herdbench_internal_headers(
   small_dense_kernels.h lower_normal_product.h warm_start_settings.h
   builtin_backends.h backend_table.h unavailable_root_solver.h
-  qp/qp_backend_factories.h qp/unavailable_qp_solver.h
+  nlopt_backend_workspace.h qp/qp_backend_factories.h qp/unavailable_qp_solver.h
   ${_herdbench_solver_adapters})
