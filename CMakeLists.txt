@@ -57,11 +57,27 @@ endif()
 if(HERDBENCH_FUZZ)
   target_compile_options(herdbench_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
-# Headers are included as "models/herd.h", "solvers/root_solver.h", ...: from
-# the source tree here, from <prefix>/include/herdbench when installed.
+# The public folders' headers have one spelling, in the tree and installed:
+# <herdbench/models/herd.h>, <herdbench/solvers/root_solver.h>, ... In the
+# build tree, include/herdbench/<folder> is a link to the source folder, so
+# the libraries of those folders see no other path (a quoted
+# "solvers/root_solver.h" does not compile there); installed, the headers
+# sit in <prefix>/include/herdbench/<folder>. bench/, apps/ and tests/, which
+# are not installed, add the source root for their own quoted includes
+# ("bench/...", "tests/support/..."); the include_spelling test keeps the
+# public folders out of that spelling. tests/ is linked too for the two
+# headers of the installed conformance library
+# (<herdbench/tests/solvers/conformance/conformance.h>,
+# <herdbench/tests/support/planted_problems.h>).
+set(HERDBENCH_PUBLIC_FOLDERS models solvers control sim tests)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/herdbench)
+foreach(_folder IN LISTS HERDBENCH_PUBLIC_FOLDERS)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_folder}
+       ${PROJECT_BINARY_DIR}/include/herdbench/${_folder} SYMBOLIC)
+endforeach()
 target_include_directories(herdbench_flags INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/herdbench>)
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # ---- Dependencies (Debian 12 packages) -------------------------------------
 include(FeatureSummary)

@@ -5,6 +5,11 @@
 # / `herdbench baseline` refuse with exit code 2. Each is a main and its command-line parsing over the libraries
 # of bench/ and sim/ (docs/architecture.md).
 
+# Not installed: this folder's own headers are included from the source
+# root ("bench/...", "apps/...", "tests/..."), the public ones as
+# <herdbench/...>.
+include_directories(${PROJECT_SOURCE_DIR})
+
 add_executable(herdbench
   cli_main.cc
   cli_simulate.cc

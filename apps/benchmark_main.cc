@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "bench/suite/benchmark_suite.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/solver_registry.h>
 
 namespace {
 

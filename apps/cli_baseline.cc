@@ -9,7 +9,7 @@
 
 #include "apps/cli_commands.h"
 #include "bench/gate/baseline.h"
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 namespace herdbench::cli {
 

@@ -13,7 +13,7 @@
 #include "bench/compare/compare_markdown.h"
 #include "bench/compare/compare_results.h"
 #include "bench/results/benchmark_results.h"
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 namespace herdbench::cli {
 namespace {

@@ -7,11 +7,11 @@
 #include <memory>
 
 #include "apps/cli_commands.h"
-#include "models/jacobian_method.h"
-#include "sim/metrics/metric_schema.h"
-#include "sim/scenario/scenario_file.h"
-#include "sim/text/text_safety.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/models/jacobian_method.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/sim/text/text_safety.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::cli {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "apps/cli_commands.h"
 #include "bench/results/benchmark_results.h"
-#include "sim/output/atomic_file.h"
-#include "sim/scenario/scenario_file.h"
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace {
 

@@ -13,8 +13,8 @@
 
 #include "apps/cli_commands.h"
 #include "bench/shard/shard_merge.h"
-#include "sim/montecarlo/monte_carlo_file.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::cli {
 namespace {

@@ -10,12 +10,12 @@
 #include "apps/cli_commands.h"
 #include "apps/cli_scenario_flags.h"
 #include "apps/cli_seed.h"
-#include "sim/output/atomic_file.h"
-#include "sim/experiment/experiment.h"
-#include "sim/montecarlo/monte_carlo.h"
-#include "sim/montecarlo/monte_carlo_file.h"
-#include "sim/scenario/scenario_file.h"
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/montecarlo/monte_carlo.h>
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::cli {
 namespace {

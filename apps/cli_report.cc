@@ -8,7 +8,7 @@
 
 #include "apps/cli_commands.h"
 #include "bench/report/report_writer.h"
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 namespace herdbench::cli {
 namespace {

@@ -22,8 +22,8 @@
 #include "bench/shard/shard_costs.h"
 #include "bench/shard/suite_shard.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/output/atomic_file.h"
-#include "sim/output/staged_write.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/staged_write.h>
 
 namespace herdbench::cli {
 namespace {

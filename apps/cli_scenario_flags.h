@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::cli {
 

@@ -4,7 +4,7 @@
 #include <cerrno>
 #include <cstdlib>
 
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::cli {
 

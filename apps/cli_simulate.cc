@@ -8,12 +8,12 @@
 
 #include "apps/cli_commands.h"
 #include "apps/cli_scenario_flags.h"
-#include "sim/output/atomic_file.h"
-#include "sim/experiment/experiment.h"
-#include "sim/robotarium/robotarium_simulator.h"
-#include "sim/output/run_outputs.h"
-#include "sim/closed_loop/run_progress.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/closed_loop/run_progress.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "apps/cli_seed.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_json.h"
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 namespace herdbench::cli {
 namespace {

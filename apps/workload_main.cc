@@ -15,8 +15,8 @@
 #include <string>
 
 #include "bench/gate/instruction_workload.h"
-#include "sim/build_info.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/build_info.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 #if HERDBENCH_HAVE_CALLGRIND
 #include <valgrind/callgrind.h>

@@ -2,6 +2,11 @@
 # library per concept; the programs built from them are in apps/. The layers
 # and the data flow between them are in docs/architecture.md.
 
+# Not installed: this folder's own headers are included from the source
+# root ("bench/...", "apps/...", "tests/..."), the public ones as
+# <herdbench/...>.
+include_directories(${PROJECT_SOURCE_DIR})
+
 # Starting helper programs and waiting for them (the gate's valgrind and
 # herdbench-bench, the report's plotting script).
 add_library(herdbench_process STATIC process/child_process.cc)

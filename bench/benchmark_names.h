@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 namespace herdbench::bench_names {
 

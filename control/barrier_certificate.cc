@@ -1,10 +1,10 @@
-#include "control/barrier_certificate.h"
+#include <herdbench/control/barrier_certificate.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "control/unicycle_mapping.h"
+#include <herdbench/control/unicycle_mapping.h>
 
 namespace herdbench {
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "models/gritsbot.h"
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/models/gritsbot.h>
+#include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench {
 

@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 
-#include "control/controller_choices.h"
-#include "solvers/solve_report.h"
+#include <herdbench/control/controller_choices.h>
+#include <herdbench/solvers/solve_report.h>
 
 namespace herdbench {
 

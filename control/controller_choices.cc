@@ -1,6 +1,6 @@
-#include "control/controller_choices.h"
+#include <herdbench/control/controller_choices.h>
 
-#include "control/named_choice.h"
+#include <herdbench/control/named_choice.h>
 
 namespace herdbench {
 

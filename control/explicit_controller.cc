@@ -1,4 +1,4 @@
-#include "control/explicit_controller.h"
+#include <herdbench/control/explicit_controller.h>
 
 #include <chrono>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "models/saturation.h"
-#include "solvers/small_dense_kernels.h"
+#include <herdbench/models/saturation.h>
+#include <herdbench/solvers/small_dense_kernels.h>
 
 namespace herdbench {
 

@@ -6,9 +6,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "control/controller.h"
-#include "control/controller_choices.h"
-#include "models/herding_problem.h"
+#include <herdbench/control/controller.h>
+#include <herdbench/control/controller_choices.h>
+#include <herdbench/models/herding_problem.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "control/herding_residual.h"
+#include <herdbench/control/herding_residual.h>
 
 namespace herdbench {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "models/herding_problem.h"
-#include "solvers/residual_function.h"
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/solvers/residual_function.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "control/implicit_controller.h"
+#include <herdbench/control/implicit_controller.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "models/agent_distance.h"
-#include "models/dimension.h"
+#include <herdbench/models/agent_distance.h>
+#include <herdbench/models/dimension.h>
 
 namespace herdbench {
 

@@ -5,12 +5,12 @@
 
 #include <Eigen/QR>
 
-#include "control/controller.h"
-#include "control/controller_choices.h"
-#include "control/herding_residual.h"
-#include "models/herding_problem.h"
-#include "solvers/penalized_residual.h"
-#include "solvers/root_solver.h"
+#include <herdbench/control/controller.h>
+#include <herdbench/control/controller_choices.h>
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/solvers/penalized_residual.h>
+#include <herdbench/solvers/root_solver.h>
 
 namespace herdbench {
 

@@ -1,7 +1,7 @@
 // Built when HERDBENCH_WITH_DLIB=OFF.
 #include <stdexcept>
 
-#include "control/target_assignment.h"
+#include <herdbench/control/target_assignment.h>
 
 namespace herdbench {
 

@@ -1,5 +1,5 @@
 // AssignTargets with dlib's Hungarian method (HERDBENCH_WITH_DLIB=ON).
-#include "control/target_assignment.h"
+#include <herdbench/control/target_assignment.h>
 
 #include <dlib/matrix.h>
 #include <dlib/optimization/max_cost_assignment.h>

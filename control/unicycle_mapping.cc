@@ -1,10 +1,10 @@
-#include "control/unicycle_mapping.h"
+#include <herdbench/control/unicycle_mapping.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "control/named_choice.h"
+#include <herdbench/control/named_choice.h>
 
 namespace herdbench {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "models/gritsbot.h"
+#include <herdbench/models/gritsbot.h>
 
 namespace herdbench {
 

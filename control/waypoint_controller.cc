@@ -1,4 +1,4 @@
-#include "control/waypoint_controller.h"
+#include <herdbench/control/waypoint_controller.h>
 
 #include <cmath>
 #include <stdexcept>

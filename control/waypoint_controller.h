@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "control/unicycle_mapping.h"
-#include "models/gritsbot.h"
+#include <herdbench/control/unicycle_mapping.h>
+#include <herdbench/models/gritsbot.h>
 
 namespace herdbench {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "models/dimension.h"
+#include <herdbench/models/dimension.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "models/evader_parameters.h"
+#include <herdbench/models/evader_parameters.h>
 
 namespace herdbench {
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "models/dimension.h"
-#include "models/evader_parameters.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/evader_parameters.h>
 
 namespace herdbench {
 

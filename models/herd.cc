@@ -1,10 +1,10 @@
-#include "models/herd.h"
+#include <herdbench/models/herd.h>
 
 #include <cmath>
 #include <utility>
 #include <vector>
 
-#include "models/evader_velocity.h"
+#include <herdbench/models/evader_velocity.h>
 
 namespace herdbench {
 

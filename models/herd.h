@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "models/dimension.h"
-#include "models/evader_parameters.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/evader_parameters.h>
 
 namespace herdbench {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "models/evader_velocity.h"
-#include "models/herd_evaluator.h"
+#include <herdbench/models/evader_velocity.h>
+#include <herdbench/models/herd_evaluator.h>
 
 namespace herdbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "models/herd_evaluator.h"
+#include <herdbench/models/herd_evaluator.h>
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "models/evader_velocity.h"
+#include <herdbench/models/evader_velocity.h>
 
 namespace herdbench {
 

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "models/herd.h"
-#include "models/jacobian_method.h"
+#include <herdbench/models/herd.h>
+#include <herdbench/models/jacobian_method.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "models/herding_problem.h"
+#include <herdbench/models/herding_problem.h>
 
 #include <stdexcept>
 #include <string>

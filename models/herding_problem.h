@@ -3,9 +3,9 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "models/herd.h"
-#include "models/herd_evaluator.h"
-#include "models/reference.h"
+#include <herdbench/models/herd.h>
+#include <herdbench/models/herd_evaluator.h>
+#include <herdbench/models/reference.h>
 
 namespace herdbench {
 

@@ -1,5 +1,5 @@
 // Built when HERDBENCH_WITH_CERES=OFF: autodiff Jacobians need Ceres Jets.
-#include "models/herd_evaluator.h"
+#include <herdbench/models/herd_evaluator.h>
 
 namespace herdbench {
 

@@ -3,10 +3,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include "models/dimension.h"
-#include "models/sinusoid_reference.h"
-#include "models/static_reference.h"
-#include "models/waypoint_reference.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/sinusoid_reference.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/models/waypoint_reference.h>
 
 namespace herdbench {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "models/dimension.h"
+#include <herdbench/models/dimension.h>
 
 namespace herdbench {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "models/reference.h"
+#include <herdbench/models/reference.h>
 
 namespace herdbench {
 

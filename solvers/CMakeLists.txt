@@ -88,5 +88,6 @@ file(GLOB _herdbench_solver_adapters RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
 herdbench_internal_headers(
   small_dense_kernels.h lower_normal_product.h warm_start_settings.h
   builtin_backends.h backend_table.h unavailable_root_solver.h
-  nlopt_backend_workspace.h qp/qp_backend_factories.h qp/unavailable_qp_solver.h
+  nlopt_backend_workspace.h checked_residual.h qp/qp_backend_factories.h
+  qp/unavailable_qp_solver.h
   ${_herdbench_solver_adapters})

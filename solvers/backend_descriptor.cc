@@ -1,4 +1,4 @@
-#include "solvers/backend_descriptor.h"
+#include <herdbench/solvers/backend_descriptor.h>
 
 namespace herdbench {
 

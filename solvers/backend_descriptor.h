@@ -12,8 +12,8 @@
 #include <string>
 #include <string_view>
 
-#include "solvers/capability.h"
-#include "solvers/direct_solver.h"
+#include <herdbench/solvers/capability.h>
+#include <herdbench/solvers/direct_solver.h>
 
 namespace herdbench {
 

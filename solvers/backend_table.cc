@@ -1,4 +1,4 @@
-#include "solvers/backend_table.h"
+#include <herdbench/solvers/backend_table.h>
 
 namespace herdbench {
 

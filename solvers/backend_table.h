@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/backend_descriptor.h"
+#include <herdbench/solvers/backend_descriptor.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "solvers/builtin_backends.h"
+#include <herdbench/solvers/builtin_backends.h>
 
 namespace herdbench {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "solvers/backend_descriptor.h"
+#include <herdbench/solvers/backend_descriptor.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "solvers/capability.h"
+#include <herdbench/solvers/capability.h>
 
 namespace herdbench {
 

@@ -19,8 +19,8 @@
 
 #include <Eigen/Core>
 
-#include "solvers/solver_options.h"
-#include "solvers/warm_start_settings.h"
+#include <herdbench/solvers/solver_options.h>
+#include <herdbench/solvers/warm_start_settings.h>
 
 namespace herdbench::ceres_detail {
 

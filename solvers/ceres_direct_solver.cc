@@ -5,10 +5,10 @@
 // backends' finiteness checks, failure records and bounds. Iterations are
 // counted by the adapters, as the backends count them.
 
-#include "solvers/ceres_adapter.h"
-#include "solvers/ceres_root_solver.h"
-#include "solvers/ceres_tiny_adapter.h"
-#include "solvers/ceres_tiny_root_solver.h"
+#include <herdbench/solvers/ceres_adapter.h>
+#include <herdbench/solvers/ceres_root_solver.h>
+#include <herdbench/solvers/ceres_tiny_adapter.h>
+#include <herdbench/solvers/ceres_tiny_root_solver.h>
 
 namespace herdbench {
 namespace {

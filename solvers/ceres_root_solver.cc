@@ -1,4 +1,4 @@
-#include "solvers/ceres_root_solver.h"
+#include <herdbench/solvers/ceres_root_solver.h>
 
 #include <ceres/ceres.h>
 #include <ceres/version.h>
@@ -6,15 +6,16 @@
 #include <limits>
 #include <utility>
 
-#include "solvers/ceres_adapter.h"
+#include <herdbench/solvers/checked_residual.h>
+#include <herdbench/solvers/ceres_adapter.h>
 
 namespace herdbench {
 namespace ceres_detail {
 
 /// The backend's residual for the adapter: the ResidualFunction of the
-/// current solve with the wrapper's checks. Returns false (and records it)
-/// at a non-finite point and when the function fails or returns non-finite
-/// values.
+/// current solve with the wrapper's checks (checked_residual.h). Returns
+/// false (and records it) at a non-finite point and when the evaluation
+/// fails, throws or returns non-finite values.
 struct CheckedResidual {
   ResidualFunction* problem = nullptr;
   int m = 0;
@@ -22,11 +23,8 @@ struct CheckedResidual {
   bool failed = false;
 
   bool operator()(const double* u, double* h, double* J) {
-    const bool ok = Eigen::Map<const Eigen::VectorXd>(u, n).allFinite() &&
-                    problem->Evaluate(u, h, J) &&
-                    Eigen::Map<const Eigen::VectorXd>(h, m).allFinite() &&
-                    (J == nullptr ||
-                     Eigen::Map<const Eigen::MatrixXd>(J, m, n).allFinite());
+    const bool ok = checked_residual::PointIsFinite(u, n) &&
+                    checked_residual::EvaluateChecked(*problem, m, n, u, h, J);
     if (!ok) failed = true;
     return ok;
   }

@@ -17,8 +17,8 @@
 
 #include <Eigen/Core>
 
-#include "solvers/solver_options.h"
-#include "solvers/warm_start_settings.h"
+#include <herdbench/solvers/solver_options.h>
+#include <herdbench/solvers/warm_start_settings.h>
 
 namespace herdbench::ceres_tiny_detail {
 

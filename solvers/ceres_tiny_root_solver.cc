@@ -1,24 +1,19 @@
-#include "solvers/ceres_tiny_root_solver.h"
+#include <herdbench/solvers/ceres_tiny_root_solver.h>
 
 #include <ceres/tiny_solver.h>
 #include <ceres/version.h>
 
 #include <limits>
 
-#include "solvers/ceres_tiny_adapter.h"
+#include <herdbench/solvers/checked_residual.h>
+#include <herdbench/solvers/ceres_tiny_adapter.h>
 
 namespace herdbench {
 namespace ceres_tiny_detail {
-namespace {
-
-bool AllFinite(const double* v, int size) {
-  return Eigen::Map<const Eigen::VectorXd>(v, size).allFinite();
-}
-
-}  // namespace
 
 /// The backend's residual for the adapter: the ResidualFunction of the
-/// current solve with the wrapper's checks and failure bookkeeping.
+/// current solve with the wrapper's checks (checked_residual.h) and failure
+/// bookkeeping.
 struct CheckedResidual {
   ResidualFunction* problem = nullptr;
   int m = 0;
@@ -41,8 +36,8 @@ struct CheckedResidual {
   /// h = 0 and J = 0 at an accepted iterate (immediate stop).
   bool operator()(const double* x, double* r, double* J) {
     const bool full = J != nullptr;
-    const bool ok = AllFinite(x, n) && problem->Evaluate(x, r, J) &&
-                    AllFinite(r, m) && (!full || AllFinite(J, m * n));
+    const bool ok = checked_residual::PointIsFinite(x, n) &&
+                    checked_residual::EvaluateChecked(*problem, m, n, x, r, J);
     if (ok) {
       if (full) {
         last_good = Eigen::Map<const Eigen::VectorXd>(x, n);

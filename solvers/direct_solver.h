@@ -16,8 +16,8 @@
 
 #include <Eigen/Core>
 
-#include "solvers/solve_report.h"
-#include "solvers/solver_options.h"
+#include <herdbench/solvers/solve_report.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench {
 

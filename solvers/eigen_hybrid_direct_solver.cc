@@ -4,9 +4,9 @@
 // step_tolerance / (||u_in|| + 1) per solve, at most max_iterations trial
 // steps), on the plain DirectResidual: without the backend's finiteness
 // checks, failure records and time limit. Iterations = trial evaluations.
-#include "solvers/eigen_hybrid_adapter.h"
-#include "solvers/eigen_hybrid_root_solver.h"
-#include "solvers/warm_start_settings.h"
+#include <herdbench/solvers/eigen_hybrid_adapter.h>
+#include <herdbench/solvers/eigen_hybrid_root_solver.h>
+#include <herdbench/solvers/warm_start_settings.h>
 
 namespace herdbench {
 namespace {

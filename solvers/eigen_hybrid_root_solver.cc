@@ -1,13 +1,14 @@
 // This translation unit includes <unsupported/Eigen/NonLinearOptimization>
 // only: it cannot share a TU with <unsupported/Eigen/LevenbergMarquardt>
 // (both define Eigen::LevenbergMarquardtSpace::Status).
-#include "solvers/eigen_hybrid_root_solver.h"
+#include <herdbench/solvers/eigen_hybrid_root_solver.h>
 
 #include <chrono>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/eigen_hybrid_adapter.h"
-#include "solvers/warm_start_settings.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/checked_residual.h>
+#include <herdbench/solvers/eigen_hybrid_adapter.h>
+#include <herdbench/solvers/warm_start_settings.h>
 
 namespace herdbench {
 namespace eigen_hybrid_detail {
@@ -24,11 +25,8 @@ struct CheckedResidual {
 
   bool operator()(const double* x, double* h, double* J) {
     const bool evaluated =
-        problem->Evaluate(x, h, J) &&
-        (h == nullptr || Eigen::Map<const Eigen::VectorXd>(h, m).allFinite()) &&
-        (J == nullptr ||
-         Eigen::Map<const Eigen::MatrixXd>(J, m, n).allFinite());
-    if (!Eigen::Map<const Eigen::VectorXd>(x, n).allFinite()) {
+        checked_residual::EvaluateChecked(*problem, m, n, x, h, J);
+    if (!checked_residual::PointIsFinite(x, n)) {
       nonfinite_point = true;
       return false;
     }

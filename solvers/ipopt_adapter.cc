@@ -1,4 +1,4 @@
-#include "solvers/ipopt_adapter.h"
+#include <herdbench/solvers/ipopt_adapter.h>
 
 #include <stdexcept>
 

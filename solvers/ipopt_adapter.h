@@ -23,8 +23,8 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
-#include "solvers/solver_options.h"
-#include "solvers/warm_start_settings.h"
+#include <herdbench/solvers/solver_options.h>
+#include <herdbench/solvers/warm_start_settings.h>
 
 namespace herdbench::ipopt_detail {
 

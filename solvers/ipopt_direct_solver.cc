@@ -9,8 +9,8 @@
 // guard, failure records and time limit. A failed evaluation aborts Ipopt
 // as in the backend. Iterations = Ipopt's iteration count.
 
-#include "solvers/ipopt_adapter.h"
-#include "solvers/ipopt_root_solver.h"
+#include <herdbench/solvers/ipopt_adapter.h>
+#include <herdbench/solvers/ipopt_root_solver.h>
 
 namespace herdbench {
 namespace {

@@ -1,56 +1,26 @@
-#include "solvers/ipopt_root_solver.h"
+#include <herdbench/solvers/ipopt_root_solver.h>
 
 #include <IpoptConfig.h>
 
 #include <string>
 
-#include "solvers/ipopt_adapter.h"
+#include <herdbench/solvers/checked_residual.h>
+#include <herdbench/solvers/ipopt_adapter.h>
 
 namespace herdbench {
 namespace ipopt_detail {
 
-/// The backend's residual for the adapter: the ResidualFunction of the
-/// current solve with the wrapper's checks. An evaluation that returns
-/// false, is non-finite or throws is recorded and answered false (the
-/// adapter then aborts Ipopt); once one failed, the problem is not called
-/// again. Keeps the last point whose residual evaluated finitely.
-struct CheckedResidual {
-  ResidualFunction* problem = nullptr;
-  int m = 0;
-  int n = 0;
-  bool failed = false;
-  Eigen::VectorXd last_good;
-
-  bool operator()(const double* x, double* h, double* J) {
-    bool ok = false;
-    if (!failed && problem != nullptr) {
-      try {
-        ok = problem->Evaluate(x, h, J) &&
-             (h == nullptr ||
-              Eigen::Map<const Eigen::VectorXd>(h, m).allFinite()) &&
-             (J == nullptr ||
-              Eigen::Map<const Eigen::MatrixXd>(J, m, n).allFinite());
-      } catch (...) {
-        ok = false;
-      }
-    }
-    if (!ok) {
-      failed = true;
-      return false;
-    }
-    if (h != nullptr) last_good = Eigen::Map<const Eigen::VectorXd>(x, n);
-    return true;
-  }
-};
+/// The backend's residual for the adapter (checked_residual.h): a failed
+/// evaluation is answered false (the adapter then aborts Ipopt) and the
+/// problem is not called again in that solve.
+using CheckedResidual = checked_residual::StickyResidual;
 
 /// The checked residual and the adapter, built in Setup.
 struct Workspace {
   Workspace(int m, int n, const CommonOptions& common, const Settings& settings)
-      : adapter(m, n, common, settings), u_in(n) {
-    checked.m = m;
-    checked.n = n;
-    checked.last_good.resize(n);
-  }
+      : checked(m, n, /*refuse_overflowing_norm=*/false),
+        adapter(m, n, common, settings),
+        u_in(n) {}
   CheckedResidual checked;
   Adapter<CheckedResidual> adapter;
   Eigen::VectorXd u_in;
@@ -182,9 +152,7 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   ipopt_detail::Tnlp<ipopt_detail::CheckedResidual>& tnlp = ws.adapter.tnlp();
   ipopt_detail::CheckedResidual& c = ws.checked;
   ws.u_in = u;
-  c.problem = &problem;
-  c.failed = false;
-  c.last_good = ws.u_in;
+  c.Begin(problem, ws.u_in);
   if (has_bounds()) {
     tnlp.SetSolveBounds(&lower_bounds(), &upper_bounds());
   } else {
@@ -193,12 +161,12 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   const bool infeasible_usable = infeasible_use_if_bounded_ && tnlp.bounded();
   const Ipopt::ApplicationReturnStatus status =
       ws.adapter.Solve(c, ws.u_in, common_options().time_limit_s);
-  c.problem = nullptr;
+  c.End();
   Verdict verdict = MapStatus(status);
   StopTest test = verdict.status == SolveStatus::kDiverged
                       ? StopTest::kFailure
                       : StopTestOf(verdict.status);
-  if (c.failed) {
+  if (c.failed()) {
     verdict.status = SolveStatus::kEvaluationFailed;
     test = StopTest::kFailure;
   } else if (status == Ipopt::User_Requested_Stop && tnlp.residual_reached()) {
@@ -221,7 +189,7 @@ void IpoptRootSolver::DoSolve(ResidualFunction& problem,
   report.native_code = static_cast<int>(status);
   report.native_message = verdict.message;
   report.iterations = ws.adapter.iterations();
-  u = c.failed ? c.last_good : tnlp.solution();
+  u = c.failed() ? c.last_good() : tnlp.solution();
   if (has_bounds()) {
     // Ipopt relaxes bounds by bound_relax_factor while it iterates and
     // projects only its final point (honor_original_bounds): an iterate kept

@@ -1,4 +1,4 @@
-#include "solvers/kinsol_adapter.h"
+#include <herdbench/solvers/kinsol_adapter.h>
 
 #include <sundials/sundials_config.h>
 #include <sundials/sundials_context.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "solvers/warm_start_settings.h"
+#include <herdbench/solvers/warm_start_settings.h>
 
 #if SUNDIALS_VERSION_MAJOR != 6
 #error "kinsol_adapter.cc is written against the SUNDIALS 6 API"

@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-#include "solvers/solver_options.h"
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench::kinsol_detail {
 

@@ -10,8 +10,8 @@
 
 #include <stdexcept>
 
-#include "solvers/kinsol_adapter.h"
-#include "solvers/kinsol_root_solver.h"
+#include <herdbench/solvers/kinsol_adapter.h>
+#include <herdbench/solvers/kinsol_root_solver.h>
 
 namespace herdbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "solvers/kinsol_root_solver.h"
+#include <herdbench/solvers/kinsol_root_solver.h>
 
 #include <kinsol/kinsol.h>
 #include <sundials/sundials_config.h>
@@ -6,7 +6,8 @@
 #include <chrono>
 #include <string>
 
-#include "solvers/kinsol_adapter.h"
+#include <herdbench/solvers/checked_residual.h>
+#include <herdbench/solvers/kinsol_adapter.h>
 
 namespace herdbench {
 namespace kinsol_detail {
@@ -38,27 +39,15 @@ struct CheckedResidual {
         timed_out = true;
         return false;
       }
-      bool ok = false;
-      try {
-        ok = problem->Evaluate(u, h, nullptr) &&
-             Eigen::Map<const Eigen::VectorXd>(h, n).allFinite();
-      } catch (...) {
-        ok = false;
-      }
-      if (!ok) {
+      if (!checked_residual::EvaluateChecked(*problem, n, n, u, h, nullptr)) {
         residual_failed = true;
         return false;
       }
       last_good = Eigen::Map<const Eigen::VectorXd>(u, n);
       return true;
     }
-    bool ok = false;
-    try {
-      ok = problem->Evaluate(u, nullptr, J) &&
-           Eigen::Map<const Eigen::MatrixXd>(J, n, n).allFinite();
-    } catch (...) {
-      ok = false;
-    }
+    const bool ok =
+        checked_residual::EvaluateChecked(*problem, n, n, u, nullptr, J);
     if (!ok) jacobian_failed = true;
     return ok;
   }

@@ -5,9 +5,9 @@
 
 #include <Eigen/Core>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/direct_solver.h"
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/direct_solver.h>
+#include <herdbench/solvers/root_solver.h>
 
 namespace herdbench {
 

@@ -1,12 +1,12 @@
-#include "solvers/lm_root_solver.h"
+#include <herdbench/solvers/lm_root_solver.h>
 
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/lower_normal_product.h"
-#include "solvers/small_dense_kernels.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/lower_normal_product.h>
+#include <herdbench/solvers/small_dense_kernels.h>
 
 namespace herdbench {
 namespace {

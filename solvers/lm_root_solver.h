@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/root_solver.h>
 
 namespace herdbench {
 

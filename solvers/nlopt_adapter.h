@@ -18,8 +18,8 @@
 #include <Eigen/Core>
 #include <nlopt.hpp>
 
-#include "solvers/nlopt_slsqp_root_solver.h"  // CallbackTests, RunOptimize
-#include "solvers/solver_options.h"
+#include <herdbench/solvers/nlopt_slsqp_root_solver.h>  // CallbackTests, RunOptimize
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench::nlopt_internal {
 

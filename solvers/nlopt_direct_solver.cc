@@ -9,9 +9,9 @@
 // Iterations are gradient evaluations after the first, as in the backends;
 // u is the point the tests stopped at, else NLopt's x.
 
-#include "solvers/nlopt_adapter.h"
-#include "solvers/nlopt_lsq_root_solver.h"
-#include "solvers/nlopt_slsqp_root_solver.h"
+#include <herdbench/solvers/nlopt_adapter.h>
+#include <herdbench/solvers/nlopt_lsq_root_solver.h>
+#include <herdbench/solvers/nlopt_slsqp_root_solver.h>
 
 namespace herdbench {
 namespace {

@@ -1,10 +1,10 @@
-#include "solvers/nlopt_lsq_root_solver.h"
+#include <herdbench/solvers/nlopt_lsq_root_solver.h>
 
 #include <cmath>
 
 #include <nlopt.hpp>
 
-#include "solvers/nlopt_backend_workspace.h"
+#include <herdbench/solvers/nlopt_backend_workspace.h>
 
 namespace herdbench {
 namespace {

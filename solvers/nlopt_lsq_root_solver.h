@@ -7,10 +7,10 @@
 
 #include <Eigen/Core>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/direct_solver.h"
-#include "solvers/nlopt_slsqp_root_solver.h"  // nlopt_internal helpers
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/direct_solver.h>
+#include <herdbench/solvers/nlopt_slsqp_root_solver.h>  // nlopt_internal helpers
+#include <herdbench/solvers/root_solver.h>
 
 namespace nlopt {
 class opt;

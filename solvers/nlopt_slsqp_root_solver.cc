@@ -1,4 +1,4 @@
-#include "solvers/nlopt_slsqp_root_solver.h"
+#include <herdbench/solvers/nlopt_slsqp_root_solver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <nlopt.hpp>
 
-#include "solvers/nlopt_backend_workspace.h"
+#include <herdbench/solvers/nlopt_backend_workspace.h>
 
 namespace herdbench {
 namespace nlopt_internal {

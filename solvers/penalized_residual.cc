@@ -1,4 +1,4 @@
-#include "solvers/penalized_residual.h"
+#include <herdbench/solvers/penalized_residual.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 
-#include "solvers/residual_function.h"
-#include "solvers/solve_report.h"
+#include <herdbench/solvers/residual_function.h>
+#include <herdbench/solvers/solve_report.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/root_solver.h>
 
 #include <chrono>
 #include <cmath>

@@ -7,12 +7,12 @@
 
 #include <Eigen/Core>
 
-#include "solvers/residual_function.h"
-#include "solvers/solve_report.h"
-#include "solvers/capability.h"
-#include "solvers/solve_refusal.h"
-#include "solvers/solver_errors.h"
-#include "solvers/solver_options.h"
+#include <herdbench/solvers/residual_function.h>
+#include <herdbench/solvers/solve_report.h>
+#include <herdbench/solvers/capability.h>
+#include <herdbench/solvers/solve_refusal.h>
+#include <herdbench/solvers/solver_errors.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench {
 

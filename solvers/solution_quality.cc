@@ -1,4 +1,4 @@
-#include "solvers/solution_quality.h"
+#include <herdbench/solvers/solution_quality.h>
 
 #include <limits>
 

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "solvers/residual_function.h"
+#include <herdbench/solvers/residual_function.h>
 
 namespace herdbench {
 

@@ -1,6 +1,6 @@
-#include "solvers/solve_refusal.h"
+#include <herdbench/solvers/solve_refusal.h>
 
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "solvers/capability.h"
+#include <herdbench/solvers/capability.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "solvers/solve_report.h"
+#include <herdbench/solvers/solve_report.h>
 
 #include <array>
 #include <utility>

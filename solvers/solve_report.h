@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "solvers/native_message.h"
+#include <herdbench/solvers/native_message.h>
 
 namespace herdbench {
 

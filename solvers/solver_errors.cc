@@ -1,4 +1,4 @@
-#include "solvers/solver_errors.h"
+#include <herdbench/solvers/solver_errors.h>
 
 #include <utility>
 

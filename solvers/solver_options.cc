@@ -1,4 +1,4 @@
-#include "solvers/solver_options.h"
+#include <herdbench/solvers/solver_options.h>
 
 #include <cerrno>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "solvers/solver_errors.h"
+#include <herdbench/solvers/solver_errors.h>
 
 namespace herdbench {
 namespace {

@@ -1,11 +1,11 @@
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/solver_registry.h>
 
 #include <deque>
 #include <mutex>
 #include <stdexcept>
 
-#include "solvers/builtin_backends.h"
-#include "solvers/unavailable_root_solver.h"
+#include <herdbench/solvers/builtin_backends.h>
+#include <herdbench/solvers/unavailable_root_solver.h>
 
 namespace herdbench {
 namespace {

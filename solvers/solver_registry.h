@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/root_solver.h>
 
 namespace herdbench {
 

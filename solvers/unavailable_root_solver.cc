@@ -1,4 +1,4 @@
-#include "solvers/unavailable_root_solver.h"
+#include <herdbench/solvers/unavailable_root_solver.h>
 
 namespace herdbench {
 

@@ -3,8 +3,8 @@
 #include <string>
 #include <string_view>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/root_solver.h>
 
 namespace herdbench {
 

@@ -1,3 +1,8 @@
+# Not installed: this folder's own headers are included from the source
+# root ("bench/...", "apps/...", "tests/..."), the public ones as
+# <herdbench/...>.
+include_directories(${PROJECT_SOURCE_DIR})
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -164,3 +169,18 @@ if(NOT HERDBENCH_BUILD_BENCHMARKS)
     set_tests_properties(cli_${_command}_without_benchmarks PROPERTIES LABELS cli)
   endforeach()
 endif()
+
+# One spelling for the public headers, <herdbench/...> (the top-level
+# CMakeLists.txt): the tree is checked, and the check is shown to refuse a
+# planted file with the old quoted spelling.
+add_test(NAME include_spelling
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_spelling.cmake)
+add_test(NAME include_spelling_catches_old_spelling
+         COMMAND ${CMAKE_COMMAND}
+                 -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/support/include_spelling/old_spelling.cc.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_spelling.cmake)
+set_tests_properties(include_spelling_catches_old_spelling PROPERTIES
+                     PASS_REGULAR_EXPRESSION "old_spelling.cc.txt: #include \"solvers/root_solver.h\"")
+set_tests_properties(include_spelling include_spelling_catches_old_spelling
+                     PROPERTIES LABELS tooling)

@@ -17,10 +17,10 @@
 #include "bench/gate/instruction_workload.h"
 #include "bench/process/child_process.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/output/atomic_file.h"
-#include "sim/output/staged_write.h"
-#include "sim/text/json_input.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/staged_write.h>
+#include <herdbench/sim/text/json_input.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::gate {
 namespace {

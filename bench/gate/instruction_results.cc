@@ -7,8 +7,8 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/results/raw_json_scanner.h"
-#include "sim/text/json_input.h"
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/text/json_input.h>
+#include <herdbench/sim/metrics/metric_schema.h>
 
 namespace herdbench::gate {
 namespace {

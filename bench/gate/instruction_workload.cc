@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/suite/problem_sets.h"
-#include "control/herding_residual.h"
-#include "sim/text/json_input.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/sim/text/json_input.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::gate {
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "sim/output/atomic_file.h"
-#include "sim/experiment/experiment.h"
-#include "sim/output/run_outputs.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::report {
 

@@ -11,7 +11,7 @@
 #include "bench/report/montecarlo_sweep.h"
 #include "bench/report/report_format.h"
 #include "bench/report/report_sections.h"
-#include "sim/closed_loop/failure_class.h"
+#include <herdbench/sim/closed_loop/failure_class.h>
 
 namespace herdbench::report {
 std::string Environment(const ResultsIndex& index, const ReportLinks& links) {

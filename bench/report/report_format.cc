@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "bench/benchmark_names.h"
-#include "sim/closed_loop/failure_class.h"
+#include <herdbench/sim/closed_loop/failure_class.h>
 
 namespace herdbench::report {
 

@@ -12,8 +12,8 @@
 #include "bench/report/report_markdown.h"
 #include "bench/report/testset_report.h"
 #include "bench/results/benchmark_results.h"
-#include "sim/output/atomic_file.h"
-#include "sim/output/staged_write.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/staged_write.h>
 
 #ifndef HERDBENCH_SOURCE_DIR
 #define HERDBENCH_SOURCE_DIR "."

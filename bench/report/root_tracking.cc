@@ -8,9 +8,9 @@
 #include "bench/benchmark_names.h"
 #include "bench/report/markdown_table.h"
 #include "bench/report/report_format.h"
-#include "sim/metrics/metric_schema.h"
-#include "sim/closed_loop/root_tracking.h"
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/closed_loop/root_tracking.h>
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench::report {
 namespace {

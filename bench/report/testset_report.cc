@@ -12,7 +12,7 @@
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 namespace herdbench::report {
 namespace {

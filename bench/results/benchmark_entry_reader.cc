@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "bench/results/google_benchmark_json.h"
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::results {
 

@@ -16,8 +16,8 @@
 
 #include "bench/results/benchmark_entry_reader.h"
 #include "bench/results/google_benchmark_json.h"
-#include "sim/text/json_input.h"
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/json_input.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::results {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
-#include "sim/text/json_input.h"
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/json_input.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::results {
 namespace {

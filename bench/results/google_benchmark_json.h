@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/text/json_input.h"
+#include <herdbench/sim/text/json_input.h>
 
 namespace herdbench::results {
 

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 namespace herdbench::results {
 

@@ -13,9 +13,9 @@
 #include "bench/results/benchmark_results.h"
 #include "bench/results/raw_json_scanner.h"
 #include "bench/shard/file_names.h"
-#include "sim/output/atomic_file.h"
-#include "sim/output/staged_write.h"
-#include "sim/text/json_input.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/staged_write.h>
+#include <herdbench/sim/text/json_input.h>
 
 namespace herdbench::bench {
 namespace {

@@ -9,9 +9,9 @@
 #include <thread>
 
 #include "bench/benchmark_names.h"
-#include "control/implicit_controller.h"
-#include "sim/build_info.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/sim/build_info.h>
+#include <herdbench/solvers/solver_registry.h>
 
 #ifndef HERDBENCH_COMPILER
 #define HERDBENCH_COMPILER "unknown"

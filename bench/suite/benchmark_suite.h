@@ -57,8 +57,8 @@
 #include <utility>
 #include <vector>
 
-#include "control/controller_choices.h"
-#include "solvers/eigen_hybrid_root_solver.h"
+#include <herdbench/control/controller_choices.h>
+#include <herdbench/solvers/eigen_hybrid_root_solver.h>
 
 namespace herdbench::bench {
 

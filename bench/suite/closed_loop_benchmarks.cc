@@ -24,9 +24,9 @@
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "bench/suite/run_metric_counters.h"
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

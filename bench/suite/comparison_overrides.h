@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench/suite/benchmark_suite.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::bench {
 

@@ -14,11 +14,11 @@
 
 #include <Eigen/Core>
 
-#include "control/herding_residual.h"
-#include "solvers/backend_descriptor.h"
-#include "solvers/direct_solver.h"
-#include "solvers/solve_report.h"
-#include "solvers/solver_options.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/direct_solver.h>
+#include <herdbench/solvers/solve_report.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench::bench {
 

@@ -25,8 +25,8 @@
 #include "bench/suite/direct_call_workload.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
-#include "control/herding_residual.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

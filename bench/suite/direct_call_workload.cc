@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 

@@ -13,8 +13,8 @@
 
 #include "bench/suite/direct_call.h"
 #include "bench/suite/problem_sets.h"
-#include "models/herding_problem.h"
-#include "solvers/solver_options.h"
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench::bench {
 

@@ -35,9 +35,9 @@
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/problem_sets.h"
-#include "control/herding_residual.h"
-#include "sim/metrics/metric_schema.h"
-#include "solvers/small_dense_kernels.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/solvers/small_dense_kernels.h>
 
 namespace herdbench::bench {
 namespace {

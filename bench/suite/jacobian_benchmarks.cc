@@ -13,9 +13,9 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
-#include "models/herd.h"
-#include "models/herd_evaluator.h"
-#include "models/jacobian_method.h"
+#include <herdbench/models/herd.h>
+#include <herdbench/models/herd_evaluator.h>
+#include <herdbench/models/jacobian_method.h>
 
 namespace herdbench::bench {
 namespace {

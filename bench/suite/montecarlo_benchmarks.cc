@@ -22,11 +22,11 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/comparison_overrides.h"
 #include "bench/suite/problem_sets.h"
-#include "sim/metrics/metric_schema.h"
-#include "sim/montecarlo/monte_carlo.h"
-#include "sim/montecarlo/monte_carlo_aggregate.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/montecarlo/monte_carlo.h>
+#include <herdbench/sim/montecarlo/monte_carlo_aggregate.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "bench/benchmark_names.h"
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 namespace herdbench::bench {
 

@@ -12,9 +12,9 @@
 
 #include "bench/testset/quality_stats.h"
 #include "bench/testset/test_set_runner.h"
-#include "sim/closed_loop/run_metrics.h"
-#include "solvers/solution_quality.h"
-#include "solvers/solve_report.h"
+#include <herdbench/sim/closed_loop/run_metrics.h>
+#include <herdbench/solvers/solution_quality.h>
+#include <herdbench/solvers/solve_report.h>
 
 namespace herdbench::bench {
 

@@ -5,11 +5,11 @@
 #include <random>
 #include <stdexcept>
 
-#include "control/implicit_controller.h"
-#include "models/static_reference.h"
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 

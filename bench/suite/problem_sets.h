@@ -14,11 +14,11 @@
 
 #include <Eigen/Core>
 
-#include "models/herding_problem.h"
-#include "sim/scenario/scenario.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/root_solver.h"
-#include "solvers/solver_options.h"
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/sim/scenario/scenario.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/root_solver.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench::bench {
 

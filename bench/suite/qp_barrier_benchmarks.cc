@@ -20,9 +20,9 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
-#include "control/barrier_certificate.h"
-#include "sim/metrics/metric_schema.h"
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/control/barrier_certificate.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench::bench {
 namespace {

@@ -30,11 +30,11 @@
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
 #include "bench/results/replay_label.h"
-#include "control/herding_residual.h"
-#include "sim/scenario/scenario.h"
-#include "solvers/penalized_residual.h"
-#include "solvers/solution_quality.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/sim/scenario/scenario.h>
+#include <herdbench/solvers/penalized_residual.h>
+#include <herdbench/solvers/solution_quality.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

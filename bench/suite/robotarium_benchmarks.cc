@@ -23,10 +23,10 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/problem_sets.h"
 #include "bench/suite/run_metric_counters.h"
-#include "sim/experiment/experiment.h"
-#include "sim/metrics/metric_schema.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

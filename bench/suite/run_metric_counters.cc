@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "sim/metrics/metric_schema.h"
-#include "sim/closed_loop/run_metric_values.h"
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/closed_loop/run_metric_values.h>
 
 namespace herdbench::bench {
 

@@ -6,8 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench::bench {
 

@@ -14,9 +14,9 @@
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/per_solve_stats.h"
 #include "bench/suite/problem_sets.h"
-#include "control/herding_residual.h"
-#include "sim/metrics/metric_schema.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

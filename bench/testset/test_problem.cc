@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "models/static_reference.h"
+#include <herdbench/models/static_reference.h>
 
 namespace herdbench::testset {
 

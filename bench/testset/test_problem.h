@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "models/evader_parameters.h"
-#include "models/herding_problem.h"
+#include <herdbench/models/evader_parameters.h>
+#include <herdbench/models/herding_problem.h>
 
 namespace herdbench::testset {
 

@@ -12,11 +12,11 @@
 
 #include "bench/testset/portable_random.h"
 #include "bench/testset/test_set.h"
-#include "control/herding_residual.h"
-#include "control/implicit_controller.h"
-#include "models/static_reference.h"
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::testset {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 namespace herdbench::testset {
 namespace {

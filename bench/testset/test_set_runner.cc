@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 #include "bench/testset/quality_stats.h"
-#include "control/herding_residual.h"
-#include "solvers/solution_quality.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/solvers/solution_quality.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::testset {
 

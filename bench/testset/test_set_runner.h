@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "bench/testset/test_set.h"
-#include "solvers/root_solver.h"
-#include "solvers/solver_options.h"
+#include <herdbench/solvers/root_solver.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench::testset {
 

@@ -1,9 +1,9 @@
-#include "sim/closed_loop/closed_loop_simulator.h"
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
 
 #include <optional>
 
-#include "models/dimension.h"
-#include "models/saturation.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/saturation.h>
 
 namespace herdbench {
 namespace {
@@ -42,6 +42,21 @@ class TrajectoryRecorder : public ClosedLoopObserver {
 
 }  // namespace
 
+SampleRootTracking::SampleRootTracking(const Controller& controller,
+                                       double v_max) {
+  if (controller.design() == ControllerDesign::kImplicit) {
+    tracker_.emplace(controller.sample_time(), v_max);
+  }
+}
+
+void SampleRootTracking::Observe(const Eigen::VectorXd& u,
+                                 const Eigen::VectorXd& v,
+                                 ClosedLoopSample& sample) {
+  if (!tracker_) return;
+  last_ = tracker_->Observe(u, v);
+  sample.tracking = &last_;
+}
+
 ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
                                 const Reference& reference,
                                 const Eigen::VectorXd& x0,
@@ -57,11 +72,7 @@ ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
 
   Eigen::VectorXd x = x0, u = u0;
   Eigen::VectorXd f(kDim * m), v(kDim * n), r(kDim * m);
-  std::optional<RootTracker> tracker;
-  if (controller.design() == ControllerDesign::kImplicit) {
-    tracker.emplace(T, settings.v_max);
-  }
-  RootTrackingSample tracking;
+  SampleRootTracking tracking(controller, settings.v_max);
   for (int k = 0;; ++k) {
     ClosedLoopSample sample;
     sample.k = k;
@@ -78,10 +89,7 @@ ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
     const SolveReport report = controller.Compute(x, u, sample.t, v);
     sample.report = &report;
     sample.command = &v;
-    if (tracker) {
-      tracking = tracker->Observe(u, v);
-      sample.tracking = &tracking;
-    }
+    tracking.Observe(u, v, sample);
     observer.OnSample(sample);
     plant.Velocities(x.data(), u.data(), n, f.data());
     SaturateAgentVelocities(f.data(), m, settings.v_max);

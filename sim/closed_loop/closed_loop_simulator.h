@@ -2,12 +2,13 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 
-#include "control/controller.h"
-#include "models/herd.h"
-#include "models/reference.h"
-#include "sim/closed_loop/root_tracking.h"
-#include "sim/closed_loop/trajectory.h"
+#include <herdbench/control/controller.h>
+#include <herdbench/models/herd.h>
+#include <herdbench/models/reference.h>
+#include <herdbench/sim/closed_loop/root_tracking.h>
+#include <herdbench/sim/closed_loop/trajectory.h>
 
 namespace herdbench {
 
@@ -39,6 +40,25 @@ struct ClosedLoopSample {
   /// (2 (m + n), null for the final column).
   const Eigen::VectorXd* headings = nullptr;
   const Eigen::VectorXd* unicycle_command = nullptr;
+};
+
+/// The per-sample root tracking of a loop, shared by both simulators
+/// (RunClosedLoop and the Robotarium loop) so their samples carry the same
+/// tracking: a RootTracker for an implicit controller, nothing for the
+/// explicit design (its commands are not roots).
+class SampleRootTracking {
+ public:
+  /// v_max: the saturation of the herders' speed; T is the controller's.
+  SampleRootTracking(const Controller& controller, double v_max);
+  /// Tracks the command v computed at herder positions u and points
+  /// sample.tracking at the result (left null for the explicit design),
+  /// valid until the next call.
+  void Observe(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+               ClosedLoopSample& sample);
+
+ private:
+  std::optional<RootTracker> tracker_;
+  RootTrackingSample last_;
 };
 
 /// Receives every column of a run as it happens, so a run need not keep its

@@ -1,4 +1,4 @@
-#include "sim/closed_loop/failure_class.h"
+#include <herdbench/sim/closed_loop/failure_class.h>
 
 #include <cmath>
 

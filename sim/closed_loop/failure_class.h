@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "sim/closed_loop/run_metrics.h"
+#include <herdbench/sim/closed_loop/run_metrics.h>
 
 namespace herdbench {
 

@@ -1,12 +1,12 @@
-#include "sim/closed_loop/root_tracking.h"
+#include <herdbench/sim/closed_loop/root_tracking.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "models/agent_distance.h"
-#include "models/dimension.h"
+#include <herdbench/models/agent_distance.h>
+#include <herdbench/models/dimension.h>
 
 namespace herdbench {
 namespace {

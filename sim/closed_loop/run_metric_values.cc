@@ -1,6 +1,6 @@
-#include "sim/closed_loop/run_metric_values.h"
+#include <herdbench/sim/closed_loop/run_metric_values.h>
 
-#include "sim/closed_loop/run_metrics.h"
+#include <herdbench/sim/closed_loop/run_metrics.h>
 
 namespace herdbench::metrics {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 namespace herdbench {
 struct RunMetrics;

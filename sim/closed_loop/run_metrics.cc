@@ -1,4 +1,4 @@
-#include "sim/closed_loop/run_metrics.h"
+#include <herdbench/sim/closed_loop/run_metrics.h>
 
 #include <algorithm>
 #include <cmath>

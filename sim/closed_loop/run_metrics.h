@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "sim/closed_loop/root_tracking.h"
-#include "sim/closed_loop/trajectory.h"
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/sim/closed_loop/root_tracking.h>
+#include <herdbench/sim/closed_loop/trajectory.h>
 
 namespace herdbench {
 

@@ -1,5 +1,5 @@
 // The progress line of long runs (sim/closed_loop/run_progress.h).
-#include "sim/closed_loop/run_progress.h"
+#include <herdbench/sim/closed_loop/run_progress.h>
 
 #include <algorithm>
 #include <chrono>

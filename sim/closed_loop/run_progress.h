@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "sim/closed_loop/closed_loop_simulator.h"
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
 
 namespace herdbench {
 

@@ -1,10 +1,10 @@
-#include "sim/closed_loop/trajectory.h"
+#include <herdbench/sim/closed_loop/trajectory.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "models/dimension.h"
+#include <herdbench/models/dimension.h>
 
 namespace herdbench {
 

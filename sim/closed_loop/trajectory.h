@@ -3,8 +3,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/closed_loop/root_tracking.h"
-#include "solvers/solve_report.h"
+#include <herdbench/sim/closed_loop/root_tracking.h>
+#include <herdbench/solvers/solve_report.h>
 
 namespace herdbench {
 

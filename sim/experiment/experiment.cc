@@ -1,16 +1,16 @@
-#include "sim/experiment/experiment.h"
+#include <herdbench/sim/experiment/experiment.h>
 
 #include <stdexcept>
 
-#include "control/explicit_controller.h"
-#include "control/implicit_controller.h"
-#include "models/sinusoid_reference.h"
-#include "models/static_reference.h"
-#include "models/waypoint_reference.h"
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "sim/scenario/scenario_error.h"
-#include "sim/scenario/scenario_solver_options.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/explicit_controller.h>
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/models/sinusoid_reference.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/models/waypoint_reference.h>
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/sim/scenario/scenario_solver_options.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench {
 namespace {

@@ -3,14 +3,14 @@
 #include <memory>
 #include <string>
 
-#include "control/controller.h"
-#include "models/herd.h"
-#include "models/reference.h"
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "sim/robotarium/robotarium_simulator.h"
-#include "sim/closed_loop/run_metrics.h"
-#include "sim/scenario/scenario.h"
-#include "sim/closed_loop/trajectory.h"
+#include <herdbench/control/controller.h>
+#include <herdbench/models/herd.h>
+#include <herdbench/models/reference.h>
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/closed_loop/run_metrics.h>
+#include <herdbench/sim/scenario/scenario.h>
+#include <herdbench/sim/closed_loop/trajectory.h>
 
 namespace herdbench {
 

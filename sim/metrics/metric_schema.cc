@@ -1,4 +1,4 @@
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 #include <cstring>
 #include <utility>

@@ -1,4 +1,4 @@
-#include "sim/montecarlo/monte_carlo.h"
+#include <herdbench/sim/montecarlo/monte_carlo.h>
 
 #include <sys/resource.h>
 
@@ -11,8 +11,8 @@
 #include <random>
 #include <thread>
 
-#include "sim/experiment/experiment.h"
-#include "sim/montecarlo/worker_processes.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/montecarlo/worker_processes.h>
 
 namespace herdbench {
 namespace {

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/montecarlo/monte_carlo_row.h"
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/montecarlo/monte_carlo_row.h>
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench {
 

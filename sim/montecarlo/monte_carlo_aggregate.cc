@@ -1,4 +1,4 @@
-#include "sim/montecarlo/monte_carlo_aggregate.h"
+#include <herdbench/sim/montecarlo/monte_carlo_aggregate.h>
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/montecarlo/monte_carlo_row.h"
+#include <herdbench/sim/montecarlo/monte_carlo_row.h>
 
 namespace herdbench {
 

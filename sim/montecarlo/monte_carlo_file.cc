@@ -1,6 +1,6 @@
 // Reading montecarlo.json back and merging the files of one experiment's
 // shards (sim/montecarlo/monte_carlo_file.h).
-#include "sim/montecarlo/monte_carlo_file.h"
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/montecarlo/monte_carlo_json.h"
-#include "sim/output/atomic_file.h"
-#include "sim/text/json_input.h"
+#include <herdbench/sim/montecarlo/monte_carlo_json.h>
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/text/json_input.h>
 
 namespace herdbench {
 namespace {

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/montecarlo/monte_carlo.h"
-#include "sim/montecarlo/monte_carlo_aggregate.h"
-#include "sim/scenario/scenario.h"
-#include "sim/scenario/scenario_override.h"
+#include <herdbench/sim/montecarlo/monte_carlo.h>
+#include <herdbench/sim/montecarlo/monte_carlo_aggregate.h>
+#include <herdbench/sim/scenario/scenario.h>
+#include <herdbench/sim/scenario/scenario_override.h>
 
 namespace herdbench {
 

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/build_info.h"
-#include "sim/montecarlo/monte_carlo_file.h"
-#include "sim/montecarlo/monte_carlo_json.h"
+#include <herdbench/sim/build_info.h>
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
+#include <herdbench/sim/montecarlo/monte_carlo_json.h>
 
 namespace herdbench {
 namespace {

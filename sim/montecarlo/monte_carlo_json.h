@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/metrics/metric_schema.h"
-#include "sim/montecarlo/monte_carlo.h"
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/montecarlo/monte_carlo.h>
 
 namespace herdbench::monte_carlo_json {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim/closed_loop/failure_class.h"
+#include <herdbench/sim/closed_loop/failure_class.h>
 
 namespace herdbench {
 

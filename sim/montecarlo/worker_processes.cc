@@ -1,4 +1,4 @@
-#include "sim/montecarlo/worker_processes.h"
+#include <herdbench/sim/montecarlo/worker_processes.h>
 
 #include <poll.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <system_error>
 
-#include "sim/output/staged_write.h"
-#include "sim/output/output_folder.h"
-#include "sim/output/stale_temporaries.h"
+#include <herdbench/sim/output/staged_write.h>
+#include <herdbench/sim/output/output_folder.h>
+#include <herdbench/sim/output/stale_temporaries.h>
 
 namespace herdbench {
 namespace fs = std::filesystem;

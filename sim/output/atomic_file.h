@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "sim/output/output_error.h"
+#include <herdbench/sim/output/output_error.h>
 
 namespace herdbench {
 

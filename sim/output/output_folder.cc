@@ -1,4 +1,4 @@
-#include "sim/output/output_folder.h"
+#include <herdbench/sim/output/output_folder.h>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -15,8 +15,8 @@
 #include <system_error>
 #include <thread>
 
-#include "sim/output/atomic_file.h"
-#include "sim/output/stale_temporaries.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/stale_temporaries.h>
 
 namespace herdbench {
 

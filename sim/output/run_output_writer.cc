@@ -13,12 +13,12 @@
 #include <string>
 #include <system_error>
 
-#include "models/dimension.h"
-#include "sim/output/atomic_file.h"
-#include "sim/output/staged_write.h"
-#include "sim/output/output_folder.h"
-#include "sim/output/run_outputs.h"
-#include "sim/output/run_publish.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/staged_write.h>
+#include <herdbench/sim/output/output_folder.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/output/run_publish.h>
 
 namespace herdbench {
 namespace {

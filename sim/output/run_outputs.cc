@@ -1,4 +1,4 @@
-#include "sim/output/run_outputs.h"
+#include <herdbench/sim/output/run_outputs.h>
 
 #include <cstdio>
 #include <map>
@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "models/dimension.h"
-#include "models/jacobian_method.h"
-#include "sim/build_info.h"
-#include "sim/metrics/metric_schema.h"
-#include "sim/robotarium/robot_summary.h"
-#include "sim/closed_loop/run_metric_values.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/jacobian_method.h>
+#include <herdbench/sim/build_info.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/robotarium/robot_summary.h>
+#include <herdbench/sim/closed_loop/run_metric_values.h>
 
 namespace herdbench {
 namespace {

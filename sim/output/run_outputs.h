@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "sim/experiment/experiment.h"
-#include "sim/output/output_folder.h"
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/output/output_folder.h>
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "sim/output/run_publish.h"
+#include <herdbench/sim/output/run_publish.h>
 
 #include <fcntl.h>
 #include <stdio.h>
@@ -11,8 +11,8 @@
 #include <cstring>
 #include <system_error>
 
-#include "sim/output/atomic_file.h"
-#include "sim/output/output_folder.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/output/output_folder.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "sim/output/staged_write.h"
+#include <herdbench/sim/output/staged_write.h>
 
 #include <stdlib.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <utility>
 
-#include "sim/output/output_error.h"
+#include <herdbench/sim/output/output_error.h>
 
 namespace herdbench {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "sim/output/stale_temporaries.h"
+#include <herdbench/sim/output/stale_temporaries.h>
 
 #include <signal.h>
 

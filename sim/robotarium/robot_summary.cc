@@ -1,4 +1,4 @@
-#include "sim/robotarium/robot_summary.h"
+#include <herdbench/sim/robotarium/robot_summary.h>
 
 namespace herdbench {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/robotarium/robotarium_simulator.h"
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "sim/robotarium/robotarium_simulator.h"
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +10,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "control/barrier_certificate.h"
-#include "control/unicycle_mapping.h"
-#include "control/waypoint_controller.h"
-#include "models/dimension.h"
-#include "models/gritsbot.h"
-#include "models/saturation.h"
-#include "sim/closed_loop/trajectory.h"
+#include <herdbench/control/barrier_certificate.h>
+#include <herdbench/control/unicycle_mapping.h>
+#include <herdbench/control/waypoint_controller.h>
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/gritsbot.h>
+#include <herdbench/models/saturation.h>
+#include <herdbench/sim/closed_loop/trajectory.h>
 
 namespace herdbench {
 namespace {
@@ -306,11 +306,7 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       applied(2 * robots);
   applied.setZero();
   double min_distance = std::numeric_limits<double>::infinity();
-  std::optional<RootTracker> tracker;
-  if (controller.design() == ControllerDesign::kImplicit) {
-    tracker.emplace(T, s.v_max);
-  }
-  RootTrackingSample tracking;
+  SampleRootTracking tracking(controller, s.v_max);
   for (int k = 0;; ++k) {
     for (int a = 0; a < robots; ++a) {
       double* p = a < m ? x.data() + kDim * a : u.data() + kDim * (a - m);
@@ -352,10 +348,7 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
     }
     sample.report = &solve;
     sample.command = &v;
-    if (tracker) {
-      tracking = tracker->Observe(u, v);
-      sample.tracking = &tracking;
-    }
+    tracking.Observe(u, v, sample);
     if (unicycle) sample.unicycle_command = &applied;
     observer.OnSample(sample);
     for (const UnicyclePose& pose : poses) {

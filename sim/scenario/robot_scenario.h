@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "control/unicycle_mapping.h"
-#include "sim/scenario/scenario_choices.h"
+#include <herdbench/control/unicycle_mapping.h>
+#include <herdbench/sim/scenario/scenario_choices.h>
 
 namespace herdbench {
 

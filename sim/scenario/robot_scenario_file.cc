@@ -1,6 +1,6 @@
 // Reading the robot sections of a scenario (docs/scenarios.md, "robot",
 // "arena", "barrier", "reference.assignment").
-#include "sim/scenario/robot_scenario_file.h"
+#include <herdbench/sim/scenario/robot_scenario_file.h>
 
 #include <algorithm>
 #include <array>
@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "control/target_assignment.h"
-#include "control/unicycle_mapping.h"
-#include "models/dimension.h"
-#include "sim/scenario/scenario_field.h"
-#include "sim/scenario/scenario_error.h"
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/control/target_assignment.h>
+#include <herdbench/control/unicycle_mapping.h>
+#include <herdbench/models/dimension.h>
+#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench {
 

@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/scenario/scenario.h>
 
 #include <cmath>
 

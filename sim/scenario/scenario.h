@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "control/controller_choices.h"
-#include "models/dimension.h"
-#include "models/evader_parameters.h"
-#include "models/jacobian_method.h"
-#include "models/sinusoid_reference.h"
-#include "models/waypoint_reference.h"
-#include "sim/scenario/robot_scenario.h"
-#include "sim/scenario/scenario_choices.h"
-#include "solvers/solver_options.h"
+#include <herdbench/control/controller_choices.h>
+#include <herdbench/models/dimension.h>
+#include <herdbench/models/evader_parameters.h>
+#include <herdbench/models/jacobian_method.h>
+#include <herdbench/models/sinusoid_reference.h>
+#include <herdbench/models/waypoint_reference.h>
+#include <herdbench/sim/scenario/robot_scenario.h>
+#include <herdbench/sim/scenario/scenario_choices.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench {
 

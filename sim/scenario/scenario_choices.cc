@@ -1,6 +1,6 @@
-#include "sim/scenario/scenario_choices.h"
+#include <herdbench/sim/scenario/scenario_choices.h>
 
-#include "control/named_choice.h"
+#include <herdbench/control/named_choice.h>
 
 namespace herdbench {
 

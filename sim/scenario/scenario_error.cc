@@ -1,8 +1,8 @@
-#include "sim/scenario/scenario_error.h"
+#include <herdbench/sim/scenario/scenario_error.h>
 
 #include <utility>
 
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench {
 namespace {

@@ -1,6 +1,6 @@
 // The scenario cursor (sim/scenario/scenario_field.h): typed getters whose every
 // failure is a ScenarioError naming the file and the dotted field.
-#include "sim/scenario/scenario_field.h"
+#include <herdbench/sim/scenario/scenario_field.h>
 
 #include <algorithm>
 #include <cctype>
@@ -12,7 +12,7 @@
 #include <system_error>
 #include <utility>
 
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::scenario_reading {
 namespace {

@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "models/dimension.h"
-#include "sim/scenario/scenario_error.h"
+#include <herdbench/models/dimension.h>
+#include <herdbench/sim/scenario/scenario_error.h>
 
 namespace herdbench::scenario_reading {
 

@@ -2,7 +2,7 @@
 // reading it, then YAML text -> one document (sim/scenario/yaml_document.h) ->
 // overrides (sim/scenario/scenario_overrides.h) -> validated Scenario
 // (sim/scenario/scenario_schema.h, through the cursor of sim/scenario/scenario_field.h).
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/scenario/scenario_file.h>
 
 #include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
@@ -14,11 +14,11 @@
 #include <system_error>
 #include <utility>
 
-#include "sim/scenario/scenario_field.h"
-#include "sim/scenario/scenario_overrides.h"
-#include "sim/scenario/scenario_schema.h"
-#include "sim/text/text_safety.h"
-#include "sim/scenario/yaml_document.h"
+#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenario_overrides.h>
+#include <herdbench/sim/scenario/scenario_schema.h>
+#include <herdbench/sim/text/text_safety.h>
+#include <herdbench/sim/scenario/yaml_document.h>
 
 namespace herdbench {
 namespace {

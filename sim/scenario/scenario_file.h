@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario.h"
-#include "sim/scenario/scenario_error.h"
-#include "sim/scenario/scenario_override.h"
-#include "sim/scenario/scenarios_directory.h"
+#include <herdbench/sim/scenario/scenario.h>
+#include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/sim/scenario/scenario_override.h>
+#include <herdbench/sim/scenario/scenarios_directory.h>
 
 namespace herdbench {
 

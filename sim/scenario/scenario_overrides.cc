@@ -1,7 +1,7 @@
 // --set overrides (sim/scenario/scenario_overrides.h): parsed from "path=value",
 // written into the YAML tree before the schema reads it, and named in the
 // message of an error they caused.
-#include "sim/scenario/scenario_overrides.h"
+#include <herdbench/sim/scenario/scenario_overrides.h>
 
 #include <algorithm>
 #include <cctype>
@@ -9,9 +9,9 @@
 #include <optional>
 #include <system_error>
 
-#include "sim/scenario/scenario_field.h"
-#include "sim/text/text_safety.h"
-#include "sim/scenario/yaml_document.h"
+#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/text/text_safety.h>
+#include <herdbench/sim/scenario/yaml_document.h>
 
 namespace herdbench {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario_error.h"
-#include "sim/scenario/scenario_override.h"
+#include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/sim/scenario/scenario_override.h>
 
 namespace herdbench::scenario_reading {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario_field.h"
-#include "sim/scenario/scenario_schema.h"
+#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenario_schema.h>
 
 namespace herdbench::scenario_reading {
 namespace {

@@ -2,7 +2,7 @@
 // section of the format (docs/scenarios.md), reading through the cursor of
 // sim/scenario/scenario_field.h, and the checks that span sections. Every closed set
 // of words becomes its enum here, once.
-#include "sim/scenario/scenario_schema.h"
+#include <herdbench/sim/scenario/scenario_schema.h>
 
 #include <climits>
 #include <cmath>
@@ -12,12 +12,12 @@
 #include <system_error>
 #include <utility>
 
-#include "control/implicit_controller.h"
-#include "sim/scenario/robot_scenario_file.h"
-#include "sim/scenario/scenario_cost.h"
-#include "sim/scenario/scenario_field.h"
-#include "sim/scenario/scenarios_directory.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/sim/scenario/robot_scenario_file.h>
+#include <herdbench/sim/scenario/scenario_cost.h>
+#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenarios_directory.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::scenario_reading {
 namespace {

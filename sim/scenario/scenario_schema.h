@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "sim/scenario/scenario.h"
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench::scenario_reading {
 

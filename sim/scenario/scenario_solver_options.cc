@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario_solver_options.h"
+#include <herdbench/sim/scenario/scenario_solver_options.h>
 
 namespace herdbench {
 namespace {

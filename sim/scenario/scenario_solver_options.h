@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "sim/scenario/scenario.h"
-#include "solvers/solver_options.h"
+#include <herdbench/sim/scenario/scenario.h>
+#include <herdbench/solvers/solver_options.h>
 
 namespace herdbench {
 

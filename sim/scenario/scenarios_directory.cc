@@ -1,4 +1,4 @@
-#include "sim/scenario/scenarios_directory.h"
+#include <herdbench/sim/scenario/scenarios_directory.h>
 
 #include <cstdlib>
 

@@ -1,4 +1,4 @@
-#include "sim/text/json_input.h"
+#include <herdbench/sim/text/json_input.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>

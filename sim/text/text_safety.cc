@@ -1,4 +1,4 @@
-#include "sim/text/text_safety.h"
+#include <herdbench/sim/text/text_safety.h>
 
 #include <cstdint>
 #include <cstdio>

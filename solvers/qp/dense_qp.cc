@@ -1,10 +1,10 @@
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/solvers/qp/dense_qp.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "solvers/qp/goldfarb_idnani_qp.h"
-#include "solvers/qp/qp_backend_factories.h"
+#include <herdbench/solvers/qp/goldfarb_idnani_qp.h>
+#include <herdbench/solvers/qp/qp_backend_factories.h>
 
 namespace herdbench {
 

@@ -13,7 +13,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "solvers/qp/qp_backend_factories.h"
+#include <herdbench/solvers/qp/qp_backend_factories.h>
 
 namespace herdbench {
 

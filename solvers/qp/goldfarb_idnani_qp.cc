@@ -1,4 +1,4 @@
-#include "solvers/qp/goldfarb_idnani_qp.h"
+#include <herdbench/solvers/qp/goldfarb_idnani_qp.h>
 
 #include <cmath>
 #include <limits>

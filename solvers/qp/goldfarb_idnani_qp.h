@@ -5,7 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench {
 

@@ -1,6 +1,6 @@
 // Built when HERDBENCH_WITH_DLIB=OFF.
-#include "solvers/qp/qp_backend_factories.h"
-#include "solvers/qp/unavailable_qp_solver.h"
+#include <herdbench/solvers/qp/qp_backend_factories.h>
+#include <herdbench/solvers/qp/unavailable_qp_solver.h>
 
 namespace herdbench {
 

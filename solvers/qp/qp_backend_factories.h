@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench {
 

@@ -22,8 +22,8 @@
 
 #include "bench/suite/benchmark_suite.h"
 #include "bench/suite/direct_call_workload.h"
-#include "control/herding_residual.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 

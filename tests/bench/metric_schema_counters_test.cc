@@ -13,9 +13,9 @@
 #include "bench/results/benchmark_results.h"
 #include "bench/results/schema_counters.h"
 #include "bench/suite/run_metric_counters.h"
-#include "sim/experiment/experiment.h"
-#include "sim/metrics/metric_schema.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/compare/results_json.h"
 #include "tests/support/test_paths.h"
 

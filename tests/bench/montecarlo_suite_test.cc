@@ -9,8 +9,8 @@
 #include "bench/benchmark_names.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/montecarlo/monte_carlo_aggregate.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/sim/montecarlo/monte_carlo_aggregate.h>
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 

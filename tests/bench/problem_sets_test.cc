@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "control/herding_residual.h"
-#include "models/dimension.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/models/dimension.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {

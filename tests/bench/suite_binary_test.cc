@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
-#include "solvers/qp/dense_qp.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/qp/dense_qp.h>
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 

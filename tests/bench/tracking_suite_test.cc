@@ -8,8 +8,8 @@
 
 #include "bench/benchmark_names.h"
 #include "bench/suite/benchmark_suite.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 

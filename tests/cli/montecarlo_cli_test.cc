@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/build_info.h"
-#include "sim/montecarlo/monte_carlo_file.h"
+#include <herdbench/sim/build_info.h>
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "bench/compare/compare_results.h"
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 #include "tests/compare/results_json.h"
 
 namespace herdbench::compare {

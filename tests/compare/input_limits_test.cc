@@ -11,7 +11,7 @@
 #include <string>
 
 #include "bench/results/benchmark_results.h"
-#include "sim/text/json_input.h"
+#include <herdbench/sim/text/json_input.h>
 #include "tests/compare/results_json.h"
 #include "tests/support/bounded_run.h"
 #include "tests/support/test_paths.h"

@@ -6,9 +6,9 @@
 
 #include <Eigen/LU>
 
-#include "control/explicit_controller.h"
-#include "models/sinusoid_reference.h"
-#include "models/static_reference.h"
+#include <herdbench/control/explicit_controller.h>
+#include <herdbench/models/sinusoid_reference.h>
+#include <herdbench/models/static_reference.h>
 
 namespace herdbench {
 namespace {

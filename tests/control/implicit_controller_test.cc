@@ -7,10 +7,10 @@
 #include <cmath>
 #include <string>
 
-#include "control/implicit_controller.h"
-#include "models/sinusoid_reference.h"
-#include "models/static_reference.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/models/sinusoid_reference.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench {
 namespace {

@@ -11,9 +11,9 @@
 #include "bench/compare/compare_results.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/shard/shard_merge.h"
-#include "sim/output/atomic_file.h"
-#include "sim/montecarlo/monte_carlo_file.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::fuzz {
 namespace {

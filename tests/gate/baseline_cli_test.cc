@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/process/child_process.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench::gate {

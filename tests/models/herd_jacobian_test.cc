@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "models/herd.h"
-#include "models/herd_evaluator.h"
-#include "models/herding_problem.h"
-#include "models/sinusoid_reference.h"
-#include "models/static_reference.h"
-#include "models/waypoint_reference.h"
+#include <herdbench/models/herd.h>
+#include <herdbench/models/herd_evaluator.h>
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/models/sinusoid_reference.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/models/waypoint_reference.h>
 
 namespace herdbench {
 namespace {

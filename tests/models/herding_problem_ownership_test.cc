@@ -10,10 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "models/herd.h"
-#include "models/herd_evaluator.h"
-#include "models/herding_problem.h"
-#include "models/static_reference.h"
+#include <herdbench/models/herd.h>
+#include <herdbench/models/herd_evaluator.h>
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/models/static_reference.h>
 
 namespace herdbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "control/barrier_certificate.h"
+#include <herdbench/control/barrier_certificate.h>
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "control/unicycle_mapping.h"
+#include <herdbench/control/unicycle_mapping.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

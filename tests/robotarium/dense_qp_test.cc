@@ -1,4 +1,4 @@
-#include "solvers/qp/dense_qp.h"
+#include <herdbench/solvers/qp/dense_qp.h>
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "control/barrier_certificate.h"
-#include "solvers/qp/goldfarb_idnani_qp.h"
+#include <herdbench/control/barrier_certificate.h>
+#include <herdbench/solvers/qp/goldfarb_idnani_qp.h>
 #include "tests/support/allocation_counter.h"
 
 namespace herdbench {

@@ -1,4 +1,4 @@
-#include "models/gritsbot.h"
+#include <herdbench/models/gritsbot.h>
 
 #include <gtest/gtest.h>
 

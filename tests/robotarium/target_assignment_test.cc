@@ -1,4 +1,4 @@
-#include "control/target_assignment.h"
+#include <herdbench/control/target_assignment.h>
 
 #include <gtest/gtest.h>
 

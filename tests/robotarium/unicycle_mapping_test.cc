@@ -1,4 +1,4 @@
-#include "control/unicycle_mapping.h"
+#include <herdbench/control/unicycle_mapping.h>
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "control/waypoint_controller.h"
+#include <herdbench/control/waypoint_controller.h>
 
 namespace herdbench {
 namespace {

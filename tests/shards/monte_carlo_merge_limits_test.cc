@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "sim/montecarlo/monte_carlo.h"
+#include <herdbench/sim/montecarlo/monte_carlo.h>
 #include "tests/support/bounded_run.h"
 #include "tests/support/test_paths.h"
 

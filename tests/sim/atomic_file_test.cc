@@ -1,6 +1,6 @@
 // CheckOutputFile and WriteFileAtomically: a bad output path is refused
 // before any work, with the path in the message, and nothing is left behind.
-#include "sim/output/atomic_file.h"
+#include <herdbench/sim/output/atomic_file.h>
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/output/output_folder.h"
+#include <herdbench/sim/output/output_folder.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

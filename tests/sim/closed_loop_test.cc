@@ -3,8 +3,8 @@
 // references of Fig. 4, the heterogeneous and wide herds, model mismatch.
 #include <gtest/gtest.h>
 
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -2,7 +2,7 @@
 // trajectories of one evader whose distance to its target is given per
 // column.
 
-#include "sim/closed_loop/failure_class.h"
+#include <herdbench/sim/closed_loop/failure_class.h>
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <limits>
 #include <vector>
 
-#include "sim/closed_loop/run_metrics.h"
-#include "sim/closed_loop/trajectory.h"
+#include <herdbench/sim/closed_loop/run_metrics.h>
+#include <herdbench/sim/closed_loop/trajectory.h>
 
 namespace herdbench {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/bounded_run.h"
 #include "tests/support/test_paths.h"
 

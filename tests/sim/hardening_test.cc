@@ -9,14 +9,14 @@
 #include <memory>
 #include <string>
 
-#include "control/explicit_controller.h"
-#include "models/static_reference.h"
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "sim/experiment/experiment.h"
-#include "sim/closed_loop/run_metrics.h"
-#include "sim/scenario/scenario_file.h"
-#include "sim/text/text_safety.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/explicit_controller.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/closed_loop/run_metrics.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/sim/text/text_safety.h>
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/bounded_run.h"
 #include "tests/support/test_paths.h"
 

@@ -3,7 +3,7 @@
 // only, timed metrics never gated), its counter patterns match what the
 // suite writes and nothing else, and the writers that loop over it
 // (summary.json, the Monte Carlo timing keys) produce the keys it lists.
-#include "sim/metrics/metric_schema.h"
+#include <herdbench/sim/metrics/metric_schema.h>
 
 #include <gtest/gtest.h>
 
@@ -14,12 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/experiment/experiment.h"
-#include "sim/montecarlo/monte_carlo_file.h"
-#include "sim/closed_loop/run_metric_values.h"
-#include "sim/closed_loop/run_metrics.h"
-#include "sim/output/run_outputs.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
+#include <herdbench/sim/closed_loop/run_metric_values.h>
+#include <herdbench/sim/closed_loop/run_metrics.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench::metrics {

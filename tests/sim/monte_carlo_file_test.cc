@@ -2,7 +2,7 @@
 // contract, shards that merge into exactly the unsharded file, and every
 // refusal — overlap, missing runs, mismatched experiments, damaged files —
 // with a message naming the file and nothing written.
-#include "sim/montecarlo/monte_carlo_file.h"
+#include <herdbench/sim/montecarlo/monte_carlo_file.h>
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -3,7 +3,7 @@
 // medians with runs that never settle, per-run seeds that depend on (seed,
 // run) only, shards that partition the runs, the perturbation, and rows that
 // are the same whatever the number of worker processes or the shard.
-#include "sim/montecarlo/monte_carlo.h"
+#include <herdbench/sim/montecarlo/monte_carlo.h>
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <random>
 #include <set>
 
-#include "sim/montecarlo/monte_carlo_aggregate.h"
-#include "sim/scenario/scenario_file.h"
-#include "sim/montecarlo/worker_processes.h"
+#include <herdbench/sim/montecarlo/monte_carlo_aggregate.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/sim/montecarlo/worker_processes.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

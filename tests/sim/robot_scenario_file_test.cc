@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "control/target_assignment.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/control/target_assignment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench {
 namespace {

@@ -16,8 +16,8 @@
 
 #include <Eigen/Dense>
 
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

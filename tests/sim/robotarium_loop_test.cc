@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/experiment/experiment.h"
-#include "sim/robotarium/robotarium_simulator.h"
-#include "sim/output/run_outputs.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -1,15 +1,15 @@
 // Root tracking of the implicit design: root jump, saturation and branch
 // switches per sample, their run summary, and where they appear (summary
 // metrics, trajectory rows; none for the explicit design).
-#include "sim/closed_loop/root_tracking.h"
+#include <herdbench/sim/closed_loop/root_tracking.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/experiment/experiment.h"
-#include "sim/output/run_outputs.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

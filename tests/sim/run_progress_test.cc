@@ -1,6 +1,6 @@
 // The progress line of long runs (sim/closed_loop/run_progress.h), on a fake clock so
 // nothing depends on timing.
-#include "sim/closed_loop/run_progress.h"
+#include <herdbench/sim/closed_loop/run_progress.h>
 
 #include <gtest/gtest.h>
 

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "control/explicit_controller.h"
-#include "control/implicit_controller.h"
-#include "models/static_reference.h"
-#include "sim/closed_loop/closed_loop_simulator.h"
-#include "sim/experiment/experiment.h"
-#include "sim/robotarium/robotarium_simulator.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/explicit_controller.h>
+#include <herdbench/control/implicit_controller.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/sim/closed_loop/closed_loop_simulator.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

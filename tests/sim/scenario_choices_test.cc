@@ -1,7 +1,7 @@
 // The closed sets of words of a scenario as enums: each enum's ToString is
 // the spelling of the files and outputs, its Parse the exact inverse, and a
 // scenario file (or --set) with each spelling gives that enum value.
-#include "sim/scenario/scenario_choices.h"
+#include <herdbench/sim/scenario/scenario_choices.h>
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "control/controller_choices.h"
-#include "control/unicycle_mapping.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/control/controller_choices.h>
+#include <herdbench/control/unicycle_mapping.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "models/jacobian_method.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/models/jacobian_method.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench {
 namespace {

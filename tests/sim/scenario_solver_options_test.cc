@@ -1,13 +1,13 @@
 // The solver section in the backends' vocabulary: one table sets the
 // common options of a solve and names the field an option error came from.
-#include "sim/scenario/scenario_solver_options.h"
+#include <herdbench/sim/scenario/scenario_solver_options.h>
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "control/herding_residual.h"
-#include "models/herding_problem.h"
-#include "models/static_reference.h"
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/allocation_counter.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/tests/support/planted_problems.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -1,6 +1,6 @@
 // One descriptor per backend, read by the registry, the real class and its
 // stub alike.
-#include "solvers/backend_descriptor.h"
+#include <herdbench/solvers/backend_descriptor.h>
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <sstream>
 #include <string>
 
-#include "solvers/backend_table.h"
-#include "solvers/builtin_backends.h"
-#include "solvers/solver_errors.h"
-#include "solvers/solver_registry.h"
-#include "solvers/unavailable_root_solver.h"
+#include <herdbench/solvers/backend_table.h>
+#include <herdbench/solvers/builtin_backends.h>
+#include <herdbench/solvers/solver_errors.h>
+#include <herdbench/solvers/solver_registry.h>
+#include <herdbench/solvers/unavailable_root_solver.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "control/herding_residual.h"
-#include "models/herding_problem.h"
-#include "sim/experiment/experiment.h"
-#include "sim/scenario/scenario_file.h"
-#include "solvers/penalized_residual.h"
-#include "solvers/solver_registry.h"
-#include "tests/solvers/conformance/conformance.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/control/herding_residual.h>
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/scenario/scenario_file.h>
+#include <herdbench/solvers/penalized_residual.h>
+#include <herdbench/solvers/solver_registry.h>
+#include <herdbench/tests/solvers/conformance/conformance.h>
+#include <herdbench/tests/support/planted_problems.h>
 #include "tests/support/test_paths.h"
 
 namespace herdbench {

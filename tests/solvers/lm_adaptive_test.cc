@@ -8,9 +8,9 @@
 
 #include <memory>
 
-#include "solvers/root_solver.h"
-#include "solvers/solver_registry.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/solvers/root_solver.h>
+#include <herdbench/solvers/solver_registry.h>
+#include <herdbench/tests/support/planted_problems.h>
 
 namespace herdbench {
 namespace {

@@ -2,7 +2,7 @@
 // lower triangle of Eigen's full J^T J and J J^T at sizes around and across
 // the panel width (square, tall and wide J); above the diagonal they write
 // nothing outside the panels' diagonal blocks.
-#include "solvers/lower_normal_product.h"
+#include <herdbench/solvers/lower_normal_product.h>
 
 #include <gtest/gtest.h>
 

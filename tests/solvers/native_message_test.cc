@@ -1,14 +1,14 @@
 // The report owns the library's message: it survives the solver that wrote
 // it, and a message longer than the inline capacity keeps its beginning.
-#include "solvers/native_message.h"
+#include <herdbench/solvers/native_message.h>
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <string>
 
-#include "solvers/solver_registry.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/solvers/solver_registry.h>
+#include <herdbench/tests/support/planted_problems.h>
 
 namespace herdbench {
 namespace {

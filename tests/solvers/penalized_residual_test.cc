@@ -4,8 +4,8 @@
 
 #include <stdexcept>
 
-#include "solvers/penalized_residual.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/solvers/penalized_residual.h>
+#include <herdbench/tests/support/planted_problems.h>
 
 namespace herdbench {
 namespace {

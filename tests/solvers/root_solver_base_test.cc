@@ -13,8 +13,8 @@
 #include <string>
 #include <utility>
 
-#include "solvers/root_solver.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/solvers/root_solver.h>
+#include <herdbench/tests/support/planted_problems.h>
 
 namespace herdbench {
 namespace {

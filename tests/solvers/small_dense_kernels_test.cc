@@ -3,7 +3,7 @@
 // J^T, wide through J J^T), the exact summation order the kernels promise
 // (bitwise equal to plain scalar loops), the failed factorisation of a
 // matrix that is not positive definite, and the finiteness check.
-#include "solvers/small_dense_kernels.h"
+#include <herdbench/solvers/small_dense_kernels.h>
 
 #include <gtest/gtest.h>
 

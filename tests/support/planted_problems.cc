@@ -1,4 +1,4 @@
-#include "tests/support/planted_problems.h"
+#include <herdbench/tests/support/planted_problems.h>
 
 #include <Eigen/QR>
 #include <cmath>
@@ -171,6 +171,9 @@ bool FailingProblem::Evaluate(const double* u, double* h, double* J) {
   ++calls_;
   if (calls_ < fail_from_call_) return inner_.Evaluate(u, h, J);
   if (mode_ == Mode::kReturnFalse) return false;
+  if (mode_ == Mode::kThrow) {
+    throw std::runtime_error("planted evaluation failure");
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const int m = num_equations(), n = num_unknowns();
   if (h != nullptr) Eigen::Map<Eigen::VectorXd>(h, m).setConstant(nan);

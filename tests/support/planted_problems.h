@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "solvers/residual_function.h"
+#include <herdbench/solvers/residual_function.h>
 
 namespace herdbench::testing {
 
@@ -85,10 +85,10 @@ class NearSingularProblem final : public ResidualFunction {
 /// A PlantedProblem whose evaluations fail from the `fail_from_call`-th call
 /// on (1 = every call, 3 = the first two succeed). kNaN: Evaluate returns true
 /// with NaN in h (and J); kReturnFalse: Evaluate returns false and leaves h
-/// and J untouched.
+/// and J untouched; kThrow: Evaluate throws std::runtime_error.
 class FailingProblem final : public ResidualFunction {
  public:
-  enum class Mode { kNaN, kReturnFalse };
+  enum class Mode { kNaN, kReturnFalse, kThrow };
   FailingProblem(int num_equations, int num_unknowns, std::uint32_t seed,
                  Mode mode, int fail_from_call = 1);
   int num_unknowns() const override { return inner_.num_unknowns(); }

@@ -13,7 +13,7 @@
 #include "bench/testset/test_set_json.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::testset {
 namespace {

@@ -9,7 +9,7 @@
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_results.h"
 #include "bench/testset/test_set_runner.h"
-#include "solvers/solution_quality.h"
+#include <herdbench/solvers/solution_quality.h>
 
 namespace herdbench::testset {
 namespace {

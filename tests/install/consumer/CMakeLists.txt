@@ -29,15 +29,17 @@ add_test(NAME consumer_conformance COMMAND consumer_conformance)
 # bring.
 get_target_property(_herdbench_include herdbench::flags INTERFACE_INCLUDE_DIRECTORIES)
 file(GLOB_RECURSE _installed_headers RELATIVE ${_herdbench_include}
-     ${_herdbench_include}/models/*.h ${_herdbench_include}/solvers/*.h
-     ${_herdbench_include}/control/*.h ${_herdbench_include}/sim/*.h)
+     ${_herdbench_include}/herdbench/models/*.h
+     ${_herdbench_include}/herdbench/solvers/*.h
+     ${_herdbench_include}/herdbench/control/*.h
+     ${_herdbench_include}/herdbench/sim/*.h)
 list(LENGTH _installed_headers _count)
 if(_count LESS 50)
   message(FATAL_ERROR "only ${_count} headers installed under ${_herdbench_include}")
 endif()
 set(_all_headers_source "// Generated: every installed herdbench header.\n")
 foreach(_header IN LISTS _installed_headers)
-  string(APPEND _all_headers_source "#include \"${_header}\"\n")
+  string(APPEND _all_headers_source "#include <${_header}>\n")
 endforeach()
 string(APPEND _all_headers_source "int main() { return 0; }\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cc "${_all_headers_source}")

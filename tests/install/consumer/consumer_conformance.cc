@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "damped_newton.h"
-#include "tests/solvers/conformance/conformance.h"
+#include <herdbench/tests/solvers/conformance/conformance.h>
 
 namespace {
 // Before the tests are listed (GoogleTest reads the names in main).

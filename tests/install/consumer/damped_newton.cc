@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "solvers/backend_descriptor.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/solvers/backend_descriptor.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace consumer {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-#include "solvers/root_solver.h"
+#include <herdbench/solvers/root_solver.h>
 
 namespace consumer {
 

@@ -11,11 +11,11 @@
 
 #include <Eigen/Core>
 
-#include "control/herding_residual.h"
+#include <herdbench/control/herding_residual.h>
 #include "damped_newton.h"
-#include "models/herding_problem.h"
-#include "models/static_reference.h"
-#include "solvers/solver_registry.h"
+#include <herdbench/models/herding_problem.h>
+#include <herdbench/models/static_reference.h>
+#include <herdbench/solvers/solver_registry.h>
 
 int main() {
   consumer::RegisterDampedNewton();

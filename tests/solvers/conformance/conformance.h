@@ -26,8 +26,8 @@
 
 #include <Eigen/Core>
 
-#include "solvers/solver_registry.h"
-#include "tests/support/planted_problems.h"
+#include <herdbench/solvers/solver_registry.h>
+#include <herdbench/tests/support/planted_problems.h>
 
 namespace herdbench::conformance {
 

@@ -2,8 +2,8 @@
 #include <set>
 #include <vector>
 
-#include "solvers/penalized_residual.h"
-#include "tests/solvers/conformance/conformance.h"
+#include <herdbench/solvers/penalized_residual.h>
+#include <herdbench/tests/solvers/conformance/conformance.h>
 
 namespace herdbench::conformance {
 
@@ -101,6 +101,14 @@ TEST_P(Conformance, EvaluationReturnsNaNMidSolve) {
 }
 TEST_P(Conformance, EvaluationReturnsFalseMidSolve) {
   RunFailing(*solver_, FailingProblem::Mode::kReturnFalse, 3, Generous(50));
+}
+// A residual that throws is a failed evaluation: the exception never
+// reaches the caller (nor passes through a library's C code).
+TEST_P(Conformance, EvaluationThrows) {
+  RunFailing(*solver_, FailingProblem::Mode::kThrow, 1, Generous(50));
+}
+TEST_P(Conformance, EvaluationThrowsMidSolve) {
+  RunFailing(*solver_, FailingProblem::Mode::kThrow, 3, Generous(50));
 }
 
 // ---- No root ----------------------------------------------------------------
