@@ -200,6 +200,8 @@ endif()
 if(HERDBENCH_FUZZ)
   foreach(_target scenario results compare merge)
     add_executable(${_target}_fuzzer tests/fuzz/${_target}_fuzzer.cc tests/fuzz/fuzz_entries.cc)
+    # tests/ headers are quoted from the source root, as in tests/.
+    target_include_directories(${_target}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(${_target}_fuzzer PRIVATE herdbench_analysis herdbench_shard
                           herdbench_sim herdbench_flags)
     target_link_options(${_target}_fuzzer PRIVATE -fsanitize=fuzzer)
