@@ -17,6 +17,11 @@ option(HERDBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 # `run` / `baseline` commands of `herdbench` (which then refuse, exit code 2;
 # docs/benchmarks.md).
 option(HERDBENCH_BUILD_BENCHMARKS "Build the benchmark suite (needs Google Benchmark)" ON)
+# The Python module (python/, docs/python.md): ON builds it when pybind11 and
+# Python's headers are found (a message says when they are not).
+option(HERDBENCH_WITH_PYTHON "Build the Python module herdbench (pybind11), when found" ON)
+set(HERDBENCH_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the Python package herdbench (relative to the prefix)")
 option(HERDBENCH_WERROR "Treat warnings as errors" OFF)
 option(HERDBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # libFuzzer targets (tests/fuzz/, tools/fuzz.sh); needs clang.
@@ -103,13 +108,38 @@ endif()
 if(HERDBENCH_WITH_DLIB)
   find_package(dlib REQUIRED)
 endif()
+if(HERDBENCH_WITH_PYTHON)
+  # Debian's interpreter (python3-dev, pybind11-dev; another python3 may come
+  # first on PATH); the module's objects and every library it links are
+  # compiled position independent.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    # Position-independent code without symbol interposition: calls between
+    # herdbench's own functions stay direct and inlinable, as in the
+    # position-independent executables the compiler builds by default.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(herdbench_flags INTERFACE
+                             "$<BUILD_INTERFACE:-fno-semantic-interposition>")
+    endif()
+  else()
+    message(STATUS "Python module: not built (needs python3-dev and pybind11-dev)")
+    set(HERDBENCH_WITH_PYTHON OFF)
+  endif()
+endif()
 add_feature_info(ceres HERDBENCH_WITH_CERES "ceres-tiny and ceres backends, autodiff Jacobians")
 add_feature_info(nlopt HERDBENCH_WITH_NLOPT "nlopt-slsqp and nlopt-lsq backends")
 add_feature_info(ipopt HERDBENCH_WITH_IPOPT "ipopt backend")
 add_feature_info(kinsol HERDBENCH_WITH_KINSOL "kinsol backend")
 add_feature_info(dlib HERDBENCH_WITH_DLIB "dlib QP backend, Hungarian target assignment")
+add_feature_info(python HERDBENCH_WITH_PYTHON "the Python module herdbench (pybind11)")
 
-# Git commit recorded in outputs: written at every build (not at configure
+# Git commit recorded in outputs (with the version and compiler that
+# `herdbench --version` prints): written at every build (not at configure
 # time) into one generated source (sim/build_info.h), rewritten only when it
 # changes, so a new commit recompiles one file and a rebuild after a commit
 # never labels results with the old one.
@@ -118,6 +148,9 @@ add_custom_target(herdbench_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DTEMPLATE=${PROJECT_SOURCE_DIR}/sim/build_info.cc.in
           -DOUTPUT=${HERDBENCH_BUILD_INFO_SOURCE}
+          -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
           -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
   BYPRODUCTS ${HERDBENCH_BUILD_INFO_SOURCE}
   COMMENT "Recording the git commit"
@@ -142,6 +175,9 @@ add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(bench)
 add_subdirectory(apps)
+if(HERDBENCH_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # ---- Install: the libraries as the CMake package `herdbench` ----------------
 # find_package(herdbench CONFIG REQUIRED) gives herdbench::models,

@@ -21,10 +21,11 @@ add_executable(herdbench
   cli_scenario_flags.cc
   cli_seed.cc
   cli_testset.cc
+  cli_version.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_report herdbench_shard
                       herdbench_analysis herdbench_testset herdbench_sim
-                      CLI11::CLI11)
+                      herdbench_listing CLI11::CLI11)
 
 if(NOT HERDBENCH_BUILD_BENCHMARKS)
   # No suite, no Google Benchmark: `run` and `baseline` say so (exit 2).

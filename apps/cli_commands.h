@@ -25,6 +25,10 @@ Command AddMergeCommand(CLI::App& app);
 Command AddMonteCarloCommand(CLI::App& app);
 Command AddTestSetCommand(CLI::App& app);
 
+/// What `herdbench --version` prints: version, commit, compiler and build
+/// type, then one line per registered backend with its library version.
+std::string VersionText();
+
 /// One safe path component for folder names (out/<scenario>/...): letters,
 /// digits and -_.+ kept with their case, anything else becomes '-'; never
 /// empty, never starting with '.', at most 100 characters.

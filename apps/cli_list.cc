@@ -1,12 +1,11 @@
 // `herdbench list`: scenarios, solvers (with capabilities and library
 // versions), integrators and Jacobian methods; `herdbench list --metrics`:
-// the metric schema.
-#include <algorithm>
+// the metric schema; `--json`: all of it as one JSON document.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include "apps/cli_commands.h"
+#include "bench/listing/listing.h"
 #include <herdbench/models/jacobian_method.h>
 #include <herdbench/sim/metrics/metric_schema.h>
 #include <herdbench/sim/scenario/scenario_file.h>
@@ -16,35 +15,13 @@
 namespace herdbench::cli {
 namespace {
 
-namespace fs = std::filesystem;
-
 void ListScenarios() {
   const std::string dir = ScenariosDirectory();
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec);
-       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (it->path().extension() != ".yaml") continue;
-    // Lexically: fs::relative follows links and throws on a link that
-    // loops, which must be listed as INVALID like any other bad entry.
-    std::string rel =
-        it->path().lexically_relative(dir).replace_extension().string();
-    names.push_back(rel);
-  }
-  std::sort(names.begin(), names.end());
   std::printf("Scenarios (in %s):\n", dir.c_str());
-  for (const std::string& name : names) {
-    std::string description;
-    try {
-      description = LoadScenario(ResolveScenarioPath(name)).description;
-    } catch (const ScenarioError& e) {
-      description = std::string("INVALID: ") + e.what();
-    } catch (const std::exception& e) {
-      // Anything else about one entry (a file system error) is that
-      // entry's problem too; the listing goes on.
-      description = std::string("INVALID: ") + name + ": " + e.what();
-    }
-    std::printf("  %-36s %s\n", Excerpt(name, 120).c_str(),
+  for (const listing::ScenarioEntry& entry : listing::FindScenarios(dir)) {
+    const std::string description =
+        entry.valid ? entry.description : "INVALID: " + entry.description;
+    std::printf("  %-36s %s\n", Excerpt(entry.name, 120).c_str(),
                 Excerpt(description, 300).c_str());
   }
 }
@@ -81,10 +58,20 @@ Command AddListCommand(CLI::App& app) {
       "List scenarios, root solvers (capabilities, library versions), "
       "integrators and Jacobian methods");
   auto metrics_only = std::make_shared<bool>(false);
-  list->add_flag("--metrics", *metrics_only,
+  CLI::Option* metrics_flag = list->add_flag("--metrics", *metrics_only,
                  "print the metric schema instead (sim/metrics/metric_schema.h): one "
                  "tab-separated line per metric, after a header line");
-  return [metrics_only]() {
+  auto json = std::make_shared<bool>(false);
+  CLI::Option* json_flag = list->add_flag("--json", *json,
+                 "print everything as one JSON document (version, scenarios, "
+                 "solvers with capabilities and options, integrators, "
+                 "Jacobian methods, metrics)");
+  json_flag->excludes(metrics_flag);
+  return [metrics_only, json]() {
+    if (*json) {
+      std::printf("%s\n", listing::ListingJson().c_str());
+      return 0;
+    }
     if (*metrics_only) {
       std::fputs(metrics::MetricSchemaTable().c_str(), stdout);
       return 0;

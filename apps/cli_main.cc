@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
       "herdbench: implicit control of herds, and a benchmark of the root "
       "solvers behind it"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", herdbench::cli::VersionText,
+                       "Print the version, commit, compiler and backends, "
+                       "then exit");
   auto simulate = herdbench::cli::AddSimulateCommand(app);
   auto list = herdbench::cli::AddListCommand(app);
   auto run = herdbench::cli::AddRunCommand(app);

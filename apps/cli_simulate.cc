@@ -8,11 +8,7 @@
 
 #include "apps/cli_commands.h"
 #include "apps/cli_scenario_flags.h"
-#include <herdbench/sim/output/atomic_file.h>
-#include <herdbench/sim/experiment/experiment.h>
-#include <herdbench/sim/robotarium/robotarium_simulator.h>
-#include <herdbench/sim/output/run_outputs.h>
-#include <herdbench/sim/closed_loop/run_progress.h>
+#include <herdbench/sim/output/simulate_into_folder.h>
 #include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench::cli {
@@ -72,30 +68,10 @@ Command AddSimulateCommand(CLI::App& app) {
                        (is_explicit ? std::string(ToString(
                                           scenario.controller.integrator))
                                     : scenario.solver.name));
-    // Everything that can be refused is checked before anything is created:
-    // the solver options (Build), then the output folder: writable, room
-    // for the trajectory where the run is staged.
-    Experiment experiment = Experiment::Build(scenario);
-    const double needed = RunOutputWriter::EstimatedCsvBytes(
-        scenario.num_evaders(), scenario.num_herders(), scenario.steps());
-    CheckRunOutputFolder(out, needed);
-    RunOutputWriter writer(out, scenario.num_evaders(), scenario.num_herders(),
-                           scenario.robot.unicycle());
-    RobotRunReport robot;
     // A progress line on stderr for runs of more than a few seconds, only
     // when stderr is a terminal (logs and pipes get the one result line).
-    RunProgress progress(writer, scenario.steps(),
-                         ::isatty(STDERR_FILENO) ? stderr : nullptr,
-                         RunProgress::SteadySeconds);
-    const RunMetrics metrics =
-        RunExperimentStreamed(scenario, experiment, progress, &robot);
-    progress.Finish();
-    const RunIdentity identity{experiment.solver_name,
-                               experiment.solver_library,
-                               experiment.integrator};
-    writer.Commit(FormatSummaryJson(scenario, metrics, identity, &robot));
-    std::string line = FormatOneLineSummary(scenario, metrics, identity);
-    if (robot.used) line += " " + FormatRobotLine(robot);
+    const std::string line = SimulateIntoFolder(
+        scenario, out, ::isatty(STDERR_FILENO) ? stderr : nullptr);
     std::printf("%s -> %s\n", line.c_str(), out.c_str());
     return 0;
   };

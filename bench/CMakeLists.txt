@@ -35,6 +35,12 @@ add_library(herdbench_testset STATIC ${HERDBENCH_TESTSET_SOURCES})
 target_link_libraries(herdbench_testset PUBLIC herdbench_sim
                       PRIVATE nlohmann_json::nlohmann_json)
 
+# What `herdbench list` shows, as text entries and as JSON (the command line
+# and the Python module).
+add_library(herdbench_listing STATIC listing/listing.cc)
+target_link_libraries(herdbench_listing PUBLIC herdbench_sim
+                      PRIVATE nlohmann_json::nlohmann_json)
+
 # REPORT.md and its figures from a results file (the figure trajectories
 # are simulated, the test-set tables read the test set).
 file(GLOB HERDBENCH_REPORT_SOURCES CONFIGURE_DEPENDS

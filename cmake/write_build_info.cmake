@@ -5,7 +5,8 @@
 # changes, so an unchanged commit recompiles nothing.
 #
 # Inputs: SOURCE_DIR (the checkout), TEMPLATE (sim/build_info.cc.in),
-# OUTPUT (the generated .cc).
+# OUTPUT (the generated .cc), VERSION (the project version), COMPILER (its
+# id and version), BUILD_TYPE.
 execute_process(COMMAND git rev-parse --short=12 HEAD
                 WORKING_DIRECTORY "${SOURCE_DIR}"
                 OUTPUT_VARIABLE HERDBENCH_GIT_COMMIT
@@ -22,6 +23,9 @@ else()
   if(_changes)
     string(APPEND HERDBENCH_GIT_COMMIT "-dirty")
   endif()
+endif()
+if(NOT BUILD_TYPE)
+  set(BUILD_TYPE "no build type")
 endif()
 # configure_file leaves OUTPUT untouched when the text is unchanged.
 configure_file("${TEMPLATE}" "${OUTPUT}" @ONLY)

@@ -54,6 +54,7 @@ add_library(herdbench_sim
   output/run_output_writer.cc
   output/run_outputs.cc
   output/run_publish.cc
+  output/simulate_into_folder.cc
   output/staged_write.cc
   output/stale_temporaries.cc
   ${HERDBENCH_BUILD_INFO_SOURCE}

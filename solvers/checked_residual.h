@@ -47,7 +47,9 @@ inline bool PointIsFinite(const double* x, int n) {
 class StickyResidual {
  public:
   StickyResidual(int m, int n, bool refuse_overflowing_norm)
-      : m_(m), n_(n), refuse_overflowing_norm_(refuse_overflowing_norm),
+      : m_(m),
+        n_(n),
+        refuse_overflowing_norm_(refuse_overflowing_norm),
         last_good_(n) {}
 
   /// Starts a solve of `problem` from `start` (the first last-good point).

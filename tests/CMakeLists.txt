@@ -184,3 +184,28 @@ set_tests_properties(include_spelling_catches_old_spelling PROPERTIES
                      PASS_REGULAR_EXPRESSION "old_spelling.cc.txt: #include \"solvers/root_solver.h\"")
 set_tests_properties(include_spelling include_spelling_catches_old_spelling
                      PROPERTIES LABELS tooling)
+
+# The Python module's tests (tests/python/, pytest), one CTest test per
+# file, against the module in the build tree and compared with the command
+# line of the same build (HERDBENCH_CLI). Under the sanitizers the
+# interpreter is not instrumented: the ASan runtime is preloaded and leak
+# checking is off (the interpreter keeps its objects at exit).
+if(HERDBENCH_WITH_PYTHON)
+  set(_python_test_environment PYTHONPATH=${PROJECT_BINARY_DIR}/python
+      PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+      HERDBENCH_CLI=$<TARGET_FILE:herdbench>)
+  if(HERDBENCH_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE _libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _python_test_environment LD_PRELOAD=${_libasan}
+         ASAN_OPTIONS=detect_leaks=0)
+  endif()
+  file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_test IN LISTS _python_tests)
+    get_filename_component(_name ${_test} NAME_WE)
+    add_test(NAME python_${_name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_test})
+    set_tests_properties(python_${_name} PROPERTIES
+                         ENVIRONMENT "${_python_test_environment}" LABELS python)
+  endforeach()
+endif()

@@ -13,13 +13,14 @@
 #include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench {
-namespace {
 
-std::unique_ptr<HerdingProblem> MakeProblem(const Scenario& s) {
+std::unique_ptr<HerdingProblem> MakeControllerProblem(const Scenario& s) {
   return std::make_unique<HerdingProblem>(MakeModelHerd(s), s.num_herders(),
                                           MakeReference(s), s.controller.k_f,
                                           s.controller.jacobian);
 }
+
+namespace {
 
 std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
   auto solver = MakeRootSolverOrThrow(s.solver.name);
@@ -33,7 +34,7 @@ std::unique_ptr<Controller> MakeImplicit(const Scenario& s, Experiment& e) {
                         ScenarioFieldOfCommonOption(error.option()),
                         error.what());
   }
-  auto problem = MakeProblem(s);
+  auto problem = MakeControllerProblem(s);
   try {
     // Under penalty the solver minimises the stacked residual [h; penalty]:
     // m + n equations in n unknowns (ImplicitController).
@@ -82,7 +83,7 @@ std::unique_ptr<Controller> MakeExplicit(const Scenario& s, Experiment& e) {
   e.solver_name = "none";
   e.solver_library = "none";
   e.integrator = std::string(ToString(o.integrator));
-  return std::make_unique<ExplicitController>(MakeProblem(s), o);
+  return std::make_unique<ExplicitController>(MakeControllerProblem(s), o);
 }
 
 }  // namespace

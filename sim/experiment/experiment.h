@@ -5,6 +5,7 @@
 
 #include <herdbench/control/controller.h>
 #include <herdbench/models/herd.h>
+#include <herdbench/models/herding_problem.h>
 #include <herdbench/models/reference.h>
 #include <herdbench/sim/closed_loop/closed_loop_simulator.h>
 #include <herdbench/sim/robotarium/robotarium_simulator.h>
@@ -30,6 +31,10 @@ struct Experiment {
 
   static Experiment Build(const Scenario& scenario);
 };
+
+/// The controller's herding problem exactly as the scenario describes it:
+/// its model herd, its reference, K_f and Jacobian method (no sample set).
+std::unique_ptr<HerdingProblem> MakeControllerProblem(const Scenario& scenario);
 
 /// Herds and reference exactly as the scenario describes them.
 Herd MakePlantHerd(const Scenario& scenario);

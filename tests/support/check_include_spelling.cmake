@@ -9,7 +9,7 @@
 #   cmake -DFILES=<file>[;<file>...] -P check_include_spelling.cmake
 if(DEFINED ROOT)
   set(_files)
-  foreach(_folder models solvers control sim bench apps tests)
+  foreach(_folder models solvers control sim bench apps tests python)
     file(GLOB_RECURSE _found ${ROOT}/${_folder}/*.h ${ROOT}/${_folder}/*.cc
          ${ROOT}/${_folder}/*.in)
     list(APPEND _files ${_found})
