@@ -119,17 +119,19 @@ if(HERDBENCH_WITH_PYTHON)
   find_package(pybind11 2.6 CONFIG)
   if(Python_FOUND AND pybind11_FOUND)
     set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-    # Position-independent code without symbol interposition: calls between
-    # herdbench's own functions stay direct and inlinable, as in the
-    # position-independent executables the compiler builds by default.
-    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      target_compile_options(herdbench_flags INTERFACE
-                             "$<BUILD_INTERFACE:-fno-semantic-interposition>")
-    endif()
   else()
     message(STATUS "Python module: not built (needs python3-dev and pybind11-dev)")
     set(HERDBENCH_WITH_PYTHON OFF)
   endif()
+endif()
+# Position-independent code (the Python module's build, or asked for, as the
+# minimal preset does so that its objects are the release build's in the
+# compiler cache) without symbol interposition: calls between herdbench's own
+# functions stay direct and inlinable, as in the position-independent
+# executables the compiler builds by default.
+if(CMAKE_POSITION_INDEPENDENT_CODE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(herdbench_flags INTERFACE
+                         "$<BUILD_INTERFACE:-fno-semantic-interposition>")
 endif()
 add_feature_info(ceres HERDBENCH_WITH_CERES "ceres-tiny and ceres backends, autodiff Jacobians")
 add_feature_info(nlopt HERDBENCH_WITH_NLOPT "nlopt-slsqp and nlopt-lsq backends")
