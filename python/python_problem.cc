@@ -11,7 +11,7 @@ PythonProblem::PythonProblem(std::unique_ptr<HerdingProblem> problem,
       u0_(std::move(u0)),
       origin_(std::move(origin)) {}
 
-void PythonProblem::CheckAction(const Eigen::VectorXd& u,
+void PythonProblem::CheckAction(const Eigen::Ref<const Eigen::VectorXd>& u,
                                 const char* what) const {
   if (u.size() != num_unknowns()) {
     throw std::invalid_argument(
@@ -21,7 +21,8 @@ void PythonProblem::CheckAction(const Eigen::VectorXd& u,
   }
 }
 
-Eigen::VectorXd PythonProblem::Residual(const Eigen::VectorXd& u) {
+Eigen::VectorXd PythonProblem::Residual(
+    const Eigen::Ref<const Eigen::VectorXd>& u) {
   CheckAction(u, "u");
   Eigen::VectorXd h(num_equations());
   if (!problem_->Evaluate(u.data(), h.data())) {
@@ -30,7 +31,8 @@ Eigen::VectorXd PythonProblem::Residual(const Eigen::VectorXd& u) {
   return h;
 }
 
-Eigen::MatrixXd PythonProblem::Jacobian(const Eigen::VectorXd& u) {
+Eigen::MatrixXd PythonProblem::Jacobian(
+    const Eigen::Ref<const Eigen::VectorXd>& u) {
   CheckAction(u, "u");
   Eigen::VectorXd h(num_equations());
   Eigen::MatrixXd J(num_equations(), num_unknowns());

@@ -26,15 +26,17 @@ class PythonProblem {
   /// Where it came from: "scenario <name>" or a test-set id.
   const std::string& origin() const { return origin_; }
 
-  /// h(u) (2m); throws std::invalid_argument for a u of the wrong size and
+  /// h(u) (2m; u is read in place when it is a contiguous float64 array);
+  /// throws std::invalid_argument for a u of the wrong size and
   /// std::domain_error when the evaluation fails (a non-finite value).
-  Eigen::VectorXd Residual(const Eigen::VectorXd& u);
+  Eigen::VectorXd Residual(const Eigen::Ref<const Eigen::VectorXd>& u);
   /// J_u = dh/du (2m x 2n), same errors.
-  Eigen::MatrixXd Jacobian(const Eigen::VectorXd& u);
+  Eigen::MatrixXd Jacobian(const Eigen::Ref<const Eigen::VectorXd>& u);
 
   HerdingProblem& problem() { return *problem_; }
   /// Throws std::invalid_argument unless u has num_unknowns() entries.
-  void CheckAction(const Eigen::VectorXd& u, const char* what) const;
+  void CheckAction(const Eigen::Ref<const Eigen::VectorXd>& u,
+                   const char* what) const;
 
  private:
   std::unique_ptr<HerdingProblem> problem_;
