@@ -1,7 +1,7 @@
 """Table I of the paper from Python: both models, both designs, with the
 herd's error over time plotted (docs/python.md).
 
-    PYTHONPATH=build/release/python python3 python/examples/table1.py table1.png
+    PYTHONPATH=build/release/python /usr/bin/python3 python/examples/table1.py table1.png
 """
 import sys
 
