@@ -29,10 +29,10 @@ std::vector<ScenarioOverride> ScenarioFlags::Overrides() const {
       overrides.push_back({path, value.empty() ? "''" : value});
     }
   };
-  flag(controller_option_, controller_, "controller.design");
-  flag(solver_option_, solver_, "solver.name");
-  flag(integrator_option_, integrator_, "controller.integrator");
-  flag(jacobian_option_, jacobian_, "controller.jacobian");
+  flag(controller_option_, controller_, kControllerDesignPath);
+  flag(solver_option_, solver_, kSolverNamePath);
+  flag(integrator_option_, integrator_, kIntegratorPath);
+  flag(jacobian_option_, jacobian_, kJacobianPath);
   for (const std::string& s : sets_) overrides.push_back(ParseOverride(s));
   return overrides;
 }

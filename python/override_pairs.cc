@@ -35,10 +35,10 @@ std::vector<ScenarioOverride> OverridesOf(py::handle controller,
                                           py::handle overrides) {
   std::vector<ScenarioOverride> out;
   const std::pair<const char*, py::handle> shorthands[] = {
-      {"controller.design", controller},
-      {"solver.name", solver},
-      {"controller.integrator", integrator},
-      {"controller.jacobian", jacobian}};
+      {kControllerDesignPath, controller},
+      {kSolverNamePath, solver},
+      {kIntegratorPath, integrator},
+      {kJacobianPath, jacobian}};
   for (const auto& [path, value] : shorthands) {
     if (value.is_none()) continue;
     const std::string text = ValueText(path, value);

@@ -15,6 +15,14 @@ struct ScenarioOverride {
   std::string value;
 };
 
+/// The scenario fields of the shorthand flags --controller, --solver,
+/// --integrator and --jacobian (and the Python module's keywords of the same
+/// names), in the order they apply, before any --set.
+inline constexpr const char* kControllerDesignPath = "controller.design";
+inline constexpr const char* kSolverNamePath = "solver.name";
+inline constexpr const char* kIntegratorPath = "controller.integrator";
+inline constexpr const char* kJacobianPath = "controller.jacobian";
+
 /// Parses "path=value"; throws ScenarioError (file "--set") when malformed.
 ScenarioOverride ParseOverride(const std::string& text);
 
