@@ -36,7 +36,7 @@ target_sources(herdbench PRIVATE cli_run.cc cli_baseline.cc progress_reporter.cc
 target_link_libraries(herdbench PRIVATE herdbench_suite herdbench_gate)
 
 add_executable(herdbench-bench benchmark_main.cc)
-target_link_libraries(herdbench-bench PRIVATE herdbench_suite)
+target_link_libraries(herdbench-bench PRIVATE herdbench_suite herdbench_shard)
 
 # Run under callgrind by `herdbench baseline` (which finds it next to
 # itself). Without valgrind's headers it still builds, with no-op

@@ -15,7 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "bench/shard/shard_plan.h"
+#include "bench/shard/suite_shard.h"
 #include "bench/suite/benchmark_suite.h"
+#include "bench/suite/suite_reporters.h"
 #include <herdbench/solvers/solver_registry.h>
 
 namespace {
@@ -69,6 +72,17 @@ std::vector<std::string> ParseSolvers(const char* text) {
   return names;
 }
 
+// Whether a remaining argument starts with `prefix` (the last one wins in
+// Google Benchmark, so this checks the last of each flag).
+bool HasFlag(const std::vector<char*>& args, const char* prefix) {
+  const std::string flag(prefix);
+  const std::string name = flag.substr(0, flag.find('=') + 1);
+  for (auto it = args.rbegin(); it != args.rend(); ++it) {
+    if (StartsWith(*it, name.c_str())) return StartsWith(*it, prefix);
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,12 +112,36 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "herdbench-bench: error: %s\n", e.what());
     return 2;
   }
-  int count = static_cast<int>(args.size());
   herdbench::bench::RegisterSuite(config);
   herdbench::bench::AddSuiteContext(config);
+  const std::vector<std::string> registered =
+      herdbench::bench::ListRegisteredBenchmarks("");
+  benchmark::AddCustomContext("suite_version",
+                              herdbench::bench::SuiteVersion(registered));
+  benchmark::AddCustomContext("run_settings",
+                              herdbench::bench::RunSettingsSummary(registered));
+  // Names without run settings, skipped benchmarks apart, in JSON (file or
+  // stdout) and on the console (bench/suite/suite_reporters.h); CSV as
+  // Google Benchmark writes it. Decided before Initialize takes its flags
+  // out of `args`.
+  const bool json_file = HasFlag(args, "--benchmark_out=") &&
+                         (!HasFlag(args, "--benchmark_out_format=") ||
+                          HasFlag(args, "--benchmark_out_format=json"));
+  const bool console_display = !HasFlag(args, "--benchmark_format=") ||
+                               HasFlag(args, "--benchmark_format=console");
+  const bool json_display = HasFlag(args, "--benchmark_format=json");
+  // Listing set --benchmark_list_tests; the user's own flag still wins.
+  std::string not_listing = "--benchmark_list_tests=false";
+  args.insert(args.begin() + 1, not_listing.data());
+  int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
-  benchmark::RunSpecifiedBenchmarks();
+  herdbench::bench::SuiteConsoleReporter console;
+  herdbench::bench::SuiteJsonReporter json_on_stdout, json;
+  benchmark::BenchmarkReporter* display = nullptr;  // Google Benchmark's own
+  if (console_display) display = &console;
+  if (json_display) display = &json_on_stdout;
+  benchmark::RunSpecifiedBenchmarks(display, json_file ? &json : nullptr);
   benchmark::Shutdown();
   return 0;
 }

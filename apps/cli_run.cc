@@ -22,6 +22,7 @@
 #include "bench/shard/shard_costs.h"
 #include "bench/shard/suite_shard.h"
 #include "bench/suite/benchmark_suite.h"
+#include "bench/suite/suite_reporters.h"
 #include <herdbench/sim/output/atomic_file.h>
 #include <herdbench/sim/output/staged_write.h>
 
@@ -127,9 +128,12 @@ Command AddRunCommand(CLI::App& app) {
 
     const int total = bench::RegisterSuite(config);
     bench::AddSuiteContext(config);
-    benchmark::AddCustomContext(
-        "suite_version",
-        bench::SuiteVersion(bench::ListRegisteredBenchmarks("")));
+    const std::vector<std::string> registered =
+        bench::ListRegisteredBenchmarks("");
+    benchmark::AddCustomContext("suite_version",
+                                bench::SuiteVersion(registered));
+    benchmark::AddCustomContext("run_settings",
+                                bench::RunSettingsSummary(registered));
     std::string filter = args->filter;
     int expected = args->filter.empty() ? total : -1;
     if (sharded) {
@@ -171,7 +175,8 @@ Command AddRunCommand(CLI::App& app) {
     int argc = static_cast<int>(argv.size());
     benchmark::Initialize(&argc, argv.data());
     report::ProgressReporter progress(expected, stdout);
-    const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&progress);
+    bench::SuiteJsonReporter json;
+    const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&progress, &json);
     benchmark::Shutdown();
     std::error_code ec;
     if (ran == 0) {

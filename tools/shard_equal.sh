@@ -2,7 +2,8 @@
 # Checks that a merged sharded run equals an unsharded run of the same suite
 # on everything that does not depend on timing:
 #  - the same benchmarks, entries in the same order, the same errors
-#    (error_occurred and error_message of every entry);
+#    (error_occurred and error_message of every entry, and the same
+#    skipped benchmarks at the same places);
 #  - every counter the regression gate checks equal: the rows of the metric
 #    schema (sim/metrics/metric_schema.h, printed by `herdbench list --metrics`)
 #    whose gate is higher-is-worse, lower-is-worse or final-error.
@@ -19,8 +20,13 @@ python3 - "$1" "$2" <<'PY' || exit 1
 import json, sys
 def entries(path):
     with open(path) as f:  # Python's json reads Google Benchmark's NaN tokens
-        return [(e["name"], e.get("run_type"), e.get("error_occurred", False),
-                 e.get("error_message", "")) for e in json.load(f)["benchmarks"]]
+        d = json.load(f)
+    ran = [(e["name"], e.get("run_type"), e.get("error_occurred", False),
+            e.get("error_message", "")) for e in d["benchmarks"]]
+    # Benchmarks that did not run, with their places in the suite.
+    skipped = [(e["name"], "skipped", e.get("position"), e["error_message"])
+               for e in d.get("skipped", [])]
+    return ran + skipped
 a, b = entries(sys.argv[1]), entries(sys.argv[2])
 if a != b:
     for i, (x, y) in enumerate(zip(a + [None] * len(b), b + [None] * len(a))):

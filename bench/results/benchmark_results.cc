@@ -85,6 +85,103 @@ struct SameRepetition {
   }
 };
 
+// The top-level "skipped" array of the suite's reporter (see the header):
+// one errored entry each, put at its place among the file's benchmarks.
+void ReadSkipped(const Json& root, const std::string& source,
+                 BenchmarkResults& results) {
+  const auto skipped = root.find("skipped");
+  if (skipped == root.end()) return;
+  if (!skipped->is_array()) {
+    throw ResultsError(source, "skipped",
+                       "expected an array of {\"name\", \"error_message\", "
+                       "\"position\"} objects, got " +
+                           Describe(*skipped));
+  }
+  // The benchmarks that ran: runs of entries sharing a run_name.
+  std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end)
+  std::set<std::string> ran;
+  for (std::size_t i = 0; i < results.entries.size(); ++i) {
+    const std::string& name = results.entries[i].run_name;
+    if (i == 0 || name != results.entries[i - 1].run_name) {
+      groups.emplace_back(i, i + 1);
+      ran.insert(name);
+    } else {
+      groups.back().second = i + 1;
+    }
+  }
+  std::vector<std::pair<long long, BenchmarkEntry>> extra;  // position, entry
+  std::set<std::string> names;
+  long long last_position = -1;
+  for (std::size_t i = 0; i < skipped->size(); ++i) {
+    const Json& item = (*skipped)[i];
+    const std::string path = "skipped[" + std::to_string(i) + "]";
+    const auto field = [&item](const char* key) {
+      return item.is_object() ? item.find(key) : item.end();
+    };
+    const auto name = field("name");
+    const auto message = field("error_message");
+    const auto position = field("position");
+    if (!item.is_object() || name == item.end() || !name->is_string() ||
+        name->get_ref<const std::string&>().empty() || message == item.end() ||
+        !message->is_string() ||
+        (position != item.end() && !position->is_number_integer())) {
+      throw ResultsError(source, path,
+                         "expected an object with a non-empty string "
+                         "\"name\", a string \"error_message\" and an "
+                         "integer \"position\", got " +
+                             Describe(item));
+    }
+    BenchmarkEntry e;
+    e.name = Excerpt(name->get<std::string>(), 4096);
+    if (!names.insert(e.name).second || ran.count(e.name) > 0) {
+      throw ResultsError(source, path + ".name",
+                         "\"" + Excerpt(e.name) +
+                             "\" appears again (expected a skipped benchmark "
+                             "once, and not among the benchmarks that ran)");
+    }
+    long long at = static_cast<long long>(groups.size() + extra.size());
+    if (position != item.end()) {
+      at = position->get<long long>();
+      if (at <= last_position ||
+          at > static_cast<long long>(groups.size() + extra.size())) {
+        throw ResultsError(
+            source, path + ".position",
+            "expected a place after the previous skipped benchmark's and at "
+            "most the number of benchmarks before it (" +
+                std::to_string(groups.size() + extra.size()) + "), got " +
+                std::to_string(at));
+      }
+    }
+    last_position = at;
+    e.run_name = e.name;
+    e.base_name = StripBenchmarkSuffixes(e.run_name);
+    e.run_type = "iteration";
+    e.error_occurred = true;
+    e.skipped = true;
+    e.error_message = Excerpt(message->get<std::string>(), 4096);
+    e.real_time = e.cpu_time = e.real_time_s = e.cpu_time_s = 0;
+    extra.emplace_back(at, std::move(e));
+  }
+  if (extra.empty()) return;
+  std::vector<BenchmarkEntry> merged;
+  merged.reserve(results.entries.size() + extra.size());
+  std::size_t next_group = 0, next_extra = 0;
+  for (long long place = 0;
+       next_group < groups.size() || next_extra < extra.size(); ++place) {
+    if (next_extra < extra.size() && extra[next_extra].first == place) {
+      merged.push_back(std::move(extra[next_extra++].second));
+    } else if (next_group < groups.size()) {
+      const auto [begin, end] = groups[next_group++];
+      for (std::size_t k = begin; k < end; ++k) {
+        merged.push_back(std::move(results.entries[k]));
+      }
+    } else {
+      merged.push_back(std::move(extra[next_extra++].second));
+    }
+  }
+  results.entries = std::move(merged);
+}
+
 }  // namespace
 
 BenchmarkResults ParseBenchmarkResults(const std::string& text,
@@ -161,7 +258,8 @@ BenchmarkResults ParseBenchmarkResults(const std::string& text,
         source, "benchmarks",
         "expected an array of benchmark entries, got " + Describe(*benchmarks));
   }
-  if (benchmarks->empty()) {
+  ReadSkipped(root, source, results);
+  if (results.entries.empty()) {
     throw ResultsError(
         source, "benchmarks",
         "empty; expected the benchmark entries of a Google Benchmark run");

@@ -49,6 +49,9 @@ struct BenchmarkEntry {
   int repetitions = 1;
   bool error_occurred = false;
   std::string error_message;
+  /// From the file's "skipped" array (the benchmark did not run; see
+  /// LoadBenchmarkResults), not from "benchmarks".
+  bool skipped = false;
   double iterations = 0;  ///< the fixed field (benchmark loop iterations)
   /// In time_unit; NaN when absent from the entry.
   double real_time = 0, cpu_time = 0;
@@ -94,6 +97,15 @@ struct BenchmarkResults {
 /// array, or an entry lacks a string "name", has a wrongly typed known
 /// field, an unknown time_unit or run_type, a counter that is not a number
 /// (or null), or a repeated key (see above). "context" is optional.
+///
+/// An optional top-level "skipped" array (the suite's reporter,
+/// bench/suite/suite_reporters.h) lists benchmarks that did not run, as
+/// {"name", "error_message", "position"}; each becomes one errored entry
+/// (error_occurred, skipped, no times) placed where the benchmark ran: the
+/// position-th distinct benchmark of the file. Without "position" it goes
+/// after the others. Refused: a malformed element, a repeated name, a name
+/// that also has entries, positions not increasing or beyond the file's
+/// benchmarks. "benchmarks" may then be empty, but not the whole file.
 BenchmarkResults LoadBenchmarkResults(const std::string& path);
 /// Same, from text; `source` names it in messages. Memory: the typed
 /// entries and one entry's document at a time (no document of the file).

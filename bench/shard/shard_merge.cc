@@ -124,7 +124,13 @@ Shard LoadShard(const std::string& path) {
   }
   s.context = context->second;
   s.entries = Elements(s.text, benchmarks->second, path);
-  if (s.entries.size() != s.results.entries.size()) {
+  // The reader places the "skipped" benchmarks among the others; the spans
+  // are those of "benchmarks" only.
+  std::size_t ran = 0;
+  for (const results::BenchmarkEntry& e : s.results.entries) {
+    ran += e.skipped ? 0 : 1;
+  }
+  if (s.entries.size() != ran) {
     throw results::ResultsError(path, "benchmarks",
                                 "entries could not be delimited");
   }
@@ -279,16 +285,26 @@ MergeSummary MergeSuiteShards(const std::vector<std::string>& inputs,
   }
   // Each shard's benchmarks (entries sharing a run_name), placed at its
   // suite index.
+  // A skipped benchmark has no span, only its entry.
   std::vector<std::vector<Span>> placed(first.total);
+  std::vector<const results::BenchmarkEntry*> skipped(first.total, nullptr);
   std::vector<const Shard*> owner(first.total, nullptr);
   std::map<std::string, const Shard*> seen;
   for (const Shard& s : shards) {
     std::vector<std::string> order;
     std::map<std::string, std::vector<Span>> groups;
-    for (std::size_t e = 0; e < s.entries.size(); ++e) {
-      const std::string& name = s.results.entries[e].run_name;
-      if (groups.count(name) == 0) order.push_back(name);
-      groups[name].push_back(s.entries[e]);
+    std::map<std::string, const results::BenchmarkEntry*> skipped_here;
+    std::size_t span = 0;
+    for (const results::BenchmarkEntry& e : s.results.entries) {
+      const std::string& name = e.run_name;
+      if (groups.count(name) == 0 && skipped_here.count(name) == 0) {
+        order.push_back(name);
+      }
+      if (e.skipped) {
+        skipped_here[name] = &e;
+      } else {
+        groups[name].push_back(s.entries[span++]);
+      }
     }
     for (std::size_t g = 0; g < order.size(); ++g) {
       const auto [it, fresh] = seen.emplace(order[g], &s);
@@ -305,6 +321,8 @@ MergeSummary MergeSuiteShards(const std::vector<std::string>& inputs,
       }
       owner[at] = &s;
       placed[at] = groups[order[g]];
+      const auto skip = skipped_here.find(order[g]);
+      if (skip != skipped_here.end()) skipped[at] = skip->second;
     }
   }
   for (int i = 0; i < first.total; ++i) {
@@ -338,7 +356,20 @@ MergeSummary MergeSuiteShards(const std::vector<std::string>& inputs,
       comma = true;
     }
   }
-  text += "\n  ]\n}\n";
+  // The same "skipped" array a whole run writes (suite_reporters.h).
+  text += "\n  ],\n  \"skipped\": [";
+  comma = false;
+  for (int i = 0; i < first.total; ++i) {
+    if (skipped[i] == nullptr) continue;
+    nlohmann::ordered_json item;
+    item["name"] = skipped[i]->name;
+    item["error_message"] = skipped[i]->error_message;
+    item["position"] = i;
+    text += (comma ? ",\n    " : "\n    ") +
+            item.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    comma = true;
+  }
+  text += comma ? "\n  ]\n}\n" : "]\n}\n";
   const results::BenchmarkResults merged =
       results::ParseBenchmarkResults(text, output);  // reads back
   const fs::path folder = fs::path(output).parent_path();

@@ -17,7 +17,8 @@
 // Output: the context of shard 1 without the shard_* keys plus
 // "merged_from_shards": "N", and every shard's benchmark entries, copied
 // byte for byte (Google Benchmark's NaN tokens and repeated keys kept), in
-// the suite's order. Written atomically (a .partial file renamed), after
+// the suite's order, then one "skipped" array of every shard's skipped
+// benchmarks with their places in the suite (bench/suite/suite_reporters.h). Written atomically (a .partial file renamed), after
 // checking that it reads back. The figure trajectories shard 1 wrote
 // (<shard 1 without .json>-trajectories/) are copied beside the output.
 

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
-#include <herdbench/solvers/qp/dense_qp.h>
-#include <herdbench/solvers/solver_registry.h>
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
+#include <herdbench/solvers/qp/dense_qp.h>
+#include <herdbench/solvers/solver_registry.h>
 
 namespace herdbench::bench {
 namespace {
@@ -43,14 +43,15 @@ TEST(SuiteBinary, JacobianRunWritesContextAndCounters) {
   EXPECT_EQ(reps[0]->Counter("max_error", -1), 0.0);
   EXPECT_GT(reps[0]->iterations, 0);
   EXPECT_EQ(r.BaseNames(), std::vector<std::string>{name});
-  for (const char* key : {"herdbench_commit", "compiler", "build_type",
-                          "machine", "suite_mode", "iteration_cap",
-                          "library:lm", "solvers"}) {
+  for (const char* key :
+       {"herdbench_commit", "compiler", "build_type", "machine", "suite_mode",
+        "iteration_cap", "library:lm", "solvers"}) {
     EXPECT_FALSE(r.Context(key).empty()) << key;
   }
   EXPECT_EQ(r.Context("suite_mode"), "quick");
   EXPECT_EQ(r.Context("iteration_cap"), "1000");
-  EXPECT_EQ(r.Context("library:lm"), MakeRootSolverOrThrow("lm")->library_version());
+  EXPECT_EQ(r.Context("library:lm"),
+            MakeRootSolverOrThrow("lm")->library_version());
   std::string all;
   for (const std::string& s : RegisteredSolverNames()) {
     all += (all.empty() ? "" : ",") + s;
@@ -96,8 +97,8 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
       }
     }
     for (const char* profile : {"warm-start", "library-defaults"}) {
-      EXPECT_TRUE(Contains(r.out, "replay/table1-inverse/" + solver + "/" +
-                                      profile + "/"))
+      EXPECT_TRUE(Contains(
+          r.out, "replay/table1-inverse/" + solver + "/" + profile + "/"))
           << solver << " " << profile;
     }
     EXPECT_TRUE(Contains(r.out, "scaling/" + solver + "/m:5,n:5/")) << solver;
@@ -115,10 +116,60 @@ TEST(SuiteBinary, QuickListNamesEveryFamilyAndBackend) {
   EXPECT_FALSE(Contains(r.out, "m:50,n:50")) << r.out;
   EXPECT_FALSE(Contains(r.out, "m:50,n:100")) << r.out;
   EXPECT_TRUE(Contains(r.out, "scaling/lm/m:100,n:100/")) << r.out;
-  for (const char* floor : {"floor/evaluation/m:5,n:5/", "floor/kernel/m:5,n:5/",
-                            "floor/llt/m:100,n:100/", "floor/lu/m:5,n:10/"}) {
+  for (const char* floor :
+       {"floor/evaluation/m:5,n:5/", "floor/kernel/m:5,n:5/",
+        "floor/llt/m:100,n:100/", "floor/lu/m:5,n:10/"}) {
     EXPECT_TRUE(Contains(r.out, floor)) << floor;
   }
+}
+
+// The JSON names say what is measured, never how long or how often
+// (compare.py matches two runs by name), and a benchmark that did not run
+// is no entry of "benchmarks" but an element of "skipped" at its place.
+TEST(SuiteBinary, JsonNamesCarryNoRunSettingsAndSkippedBenchmarksStandApart) {
+  const std::string dir = testing::MakeTempDir("suite_names");
+  const std::string out = dir + "/run.json";
+  // kinsol takes square systems only: m:5,n:10 is skipped, after the two
+  // square sizes in run order.
+  const CommandResult r =
+      RunBench({"--quick",
+                "--benchmark_filter=^scaling/kinsol/m:(5,n:5|5,n:10|10,n:10)/",
+                "--min-time=0.01", "--benchmark_out=" + out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = testing::ReadTextFile(out);
+  const std::string entries = text.substr(text.find("\"benchmarks\": ["));
+  for (const char* setting :
+       {"min_time:", "repeats:", "iterations:", "manual_time", "real_time\""}) {
+    EXPECT_FALSE(Contains(entries, "/" + std::string(setting))) << setting;
+  }
+  EXPECT_FALSE(Contains(text, "\"error_occurred\"")) << text;
+  EXPECT_TRUE(Contains(text,
+                       "\"skipped\": [\n    {\"name\": "
+                       "\"scaling/kinsol/m:5,n:10\", \"error_message\": "
+                       "\"solver 'kinsol' solves square systems only"))
+      << text;
+  EXPECT_TRUE(Contains(text, "\"position\": 2}")) << text;
+  // The console shows the same names.
+  EXPECT_FALSE(Contains(r.out, "/min_time:")) << r.out;
+
+  const results::BenchmarkResults read =
+      results::ParseBenchmarkResults(text, out);
+  EXPECT_EQ(read.BaseNames(),
+            (std::vector<std::string>{"scaling/kinsol/m:5,n:5",
+                                      "scaling/kinsol/m:10,n:10",
+                                      "scaling/kinsol/m:5,n:10"}));
+  const auto skipped = read.Repetitions("scaling/kinsol/m:5,n:10");
+  ASSERT_EQ(skipped.size(), 1u);
+  EXPECT_TRUE(skipped[0]->error_occurred);
+  EXPECT_TRUE(skipped[0]->skipped);
+  // The settings are in the context instead.
+  EXPECT_EQ(read.Context("suite_min_time_s"), "0.010000");
+  EXPECT_TRUE(Contains(read.Context("run_settings"),
+                       "scaling: min_time:0.010/repeats:1/manual_time ("))
+      << read.Context("run_settings");
+  EXPECT_TRUE(Contains(read.Context("run_settings"),
+                       "closed_loop: iterations:1/repeats:1 ("))
+      << read.Context("run_settings");
 }
 
 TEST(SuiteBinary, SolversFlagRestrictsTheBackends) {

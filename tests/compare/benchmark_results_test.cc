@@ -280,6 +280,76 @@ TEST(BenchmarkResults, BaseNamesAndRepetitionsKeepFileOrder) {
   EXPECT_EQ(reps[1]->repetition_index, 1);
 }
 
+// The suite's "skipped" array: one errored entry per benchmark, at the
+// place the benchmark had in the run.
+TEST(BenchmarkResults, SkippedBenchmarksTakeTheirPlaces) {
+  const BenchmarkResults r = Parse(
+      "{\"benchmarks\": [{\"name\": \"f/a\"}, {\"name\": \"f/c\"}, "
+      "{\"name\": \"f/c\"}],\n"
+      " \"skipped\": [{\"name\": \"f/0\", \"error_message\": \"x\", "
+      "\"position\": 0},\n"
+      "  {\"name\": \"f/b\", \"error_message\": \"not built in\", "
+      "\"position\": 2},\n"
+      "  {\"name\": \"f/z\", \"error_message\": \"\", \"position\": 4},\n"
+      "  {\"name\": \"f/end\", \"error_message\": \"no place\"}]}");
+  EXPECT_EQ(r.BaseNames(), (std::vector<std::string>{"f/0", "f/a", "f/b", "f/c",
+                                                     "f/z", "f/end"}));
+  const auto b = r.Repetitions("f/b");
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_TRUE(b[0]->error_occurred);
+  EXPECT_TRUE(b[0]->skipped);
+  EXPECT_EQ(b[0]->error_message, "not built in");
+  EXPECT_EQ(r.Repetitions("f/c").size(), 2u);
+  EXPECT_FALSE(r.Repetitions("f/c")[0]->skipped);
+  // Only skipped benchmarks: a file still (a shard can be all skipped).
+  EXPECT_EQ(Parse("{\"benchmarks\": [], \"skipped\": [{\"name\": \"f/a\", "
+                  "\"error_message\": \"m\", \"position\": 0}]}")
+                .BaseNames(),
+            std::vector<std::string>{"f/a"});
+}
+
+TEST(BenchmarkResults, MalformedSkippedIsRefused) {
+  const std::string one = "{\"benchmarks\": [{\"name\": \"f/a\"}], ";
+  EXPECT_NE(
+      ErrorOf(one + "\"skipped\": {}}", "skipped").find("expected an array"),
+      std::string::npos);
+  for (const char* item :
+       {"3", "{}", "{\"name\": \"\", \"error_message\": \"m\"}",
+        "{\"name\": \"f/b\"}",
+        "{\"name\": \"f/b\", \"error_message\": \"m\", \"position\": 1.5}",
+        "{\"name\": \"f/b\", \"error_message\": 2}"}) {
+    EXPECT_NE(ErrorOf(one + "\"skipped\": [" + item + "]}", "skipped[0]")
+                  .find("expected an object with a non-empty string"),
+              std::string::npos)
+        << item;
+  }
+  // Beyond the benchmarks before it, or not after the previous one.
+  EXPECT_NE(ErrorOf(one + "\"skipped\": [{\"name\": \"f/b\", "
+                          "\"error_message\": \"m\", \"position\": 2}]}",
+                    "skipped[0].position")
+                .find("at most the number of benchmarks before it (1), got 2"),
+            std::string::npos);
+  ErrorOf(one +
+              "\"skipped\": [{\"name\": \"f/b\", \"error_message\": "
+              "\"m\", \"position\": 1}, {\"name\": \"f/c\", "
+              "\"error_message\": \"m\", \"position\": 1}]}",
+          "skipped[1].position");
+  ErrorOf(one +
+              "\"skipped\": [{\"name\": \"f/b\", \"error_message\": "
+              "\"m\", \"position\": -1}]}",
+          "skipped[0].position");
+  // Twice, or also among the benchmarks that ran.
+  EXPECT_NE(ErrorOf(one + "\"skipped\": [{\"name\": \"f/a\", "
+                          "\"error_message\": \"m\"}]}",
+                    "skipped[0].name")
+                .find("appears again"),
+            std::string::npos);
+  ErrorOf(one +
+              "\"skipped\": [{\"name\": \"f/b\", \"error_message\": "
+              "\"m\"}, {\"name\": \"f/b\", \"error_message\": \"m\"}]}",
+          "skipped[1].name");
+}
+
 TEST(StripBenchmarkSuffixes, EachSuffix) {
   EXPECT_EQ(StripBenchmarkSuffixes("f/a/iterations:1"), "f/a");
   EXPECT_EQ(StripBenchmarkSuffixes("f/a/repeats:10"), "f/a");

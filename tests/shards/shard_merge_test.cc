@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "bench/results/benchmark_results.h"
@@ -37,6 +38,7 @@ struct ShardFile {
   std::vector<int> members;  // suite indices
   int total = 4;
   std::map<std::string, std::string> context_changes;
+  std::set<int> skipped;  // suite indices that did not run ("skipped")
 };
 
 // Names of the suite used here, in suite order.
@@ -74,10 +76,21 @@ std::string Write(const std::string& dir, const std::string& file,
     comma = true;
   }
   text += "\n  },\n  \"benchmarks\": [\n    ";
+  std::string skipped;
+  comma = false;
   for (std::size_t i = 0; i < s.members.size(); ++i) {
-    text += (i ? ",\n    " : "") + Entry(NameAt(s.members[i]), s.members[i]);
+    const int m = s.members[i];
+    if (s.skipped.count(m) > 0) {
+      skipped += std::string(skipped.empty() ? "" : ", ") + "{\"name\": \"" +
+                 NameAt(m) + "\", \"error_message\": \"cannot take " +
+                 std::to_string(m) + "\", \"position\": " + std::to_string(i) +
+                 "}";
+      continue;
+    }
+    text += (comma ? ",\n    " : "") + Entry(NameAt(m), m);
+    comma = true;
   }
-  text += "\n  ]\n}\n";
+  text += "\n  ],\n  \"skipped\": [" + skipped + "]\n}\n";
   const std::string path = dir + "/" + file;
   std::ofstream(path) << text;
   return path;
@@ -96,10 +109,10 @@ class MergeTest : public ::testing::Test {
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }
-  std::string Shard1(ShardFile s = {1, 2, {0, 3}, 4, {}}) {
+  std::string Shard1(ShardFile s = {1, 2, {0, 3}, 4, {}, {}}) {
     return Write(dir_, "s1.json", s);
   }
-  std::string Shard2(ShardFile s = {2, 2, {1, 2}, 4, {}}) {
+  std::string Shard2(ShardFile s = {2, 2, {1, 2}, 4, {}, {}}) {
     return Write(dir_, "s2.json", s);
   }
   // Expects a refusal naming each of `named`, and no output.
@@ -151,6 +164,33 @@ TEST_F(MergeTest, JoinsInSuiteOrderEntriesByteForByte) {
             "R/test-cpu-2c/2026-12-14-abc123-quick.json");
 }
 
+// Skipped benchmarks keep their places in the suite through the merge,
+// also a shard whose every benchmark was skipped.
+TEST_F(MergeTest, SkippedBenchmarksKeepTheirPlaces) {
+  const std::string a = Shard1({1, 2, {0, 3}, 4, {}, {0, 3}});
+  const std::string b = Shard2({2, 2, {1, 2}, 4, {}, {2}});
+  const std::string out = dir_ + "/merged.json";
+  const MergeSummary summary = MergeSuiteShards({a, b}, out);
+  EXPECT_EQ(summary.benchmarks, 4);
+  const results::BenchmarkResults merged = results::LoadBenchmarkResults(out);
+  EXPECT_EQ(
+      merged.BaseNames(),
+      (std::vector<std::string>{NameAt(0), NameAt(1), NameAt(2), NameAt(3)}));
+  for (int i : {0, 2, 3}) {
+    const auto reps = merged.Repetitions(NameAt(i));
+    ASSERT_EQ(reps.size(), 1u);
+    EXPECT_TRUE(reps[0]->skipped) << i;
+    EXPECT_EQ(reps[0]->error_message, "cannot take " + std::to_string(i));
+  }
+  EXPECT_FALSE(merged.Repetitions(NameAt(1))[0]->skipped);
+  const std::string text = ReadAll(out);
+  EXPECT_NE(text.find("\"name\":\"fam/b2\",\"error_message\":\"cannot take "
+                      "2\",\"position\":2}"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(Entry(NameAt(1), 1)), std::string::npos) << text;
+}
+
 TEST_F(MergeTest, RefusesDifferentRuns) {
   const std::string a = Shard1();
   const struct {
@@ -166,11 +206,11 @@ TEST_F(MergeTest, RefusesDifferentRuns) {
       {"machine", "other-cpu-8c", "context 'machine'"},
   };
   for (const auto& c : cases) {
-    ShardFile s{2, 2, {1, 2}, 4, {}};
+    ShardFile s{2, 2, {1, 2}, 4, {}, {}};
     s.context_changes[c.key] = c.value;
     ExpectRefused({a, Shard2(s)}, {a, dir_ + "/s2.json"}, c.reason);
   }
-  ExpectRefused({a, Shard2({2, 3, {1, 2}, 4, {}})}, {a, dir_ + "/s2.json"},
+  ExpectRefused({a, Shard2({2, 3, {1, 2}, 4, {}, {}})}, {a, dir_ + "/s2.json"},
                 "different shard counts");
 }
 
@@ -181,16 +221,16 @@ TEST_F(MergeTest, RefusesOverlapsAndMissingParts) {
   fs::copy_file(a, copy);
   ExpectRefused({a, copy, Shard2()}, {a, copy}, "are both shard 1/2");
   // Shard 2 claiming a benchmark shard 1 already has.
-  ExpectRefused({a, Shard2({2, 2, {1, 3}, 4, {}})}, {a, dir_ + "/s2.json"},
+  ExpectRefused({a, Shard2({2, 2, {1, 3}, 4, {}, {}})}, {a, dir_ + "/s2.json"},
                 "overlap: benchmark 'fam/b3'");
   // A plan listing more benchmarks than the file holds.
-  ShardFile short_file{2, 2, {1, 2}, 4, {}};
+  ShardFile short_file{2, 2, {1, 2}, 4, {}, {}};
   short_file.context_changes["shard_members"] = "1,2,5";
   ExpectRefused({a, Shard2(short_file)}, {dir_ + "/s2.json"},
                 "has 2 benchmarks but its plan lists 3");
   // Benchmarks of the suite that no shard ran (also guards the allocation
   // of shard_total slots).
-  ExpectRefused({a, Shard2({2, 2, {1}, 4, {}})}, {},
+  ExpectRefused({a, Shard2({2, 2, {1}, 4, {}, {}})}, {},
                 "the shards list 3 benchmarks but their suite has 4");
 }
 

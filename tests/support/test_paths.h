@@ -21,4 +21,7 @@ bool SuiteBuiltIn();
 /// wants; kept on failure for inspection).
 std::string MakeTempDir(const std::string& tag);
 
+/// The whole file as text; "" when it cannot be read.
+std::string ReadTextFile(const std::string& path);
+
 }  // namespace herdbench::testing
