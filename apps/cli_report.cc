@@ -8,6 +8,7 @@
 
 #include "apps/cli_commands.h"
 #include "bench/report/report_writer.h"
+#include "bench/results/run_coverage.h"
 #include <herdbench/sim/output/atomic_file.h>
 
 namespace herdbench::cli {
@@ -31,7 +32,10 @@ Command AddReportCommand(CLI::App& app) {
       ->required();
   const std::vector<std::pair<const char*, CLI::Option*>> paths = {
       {"--out", cmd->add_option("--out", args->files.report_path,
-                                "report to write (default results/REPORT.md)")},
+                                "report to write (default results/REPORT.md "
+                                "for a whole run; for a filtered run or a "
+                                "shard <results without .json>-report/"
+                                "REPORT.md)")},
       {"--figures-dir",
        cmd->add_option(
            "--figures-dir", args->files.figures_dir,
@@ -52,6 +56,17 @@ Command AddReportCommand(CLI::App& app) {
       }
     }
     args->files.figures = !args->no_figures;
+    if (paths.front().second->count() == 0) {
+      // Only a whole run's report replaces the committed one.
+      const std::string why_not = results::WhyNotAWholeRun(
+          results::LoadBenchmarkResults(args->files.results_path));
+      if (!why_not.empty()) {
+        args->files.report_path =
+            report::ReportPathBeside(args->files.results_path);
+        std::printf("note: %s is %s; its report goes beside it\n",
+                    args->files.results_path.c_str(), why_not.c_str());
+      }
+    }
     try {
       report::WriteReport(args->files);
     } catch (const report::FigureError& e) {

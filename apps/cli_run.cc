@@ -67,8 +67,10 @@ Command AddRunCommand(CLI::App& app) {
       "--results-dir", args->results_dir,
       "where results/<machine>/ and REPORT.md go (default results)");
   cmd->add_option("--filter", args->filter,
-                  "only benchmarks whose name matches this regex (the report "
-                  "then shows the rest as missing)");
+                  "only benchmarks whose name matches this regex; the results "
+                  "are named <date>-<commit>[-quick]-filtered.json and the "
+                  "report (the rest shown as missing) goes beside them in "
+                  "<results without .json>-report/, never over REPORT.md");
   cmd->add_flag("--no-report", args->no_report, "write the JSON only");
   cmd->add_flag("--no-figures", args->no_figures,
                 "report without figures (no matplotlib needed)");
@@ -86,7 +88,7 @@ Command AddRunCommand(CLI::App& app) {
   CLI::Option* out_option =
       cmd->add_option("--out", args->out,
                       "results JSON to write (default results/<machine>/<date>-"
-                      "<commit>[-quick][-shard-K-of-N].json)");
+                      "<commit>[-quick][-filtered][-shard-K-of-N].json)");
   return [args, out_option, results_dir_option]() {
     // An empty path would silently mean the default (--out) or the root
     // folder (--results-dir).
@@ -110,8 +112,11 @@ Command AddRunCommand(CLI::App& app) {
     const bench::SuiteConfig config = bench::DefaultSuiteConfig(args->quick);
     const std::string machine_dir =
         args->results_dir + "/" + bench::MachineSlug();
-    const std::string stem =
-        TodayUtc() + "-" + bench::GitCommit() + (args->quick ? "-quick" : "");
+    // A filtered run is named as one, so nothing takes it for a whole run
+    // (shard balancing, the default report).
+    const std::string stem = TodayUtc() + "-" + bench::GitCommit() +
+                             (args->quick ? "-quick" : "") +
+                             (args->filter.empty() ? "" : "-filtered");
     const std::string results_path =
         args->out.empty()
             ? machine_dir + "/" + stem +
@@ -128,6 +133,7 @@ Command AddRunCommand(CLI::App& app) {
 
     const int total = bench::RegisterSuite(config);
     bench::AddSuiteContext(config);
+    benchmark::AddCustomContext("benchmark_filter", args->filter);
     const std::vector<std::string> registered =
         bench::ListRegisteredBenchmarks("");
     benchmark::AddCustomContext("suite_version",
@@ -211,7 +217,11 @@ Command AddRunCommand(CLI::App& app) {
     if (args->no_report) return 0;
     report::ReportFiles files;
     files.results_path = results_path;
-    files.report_path = args->results_dir + "/REPORT.md";
+    // Only a whole run replaces the committed report; a filtered one
+    // writes its own beside its results.
+    files.report_path = args->filter.empty()
+                            ? args->results_dir + "/REPORT.md"
+                            : report::ReportPathBeside(results_path);
     files.figures = figures;
     try {
       report::WriteReport(files);
@@ -220,7 +230,8 @@ Command AddRunCommand(CLI::App& app) {
       return 3;
     }
     std::printf("report: %s (figures in %s/figures/)\n",
-                files.report_path.c_str(), args->results_dir.c_str());
+                files.report_path.c_str(),
+                fs::path(files.report_path).parent_path().string().c_str());
     return 0;
   };
 }

@@ -3,6 +3,7 @@
 #include "bench/report/report_sections.h"
 #include "bench/report/root_tracking.h"
 #include "bench/report/testset_report.h"
+#include "bench/results/run_coverage.h"
 
 namespace herdbench::report {
 
@@ -14,13 +15,20 @@ std::string FormatReport(const ResultsIndex& index, const ReportLinks& links) {
          r.Context("herdbench_commit", "unknown") + "`, " +
          r.Context("date", "date unknown") +
          "). Regenerating from the same file gives this same text.\n\n";
+  const std::string why_not = results::WhyNotAWholeRun(r);
+  if (!why_not.empty()) {
+    out += "**Not a whole run:** this file is " + why_not +
+           ". Benchmarks it did not run are shown as missing, and verdicts "
+           "that need them are left out.\n\n";
+  }
   out += WhichBackend(index);
   out += KnownLimitations(index);
   out +=
       "Contents: which backend · known limitations · environment · settings "
       "per backend and profile · Table II for every backend and profile · "
       "closed-loop "
-      "summary · closed-loop success rate · root tracking · replay speed · performance profile "
+      "summary · closed-loop success rate · root tracking · replay speed · "
+      "performance profile "
       "· Jacobian methods · "
       "scaling · the floor · test set · wrapper overhead · performance goals · "
       "Robotarium emulation · "

@@ -7,9 +7,9 @@
 
 #include "bench/process/child_process.h"
 #include "bench/report/montecarlo_sweep.h"
-#include "bench/report/root_tracking.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
+#include "bench/report/root_tracking.h"
 #include "bench/report/testset_report.h"
 #include "bench/results/benchmark_results.h"
 #include <herdbench/sim/output/atomic_file.h>
@@ -104,12 +104,23 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
 
 }  // namespace
 
-std::string TrajectoriesDirFor(const std::string& results_path) {
-  std::string base = results_path;
-  if (base.size() > 5 && base.compare(base.size() - 5, 5, ".json") == 0) {
-    base.resize(base.size() - 5);
+namespace {
+
+std::string WithoutJsonExtension(std::string path) {
+  if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0) {
+    path.resize(path.size() - 5);
   }
-  return base + "-trajectories";
+  return path;
+}
+
+}  // namespace
+
+std::string TrajectoriesDirFor(const std::string& results_path) {
+  return WithoutJsonExtension(results_path) + "-trajectories";
+}
+
+std::string ReportPathBeside(const std::string& results_path) {
+  return WithoutJsonExtension(results_path) + "-report/REPORT.md";
 }
 
 std::string FindPlotInterpreter() {

@@ -32,6 +32,11 @@ struct ReportFiles {
 /// "<results_path without .json>-trajectories".
 std::string TrajectoriesDirFor(const std::string& results_path);
 
+/// "<results_path without .json>-report/REPORT.md": where the report of a
+/// run that is not the whole suite goes (figures in its figures/), so it
+/// never replaces results/REPORT.md.
+std::string ReportPathBeside(const std::string& results_path);
+
 /// The first of $HERDBENCH_PYTHON, /usr/bin/python3, python3 (PATH) that
 /// imports matplotlib. Throws FigureError listing what was tried.
 std::string FindPlotInterpreter();

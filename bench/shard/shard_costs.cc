@@ -1,10 +1,13 @@
 #include "bench/shard/shard_costs.h"
-#include "bench/shard/file_names.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
+
+#include "bench/results/run_coverage.h"
+#include "bench/shard/file_names.h"
 
 namespace herdbench::bench {
 namespace {
@@ -51,7 +54,7 @@ int ContextInt(const results::BenchmarkResults& r, const std::string& key) {
 }  // namespace
 
 std::string FindCostFile(const std::string& machine_dir, bool quick) {
-  std::string same, other;
+  std::vector<std::string> same, other;
   std::error_code ec;
   for (fs::directory_iterator it(machine_dir, ec), end; !ec && it != end;
        it.increment(ec)) {
@@ -61,11 +64,34 @@ std::string FindCostFile(const std::string& machine_dir, bool quick) {
     }
     const bool is_quick = name.size() > 11 && name.compare(name.size() - 11, 11,
                                                            "-quick.json") == 0;
-    std::string& best = is_quick == quick ? same : other;
-    if (name > best) best = name;
+    (is_quick == quick ? same : other).push_back(name);
   }
-  const std::string& pick = same.empty() ? other : same;
-  return pick.empty() ? "" : (fs::path(machine_dir) / pick).string();
+  // Newest first; a file whose context says it is not a whole run (named
+  // by hand, or unreadable) is passed over.
+  for (std::vector<std::string>* names : {&same, &other}) {
+    std::sort(names->rbegin(), names->rend());
+    for (const std::string& name : *names) {
+      const std::string path = (fs::path(machine_dir) / name).string();
+      try {
+        if (results::WhyNotAWholeRun(results::LoadBenchmarkResults(path))
+                .empty()) {
+          return path;
+        }
+      } catch (const results::ResultsError&) {
+      }
+    }
+  }
+  return "";
+}
+
+void CheckCostSource(const results::BenchmarkResults& source) {
+  const std::string why_not = results::WhyNotAWholeRun(source);
+  if (!why_not.empty()) {
+    throw std::invalid_argument(
+        "--shard-costs: " + source.source + " is " + why_not +
+        "; shard costs come from a whole run of the suite (a results file "
+        "of `herdbench run` without --filter or --shard, or a merge)");
+  }
 }
 
 std::vector<double> EstimateCosts(

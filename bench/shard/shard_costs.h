@@ -33,9 +33,15 @@ constexpr double kMinimumCost = 1e-3;
 
 /// The default cost file in `machine_dir`: the lexicographically greatest
 /// (newest date) `<date>-<commit>[-quick].json` whose mode matches `quick`,
-/// else the greatest of the other mode; "" when none. Names containing
-/// "-shard-" are never picked.
+/// else the greatest of the other mode; "" when none. Only whole runs are
+/// picked: names with "-filtered" or "-shard-" never match, and a file
+/// whose context says it is filtered or a shard
+/// (results/run_coverage.h), or that cannot be read, is passed over.
 std::string FindCostFile(const std::string& machine_dir, bool quick);
+
+/// Refuses (std::invalid_argument naming --shard-costs and the file) a cost
+/// source that is not a whole run of the suite.
+void CheckCostSource(const results::BenchmarkResults& source);
 
 /// Expected costs of `instance_names` (see above). `source` may be null (no
 /// results: every per-repetition cost is 1 s). `replay_stride` is the

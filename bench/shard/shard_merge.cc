@@ -12,6 +12,7 @@
 #include "bench/report/report_writer.h"
 #include "bench/results/benchmark_results.h"
 #include "bench/results/raw_json_scanner.h"
+#include "bench/results/run_coverage.h"
 #include "bench/shard/file_names.h"
 #include <herdbench/sim/output/atomic_file.h>
 #include <herdbench/sim/output/staged_write.h>
@@ -401,8 +402,10 @@ std::string DefaultMergedPath(const std::string& first_input,
                      "date to name the merged file; pass --out FILE");
   }
   const bool quick = r.Context("suite_mode", "") == "quick";
+  const bool filtered =
+      !r.Context("shard_filter", "").empty() || !results::RunFilter(r).empty();
   return results_dir + "/" + machine + "/" + date + "-" + commit +
-         (quick ? "-quick" : "") + ".json";
+         (quick ? "-quick" : "") + (filtered ? "-filtered" : "") + ".json";
 }
 
 }  // namespace herdbench::bench

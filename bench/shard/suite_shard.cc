@@ -62,6 +62,7 @@ ShardSelection SelectShard(const ShardSpec& spec, const std::string& filter,
   } else {
     const results::BenchmarkResults source =
         results::LoadBenchmarkResults(cost_file);
+    CheckCostSource(source);
     s.costs = EstimateCosts(s.names, &source, replay_stride);
   }
   s.plan = PlanShards(s.names, s.costs, spec.count);

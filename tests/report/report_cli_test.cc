@@ -58,13 +58,14 @@ std::vector<std::string> Listing(const std::string& dir) {
 std::string CraftedResults() {
   return testing::ResultsFile(
       {testing::Repetition(
-           "closed_loop/table1-inverse/implicit/lm/warm-start/T:10/iterations:1/repeats:1",
+           "closed_loop/table1-inverse/implicit/lm/warm-start/T:10/"
+           "iterations:1/repeats:1",
            0, 40,
            "\"tau_mean\": 2e-06, \"k_mean\": 3, \"success\": 1, "
            "\"tau_std\": NaN"),
-       testing::Repetition(
-           "replay/table1-inverse/lm/warm-start/min_time:0.200/repeats:1/manual_time", 0,
-           5, "\"tau_median\": 3e-06, \"tau_sgm\": 3e-06")},
+       testing::Repetition("replay/table1-inverse/lm/warm-start/min_time:0.200/"
+                           "repeats:1/manual_time",
+                           0, 5, "\"tau_median\": 3e-06, \"tau_sgm\": 3e-06")},
       "\"suite_mode\": \"quick\", \"iteration_cap\": \"1000\", "
       "\"solvers\": \"lm,kinsol\"");
 }
@@ -170,8 +171,8 @@ TEST_F(ReportCli, FailingCallLeavesTheOldReportUntouched) {
     EXPECT_EQ(r.exit_code, 2) << input << r.out << r.err;
     EXPECT_EQ(ReadFile(report_), old) << input;
   }
-  EXPECT_EQ(Listing(dir_), (std::vector<std::string>{"REPORT.md", "crafted.json",
-                                                     "not-json.json"}));
+  EXPECT_EQ(Listing(dir_), (std::vector<std::string>{
+                               "REPORT.md", "crafted.json", "not-json.json"}));
 }
 
 TEST_F(ReportCli, FiguresWithoutTrajectoriesFailAndKeepTheOldReport) {
@@ -189,41 +190,53 @@ TEST_F(ReportCli, FiguresWithoutTrajectoriesFailAndKeepTheOldReport) {
             (std::vector<std::string>{"REPORT.md", "crafted.json"}));
 }
 
+// A filtered run is named as one and writes its report beside its results:
+// the committed report (here dir_/REPORT.md) is never replaced by a mostly
+// empty one.
 TEST_F(ReportCli, RunWritesResultsTrajectoriesAndReport) {
-  const CommandResult r = RunCli(
-      {"run", "--filter", "^jacobian/inverse/analytic/m:5,n:5", "--quick",
-       "--no-figures", "--results-dir", dir_});
+  const std::string committed = "# the whole run's report\n";
+  WriteFile(report_, committed);
+  const CommandResult r =
+      RunCli({"run", "--filter", "^jacobian/inverse/analytic/m:5,n:5",
+              "--quick", "--no-figures", "--results-dir", dir_});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::string machine = bench::MachineSlug();
   const std::string machine_dir = dir_ + "/" + machine;
   ASSERT_TRUE(fs::is_directory(machine_dir)) << machine_dir;
-  // <date>-<commit>-quick.json and its -trajectories folder, nothing else.
+  // <date>-<commit>-quick-filtered.json, its -trajectories and -report
+  // folders, nothing else.
   const std::vector<std::string> files = Listing(machine_dir);
-  ASSERT_EQ(files.size(), 2u) << ::testing::PrintToString(files);
-  const bool json_first = fs::path(files[0]).extension() == ".json";
-  const std::string json = files[json_first ? 0 : 1];
-  ASSERT_GT(json.size(), 11u) << json;
+  ASSERT_EQ(files.size(), 3u) << ::testing::PrintToString(files);
+  std::string json;
+  for (const std::string& f : files) {
+    if (fs::path(f).extension() == ".json") json = f;
+  }
+  ASSERT_GT(json.size(), 11u) << ::testing::PrintToString(files);
   // YYYY-MM-DD- (no std::regex: GCC 12 under ASan warns inside <regex>).
   const std::string date = json.substr(0, 11);
   bool date_shaped = true;
   for (std::size_t i = 0; i < date.size(); ++i) {
     const bool dash = i == 4 || i == 7 || i == 10;
-    date_shaped = date_shaped &&
-                  (dash ? date[i] == '-'
-                        : std::isdigit(static_cast<unsigned char>(date[i])) != 0);
+    date_shaped =
+        date_shaped &&
+        (dash ? date[i] == '-'
+              : std::isdigit(static_cast<unsigned char>(date[i])) != 0);
   }
   EXPECT_TRUE(date_shaped) << json;
-  EXPECT_EQ(json.substr(11), bench::GitCommit() + "-quick.json");
+  EXPECT_EQ(json.substr(11), bench::GitCommit() + "-quick-filtered.json");
   const std::string stem = json.substr(0, json.size() - 5);
-  EXPECT_EQ(files[json_first ? 1 : 0], stem + "-trajectories");
+  EXPECT_EQ(files, (std::vector<std::string>{stem + "-report",
+                                             stem + "-trajectories", json}));
   EXPECT_TRUE(Contains(r.out, machine_dir + "/" + json)) << r.out;
 
   const results::BenchmarkResults results =
       results::LoadBenchmarkResults(machine_dir + "/" + json);
-  EXPECT_EQ(results.BaseNames(), std::vector<std::string>{
-                                     "jacobian/inverse/analytic/m:5,n:5"});
+  EXPECT_EQ(results.BaseNames(),
+            std::vector<std::string>{"jacobian/inverse/analytic/m:5,n:5"});
   EXPECT_EQ(results.Context("suite_mode"), "quick");
   EXPECT_EQ(results.Context("machine"), machine);
+  EXPECT_EQ(results.Context("benchmark_filter"),
+            "^jacobian/inverse/analytic/m:5,n:5");
 
   const std::vector<std::string> trajectories =
       Listing(machine_dir + "/" + stem + "-trajectories");
@@ -236,13 +249,30 @@ TEST_F(ReportCli, RunWritesResultsTrajectoriesAndReport) {
     EXPECT_EQ(name.substr(name.size() - 4), ".csv") << name;
   }
 
-  const std::string report = ReadFile(dir_ + "/REPORT.md");
+  const std::string beside = machine_dir + "/" + stem + "-report/REPORT.md";
+  EXPECT_TRUE(Contains(r.out, "report: " + beside)) << r.out;
+  const std::string report = ReadFile(beside);
   EXPECT_EQ(report.rfind("# herdbench benchmark report\n", 0), 0u);
-  EXPECT_TRUE(Contains(report, "`" + machine + "/" + json + "`"));
+  EXPECT_TRUE(Contains(report, "from `../" + json + "`")) << report;
+  EXPECT_TRUE(
+      Contains(report,
+               "**Not a whole run:** this file is a filtered run "
+               "(benchmark_filter '^jacobian/inverse/analytic/m:5,n:5')"))
+      << report;
   EXPECT_FALSE(Contains(report, "!["));
+  EXPECT_EQ(ReadFile(report_), committed);
   std::vector<std::string> expected = {"REPORT.md", "crafted.json", machine};
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(Listing(dir_), expected);
+
+  // `herdbench report` on it without --out writes beside it as well.
+  WriteFile(beside, "stale\n");
+  const CommandResult again =
+      RunCli({"report", machine_dir + "/" + json, "--no-figures"});
+  ASSERT_EQ(again.exit_code, 0) << again.out << again.err;
+  EXPECT_TRUE(Contains(again.out, "is a filtered run")) << again.out;
+  EXPECT_EQ(ReadFile(beside), report);
+  EXPECT_EQ(ReadFile(report_), committed);
 }
 
 TEST_F(ReportCli, RunWithoutAMatchingBenchmarkWritesNothing) {

@@ -179,14 +179,30 @@ TEST(EstimateCosts, WithoutASourceOneSecondPerRepetition) {
   EXPECT_EQ(c, (std::vector<double>{3, 1}));
 }
 
-TEST(FindCostFile, NewestOfTheSameModeNeverAShard) {
+// A results file of one benchmark with `context` entries.
+std::string CostSource(const std::string& context) {
+  return "{\"context\": {" + context +
+         "}, \"benchmarks\": [{\"name\": \"a/b\", \"iterations\": 1, "
+         "\"real_time\": 1, \"time_unit\": \"s\"}]}";
+}
+
+TEST(FindCostFile, NewestWholeRunOfTheSameMode) {
   const std::string dir = testing::MakeTempDir("shard-costs");
   for (const char* name :
        {"2026-01-02-aaaa.json", "2026-03-01-bbbb.json",
         "2026-02-01-cccc-quick.json", "2026-04-01-dddd-quick-shard-1-of-2.json",
-        "2026-05-01-eeee-shard-2-of-2.json", "notes.json"}) {
-    std::ofstream(fs::path(dir) / name) << "{}";
+        "2026-05-01-eeee-shard-2-of-2.json", "2026-06-01-ffff-filtered.json",
+        "2026-06-01-ffff-quick-filtered.json", "notes.json"}) {
+    std::ofstream(fs::path(dir) / name) << CostSource("");
   }
+  // Named like whole runs, but their contexts say otherwise, or unreadable.
+  std::ofstream(fs::path(dir) / "2026-07-01-gggg.json")
+      << CostSource("\"benchmark_filter\": \"^scaling/\"");
+  std::ofstream(fs::path(dir) / "2026-07-02-hhhh.json")
+      << CostSource("\"shard_index\": \"1\"");
+  std::ofstream(fs::path(dir) / "2026-07-03-iiii.json") << "{}";
+  std::ofstream(fs::path(dir) / "2026-07-04-jjjj-quick.json")
+      << CostSource("\"benchmark_filter\": \"x\"");
   EXPECT_EQ(fs::path(FindCostFile(dir, false)).filename().string(),
             "2026-03-01-bbbb.json");
   EXPECT_EQ(fs::path(FindCostFile(dir, true)).filename().string(),
@@ -196,6 +212,27 @@ TEST(FindCostFile, NewestOfTheSameModeNeverAShard) {
             "2026-03-01-bbbb.json");  // the other mode when none matches
   EXPECT_EQ(FindCostFile(dir + "/absent", true), "");
   fs::remove_all(dir);
+}
+
+TEST(CheckCostSource, RefusesAFilteredRunOrAShard) {
+  results::BenchmarkResults r;
+  r.source = "x.json";
+  EXPECT_NO_THROW(CheckCostSource(r));
+  r.context["benchmark_filter"] = "";
+  EXPECT_NO_THROW(CheckCostSource(r));
+  r.context["benchmark_filter"] = "^scaling/";
+  try {
+    CheckCostSource(r);
+    ADD_FAILURE() << "accepted a filtered run";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "--shard-costs: x.json is a filtered run (benchmark_filter "
+                  "'^scaling/')"),
+              std::string::npos)
+        << e.what();
+  }
+  r.context = {{"shard_index", "2"}};
+  EXPECT_THROW(CheckCostSource(r), std::invalid_argument);
 }
 
 }  // namespace
