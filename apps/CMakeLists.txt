@@ -10,6 +10,11 @@
 # <herdbench/...>.
 include_directories(${PROJECT_SOURCE_DIR})
 
+# The stamp of the long commands' progress lines (its own library so the
+# CLI tests can check it).
+add_library(herdbench_progress_line STATIC progress_line.cc)
+target_link_libraries(herdbench_progress_line PUBLIC herdbench_flags)
+
 add_executable(herdbench
   cli_main.cc
   cli_simulate.cc
@@ -25,7 +30,7 @@ add_executable(herdbench
 )
 target_link_libraries(herdbench PRIVATE herdbench_report herdbench_shard
                       herdbench_analysis herdbench_testset herdbench_sim
-                      herdbench_listing CLI11::CLI11)
+                      herdbench_listing herdbench_progress_line CLI11::CLI11)
 
 if(NOT HERDBENCH_BUILD_BENCHMARKS)
   # No suite, no Google Benchmark: `run` and `baseline` say so (exit 2).

@@ -58,14 +58,16 @@ Command AddListCommand(CLI::App& app) {
       "List scenarios, root solvers (capabilities, library versions), "
       "integrators and Jacobian methods");
   auto metrics_only = std::make_shared<bool>(false);
-  CLI::Option* metrics_flag = list->add_flag("--metrics", *metrics_only,
-                 "print the metric schema instead (sim/metrics/metric_schema.h): one "
-                 "tab-separated line per metric, after a header line");
+  CLI::Option* metrics_flag = list->add_flag(
+      "--metrics", *metrics_only,
+      "print the metric schema instead (sim/metrics/metric_schema.h): one "
+      "tab-separated line per metric, after a header line");
   auto json = std::make_shared<bool>(false);
-  CLI::Option* json_flag = list->add_flag("--json", *json,
-                 "print everything as one JSON document (version, scenarios, "
-                 "solvers with capabilities and options, integrators, "
-                 "Jacobian methods, metrics)");
+  CLI::Option* json_flag = list->add_flag(
+      "--json", *json,
+      "print everything as one JSON document (version, scenarios, "
+      "solvers with capabilities and options, integrators, "
+      "Jacobian methods, metrics)");
   json_flag->excludes(metrics_flag);
   return [metrics_only, json]() {
     if (*json) {

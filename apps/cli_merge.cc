@@ -4,8 +4,8 @@
 // (bench/shard/shard_merge.h). Exit 0 merged, 2 refused (files of different
 // runs, overlaps, missing parts, unreadable input; the message names the
 // files). Monte Carlo files ("format": "herdbench-montecarlo", from
-// `herdbench montecarlo --shard K/N`) are merged by sim/montecarlo/monte_carlo_file.h
-// into --out FILE.
+// `herdbench montecarlo --shard K/N`) are merged by
+// sim/montecarlo/monte_carlo_file.h into --out FILE.
 #include <cstdio>
 #include <memory>
 #include <string>

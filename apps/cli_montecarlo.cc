@@ -10,10 +10,11 @@
 #include "apps/cli_commands.h"
 #include "apps/cli_scenario_flags.h"
 #include "apps/cli_seed.h"
-#include <herdbench/sim/output/atomic_file.h>
+#include "apps/progress_line.h"
 #include <herdbench/sim/experiment/experiment.h>
 #include <herdbench/sim/montecarlo/monte_carlo.h>
 #include <herdbench/sim/montecarlo/monte_carlo_file.h>
+#include <herdbench/sim/output/atomic_file.h>
 #include <herdbench/sim/scenario/scenario_file.h>
 #include <herdbench/sim/text/text_safety.h>
 
@@ -108,10 +109,12 @@ int Run(const MonteCarloArgs& args) {
       scenario, settings, jobs,
       [&](const MonteCarloRow& row, int done, int total) {
         std::fprintf(stderr,
-                     "[%4d/%d %6.0fs] run %-5d %-11s final_error_max=%s m "
+                     "%s run %-5d %-11s final_error_max=%s m "
                      "settling=%s k_mean=%s failures=%d\n",
-                     done, total, elapsed(), row.run,
-                     std::string(ToString(row.failure_class)).c_str(),
+                     ProgressStamp(done, total, elapsed(),
+                                   static_cast<double>(done) / total)
+                         .c_str(),
+                     row.run, std::string(ToString(row.failure_class)).c_str(),
                      Number(row.final_error_max).c_str(),
                      OptionalNumber(row.settling_time_s, "s", "never").c_str(),
                      Number(row.k_mean).c_str(), row.failures);

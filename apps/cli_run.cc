@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,29 @@ std::string TodayUtc() {
   char text[16];
   std::strftime(text, sizeof text, "%Y-%m-%d", &tm);
   return text;
+}
+
+// The expected cost of each benchmark to run, by name without run
+// settings, for the progress line's ETA; none when there is no whole run to
+// take them from.
+std::map<std::string, double> ExpectedCosts(
+    const std::vector<std::string>& names, const std::string& cost_file,
+    int replay_stride) {
+  std::map<std::string, double> costs;
+  if (cost_file.empty()) return costs;
+  try {
+    const results::BenchmarkResults source =
+        results::LoadBenchmarkResults(cost_file);
+    bench::CheckCostSource(source);
+    const std::vector<double> c =
+        bench::EstimateCosts(names, &source, replay_stride);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      costs[results::StripBenchmarkSuffixes(names[i])] = c[i];
+    }
+  } catch (const std::exception&) {
+    costs.clear();  // the ETA counts benchmarks instead
+  }
+  return costs;
 }
 
 }  // namespace
@@ -131,7 +155,7 @@ Command AddRunCommand(CLI::App& app) {
       PrepareOutputDirectory(folder.empty() ? "." : folder.string());
     }
 
-    const int total = bench::RegisterSuite(config);
+    bench::RegisterSuite(config);
     bench::AddSuiteContext(config);
     benchmark::AddCustomContext("benchmark_filter", args->filter);
     const std::vector<std::string> registered =
@@ -141,7 +165,10 @@ Command AddRunCommand(CLI::App& app) {
     benchmark::AddCustomContext("run_settings",
                                 bench::RunSettingsSummary(registered));
     std::string filter = args->filter;
-    int expected = args->filter.empty() ? total : -1;
+    std::vector<std::string> to_run =
+        args->filter.empty() ? registered
+                             : bench::ListRegisteredBenchmarks(args->filter);
+    int expected = static_cast<int>(to_run.size());
     if (sharded) {
       if (args->shard_plan > 0) spec = {1, args->shard_plan};
       bench::ShardSelection selection;
@@ -162,7 +189,8 @@ Command AddRunCommand(CLI::App& app) {
       }
       bench::AddShardContext(selection, args->filter);
       filter = bench::ExactNameFilter(selection.member_names);
-      expected = static_cast<int>(selection.member_names.size());
+      to_run = selection.member_names;
+      expected = static_cast<int>(to_run.size());
       std::printf(
           "shard %d/%d: %d of %zu benchmarks, expected %.1f s\n", spec.index,
           spec.count, expected, selection.names.size(),
@@ -180,7 +208,13 @@ Command AddRunCommand(CLI::App& app) {
     for (std::string& f : flags) argv.push_back(f.data());
     int argc = static_cast<int>(argv.size());
     benchmark::Initialize(&argc, argv.data());
-    report::ProgressReporter progress(expected, stdout);
+    report::ProgressReporter progress(
+        expected, stdout,
+        ExpectedCosts(to_run,
+                      args->shard_costs.empty()
+                          ? bench::FindCostFile(machine_dir, args->quick)
+                          : args->shard_costs,
+                      config.replay_stride));
     bench::SuiteJsonReporter json;
     const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&progress, &json);
     benchmark::Shutdown();

@@ -1,11 +1,13 @@
 // `herdbench testset list|export FILE [--seed S]`: shows or writes the
 // problems of the herd-v1 test set (docs/testset.md).
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
 
 #include "apps/cli_commands.h"
 #include "apps/cli_seed.h"
+#include "apps/progress_line.h"
 #include "bench/testset/test_set.h"
 #include "bench/testset/test_set_json.h"
 #include <herdbench/sim/output/atomic_file.h>
@@ -80,8 +82,19 @@ Command AddTestSetCommand(CLI::App& app) {
       return 2;
     }
     if (exp->parsed()) CheckOutputFile(args->file);
-    const testset::TestSet set =
-        testset::GenerateTestSet(testset::kHerdV1, *seed);
+    const auto start = std::chrono::steady_clock::now();
+    const testset::TestSet set = testset::GenerateTestSet(
+        testset::kHerdV1, *seed,
+        [&start](int done, int total, double fraction,
+                 const std::string& what) {
+          const double elapsed = std::chrono::duration<double>(
+                                     std::chrono::steady_clock::now() - start)
+                                     .count();
+          std::fprintf(stderr, "%s generated %s\n",
+                       ProgressStamp(done, total, elapsed, fraction).c_str(),
+                       what.c_str());
+          std::fflush(stderr);
+        });
     if (list->parsed()) {
       PrintList(set);
       return 0;

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "apps/progress_line.h"
+#include "bench/suite/suite_reporters.h"
 
 namespace herdbench::report {
 namespace {
@@ -23,8 +27,14 @@ const char* UnitName(benchmark::TimeUnit unit) {
 
 }  // namespace
 
-ProgressReporter::ProgressReporter(int total, std::FILE* out)
-    : total_(total), out_(out), start_(std::chrono::steady_clock::now()) {}
+ProgressReporter::ProgressReporter(int total, std::FILE* out,
+                                   std::map<std::string, double> costs)
+    : total_(total),
+      costs_(std::move(costs)),
+      out_(out),
+      start_(std::chrono::steady_clock::now()) {
+  for (const auto& [name, cost] : costs_) total_cost_ += cost;
+}
 
 bool ProgressReporter::ReportContext(const Context& context) {
   if (total_ > 0) {
@@ -56,13 +66,21 @@ void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
             .count();
-    const std::string name = r.run_name.function_name;
-    if (total_ > 0) {
-      std::fprintf(out_, "[%4d/%d %6.0fs] %-58s", done_, total_, elapsed,
-                   name.c_str());
+    const std::string name = bench::WithoutRunSettings(r).run_name.str();
+    // By expected cost when every benchmark has one, else by count.
+    const auto cost = costs_.find(name);
+    if (cost != costs_.end() && static_cast<int>(costs_.size()) == total_) {
+      done_cost_ += cost->second;
     } else {
-      std::fprintf(out_, "[%4d %6.0fs] %-58s", done_, elapsed, name.c_str());
+      total_cost_ = 0;
     }
+    const double fraction = total_cost_ > 0
+                                ? std::min(1.0, done_cost_ / total_cost_)
+                            : total_ > 0 ? static_cast<double>(done_) / total_
+                                         : 0.0;
+    std::fprintf(out_, "%s %-58s",
+                 cli::ProgressStamp(done_, total_, elapsed, fraction).c_str(),
+                 name.c_str());
     if (!has_last_) {
       ++errors_;
       std::fprintf(out_, " ERROR: %s\n", error_.c_str());

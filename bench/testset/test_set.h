@@ -13,6 +13,7 @@
 // only, so the same name and seed give the same problems everywhere.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,10 +45,18 @@ struct TestSet {
 /// The sizes (m, n) of herd-v1, square first then wide.
 const std::vector<std::pair<int, int>>& HerdV1Sizes();
 
+/// Called after each (size, model) combination of the generation: how many
+/// of `total` are done, the share of the expected work done (weighted by
+/// size) and what was just generated, e.g. "m:10,n:20 inverse".
+using TestSetProgress = std::function<void(
+    int done, int total, double fraction_done, const std::string& what)>;
+
 /// Generates the set `name` (only "herd-v1" is defined) with `seed`.
 /// Throws std::invalid_argument for an unknown name, std::runtime_error
-/// when the generator cannot complete the composition (a bug).
-TestSet GenerateTestSet(const std::string& name, std::uint64_t seed);
+/// when the generator cannot complete the composition (a bug). `progress`
+/// (optional) does not change the set.
+TestSet GenerateTestSet(const std::string& name, std::uint64_t seed,
+                        const TestSetProgress& progress = {});
 
 /// The generated herd-v1 with the default seed, generated once per process
 /// (not thread safe).

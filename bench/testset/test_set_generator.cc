@@ -318,7 +318,8 @@ const std::vector<std::pair<int, int>>& HerdV1Sizes() {
   return sizes;
 }
 
-TestSet GenerateTestSet(const std::string& name, std::uint64_t seed) {
+TestSet GenerateTestSet(const std::string& name, std::uint64_t seed,
+                        const TestSetProgress& progress) {
   if (name != kHerdV1) {
     throw std::invalid_argument("unknown test set '" + name + "'; expected " +
                                 kHerdV1);
@@ -334,6 +335,14 @@ TestSet GenerateTestSet(const std::string& name, std::uint64_t seed) {
   const DistanceClass distances[] = {DistanceClass::kNear, DistanceClass::kMid,
                                      DistanceClass::kFar};
   const auto& sizes = HerdV1Sizes();
+  // The expected work of a combination, for the progress: its closed loops
+  // dominate, each sample a dense solve in n unknowns.
+  const auto weight = [](int m, int n) {
+    return static_cast<double>(m) * n * n;
+  };
+  double total_weight = 0, done_weight = 0;
+  for (const auto& [m, n] : sizes) total_weight += 3 * weight(m, n);
+  int combinations_done = 0;
   for (std::size_t s = 0; s < sizes.size(); ++s) {
     const auto [m, n] = sizes[s];
     for (int mi = 0; mi < 3; ++mi) {
@@ -381,6 +390,13 @@ TestSet GenerateTestSet(const std::string& name, std::uint64_t seed) {
               herds[loop_of[k]], n, snaps[k].x, targets[loop_of[k]],
               snaps[k].root, MixSeed(base, kStartStream + index)));
         }
+      }
+      done_weight += weight(m, n);
+      if (progress) {
+        progress(++combinations_done, static_cast<int>(3 * sizes.size()),
+                 done_weight / total_weight,
+                 "m:" + std::to_string(m) + ",n:" + std::to_string(n) + " " +
+                     std::string(ToString(model)));
       }
     }
   }

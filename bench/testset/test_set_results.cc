@@ -18,9 +18,8 @@ std::string FormatResultsLabel(const TestSet& set,
       std::snprintf(token, sizeof token, " %d:N", r.index);
     } else {
       std::snprintf(token, sizeof token, " %d:%c:%d:%.4g:%.3g:%.3g:%.3g",
-                    r.index, r.solved ? 'S' : 'F', r.iterations,
-                    r.time_s * 1e6, r.residual_norm, r.stationarity,
-                    r.step_from_start);
+                    r.index, r.solved ? 'S' : 'F', r.iterations, r.time_s * 1e6,
+                    r.residual_norm, r.stationarity, r.step_from_start);
     }
     out += token;
   }
@@ -83,9 +82,8 @@ bool ParseResultsLabel(const std::string& label, LabelledResults* out,
       }
       if (static_cast<std::size_t>(used) != rest.size()) {
         int more = 0;
-        if (std::sscanf(rest.c_str() + used, ":%lf:%lf:%lf%n",
-                        &r.residual_norm, &r.stationarity, &r.step_from_start,
-                        &more) != 3 ||
+        if (std::sscanf(rest.c_str() + used, ":%lf:%lf:%lf%n", &r.residual_norm,
+                        &r.stationarity, &r.step_from_start, &more) != 3 ||
             static_cast<std::size_t>(used + more) != rest.size()) {
           *error = "bad result '" + word + "'";
           return false;
