@@ -12,7 +12,7 @@ tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 seconds="${FUZZ_SECONDS:-60}"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target scenario_fuzzer results_fuzzer compare_fuzzer merge_fuzzer -- -j"$(nproc)"
+tools/build.sh fuzz scenario_fuzzer results_fuzzer compare_fuzzer merge_fuzzer
 
 bin=build/fuzz
 work="$bin/work"

@@ -6,5 +6,5 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset release >/dev/null
-cmake --build --preset release -- -j"$(nproc)" >/dev/null
+tools/build.sh release  # a progress line; errors always shown
 exec build/release/apps/herdbench run "$@"

@@ -28,7 +28,11 @@ if [ "$(id -u)" -ne 0 ]; then
   command -v sudo >/dev/null || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
   sudo="sudo"
 fi
-echo "setup: installing ${missing[*]}" >&2
+echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
+start=$SECONDS
 export DEBIAN_FRONTEND=noninteractive
+echo "setup: apt-get update" >&2
 $sudo apt-get update -qq >/dev/null
+echo "setup: apt-get install (a few minutes on a fresh machine)" >&2
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done in $((SECONDS - start)) s" >&2

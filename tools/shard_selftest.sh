@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset release >/dev/null
-cmake --build --preset release --target herdbench -- -j"$(nproc)" >/dev/null
+tools/build.sh release herdbench
 export HERDBENCH=$PWD/build/release/apps/herdbench
 out=${HERDBENCH_SHARD_OUT:-$(mktemp -d "${TMPDIR:-/tmp}/herdbench-shard-selftest.XXXXXX")}
 mkdir -p "$out"

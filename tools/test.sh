@@ -9,8 +9,8 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 cmake --preset asan >/dev/null
-cmake --build --preset asan -- -j"$(nproc)"
+tools/build.sh asan  # a progress line; errors always shown
 ctest --preset asan -j"$(nproc)" "$@"
 cmake --preset release >/dev/null
-cmake --build --preset release --target herdbench herdbench_python -- -j"$(nproc)"
+tools/build.sh release herdbench herdbench_python
 ctest --preset release -L python -j"$(nproc)" "$@"
