@@ -59,6 +59,10 @@ void SetCounters(benchmark::State& state, const Scenario& s,
   k[bench_names::counter::kStayedSuccessRate] = a.stayed_success_rate;
   k[bench_names::counter::kStayedCiLow] = a.stayed_success_ci95.low;
   k[bench_names::counter::kStayedCiHigh] = a.stayed_success_ci95.high;
+  k[CounterName(Metric::kStopRuleSuccesses)] = a.stop_rule_successes;
+  k[CounterName(Metric::kStopRuleSuccessRate)] = a.stop_rule_success_rate;
+  k[CounterName(Metric::kStopRuleCiLow)] = a.stop_rule_success_ci95.low;
+  k[CounterName(Metric::kStopRuleCiHigh)] = a.stop_rule_success_ci95.high;
   for (FailureClass fc : kFailureClasses) {
     if (fc == FailureClass::kSuccess) continue;  // = successes
     k[std::string(bench_names::counter::kRunsOfClassPrefix) +

@@ -57,6 +57,11 @@ void SampleRootTracking::Observe(const Eigen::VectorXd& u,
   sample.tracking = &last_;
 }
 
+bool StopsAtSuccess(int k, const Eigen::VectorXd& x, const Eigen::VectorXd& r,
+                    double radius) {
+  return k >= 1 && ErrorMax(x, r) <= radius;
+}
+
 ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
                                 const Reference& reference,
                                 const Eigen::VectorXd& x0,
@@ -83,6 +88,12 @@ ClosedLoopOutcome RunClosedLoop(Controller& controller, const Herd& plant,
     reference.Evaluate(sample.t, r.data(), nullptr, nullptr);
     if (k == steps || outcome.non_finite_state) {
       sample.non_finite_end = outcome.non_finite_state;
+      observer.OnSample(sample);
+      break;
+    }
+    if (settings.stop_at_success &&
+        StopsAtSuccess(k, x, r, settings.success_radius)) {
+      outcome.steps = k;  // this column is the final state
       observer.OnSample(sample);
       break;
     }

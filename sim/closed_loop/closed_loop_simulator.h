@@ -18,7 +18,17 @@ namespace herdbench {
 struct SimulationSettings {
   int steps = 2000;    ///< samples simulated
   double v_max = 0.4;  ///< saturation of every agent's speed
+  /// The authors' stopping rule (scenario stop_at_success): the run ends at
+  /// the first sample k >= 1 whose evaders are all within success_radius of
+  /// the reference; that column is the final one.
+  bool stop_at_success = false;
+  double success_radius = 0.05;  ///< m
 };
+
+/// Whether the stopping rule ends a run at column k (k >= 1, every evader
+/// of x within `radius` of r).
+bool StopsAtSuccess(int k, const Eigen::VectorXd& x, const Eigen::VectorXd& r,
+                    double radius);
 
 /// One recorded column of a run: sample k with the controller's report, or
 /// the final column (report and command null).
@@ -72,7 +82,9 @@ class ClosedLoopObserver {
 
 /// How a run ended.
 struct ClosedLoopOutcome {
-  int steps = 0;  ///< samples run (the planned number unless it diverged)
+  /// samples run (the planned number unless it diverged or the stopping
+  /// rule ended it)
+  int steps = 0;
   /// The state x_{k+1} or u_{k+1} after sample k was not finite: the run
   /// stopped there, the final column holds that state (at t_{k+1}).
   bool non_finite_state = false;

@@ -50,6 +50,8 @@ std::optional<double> RunMetricValue(Metric id, const RunMetrics& m) {
       return Optional(m.branch_switches);
     case Metric::kSettledAndStayed:
       return m.settled_and_stayed ? 1.0 : 0.0;
+    case Metric::kStoppedAtSuccess:
+      return m.stopped_at_success_s;
     default:
       return std::nullopt;
   }

@@ -76,6 +76,9 @@ void RunMetricsAccumulator::Add(int k, double t, double error_norm,
   const bool outside = !(error_max <= success_radius_);  // NaN is outside
   if (!outside && last_outside_) in_radius_candidate_t_ = t;
   last_outside_ = outside;
+  if (!outside && k >= 1 && !out_.stopped_at_success_s) {
+    out_.stopped_at_success_s = t;  // where the stopping rule ends the run
+  }
   if (report == nullptr) return;
   k_.Add(static_cast<double>(report->iterations));
   eta_.Add(report->residual_norm);

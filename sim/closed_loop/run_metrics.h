@@ -41,6 +41,11 @@ struct RunMetrics {
   /// run that only passes through the targets at the final time is a
   /// success but not settled_and_stayed.
   bool settled_and_stayed = false;
+  /// The authors' stopping rule: the time of the first sample k >= 1 at
+  /// which every evader is within success_radius (StopsAtSuccess). With
+  /// stop_at_success the run ended there; without it the run went on, and
+  /// this is where the rule would have stopped it. Empty when never.
+  std::optional<double> stopped_at_success_s;
   /// The state stopped being finite (the run ended early, a failure).
   bool non_finite_state = false;
   double k_mean = 0, k_std = 0;

@@ -144,6 +144,8 @@ SimulationSettings SettingsOf(const Scenario& s) {
   SimulationSettings settings;
   settings.steps = s.steps();
   settings.v_max = s.v_max;
+  settings.stop_at_success = s.stop_at_success;
+  settings.success_radius = s.success_radius;
   return settings;
 }
 

@@ -64,13 +64,17 @@ std::string EncodeRow(const MonteCarloRow& r) {
   if (r.branch_switches) {
     std::snprintf(switches, sizeof switches, "%d", *r.branch_switches);
   }
-  char text[640];
+  char stopped[64] = "none";
+  if (r.stopped_at_success_s) {
+    std::snprintf(stopped, sizeof stopped, "%a", *r.stopped_at_success_s);
+  }
+  char text[704];
   std::snprintf(text, sizeof text,
-                "%d %llu %d %a %s %a %a %a %d %d %d %s %s %s", r.run,
+                "%d %llu %d %a %s %a %a %a %d %d %d %s %s %s %s", r.run,
                 static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_max, settle, r.k_mean, r.eta_mean, r.tau_mean_s,
                 r.failures, static_cast<int>(r.failure_class),
-                r.settled_and_stayed ? 1 : 0, jump, share, switches);
+                r.settled_and_stayed ? 1 : 0, jump, share, switches, stopped);
   return text;
 }
 
@@ -125,6 +129,7 @@ MonteCarloRow DecodeRow(const std::string& text) {
   if (!none()) r.root_jump_p95_m = real();
   if (!none()) r.saturated_share = real();
   if (!none()) r.branch_switches = static_cast<int>(integer());
+  if (!none()) r.stopped_at_success_s = real();
   if (!ok || *p != '\0') {
     throw WorkerError("malformed result from a worker: '" + text + "'");
   }
@@ -244,6 +249,7 @@ MonteCarloRow RunMonteCarloRun(const Scenario& scenario, double perturb,
   row.failures = m.failures;
   row.failure_class = ClassifyRun(m, s.success_radius);
   row.settled_and_stayed = m.settled_and_stayed;
+  row.stopped_at_success_s = m.stopped_at_success_s;
   row.root_jump_p95_m = m.root_jump_p95_m;
   row.saturated_share = m.saturated_share;
   row.branch_switches = m.branch_switches;

@@ -52,6 +52,7 @@ MonteCarloAggregate AggregateMonteCarlo(
   for (const MonteCarloRow& r : rows) {
     a.successes += r.success ? 1 : 0;
     a.stayed_successes += r.settled_and_stayed ? 1 : 0;
+    a.stop_rule_successes += r.stopped_at_success_s ? 1 : 0;
     ++a.failure_classes[static_cast<std::size_t>(r.failure_class)];
     a.settled_runs += r.settling_time_s ? 1 : 0;
     a.cpu_limited_runs += r.cpu_limited ? 1 : 0;
@@ -69,6 +70,9 @@ MonteCarloAggregate AggregateMonteCarlo(
   a.stayed_success_rate =
       a.runs > 0 ? static_cast<double>(a.stayed_successes) / a.runs : 0.0;
   a.stayed_success_ci95 = Wilson95(a.stayed_successes, a.runs);
+  a.stop_rule_success_rate =
+      a.runs > 0 ? static_cast<double>(a.stop_rule_successes) / a.runs : 0.0;
+  a.stop_rule_success_ci95 = Wilson95(a.stop_rule_successes, a.runs);
   a.median_final_error_max = MedianWorstLast(std::move(error));
   a.median_settling_time_s = MedianWorstLast(std::move(settle));
   a.median_k_mean = MedianWorstLast(std::move(k));

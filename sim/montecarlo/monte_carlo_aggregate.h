@@ -45,6 +45,12 @@ struct MonteCarloAggregate {
   int stayed_successes = 0;
   double stayed_success_rate = 0.0;
   ProportionInterval stayed_success_ci95;
+  /// Rows whose run met the authors' stopping rule (stopped_at_success_s:
+  /// every evader within the radius at some sample), their share and its
+  /// Wilson95 interval: the success of a run that stops there.
+  int stop_rule_successes = 0;
+  double stop_rule_success_rate = 0.0;
+  ProportionInterval stop_rule_success_ci95;
   /// Rows per FailureClass, indexed as kFailureClasses.
   std::array<int, kFailureClasses.size()> failure_classes{};
   int settled_runs = 0;      ///< rows with a settling time

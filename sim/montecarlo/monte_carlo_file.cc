@@ -239,6 +239,16 @@ Json ReadChecked(const std::string& path, MonteCarloFileContents* out) {
     if (row.contains(switches) && !row.at(switches).is_null()) {
       r.branch_switches = Int(path, row, switches, where, 0);
     }
+    // Absent in files written before the stopping rule was recorded.
+    const char* stopped = Key(Metric::kStoppedAtSuccess);
+    if (row.contains(stopped) && !row.at(stopped).is_null()) {
+      const double v = Real(path, row, stopped, where);
+      if (!(v > 0)) {
+        Fail(path, "field '" + where + stopped +
+                       "': expected null or a time > 0 s");
+      }
+      r.stopped_at_success_s = v;
+    }
     out->rows.push_back(r);
   }
   return j;

@@ -40,6 +40,7 @@ Json RowJson(const MonteCarloRow& r) {
   j[Key(Metric::kSaturatedShare)] = Optional(r.saturated_share);
   j[Key(Metric::kBranchSwitches)] =
       r.branch_switches ? Json(*r.branch_switches) : Json(nullptr);
+  j[Key(Metric::kStoppedAtSuccess)] = Optional(r.stopped_at_success_s);
   return j;
 }
 
@@ -53,6 +54,10 @@ Json AggregateJson(const MonteCarloAggregate& a) {
   j[Key(Metric::kStayedSuccessRate)] = a.stayed_success_rate;
   j["stayed_success_ci95"] =
       Json::array({a.stayed_success_ci95.low, a.stayed_success_ci95.high});
+  j[Key(Metric::kStopRuleSuccesses)] = a.stop_rule_successes;
+  j[Key(Metric::kStopRuleSuccessRate)] = a.stop_rule_success_rate;
+  j["stop_rule_success_ci95"] = Json::array(
+      {a.stop_rule_success_ci95.low, a.stop_rule_success_ci95.high});
   Json classes = Json::object();
   for (FailureClass c : kFailureClasses) {
     classes[std::string(ToString(c))] =

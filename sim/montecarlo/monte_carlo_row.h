@@ -29,6 +29,10 @@ struct MonteCarloRow {
   /// RunMetrics::settled_and_stayed: a success that stayed within the
   /// radius for at least the last quarter of the run.
   bool settled_and_stayed = false;
+  /// RunMetrics::stopped_at_success_s: when the authors' stopping rule ends
+  /// (or would end) the run; empty when every evader is never within the
+  /// radius at once.
+  std::optional<double> stopped_at_success_s;
   /// The implicit design's root tracking (RunMetrics, sim/closed_loop/root_tracking.h);
   /// empty for the explicit design and CPU-limited runs.
   std::optional<double> root_jump_p95_m;

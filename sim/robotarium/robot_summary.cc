@@ -28,9 +28,6 @@ void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
   j["barrier_failures"] = r.barrier_failures;
   j["max_applied_wheel_speed"] = r.max_applied_wheel_speed;
   j["min_pair_distance"] = r.min_pair_distance;
-  j["stopped_when_herded_at_s"] = r.stopped_at_s >= 0.0
-                                      ? nlohmann::ordered_json(r.stopped_at_s)
-                                      : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json init;
   init["time_s"] = r.initialisation_time_s;
   init["reached"] = r.initialisation_reached;

@@ -328,10 +328,8 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       break;
     }
     min_distance = std::min(min_distance, MinPairDistance(poses));
-    if (s.robot.stop_when_herded && k > 0 &&
-        ErrorMax(x, r) <= s.success_radius) {
+    if (s.stop_at_success && StopsAtSuccess(k, x, r, s.success_radius)) {
       // Herded: the run ends here, this column is its final state.
-      report.stopped_at_s = sample.t;
       outcome.steps = k;
       observer.OnSample(sample);
       break;

@@ -39,8 +39,6 @@ struct RobotRunReport {
   double max_applied_wheel_speed = 0.0;
   /// Smallest distance between two robots over the experiment's samples (m).
   double min_pair_distance = 0.0;
-  /// robot.stop_when_herded: the time the robots stopped (negative: never).
-  double stopped_at_s = -1.0;
 };
 
 /// "checks outside=.. too_close=.. wheel=.. barrier=..% init=..s" for the

@@ -30,10 +30,6 @@ struct ScenarioRobot {
   double position_tolerance = 0.05;       ///< m
   double heading_tolerance = 0.05;        ///< rad
   double initialisation_timeout = 120.0;  ///< s of simulated time
-  /// Static references: once every evader is within success_radius of its
-  /// target, stop commanding (every robot holds still for the rest of the
-  /// run), as the authors' experiment scripts stop at their threshold.
-  bool stop_when_herded = false;
 
   bool unicycle() const { return model == RobotModel::kUnicycle; }
 };

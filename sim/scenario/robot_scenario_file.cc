@@ -59,7 +59,7 @@ const Names& RobotFields() {
                               "position_tolerance",
                               "heading_tolerance",
                               "initialisation_timeout",
-                              "stop_when_herded"};
+                              "stop_when_herded"};  // moved; refused below
   return names;
 }
 
@@ -79,6 +79,13 @@ const Names& BarrierFields() {
 
 void ReadRobot(const Field& c, ScenarioRobot& r) {
   if (!Open(c, RobotFields())) return;
+  const Field moved = c.At("stop_when_herded");
+  if (moved.present()) {
+    moved.Fail(
+        "moved to the top level as stop_at_success (it applies to every "
+        "scenario now): write stop_at_success: true beside success_radius, "
+        "or --set stop_at_success=true");
+  }
   r.model = scenario_reading::OptionalChoice(c, "model", kRobotModels,
                                              ParseRobotModel, r.model);
   r.mapping = scenario_reading::OptionalChoice(
@@ -101,7 +108,6 @@ void ReadRobot(const Field& c, ScenarioRobot& r) {
       Number(c, "heading_tolerance", r.heading_tolerance, 0.0, true);
   r.initialisation_timeout = Number(c, "initialisation_timeout",
                                     r.initialisation_timeout, 0.0, true, 1e6);
-  r.stop_when_herded = Flag(c, "stop_when_herded", r.stop_when_herded);
 }
 
 void ReadArena(const Field& c, ScenarioArena& a) {

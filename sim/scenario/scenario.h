@@ -116,6 +116,10 @@ struct Scenario {
   double duration = 20.0;    ///< seconds; steps = round(duration / T)
   double v_max = 0.4;        ///< speed saturation of every agent (m/s)
   double success_radius = 0.05;  ///< m
+  /// The authors' stopping rule: end the run at the first sample (after
+  /// the first) at which every evader is within success_radius of its
+  /// reference; that column is the run's final state.
+  bool stop_at_success = false;
   std::uint64_t seed = 0;    ///< recorded in outputs (nothing random yet)
   std::vector<ScenarioEvader> evaders;
   std::vector<std::array<double, kDim>> herders;  ///< initial herder positions

@@ -44,7 +44,7 @@ const Names& TopLevelNames() {
   static const Names names = {
       "name",           "description", "T",        "duration", "v_max",
       "success_radius", "seed",        "defaults", "evaders",  "herders",
-      "reference",      "controller",  "solver"};
+      "reference",      "controller",  "solver",   "stop_at_success"};
   static const Names with_robots = [] {
     Names out = names;
     out.insert(out.end(), RobotSectionNames().begin(),
@@ -137,6 +137,8 @@ void ReadHeader(const Field& top, Scenario& s) {
       OptionalNumber(top, "success_radius", Bound::kPositive, s.success_radius);
   const Field seed = top.At("seed");
   if (seed.present()) s.seed = seed.WholeNumber(0, UINT64_MAX);
+  const Field stop = top.At("stop_at_success");
+  if (stop.present()) s.stop_at_success = stop.Flag();
 }
 
 /// Reads the model fields present in `map` over `base`.

@@ -114,6 +114,7 @@ TEST(MetricSchema, TheRunMetricsColumnReadsEveryMemberItNames) {
   m.saturated_share = 0.25;
   m.branch_switches = 3;
   m.settling_time_s = 12.0;
+  m.stopped_at_success_s = 9.0;
   for (const MetricSpec& s : kMetricSchema) {
     const bool reads = !Empty(s.run_member) && s.type != ValueType::kRecord;
     EXPECT_EQ(RunMetricValue(s.id, m).has_value(), reads) << s.name;

@@ -60,6 +60,9 @@ MonteCarloResult Rows(std::uint64_t seed, int runs,
                       : run % 2 == 0 ? FailureClass::kNearMiss
                                      : FailureClass::kStalled;
     r.settled_and_stayed = r.success && run % 4 != 1;
+    // Every success, and run 6 (a near miss that passed through), met the
+    // stopping rule.
+    if (r.success || run == 6) r.stopped_at_success_s = 5.0 + run;
     if (run != 3) {  // run 3: no tracking (as an explicit run)
       r.root_jump_p95_m = 0.004 * (run + 1);
       r.saturated_share = run / 100.0;
@@ -159,7 +162,9 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
                 "run", "seed", "success", "final_error_max", "settling_time_s",
                 "k_mean", "eta_mean", "tau_mean_s", "failures", "cpu_limited",
                 "failure_class", "settled_and_stayed", "root_jump_p95_m",
-                "saturated_share", "branch_switches"}));
+                "saturated_share", "branch_switches", "stopped_at_success_s"}));
+  EXPECT_EQ(j["rows"][6]["stopped_at_success_s"], 11.0);
+  EXPECT_TRUE(j["rows"][0]["stopped_at_success_s"].is_null());
   EXPECT_DOUBLE_EQ(j["rows"][1]["root_jump_p95_m"].get<double>(), 0.008);
   EXPECT_DOUBLE_EQ(j["rows"][2]["saturated_share"].get<double>(), 0.02);
   EXPECT_EQ(j["rows"][5]["branch_switches"], 5);
@@ -192,6 +197,11 @@ TEST_F(MonteCarloFile, HasTheContractKeysInOrder) {
   EXPECT_DOUBLE_EQ(a["stayed_success_rate"].get<double>(), 0.3);
   const ProportionInterval stayed = Wilson95(3, 10);
   EXPECT_EQ(a["stayed_success_ci95"], Json::array({stayed.low, stayed.high}));
+  // The stopping rule: the 5 successes and run 6.
+  EXPECT_EQ(a["stop_rule_successes"], 6);
+  EXPECT_DOUBLE_EQ(a["stop_rule_success_rate"].get<double>(), 0.6);
+  const ProportionInterval stop = Wilson95(6, 10);
+  EXPECT_EQ(a["stop_rule_success_ci95"], Json::array({stop.low, stop.high}));
   EXPECT_EQ(a["failure_classes"], (Json{{"success", 5},
                                         {"near_miss", 1},
                                         {"stalled", 2},
@@ -225,6 +235,8 @@ TEST_F(MonteCarloFile, ShardsMergeIntoTheUnshardedFile) {
   EXPECT_EQ(merged.rows.size(), 10u);
   EXPECT_EQ(merged.rows[1].root_jump_p95_m, 0.008);  // read back
   EXPECT_EQ(merged.rows[5].branch_switches, 5);
+  EXPECT_EQ(merged.rows[6].stopped_at_success_s, 11.0);
+  EXPECT_FALSE(merged.rows[0].stopped_at_success_s.has_value());
   EXPECT_FALSE(merged.rows[3].saturated_share.has_value());
   EXPECT_EQ(merged.range.first, 0);
   EXPECT_EQ(merged.range.end, 10);

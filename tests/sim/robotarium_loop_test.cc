@@ -156,15 +156,37 @@ TEST(RobotariumLoop, OutputsCarryHeadingsCommandsAndTheChecks) {
   }
 }
 
-TEST(RobotariumLoop, StopWhenHerdedEndsTheRunInsideTheRadius) {
-  // 5c's explicit run first has every evader within 5 cm at 15.1 s.
-  const ExperimentResult r =
-      RunExperiment(Load("fig5c", {{"robot.stop_when_herded", "true"}}));
-  EXPECT_TRUE(r.metrics.success);
-  EXPECT_LE(r.metrics.final_error_max, 0.05);
-  EXPECT_GT(r.robot.stopped_at_s, 0.0);
-  EXPECT_LT(r.trajectory.steps, 4000);
-  EXPECT_NEAR(r.robot.stopped_at_s, r.trajectory.steps * 0.033, 1e-9);
+// The authors' stopping rule ends the run at its first sample with every
+// evader inside the radius; a full-duration run reports the same time as
+// where the rule would have stopped it, and goes on.
+TEST(RobotariumLoop, StopAtSuccessEndsTheRunInsideTheRadius) {
+  const ExperimentResult stopped =
+      RunExperiment(Load("fig5c", {{"stop_at_success", "true"}}));
+  EXPECT_TRUE(stopped.metrics.success);
+  EXPECT_LE(stopped.metrics.final_error_max, 0.05);
+  ASSERT_TRUE(stopped.metrics.stopped_at_success_s.has_value());
+  EXPECT_GT(*stopped.metrics.stopped_at_success_s, 0.0);
+  EXPECT_LT(stopped.trajectory.steps, 4000);
+  EXPECT_NEAR(*stopped.metrics.stopped_at_success_s,
+              stopped.trajectory.steps * 0.033, 1e-9);
+  const ExperimentResult full = RunExperiment(Load("fig5c", {}));
+  EXPECT_EQ(full.trajectory.steps, 4000);
+  ASSERT_TRUE(full.metrics.stopped_at_success_s.has_value());
+  EXPECT_EQ(*full.metrics.stopped_at_success_s,
+            *stopped.metrics.stopped_at_success_s);
+}
+
+TEST(RobotariumLoop, TheOldStopFieldPointsToTheNewOne) {
+  try {
+    Load("fig5c", {{"robot.stop_when_herded", "true"}});
+    ADD_FAILURE() << "robot.stop_when_herded was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.stop_when_herded"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("stop_at_success"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(RobotariumLoop, TheInitialisationIsReproducibleFromTheSeed) {
