@@ -1,5 +1,6 @@
 // `herdbench report RESULTS.json`: regenerates the report and its figures
 // from a results file without rerunning anything.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 #include "apps/cli_commands.h"
 #include "bench/report/report_writer.h"
 #include <herdbench/sim/output/atomic_file.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::cli {
 namespace {
@@ -16,7 +18,35 @@ namespace {
 struct ReportArgs {
   report::ReportFiles files;
   bool no_figures = false;
+  std::string formats = "png";
 };
+
+/// The formats of a --formats list ("png,pdf"), each once, png always
+/// first (the report links the PNGs). Throws OutputError naming the flag on
+/// an unknown or empty entry.
+std::vector<std::string> ParseFormats(const std::string& list) {
+  const std::vector<std::string>& known = report::FigureFormats();
+  std::string accepted;
+  for (const std::string& f : known) {
+    accepted += (accepted.empty() ? "" : ", ") + f;
+  }
+  std::vector<std::string> out = {"png"};
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string item = list.substr(start, comma - start);
+    if (std::find(known.begin(), known.end(), item) == known.end()) {
+      throw OutputError("--formats: expected a comma-separated list of " +
+                        accepted + ", got '" + Excerpt(item, 40) + "' in '" +
+                        Excerpt(list, 80) + "'");
+    }
+    if (std::find(out.begin(), out.end(), item) == out.end()) {
+      out.push_back(item);
+    }
+    start = comma + 1;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -40,6 +70,10 @@ Command AddReportCommand(CLI::App& app) {
        cmd->add_option("--trajectories", args->files.trajectories_dir,
                        "figure trajectories (default: <results without "
                        ".json>-trajectories)")}};
+  cmd->add_option("--formats", args->formats,
+                  "figure file formats, comma separated: png, pdf, svg "
+                  "(default png; png is always written, the report links "
+                  "it)");
   cmd->add_flag("--no-figures", args->no_figures,
                 "tables only: do not draw figures (no matplotlib needed)");
   return [args, paths]() {
@@ -52,6 +86,7 @@ Command AddReportCommand(CLI::App& app) {
       }
     }
     args->files.figures = !args->no_figures;
+    args->files.formats = ParseFormats(args->formats);
     try {
       report::WriteReport(args->files);
     } catch (const report::FigureError& e) {

@@ -54,6 +54,7 @@ add_library(herdbench_sim
   output/run_output_writer.cc
   output/run_outputs.cc
   output/run_publish.cc
+  output/run_scene.cc
   output/simulate_into_folder.cc
   output/staged_write.cc
   output/stale_temporaries.cc
@@ -75,5 +76,5 @@ herdbench_internal_headers(
   scenario/yaml_document.h scenario/scenario_field.h scenario/scenario_schema.h
   scenario/scenario_overrides.h scenario/robot_scenario_file.h
   montecarlo/monte_carlo_json.h montecarlo/worker_processes.h
-  output/run_publish.h output/stale_temporaries.h
+  output/run_publish.h output/run_scene.h output/stale_temporaries.h
   robotarium/robot_summary.h closed_loop/run_metric_values.h)

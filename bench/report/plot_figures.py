@@ -4,6 +4,7 @@
 Usage:
     /usr/bin/python3 bench/report/plot_figures.py --data DATA_DIR --out OUT_DIR
         [--fig4-models inverse,inverse,exponential] [--success-radius 0.05]
+        [--formats png,pdf,svg]
 
 Needs matplotlib (Agg backend) and numpy only.
 
@@ -31,15 +32,18 @@ header name, never by position, and extra columns are ignored:
       point: the curve holds its last level up to the plot's right edge) and
       0 <= fraction <= 1.
 
-Outputs, written into OUT_DIR (created if needed), each one PNG of at most about
-1600 px wide, saved to a temporary name and then renamed:
+Outputs, written into OUT_DIR (created if needed), each figure once per format
+of --formats (default png; pdf and svg are vector files without a creation
+date), a PNG at most about 1600 px wide, each saved to a temporary name and
+then renamed (the .png names are listed; the others differ in extension only):
 
   fig2-trajectories.png      table1-* trajectories, both designs (paper Fig. 2)
   fig3-action-difference.png explicit minus implicit herder positions (Fig. 3);
                              the explicit run is interpolated onto the implicit
                              run's times when the grids differ
   fig4-time-varying.png      fig4-time-varying, both designs (paper Fig. 4)
-  scaling.png                solve time against system size 2m, per solver
+  scaling.png                solve time against the number of equations 2m,
+                             per solver, with the spread over repetitions
   performance-profile.png    Dolan-More performance profile, per solver
   fig5-robotarium.png        Robotarium emulation, Fig. 5a-d style (four panels)
   fig6-robotarium.png        Robotarium emulation, Fig. 6 style (start, end)
@@ -78,7 +82,9 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 
-from plotting.common import ErrorGroup, InputError, MODEL_COLOURS  # noqa: E402
+from plotting import common  # noqa: E402
+from plotting.common import (  # noqa: E402
+    ErrorGroup, FILE_FORMATS, InputError, MODEL_COLOURS)
 from plotting.data import DataDir  # noqa: E402
 from plotting.trajectories import (  # noqa: E402
     figure2_trajectories,
@@ -107,7 +113,17 @@ def parse_args(argv):
                              "separated, for colours (default: %(default)s)")
     parser.add_argument("--success-radius", type=float, default=0.05,
                         help="success radius (m) drawn in Fig. 4 (default: %(default)s)")
+    parser.add_argument("--formats", default="png",
+                        help="file formats of every figure, comma separated, of "
+                             + ", ".join(FILE_FORMATS) + " (default: %(default)s)")
     args = parser.parse_args(argv)
+    args.formats = list(dict.fromkeys(
+        s.strip().lower() for s in args.formats.split(",") if s.strip()))
+    bad = [s for s in args.formats if s not in FILE_FORMATS]
+    if bad or not args.formats:
+        parser.error("--formats: expected a comma-separated list of "
+                     + ", ".join(FILE_FORMATS) + ", found "
+                     + (", ".join(bad) or "nothing"))
     args.fig4_models = [s.strip().lower() for s in args.fig4_models.split(",")
                         if s.strip()]
     bad = [s for s in args.fig4_models if s not in MODEL_COLOURS]
@@ -132,6 +148,7 @@ def main(argv=None):
               file=sys.stderr)
         return 2
 
+    common.FORMATS[:] = args.formats
     data = DataDir(args.data)
     figures = [
         lambda: figure2_trajectories(data, args.out),
@@ -158,8 +175,8 @@ def main(argv=None):
                     reported.add(str(err))
                     print(f"plot_figures: error: {err}", file=sys.stderr)
             continue
-        if path is not None:
-            print(path, flush=True)
+        for written in path or []:
+            print(written, flush=True)
     return 2 if failed else 0
 
 

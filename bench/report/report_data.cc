@@ -58,7 +58,16 @@ BenchmarkSummary Summarize(
     s.real_time_s = Median(times);
     s.real_time_min_s = *std::min_element(times.begin(), times.end());
     s.real_time_max_s = *std::max_element(times.begin(), times.end());
-    for (const auto& [key, values] : counters) s.counters[key] = Median(values);
+    for (const auto& [key, values] : counters) {
+      s.counters[key] = Median(values);
+      std::pair<double, double> range{kNaN, kNaN};
+      for (double v : values) {
+        if (std::isnan(v)) continue;
+        range.first = std::isnan(range.first) ? v : std::min(range.first, v);
+        range.second = std::isnan(range.second) ? v : std::max(range.second, v);
+      }
+      s.counter_ranges[key] = range;
+    }
   }
   return s;
 }
@@ -68,6 +77,12 @@ BenchmarkSummary Summarize(
 double BenchmarkSummary::Get(const std::string& key) const {
   const auto it = counters.find(key);
   return it == counters.end() ? kNaN : it->second;
+}
+
+std::pair<double, double> BenchmarkSummary::Range(
+    const std::string& key) const {
+  const auto it = counter_ranges.find(key);
+  return it == counter_ranges.end() ? std::make_pair(kNaN, kNaN) : it->second;
 }
 
 ResultsIndex::ResultsIndex(const results::BenchmarkResults& results)
@@ -329,15 +344,19 @@ std::vector<std::pair<int, int>> ScalingSizes(const ResultsIndex& index) {
 }
 
 std::string FormatScalingCsv(const ResultsIndex& index) {
-  std::string out = "solver,m,n,tau_median_s,success_rate\n";
-  char line[160];
+  std::string out =
+      "solver,m,n,tau_median_s,success_rate,tau_low_s,tau_high_s,"
+      "repetitions\n";
+  char line[200];
   for (const std::string& solver : index.solvers()) {
     for (const auto& [m, n] : ScalingSizes(index)) {
       const BenchmarkSummary& s = index.Get(bench_names::Scaling(solver, m, n));
       if (!s.ok) continue;
-      std::snprintf(line, sizeof line, "%s,%d,%d,%.9g,%.6g\n", solver.c_str(),
-                    m, n, s.Get(bench_names::counter::kTauMedian),
-                    s.Get(bench_names::counter::kSuccessRate));
+      const auto [low, high] = s.Range(bench_names::counter::kTauMedian);
+      std::snprintf(
+          line, sizeof line, "%s,%d,%d,%.9g,%.6g,%.9g,%.9g,%d\n",
+          solver.c_str(), m, n, s.Get(bench_names::counter::kTauMedian),
+          s.Get(bench_names::counter::kSuccessRate), low, high, s.repetitions);
       out += line;
     }
   }

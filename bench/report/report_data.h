@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/results/benchmark_results.h"
@@ -29,9 +30,14 @@ struct BenchmarkSummary {
   std::string label;
   /// Counters of the successful repetitions: the median of each.
   std::map<std::string, double> counters;
+  /// The smallest and the largest value of each counter over the successful
+  /// repetitions (NaN values left out; both NaN when every one was NaN).
+  std::map<std::string, std::pair<double, double>> counter_ranges;
 
   /// counters[key] or NaN.
   double Get(const std::string& key) const;
+  /// counter_ranges[key] or (NaN, NaN).
+  std::pair<double, double> Range(const std::string& key) const;
 };
 
 /// Summarises every base name of the file (missing names: present = false).
@@ -105,7 +111,11 @@ std::string StoppedBy(const BenchmarkSummary& run);
 
 /// The scaling family's sizes present in the file, square first then wide.
 std::vector<std::pair<int, int>> ScalingSizes(const ResultsIndex& index);
-/// CSV: solver,m,n,tau_median_s,success_rate (rows only for runs that ran).
+/// CSV: solver,m,n,tau_median_s,success_rate,tau_low_s,tau_high_s,repetitions
+/// (rows only for runs that ran): tau_median_s is the median over the
+/// repetitions of each repetition's median solve time, tau_low_s and
+/// tau_high_s the smallest and the largest of them, repetitions how many
+/// there were.
 std::string FormatScalingCsv(const ResultsIndex& index);
 
 /// True when `csv` (one of the Format*Csv texts) has a data row after its

@@ -1,23 +1,19 @@
 #include "bench/report/report_writer.h"
 
-#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
 #include "bench/process/child_process.h"
 #include "bench/report/montecarlo_sweep.h"
-#include "bench/report/root_tracking.h"
+#include "bench/report/plot_scripts.h"
 #include "bench/report/report_data.h"
 #include "bench/report/report_markdown.h"
+#include "bench/report/root_tracking.h"
 #include "bench/report/testset_report.h"
 #include "bench/results/benchmark_results.h"
 #include <herdbench/sim/output/atomic_file.h>
 #include <herdbench/sim/output/staged_write.h>
-
-#ifndef HERDBENCH_SOURCE_DIR
-#define HERDBENCH_SOURCE_DIR "."
-#endif
 
 namespace herdbench::report {
 namespace {
@@ -51,7 +47,7 @@ StagedEntry MakeStagingDir(const fs::path& near, const std::string& tag) {
 }
 
 /// Draws every figure into `figures_dir`: the plot data and trajectories
-/// are staged in a temporary folder, the PNGs drawn into another and moved
+/// are staged in a temporary folder, the figures drawn into another and moved
 /// over the old ones only when the script succeeded.
 void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
                  const std::string& figures_dir) {
@@ -86,9 +82,14 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
     WriteFileAtomically(
         data + "/testset-profile.csv",
         FormatProfileCsv(ComputeTestSetProfile(index), ProfileEntries(index)));
-    const int rc =
-        Spawn({python, script, "--data", data, "--out", out}, /*quiet=*/false,
-              /*quiet_stdout=*/true);  // it lists the staging paths
+    std::string formats;
+    for (const std::string& f : files.formats) {
+      formats += (formats.empty() ? "" : ",") + f;
+    }
+    const int rc = Spawn(
+        {python, script, "--data", data, "--out", out, "--formats", formats},
+        /*quiet=*/false,
+        /*quiet_stdout=*/true);  // it lists the staging paths
     if (rc != 0) {
       throw FigureError(script + " failed (exit " + std::to_string(rc) +
                         "); the previous figures are unchanged");
@@ -104,41 +105,17 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
 
 }  // namespace
 
+const std::vector<std::string>& FigureFormats() {
+  static const std::vector<std::string> formats = {"png", "pdf", "svg"};
+  return formats;
+}
+
 std::string TrajectoriesDirFor(const std::string& results_path) {
   std::string base = results_path;
   if (base.size() > 5 && base.compare(base.size() - 5, 5, ".json") == 0) {
     base.resize(base.size() - 5);
   }
   return base + "-trajectories";
-}
-
-std::string FindPlotInterpreter() {
-  std::vector<std::string> candidates;
-  if (const char* env = std::getenv("HERDBENCH_PYTHON"); env && *env) {
-    candidates.push_back(env);
-  }
-  candidates.push_back("/usr/bin/python3");
-  candidates.push_back("python3");
-  std::string tried;
-  for (const std::string& c : candidates) {
-    if (Spawn({c, "-c", "import matplotlib"}, /*quiet=*/true) == 0) return c;
-    tried += (tried.empty() ? "" : ", ") + c;
-  }
-  throw FigureError(
-      "no Python interpreter that imports matplotlib (tried " + tried +
-      "); install Debian's python3-matplotlib, set HERDBENCH_PYTHON, or "
-      "pass --no-figures");
-}
-
-std::string PlotScriptPath() {
-  std::string path = HERDBENCH_SOURCE_DIR "/bench/report/plot_figures.py";
-  if (const char* env = std::getenv("HERDBENCH_PLOT_SCRIPT"); env && *env) {
-    path = env;
-  }
-  if (!fs::is_regular_file(path)) {
-    throw FigureError(path + ": plotting script not found");
-  }
-  return path;
 }
 
 void WriteReport(const ReportFiles& given) {

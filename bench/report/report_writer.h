@@ -1,6 +1,7 @@
 #pragma once
 
-// `herdbench report`'s work: results file -> results/REPORT.md + PNG figures.
+// `herdbench report`'s work: results file -> results/REPORT.md + figures (PNG,
+// and PDF or SVG copies when asked).
 //
 // Inputs: the Google Benchmark JSON of a suite run and, beside it, the
 // folder of figure trajectories `herdbench run` wrote
@@ -9,17 +10,12 @@
 // matplotlib. Outputs are replaced atomically: a failure leaves the previous
 // report and figures as they were.
 
-#include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "bench/report/plot_scripts.h"
 
 namespace herdbench::report {
-
-/// A figure could not be drawn (no interpreter with matplotlib, the script
-/// failed). The message says what to install or look at.
-class FigureError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct ReportFiles {
   std::string results_path;  ///< the JSON
@@ -27,18 +23,16 @@ struct ReportFiles {
   std::string figures_dir;       ///< default: <report folder>/figures
   std::string trajectories_dir;  ///< default: TrajectoriesDirFor(results)
   bool figures = true;           ///< false: tables only, no figure links
+  /// The file formats every figure is written in (FigureFormats()); the
+  /// report links the PNGs, so "png" should be among them.
+  std::vector<std::string> formats = {"png"};
 };
+
+/// The figure formats `herdbench report --formats` accepts: png, pdf, svg.
+const std::vector<std::string>& FigureFormats();
 
 /// "<results_path without .json>-trajectories".
 std::string TrajectoriesDirFor(const std::string& results_path);
-
-/// The first of $HERDBENCH_PYTHON, /usr/bin/python3, python3 (PATH) that
-/// imports matplotlib. Throws FigureError listing what was tried.
-std::string FindPlotInterpreter();
-
-/// The plotting script ($HERDBENCH_PLOT_SCRIPT or the source tree's
-/// bench/report/plot_figures.py). Throws FigureError when it is missing.
-std::string PlotScriptPath();
 
 /// Loads the results, writes the figures (unless disabled) and the report.
 /// Throws results::ResultsError, OutputError or FigureError.

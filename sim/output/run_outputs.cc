@@ -12,6 +12,7 @@
 #include <herdbench/models/jacobian_method.h>
 #include <herdbench/sim/build_info.h>
 #include <herdbench/sim/metrics/metric_schema.h>
+#include <herdbench/sim/output/run_scene.h>
 #include <herdbench/sim/robotarium/robot_summary.h>
 #include <herdbench/sim/closed_loop/run_metric_values.h>
 
@@ -189,6 +190,8 @@ std::string FormatSummaryJson(const Scenario& s, const RunMetrics& m,
   j["solver_library"] = id.solver_library;
   j["herdbench_commit"] = BuildCommit();
   if (robot != nullptr && robot->used) AddRobotSummary(s, *robot, j);
+  // Last, so the keys before it stay where they were.
+  j["scene"] = RunSceneJson(s, robot);
   // Text fields are validated as UTF-8 when read; replace rather than throw
   // should anything else slip through.
   return j.dump(2, ' ', false,

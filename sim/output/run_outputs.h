@@ -48,7 +48,8 @@ struct RunIdentity {
 /// summary.json (docs/contracts.md) with every listed key, plus seed, jacobian,
 /// solver_library, status_counts, run_status and herdbench_commit; a robot
 /// experiment (`robot` non-null with `used`) adds robot_model,
-/// robotarium_checks, barrier_active_fraction and initialisation.
+/// robotarium_checks, barrier_active_fraction and initialisation; the last
+/// key, `scene`, is what a drawing of the run needs (sim/output/run_scene.h).
 std::string FormatSummaryJson(const Scenario& scenario,
                               const RunMetrics& metrics,
                               const RunIdentity& identity,

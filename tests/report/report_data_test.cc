@@ -366,18 +366,43 @@ TEST(ScalingSizes, NoneWithoutScalingRuns) {
   const Indexed f(FoldingFile(true));
   EXPECT_TRUE(ScalingSizes(f.index).empty());
   EXPECT_EQ(FormatScalingCsv(f.index),
-            "solver,m,n,tau_median_s,success_rate\n");
+            "solver,m,n,tau_median_s,success_rate,tau_low_s,tau_high_s,"
+            "repetitions\n");
 }
 
 TEST(FormatScalingCsv, OneRowPerRunThatRan) {
   const Indexed f(ScalingFile());
   EXPECT_EQ(FormatScalingCsv(f.index),
-            "solver,m,n,tau_median_s,success_rate\n"
-            "alpha,5,5,2.5e-05,1\n"
-            "alpha,100,100,2.5e-05,1\n"
-            "alpha,5,10,2.5e-05,1\n"
-            "alpha,10,20,0.0012345,0.75\n"
-            "beta,20,20,4e-06,0.5\n");
+            "solver,m,n,tau_median_s,success_rate,tau_low_s,tau_high_s,"
+            "repetitions\n"
+            "alpha,5,5,2.5e-05,1,2.5e-05,2.5e-05,3\n"
+            "alpha,100,100,2.5e-05,1,2.5e-05,2.5e-05,3\n"
+            "alpha,5,10,2.5e-05,1,2.5e-05,2.5e-05,3\n"
+            "alpha,10,20,0.0012345,0.75,0.0012345,0.0012345,3\n"
+            "beta,20,20,4e-06,0.5,4e-06,4e-06,3\n");
+}
+
+TEST(FormatScalingCsv, SpreadIsTheRangeOverRepetitions) {
+  // Three repetitions whose median solve times differ.
+  const Indexed f(ResultsFile(
+      {Repetition(Scaling("alpha", 5, 5), 0, 1,
+                  "\"tau_median\": 3e-06, \"success_rate\": 1"),
+       Repetition(Scaling("alpha", 5, 5), 1, 1,
+                  "\"tau_median\": 1e-06, \"success_rate\": 1"),
+       Repetition(Scaling("alpha", 5, 5), 2, 1,
+                  "\"tau_median\": 2e-06, \"success_rate\": 1")},
+      "\"solvers\": \"alpha\""));
+  EXPECT_EQ(FormatScalingCsv(f.index),
+            "solver,m,n,tau_median_s,success_rate,tau_low_s,tau_high_s,"
+            "repetitions\n"
+            "alpha,5,5,2e-06,1,1e-06,3e-06,3\n");
+  const auto range =
+      f.index.Get("scaling/alpha/m:5,n:5").Range("tau_median");
+  EXPECT_DOUBLE_EQ(range.first, 1e-06);
+  EXPECT_DOUBLE_EQ(range.second, 3e-06);
+  EXPECT_TRUE(std::isnan(f.index.Get("scaling/alpha/m:5,n:5")
+                             .Range("no_such_counter")
+                             .first));
 }
 
 // ---- Paper Table II --------------------------------------------------------

@@ -74,20 +74,41 @@ def padded_limits(values, pad=0.08):
     return low - pad * span, high + pad * span
 
 
+# The file formats a figure is written in, by file extension; FORMATS is the
+# list `save` writes (plot_figures.py sets it from --formats).
+FILE_FORMATS = ("png", "pdf", "svg")
+FORMATS = ["png"]
+# Vector files carry no creation date, so the same data gives the same file.
+_NO_DATE = {"png": None, "pdf": {"CreationDate": None}, "svg": {"Date": None}}
+
+
+def save_file(fig, path, fmt):
+    """Write the figure to `path` in format `fmt` (one of FILE_FORMATS), with
+    the report's resolution and margins. The caller handles the atomic
+    rename and closes the figure."""
+    fig.savefig(path, dpi=DPI, bbox_inches="tight", pad_inches=0.08,
+                format=fmt, metadata=_NO_DATE[fmt])
+
+
 def save(fig, out_dir, name):
-    """Write the figure atomically (temporary file, then rename); return its path."""
-    path = os.path.join(out_dir, name)
-    tmp = os.path.join(out_dir, f".{name}.tmp")
+    """Write the figure atomically (temporary file, then rename) once per
+    format of FORMATS, as `name` with that extension; return the paths."""
+    stem = os.path.splitext(name)[0]
+    paths = []
     try:
-        fig.savefig(tmp, dpi=DPI, bbox_inches="tight", pad_inches=0.08,
-                    format="png")
-        os.replace(tmp, path)
+        for fmt in FORMATS:
+            path = os.path.join(out_dir, f"{stem}.{fmt}")
+            tmp = os.path.join(out_dir, f".{stem}.{fmt}.tmp")
+            try:
+                save_file(fig, tmp, fmt)
+                os.replace(tmp, path)
+            finally:
+                if os.path.exists(tmp):
+                    os.remove(tmp)
+            paths.append(path)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    return path
-
+    return paths
 
 
 def legend_axes(ax, handles, ncol, title=None):

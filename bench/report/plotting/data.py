@@ -112,8 +112,30 @@ def read_scaling(path):
         if not 0 <= success <= 1:
             raise InputError(path, f"line {line}, column 'success_rate': "
                              "expected a number in [0, 1]")
+        # The spread over the repetitions, when the file carries it.
+        spread = {}
+        for key, name in (("low", "tau_low_s"), ("high", "tau_high_s")):
+            value = None
+            if name in header:
+                value = to_float(path, line, name, row[header.index(name)],
+                                 allow_empty=True)
+            if value is not None and not (math.isfinite(value) and value > 0):
+                raise InputError(path, f"line {line}, column '{name}': "
+                                 "expected seconds > 0, empty or nan")
+            spread[key] = value
+        if tau is None or None in spread.values() or \
+                not spread["low"] <= tau <= spread["high"]:
+            spread = dict(low=None, high=None)
+        spread["repetitions"] = None
+        if "repetitions" in header:
+            count = to_float(path, line, "repetitions",
+                             row[header.index("repetitions")], allow_empty=True)
+            if count is not None and not (count >= 1 and count == int(count)):
+                raise InputError(path, f"line {line}, column 'repetitions': "
+                                 "expected a whole number >= 1")
+            spread["repetitions"] = None if count is None else int(count)
         points.append(dict(solver=solver, m=int(m), n=int(n), tau=tau,
-                           success=success))
+                           success=success, **spread))
     return points
 
 
