@@ -22,10 +22,13 @@ add_executable(herdbench
   cli_seed.cc
   cli_testset.cc
   cli_version.cc
+  cli_plot.cc
+  cli_animate.cc
+  run_drawing.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_report herdbench_shard
                       herdbench_analysis herdbench_testset herdbench_sim
-                      herdbench_listing CLI11::CLI11)
+                      herdbench_listing herdbench_process CLI11::CLI11)
 
 if(NOT HERDBENCH_BUILD_BENCHMARKS)
   # No suite, no Google Benchmark: `run` and `baseline` say so (exit 2).

@@ -24,6 +24,8 @@ Command AddBaselineCommand(CLI::App& app);
 Command AddMergeCommand(CLI::App& app);
 Command AddMonteCarloCommand(CLI::App& app);
 Command AddTestSetCommand(CLI::App& app);
+Command AddPlotCommand(CLI::App& app);
+Command AddAnimateCommand(CLI::App& app);
 
 /// What `herdbench --version` prints: version, commit, compiler and build
 /// type, then one line per registered backend with its library version.

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   auto merge = herdbench::cli::AddMergeCommand(app);
   auto montecarlo = herdbench::cli::AddMonteCarloCommand(app);
   auto testset = herdbench::cli::AddTestSetCommand(app);
+  auto plot = herdbench::cli::AddPlotCommand(app);
+  auto animate = herdbench::cli::AddAnimateCommand(app);
   // CLI11 would report an unknown command as "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -71,6 +73,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("merge")) return merge();
     if (app.got_subcommand("montecarlo")) return montecarlo();
     if (app.got_subcommand("testset")) return testset();
+    if (app.got_subcommand("plot")) return plot();
+    if (app.got_subcommand("animate")) return animate();
   } catch (const herdbench::ScenarioError& e) {
     PrintError("error", e.what());
     return 2;

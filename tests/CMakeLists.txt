@@ -90,7 +90,7 @@ herdbench_add_test_folder(control)
 herdbench_add_test_folder(sim nlohmann_json::nlohmann_json)
 # The Robotarium components: robot model, mappings, certificates, QP solvers.
 herdbench_add_test_folder(robotarium)
-herdbench_add_test_folder(cli nlohmann_json::nlohmann_json)
+herdbench_add_test_folder(cli nlohmann_json::nlohmann_json herdbench_process)
 if(TARGET herdbench_cli_tests)
   # The CLI tests run the real command.
   add_dependencies(herdbench_cli_tests herdbench)

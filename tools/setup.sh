@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev coinor-libipopt-dev
   libsundials-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools libdlib-dev
-  python3 python3-matplotlib python3-scipy python3-cvxopt valgrind
+  python3 python3-matplotlib python3-pil python3-scipy python3-cvxopt valgrind ffmpeg
   python3-dev pybind11-dev python3-numpy python3-pytest
   clang libclang-rt-14-dev
   parallel slurm-wlm
