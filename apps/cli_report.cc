@@ -65,7 +65,7 @@ Command AddReportCommand(CLI::App& app) {
       {"--figures-dir",
        cmd->add_option(
            "--figures-dir", args->files.figures_dir,
-           "folder of the PNG figures (default: <report folder>/figures)")},
+           "folder of the figures (default: <report folder>/figures)")},
       {"--trajectories",
        cmd->add_option("--trajectories", args->files.trajectories_dir,
                        "figure trajectories (default: <results without "

@@ -25,7 +25,9 @@ header name, never by position, and extra columns are ignored:
       with whole m >= 1 and n = m (square) or n = 2m (wide), tau_median_s > 0
       in seconds (an empty or "nan" value means no time: the point is left
       out), 0 <= success_rate <= 1. Sizes a solver could not run are simply
-      absent.
+      absent. Optional columns tau_low_s, tau_high_s (seconds > 0, the
+      smallest and largest repetition median, around tau_median_s) and
+      repetitions (whole >= 1) give the spread over the repetitions.
   profile.csv
       solver, factor, fraction: the Dolan-More step points of each solver, with
       factor >= 1 ascending within a solver (factor "inf" allowed as the last
@@ -44,6 +46,7 @@ then renamed (the .png names are listed; the others differ in extension only):
   fig4-time-varying.png      fig4-time-varying, both designs (paper Fig. 4)
   scaling.png                solve time against the number of equations 2m,
                              per solver, with the spread over repetitions
+                             (error bars and a panel in %) when given
   performance-profile.png    Dolan-More performance profile, per solver
   fig5-robotarium.png        Robotarium emulation, Fig. 5a-d style (four panels)
   fig6-robotarium.png        Robotarium emulation, Fig. 6 style (start, end)

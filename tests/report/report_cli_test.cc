@@ -189,6 +189,40 @@ TEST_F(ReportCli, FiguresWithoutTrajectoriesFailAndKeepTheOldReport) {
             (std::vector<std::string>{"REPORT.md", "crafted.json"}));
 }
 
+TEST_F(ReportCli, UnknownFigureFormatIsRefused) {
+  const CommandResult r =
+      RunCli({"report", results_, "--formats", "png,jpg", "--out", report_});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_TRUE(Contains(r.err, "--formats")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "'jpg'")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "png, pdf, svg")) << r.err;
+  EXPECT_EQ(Listing(dir_), (std::vector<std::string>{"crafted.json"}));
+}
+
+TEST_F(ReportCli, FiguresInEveryRequestedFormat) {
+  if (!PythonHasMatplotlib()) {
+    GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib";
+  }
+  // The committed run's figure trajectories (Figs. 2-6) with the crafted
+  // results; png is always written, the report links it.
+  const std::string trajectories = testing::SourcePath(
+      "results/amd-epyc-2c/2026-12-22-6c8f15ae12b9-trajectories");
+  const CommandResult r =
+      RunCli({"report", results_, "--formats", "svg,pdf", "--trajectories",
+              trajectories, "--out", report_});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const std::string figure :
+       {"fig2-trajectories", "fig4-time-varying", "fig5-robotarium"}) {
+    const std::string base = dir_ + "/figures/" + figure;
+    EXPECT_EQ(ReadFile(base + ".png").substr(0, 4), "\x89PNG") << figure;
+    EXPECT_EQ(ReadFile(base + ".pdf").substr(0, 5), "%PDF-") << figure;
+    EXPECT_TRUE(Contains(ReadFile(base + ".svg"), "<svg")) << figure;
+  }
+  // The report links the PNGs only.
+  EXPECT_TRUE(Contains(ReadFile(report_), "figures/fig5-robotarium.png"));
+  EXPECT_FALSE(Contains(ReadFile(report_), ".svg"));
+}
+
 TEST_F(ReportCli, RunWritesResultsTrajectoriesAndReport) {
   const CommandResult r = RunCli(
       {"run", "--filter", "^jacobian/inverse/analytic/m:5,n:5", "--quick",

@@ -77,4 +77,5 @@ def figure_root_tracking(data, out_dir):
         ax.set_xlabel("success rate (95 % Wilson interval)")
         ax.set_title(TITLES.get(scenario, scenario), fontsize=11)
         ax.grid(True, axis="x", alpha=0.3)
+    axes[0][0].set_ylabel("configuration: solver / predictor / step limit")
     return save(fig, out_dir, "root-tracking.png")
