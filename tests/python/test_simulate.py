@@ -8,9 +8,11 @@ import pytest
 import herdbench
 
 
-# Wall times differ from run to run; everything else is the same bytes.
+# Wall times differ from run to run, and so does the count of samples whose
+# solve took longer than T (on a loaded machine, e.g. ctest -j); everything
+# else is the same bytes.
 TIMED_COLUMNS = {"solve_time_s"}
-TIMED_KEYS = {"tau_mean_s", "tau_std_s"}
+TIMED_KEYS = {"tau_mean_s", "tau_std_s", "deadline_misses"}
 
 
 def without_timings(folder):
