@@ -103,6 +103,7 @@ Command AddReportCommand(CLI::App& app) {
       }
     }
     try {
+      args->files.progress = true;
       report::WriteReport(args->files);
     } catch (const report::FigureError& e) {
       std::fprintf(stderr, "herdbench report: error: %s\n", e.what());

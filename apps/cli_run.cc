@@ -258,6 +258,7 @@ Command AddRunCommand(CLI::App& app) {
                             : report::ReportPathBeside(results_path);
     files.figures = figures;
     try {
+      files.progress = true;
       report::WriteReport(files);
     } catch (const report::FigureError& e) {
       std::fprintf(stderr, "herdbench run: error: %s\n", e.what());

@@ -75,6 +75,7 @@ import argparse
 import math
 import os
 import sys
+import time
 
 # The figure modules sit next to this script; their compiled copies are not
 # written into the source tree.
@@ -116,6 +117,9 @@ def parse_args(argv):
                              "separated, for colours (default: %(default)s)")
     parser.add_argument("--success-radius", type=float, default=0.05,
                         help="success radius (m) drawn in Fig. 4 (default: %(default)s)")
+    parser.add_argument("--progress", action="store_true",
+                        help="one line per figure on stderr with the elapsed "
+                             "time and the time still expected")
     parser.add_argument("--formats", default="png",
                         help="file formats of every figure, comma separated, of "
                              + ", ".join(FILE_FORMATS) + " (default: %(default)s)")
@@ -168,7 +172,11 @@ def main(argv=None):
     ]
     reported = set()
     failed = False
-    for draw in figures:
+    start = time.monotonic()
+    for index, draw in enumerate(figures):
+        if args.progress and index > 0:
+            print(progress_stamp(index, len(figures), time.monotonic() - start)
+                  + " figures", file=sys.stderr, flush=True)
         try:
             path = draw()
         except (InputError, ErrorGroup) as e:
@@ -180,7 +188,23 @@ def main(argv=None):
             continue
         for written in path or []:
             print(written, flush=True)
+    if args.progress:
+        print(progress_stamp(len(figures), len(figures),
+                             time.monotonic() - start) + " figures",
+              file=sys.stderr, flush=True)
     return 2 if failed else 0
+
+
+def progress_stamp(done, total, elapsed):
+    """The command line's progress stamp (apps/progress_line.h): position,
+    elapsed seconds and the remaining time extrapolated by count."""
+    remaining = "--"
+    if done > 0 and elapsed >= 1:
+        left = round(elapsed * (total - done) / done)
+        remaining = (f"{left}s" if left < 60 else
+                     f"{left // 60}m{left % 60:02d}s" if left < 3600 else
+                     f"{left // 3600}h{left % 3600 // 60:02d}m")
+    return f"[{done:4d}/{total} {elapsed:6.0f}s, ETA {remaining}]"
 
 
 if __name__ == "__main__":

@@ -1,5 +1,7 @@
 #include "bench/report/report_writer.h"
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 #include <vector>
@@ -86,10 +88,11 @@ void DrawFigures(const ResultsIndex& index, const ReportFiles& files,
     for (const std::string& f : files.formats) {
       formats += (formats.empty() ? "" : ",") + f;
     }
-    const int rc = Spawn(
-        {python, script, "--data", data, "--out", out, "--formats", formats},
-        /*quiet=*/false,
-        /*quiet_stdout=*/true);  // it lists the staging paths
+    std::vector<std::string> command = {python,  script, "--data",    data,
+                                        "--out", out,    "--formats", formats};
+    if (files.progress) command.push_back("--progress");
+    const int rc = Spawn(command, /*quiet=*/false,
+                         /*quiet_stdout=*/true);  // it lists the staging paths
     if (rc != 0) {
       throw FigureError(script + " failed (exit " + std::to_string(rc) +
                         "); the previous figures are unchanged");
@@ -137,11 +140,24 @@ void WriteReport(const ReportFiles& given) {
             .string();
   }
   if (files.figures) FindPlotInterpreter();  // fail before any work
+  const auto start = std::chrono::steady_clock::now();
+  const auto step = [&](const char* what) {
+    if (!files.progress) return;
+    std::fprintf(
+        stderr, "report: %s (%.1f s)\n", what,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count());
+    std::fflush(stderr);
+  };
   const results::BenchmarkResults results =
       results::LoadBenchmarkResults(files.results_path);
   const ResultsIndex index(results);
+  step("results read");
   PrepareOutputDirectory(report_dir.empty() ? "." : report_dir.string());
-  if (files.figures) DrawFigures(index, files, files.figures_dir);
+  if (files.figures) {
+    DrawFigures(index, files, files.figures_dir);
+    step("figures drawn");
+  }
 
   ReportLinks links;
   links.figures = files.figures;
@@ -154,6 +170,7 @@ void WriteReport(const ReportFiles& given) {
       fs::proximate(files.results_path, base, ec).generic_string();
   if (ec) links.results_file = files.results_path;
   WriteFileAtomically(files.report_path, FormatReport(index, links));
+  step("report written");
 }
 
 }  // namespace herdbench::report

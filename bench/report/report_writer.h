@@ -26,6 +26,9 @@ struct ReportFiles {
   /// The file formats every figure is written in (FigureFormats()); the
   /// report links the PNGs, so "png" should be among them.
   std::vector<std::string> formats = {"png"};
+  /// Progress lines on stderr: each step with its elapsed time, the figures
+  /// one by one with the time still expected.
+  bool progress = false;
 };
 
 /// The figure formats `herdbench report --formats` accepts: png, pdf, svg.
