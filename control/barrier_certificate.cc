@@ -1,9 +1,9 @@
-#include <herdbench/control/barrier_certificate.h>
-
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
+#include <herdbench/control/barrier_certificate.h>
 #include <herdbench/control/unicycle_mapping.h>
 
 namespace herdbench {
@@ -11,6 +11,7 @@ namespace herdbench {
 namespace {
 
 constexpr double kChangeTolerance = 1e-9;
+constexpr double kPi = 3.14159265358979323846;
 
 void RequirePositiveFinite(double value, const char* field,
                            bool allow_inf = false) {
@@ -34,6 +35,11 @@ void ValidateBarrierOptions(const SingleIntegratorBarrierOptions& options) {
 }
 
 void ValidateBarrierOptions(const UnicycleBarrierOptions& options) {
+  if (options.speed_limit == BarrierSpeedLimit::kNone) {
+    throw std::invalid_argument(
+        "barrier certificate option 'speed_limit': the unicycle certificate "
+        "limits the projected velocities (scale or octagon), got none");
+  }
   RequirePositiveFinite(options.safety_radius, "safety_radius");
   RequirePositiveFinite(options.barrier_gain, "barrier_gain");
   RequirePositiveFinite(options.projection_distance, "projection_distance");
@@ -65,11 +71,12 @@ bool ScaleToMagnitude(Eigen::Ref<Eigen::VectorXd> velocities, double limit) {
 void BuildPairwiseBarrierQp(const Eigen::Ref<const Eigen::VectorXd>& positions,
                             const Eigen::Ref<const Eigen::VectorXd>& v_hat,
                             double safety_distance, double barrier_gain,
-                            DenseQp* qp) {
+                            DenseQp* qp, double octagon_limit) {
   const int n = static_cast<int>(positions.size());
   const int robots = n / 2;
   const int pairs = robots * (robots - 1) / 2;
-  qp->Resize(n, pairs);
+  const bool octagon = std::isfinite(octagon_limit);
+  qp->Resize(n, pairs + (octagon ? 8 * robots : 0));
   qp->H.setZero();
   qp->H.diagonal().setConstant(2.0);
   qp->g = -2.0 * v_hat;
@@ -89,7 +96,33 @@ void BuildPairwiseBarrierQp(const Eigen::Ref<const Eigen::VectorXd>& positions,
       ++row;
     }
   }
+  if (!octagon) return;
+  // The facets' outward normals and bounds, as the Python simulator 2.x
+  // builds them (only the +x facet sits at the limit itself).
+  const double r = std::sqrt(0.5);
+  const double facet = octagon_limit * std::cos(kPi / 8.0);
+  const double normals[8][2] = {{1, 0},  {r, r},   {0, 1},  {-r, r},
+                                {-1, 0}, {-r, -r}, {0, -1}, {r, -r}};
+  for (int i = 0; i < robots; ++i) {
+    for (int f = 0; f < 8; ++f) {
+      qp->A(row, 2 * i) = normals[f][0];
+      qp->A(row, 2 * i + 1) = normals[f][1];
+      qp->b(row) = f == 0 ? octagon_limit : facet;
+      ++row;
+    }
+  }
 }
+
+namespace {
+
+/// The octagon's limit for BuildPairwiseBarrierQp (+inf unless kOctagon).
+double OctagonLimit(BarrierSpeedLimit mode, double limit) {
+  return mode == BarrierSpeedLimit::kOctagon
+             ? limit
+             : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
 
 SingleIntegratorBarrierCertificate::SingleIntegratorBarrierCertificate(
     SingleIntegratorBarrierOptions options,
@@ -112,9 +145,12 @@ BarrierOutcome SingleIntegratorBarrierCertificate::Apply(
   }
   BarrierOutcome outcome;
   if (positions.size() < 4) return outcome;
-  outcome.scaled = ScaleToMagnitude(velocities, options_.magnitude_limit);
-  BuildPairwiseBarrierQp(positions, velocities, options_.safety_radius,
-                         options_.barrier_gain, &qp_);
+  if (options_.speed_limit == BarrierSpeedLimit::kScale) {
+    outcome.scaled = ScaleToMagnitude(velocities, options_.magnitude_limit);
+  }
+  BuildPairwiseBarrierQp(
+      positions, velocities, options_.safety_radius, options_.barrier_gain,
+      &qp_, OctagonLimit(options_.speed_limit, options_.magnitude_limit));
   solver_->Solve(qp_, &solution_);
   outcome.status = solution_.status;
   outcome.iterations = solution_.iterations;
@@ -156,10 +192,13 @@ BarrierOutcome UnicycleBarrierCertificate::Apply(
     xi_.segment<2>(2 * i) =
         NearIdentityToSingleIntegrator((*commands)[i], poses[i].theta, d);
   }
-  outcome.scaled = ScaleToMagnitude(xi_, options_.magnitude_limit);
+  if (options_.speed_limit == BarrierSpeedLimit::kScale) {
+    outcome.scaled = ScaleToMagnitude(xi_, options_.magnitude_limit);
+  }
   BuildPairwiseBarrierQp(
       points_, xi_, options_.safety_radius + options_.projection_margins * d,
-      options_.barrier_gain, &qp_);
+      options_.barrier_gain, &qp_,
+      OctagonLimit(options_.speed_limit, options_.magnitude_limit));
   solver_->Solve(qp_, &solution_);
   outcome.status = solution_.status;
   outcome.iterations = solution_.iterations;

@@ -28,19 +28,42 @@ struct BarrierOutcome {
   int iterations = 0;
 };
 
+/// How a certificate keeps each robot's speed within magnitude_limit.
+enum class BarrierSpeedLimit {
+  /// No limit (the MATLAB simulator's single-integrator certificate).
+  kNone,
+  /// Each nominal velocity scaled to norm <= magnitude_limit before the QP
+  /// (the MATLAB simulator's unicycle certificate; the Python simulator v1).
+  kScale,
+  /// Eight linear constraints per robot inside the QP, an octagon around
+  /// the disc (the Python simulator 2.x), as it ships: the +x facet
+  /// v_x <= L, the other seven facets n . v <= L cos(pi/8), in the order
+  /// +x, +x+y, +y, -x+y, -x, -x-y, -y, +x-y after the pair rows.
+  kOctagon,
+};
+
 /// Options of the single-integrator certificate.
 struct SingleIntegratorBarrierOptions {
   double safety_radius = 0.14;  ///< D_s [m]
   double barrier_gain = 30.0;   ///< gamma_b
-  /// Each nominal velocity is scaled to norm <= magnitude_limit before the
-  /// QP (the Python simulator; the MATLAB one has no such step: +inf).
+  /// The speed limit L (m/s) `speed_limit` enforces (+inf: none).
   double magnitude_limit = 0.2;
+  BarrierSpeedLimit speed_limit = BarrierSpeedLimit::kScale;
 
-  /// The values the paper's authors ran with: 0.14 m, 30, 0.2.
-  static SingleIntegratorBarrierOptions Authors() { return {0.14, 30.0, 0.2}; }
-  /// Robotarium Python simulator (v1) defaults: 0.17 m, 100, 0.2.
+  /// The Robotarium MATLAB simulator's create_si_barrier_certificate with
+  /// the values the paper's authors pass: 0.14 m, 30, no speed limit.
+  static SingleIntegratorBarrierOptions RobotariumMatlab() {
+    return {0.14, 30.0, 0.2, BarrierSpeedLimit::kNone};
+  }
+  /// The Robotarium Python simulator 2.x create_si_barrier_certificate
+  /// defaults: 0.15 m, 100, the octagon at 0.2 m/s.
   static SingleIntegratorBarrierOptions RobotariumPython() {
-    return {0.17, 100.0, 0.2};
+    return {0.15, 100.0, 0.2, BarrierSpeedLimit::kOctagon};
+  }
+  /// The Python simulator v1 (create_single_integrator_barrier_certificate)
+  /// formulation with the authors' values: 0.14 m, 30, scaled to 0.2 m/s.
+  static SingleIntegratorBarrierOptions PythonV1WithAuthorsValues() {
+    return {0.14, 30.0, 0.2, BarrierSpeedLimit::kScale};
   }
 };
 
@@ -51,6 +74,8 @@ void ValidateBarrierOptions(const SingleIntegratorBarrierOptions& options);
 /// Solves, over the stacked velocities v in R^{2N},
 ///   min ||v - v_hat||^2  s.t.  -2 (x_i - x_j)^T (v_i - v_j) <= gamma_b h_ij^3
 ///   for every pair i < j,  h_ij = ||x_i - x_j||^2 - D_s^2,
+///   (and with kOctagon the 8 speed rows of each robot; with kScale v_hat is
+///   first scaled to the limit),
 /// i.e. the DenseQp H = 2I, g = -2 v_hat, one row per pair in the order
 /// (0,1), (0,2), ..., (0,N-1), (1,2), ... exactly as the simulators build it.
 /// With N < 2 the command is returned unchanged. When the QP fails (status
@@ -83,18 +108,28 @@ struct UnicycleBarrierOptions {
   double safety_radius = 0.14;        ///< D_s [m]
   double barrier_gain = 30.0;         ///< gamma_b
   double projection_distance = 0.05;  ///< d [m]
-  double magnitude_limit = 0.2;       ///< |xi_i| cap before the QP
+  double magnitude_limit = 0.2;       ///< L on |xi_i| (m/s)
   /// The projected points keep D = D_s + projection_margins * d apart:
-  /// 2 in the MATLAB simulator (the default), 1 in the Python one (v1).
+  /// 2 in the MATLAB simulator and the Python one 2.x, 1 in Python v1.
   double projection_margins = 2.0;
+  /// How L is kept (kNone is refused: every simulator limits xi).
+  BarrierSpeedLimit speed_limit = BarrierSpeedLimit::kScale;
 
-  static UnicycleBarrierOptions Authors() {
-    return {0.14, 30.0, 0.05, 0.2, 2.0};
+  /// The MATLAB simulator's create_uni_barrier_certificate with the
+  /// authors' values: D_s 0.14, gain 30, d 0.05, D = D_s + 2d, xi scaled
+  /// to 0.2 m/s before the QP.
+  static UnicycleBarrierOptions RobotariumMatlab() {
+    return {0.14, 30.0, 0.05, 0.2, 2.0, BarrierSpeedLimit::kScale};
   }
-  /// Robotarium Python simulator (v1) create_unicycle_barrier_certificate
-  /// defaults: D_s 0.12, gain 100, d 0.05, D = D_s + d, cap 0.2.
+  /// The Python simulator 2.x create_uni_barrier_certificate defaults:
+  /// D_s 0.15, gain 100, d 0.05, D = D_s + 2d, the octagon at 0.2 m/s.
   static UnicycleBarrierOptions RobotariumPython() {
-    return {0.12, 100.0, 0.05, 0.2, 1.0};
+    return {0.15, 100.0, 0.05, 0.2, 2.0, BarrierSpeedLimit::kOctagon};
+  }
+  /// The Python simulator v1 create_unicycle_barrier_certificate
+  /// defaults: D_s 0.12, gain 100, d 0.05, D = D_s + d, cap 0.2.
+  static UnicycleBarrierOptions PythonV1() {
+    return {0.12, 100.0, 0.05, 0.2, 1.0, BarrierSpeedLimit::kScale};
   }
 };
 
@@ -102,8 +137,9 @@ void ValidateBarrierOptions(const UnicycleBarrierOptions& options);
 
 /// Unicycle certificate through the near-identity map: p_i = x_i + d
 /// [cos theta_i, sin theta_i], xi_i = R(theta_i) diag(1, d) [v_i, omega_i],
-/// each xi_i scaled to norm <= magnitude_limit, the single-integrator QP on
-/// the p_i with D = D_s + projection_margins * d, and back with
+/// the speed limit on the xi_i (scaled before, or the octagon inside), the
+/// single-integrator QP on the p_i with D = D_s + projection_margins * d,
+/// and back with
 /// [v, omega] = diag(1, 1/d) R(theta)^T xi. On QP failure every command is
 /// zero. With N < 2 the commands are unchanged (not even scaled).
 class UnicycleBarrierCertificate {
@@ -127,12 +163,15 @@ class UnicycleBarrierCertificate {
 };
 
 /// Builds the certificate's QP for positions (2N) and nominal velocities
-/// v_hat (2N, already scaled): H = 2I, g = -2 v_hat, the pair rows.
-/// Shared by both certificates and the benchmark.
-void BuildPairwiseBarrierQp(const Eigen::Ref<const Eigen::VectorXd>& positions,
-                            const Eigen::Ref<const Eigen::VectorXd>& v_hat,
-                            double safety_distance, double barrier_gain,
-                            DenseQp* qp);
+/// v_hat (2N, already scaled when the limit scales): H = 2I, g = -2 v_hat,
+/// the pair rows, then with `octagon_limit` finite the 8N octagon rows of
+/// BarrierSpeedLimit::kOctagon at that limit. Shared by both certificates
+/// and the benchmark.
+void BuildPairwiseBarrierQp(
+    const Eigen::Ref<const Eigen::VectorXd>& positions,
+    const Eigen::Ref<const Eigen::VectorXd>& v_hat, double safety_distance,
+    double barrier_gain, DenseQp* qp,
+    double octagon_limit = std::numeric_limits<double>::infinity());
 
 /// Scales each 2-vector of `velocities` to norm <= limit; true if any was
 /// scaled. +inf: no-op.

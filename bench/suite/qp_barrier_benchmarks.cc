@@ -71,7 +71,7 @@ void RunQpBarrier(benchmark::State& state, const std::string& qp_solver,
   std::unique_ptr<SingleIntegratorBarrierCertificate> certificate;
   try {
     certificate = std::make_unique<SingleIntegratorBarrierCertificate>(
-        SingleIntegratorBarrierOptions::Authors(),
+        SingleIntegratorBarrierOptions::PythonV1WithAuthorsValues(),
         MakeQpSolverOrThrow(qp_solver));
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());

@@ -1,5 +1,3 @@
-#include <herdbench/control/barrier_certificate.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include <herdbench/control/unicycle_mapping.h>
 #include "tests/support/test_paths.h"
+#include <herdbench/control/barrier_certificate.h>
+#include <herdbench/control/unicycle_mapping.h>
 
 namespace herdbench {
 namespace {
@@ -159,8 +158,9 @@ TEST_P(CertificateBackendTest, NeverReturnsAViolatingCommand) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   SingleIntegratorBarrierCertificate si(
-      SingleIntegratorBarrierOptions::Authors(), MakeQpSolver(GetParam()));
-  UnicycleBarrierCertificate uni(UnicycleBarrierOptions::Authors(),
+      SingleIntegratorBarrierOptions::PythonV1WithAuthorsValues(),
+      MakeQpSolver(GetParam()));
+  UnicycleBarrierCertificate uni(UnicycleBarrierOptions::RobotariumMatlab(),
                                  MakeQpSolver(GetParam()));
   int changed = 0;
   for (int k = 0; k < 300; ++k) {
@@ -220,7 +220,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, CertificateBackendTest,
 
 TEST(SingleIntegratorBarrierTest, FarApartIsUnchangedHeadOnIsChanged) {
   SingleIntegratorBarrierCertificate cert(
-      SingleIntegratorBarrierOptions::Authors(), MakeQpSolver("active-set"));
+      SingleIntegratorBarrierOptions::PythonV1WithAuthorsValues(),
+      MakeQpSolver("active-set"));
   Eigen::VectorXd x(4), v(4);
   x << -1.0, 0.0, 1.0, 0.0;
   v << 0.1, 0.05, -0.1, 0.0;
@@ -244,8 +245,9 @@ TEST(SingleIntegratorBarrierTest, FarApartIsUnchangedHeadOnIsChanged) {
 }
 
 TEST(SingleIntegratorBarrierTest, ScalesNominalAndHandlesSmallN) {
+  // The Python simulator v1's defaults, which scale before the QP.
   SingleIntegratorBarrierCertificate cert(
-      SingleIntegratorBarrierOptions::RobotariumPython(),
+      {0.17, 100.0, 0.2, BarrierSpeedLimit::kScale},
       MakeQpSolver("active-set"));
   Eigen::VectorXd x(2), v(2);
   x << 0.0, 0.0;
@@ -265,7 +267,8 @@ TEST(SingleIntegratorBarrierTest, ScalesNominalAndHandlesSmallN) {
 
 TEST(SingleIntegratorBarrierTest, CoincidentRobotsStopEveryone) {
   SingleIntegratorBarrierCertificate cert(
-      SingleIntegratorBarrierOptions::Authors(), MakeQpSolver("active-set"));
+      SingleIntegratorBarrierOptions::PythonV1WithAuthorsValues(),
+      MakeQpSolver("active-set"));
   Eigen::VectorXd x(6), v(6);
   x << 0.0, 0.0, 0.0, 0.0, 1.0, 0.0;
   v << 0.1, 0.0, 0.0, 0.1, 0.1, 0.1;
@@ -273,6 +276,49 @@ TEST(SingleIntegratorBarrierTest, CoincidentRobotsStopEveryone) {
   EXPECT_EQ(out.status, QpStatus::kInfeasible);
   EXPECT_TRUE(out.changed);
   EXPECT_EQ(v.norm(), 0.0);
+}
+
+// The Python simulator 2.x keeps the speed limit inside the QP: eight rows
+// per robot after the pair rows, the +x facet at the limit, the others at
+// the limit times cos(pi/8), as it ships. Far apart robots keep their
+// commands inside the octagon and are clipped to its facets outside it.
+TEST(SingleIntegratorBarrierTest,
+     OctagonSpeedLimitAsThePythonSimulatorShipsIt) {
+  SingleIntegratorBarrierCertificate cert(
+      SingleIntegratorBarrierOptions::RobotariumPython(),
+      MakeQpSolver("active-set"));
+  Eigen::VectorXd x(6), v(6);
+  x << -1.2, 0.0, 0.0, 0.6, 1.2, -0.4;
+  v << 0.3, 0.0, -0.3, 0.0, 0.05, 0.1;
+  const BarrierOutcome out = cert.Apply(x, v);
+  ASSERT_EQ(out.status, QpStatus::kOptimal);
+  EXPECT_FALSE(out.scaled);
+  EXPECT_TRUE(out.changed);
+  const DenseQp& qp = cert.last_qp();
+  ASSERT_EQ(qp.num_constraints(), 3 + 8 * 3);
+  const double c = std::cos(3.14159265358979323846 / 8);
+  for (int i = 0; i < 3; ++i) {
+    const int row = 3 + 8 * i;
+    EXPECT_EQ(qp.A(row, 2 * i), 1.0);
+    EXPECT_EQ(qp.A(row, 2 * i + 1), 0.0);
+    EXPECT_EQ(qp.b(row), 0.2);
+    EXPECT_EQ(qp.A(row + 4, 2 * i), -1.0);      // -x
+    EXPECT_EQ(qp.A(row + 6, 2 * i + 1), -1.0);  // -y
+    for (int f = 1; f < 8; ++f) EXPECT_EQ(qp.b(row + f), 0.2 * c) << f;
+    EXPECT_EQ(qp.A.row(row).head(2 * i).norm(), 0.0);
+  }
+  EXPECT_NEAR(v(0), 0.2, 1e-12);       // +x facet: the limit itself
+  EXPECT_NEAR(v(2), -0.2 * c, 1e-12);  // -x facet: 0.185 m/s
+  EXPECT_NEAR(v(1), 0.0, 1e-12);
+  EXPECT_NEAR(v(4), 0.05, 1e-12);  // inside: unchanged
+  EXPECT_NEAR(v(5), 0.1, 1e-12);
+}
+
+TEST(BarrierOptionsTest, UnicycleNeedsASpeedLimit) {
+  UnicycleBarrierOptions u = UnicycleBarrierOptions::RobotariumPython();
+  u.speed_limit = BarrierSpeedLimit::kNone;
+  EXPECT_THROW(UnicycleBarrierCertificate(u, MakeQpSolver("active-set")),
+               std::invalid_argument);
 }
 
 TEST(BarrierOptionsTest, Validation) {
@@ -287,18 +333,18 @@ TEST(BarrierOptionsTest, Validation) {
   EXPECT_NO_THROW(SingleIntegratorBarrierCertificate(
       {0.14, 30, std::numeric_limits<double>::infinity()},
       MakeQpSolver("active-set")));
-  UnicycleBarrierOptions u = UnicycleBarrierOptions::Authors();
+  UnicycleBarrierOptions u = UnicycleBarrierOptions::RobotariumMatlab();
   u.projection_distance = 0.0;
   EXPECT_THROW(UnicycleBarrierCertificate(u, MakeQpSolver("active-set")),
                std::invalid_argument);
-  u = UnicycleBarrierOptions::Authors();
+  u = UnicycleBarrierOptions::RobotariumMatlab();
   u.projection_margins = -1.0;
   EXPECT_THROW(UnicycleBarrierCertificate(u, MakeQpSolver("active-set")),
                std::invalid_argument);
 }
 
 TEST(UnicycleBarrierTest, UnchangedCommandsAreBitExact) {
-  UnicycleBarrierCertificate cert(UnicycleBarrierOptions::Authors(),
+  UnicycleBarrierCertificate cert(UnicycleBarrierOptions::RobotariumMatlab(),
                                   MakeQpSolver("active-set"));
   std::vector<UnicyclePose> poses = {{-1.0, 0.0, 0.3}, {1.0, 0.5, -2.0}};
   std::vector<UnicycleCommand> cmds = {{0.1, 0.7}, {-0.05, 1.1}};
