@@ -15,6 +15,7 @@ target_link_libraries(herdbench_metric_schema PUBLIC herdbench_flags)
 add_library(herdbench_sim
   # Scenario files: finding, reading, overriding and validating them (the
   # public API is scenario/scenario_file.h; ScenarioError at the bottom).
+  scenario/robot_platform.cc
   scenario/robot_scenario_file.cc
   scenario/scenario.cc
   scenario/scenario_choices.cc

@@ -55,9 +55,13 @@ solver:                    # for --controller implicit
 # The Robotarium emulation (docs/robotarium_emulation.md): GRITSBot X
 # unicycles in the 3.2 m x 2 m arena, velocities clipped to keep every robot
 # within +-1.5 m x +-0.9 m, the single-integrator and the unicycle barrier
-# certificates with the authors' values (safety radius 0.14 m, gain 30).
+# certificates. The platform sets the certificates' values, the wheel base
+# and the checks: robotarium-matlab, the simulator the authors ran, with
+# their values (safety radius 0.14 m, gain 30); --set
+# robot.platform=robotarium-python for the Python simulator 2.x.
 robot:
   model: unicycle
+  platform: robotarium-matlab
   mapping: projection      # gains 1 and pi (the Robotarium's si_to_uni dynamics)
   initialise: true         # drive to the start poses first (waypoint controller)
 arena:
@@ -69,7 +73,3 @@ arena:
 barrier:
   enabled: true
   certificate: both
-  safety_radius: 0.14
-  gain: 30
-  projection_distance: 0.05
-  magnitude_limit: 0.2

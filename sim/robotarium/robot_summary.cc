@@ -16,6 +16,7 @@ nlohmann::ordered_json Checks(const RobotariumChecks& c) {
 void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
                      nlohmann::ordered_json& j) {
   j["robot_model"] = std::string(ToString(s.robot.model));
+  j["platform"] = std::string(ToString(s.robot.platform));
   j["si_to_unicycle"] = s.robot.unicycle()
                             ? std::string(ToString(s.robot.mapping))
                             : std::string("none");

@@ -1,5 +1,3 @@
-#include <herdbench/sim/robotarium/robotarium_simulator.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +15,7 @@
 #include <herdbench/models/gritsbot.h>
 #include <herdbench/models/saturation.h>
 #include <herdbench/sim/closed_loop/trajectory.h>
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
 
 namespace herdbench {
 namespace {
@@ -98,6 +97,7 @@ class RobotPipeline {
       o.safety_radius = b.safety_radius;
       o.barrier_gain = b.gain;
       o.magnitude_limit = b.magnitude_limit;
+      o.speed_limit = b.speed_limit;
       si_barrier_.emplace(o, MakeQpSolverOrThrow(b.qp_solver));
     }
     if (b.unicycle() && s.robot.unicycle()) {
@@ -106,6 +106,7 @@ class RobotPipeline {
       o.barrier_gain = b.gain;
       o.projection_distance = b.projection_distance;
       o.magnitude_limit = b.magnitude_limit;
+      o.speed_limit = b.unicycle_speed_limit;
       uni_barrier_.emplace(o, MakeQpSolverOrThrow(b.qp_solver));
     }
     mapping_ = s.robot.mapping;
@@ -197,10 +198,20 @@ class RobotPipeline {
     return changed;
   }
 
+  /// The arena and collision checks of one sample, counted as the
+  /// platform counts them (per robot or pair, or per sample).
   void CountPoseChecks(const std::vector<UnicyclePose>& poses,
                        RobotariumChecks& checks) const {
-    if (CountOutsideArena(poses, arena_) > 0) ++checks.outside_arena;
-    if (CountTooClosePairs(poses, params_.diameter) > 0) ++checks.too_close;
+    const auto count = [](CheckCounting how, int occurrences) -> long {
+      if (how == CheckCounting::kPerSample) return occurrences > 0 ? 1 : 0;
+      return occurrences;
+    };
+    checks.outside_arena +=
+        count(s_.robot.count_outside, CountOutsideArena(poses, arena_));
+    checks.too_close +=
+        count(s_.robot.count_collisions,
+              CountTooClosePairs(poses, s_.robot.collision_distance,
+                                 s_.robot.collision_offset));
   }
 
   std::vector<UnicycleCommand>& commands() { return commands_; }

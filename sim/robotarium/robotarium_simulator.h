@@ -8,15 +8,18 @@
 #include <herdbench/models/herd.h>
 #include <herdbench/models/reference.h>
 #include <herdbench/sim/closed_loop/closed_loop_simulator.h>
-#include <herdbench/sim/scenario/scenario.h>
 #include <herdbench/sim/closed_loop/trajectory.h>
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench {
 
-/// Samples in which a check of the Robotarium failed (counted, not raised).
+/// The Robotarium's checks that failed (counted, not raised), as the
+/// platform counts them (robot.count_outside, robot.count_collisions: per
+/// robot or pair in each sample, or per sample).
 struct RobotariumChecks {
-  long outside_arena = 0;  ///< some robot outside the arena
-  long too_close = 0;      ///< some pair closer than one robot diameter
+  long outside_arena = 0;  ///< robots (or samples) outside the arena
+  /// pairs (or samples) at most robot.collision_distance apart
+  long too_close = 0;
   long wheel_limit =
       0;  ///< some wheel command above its limit (before saturation)
 };

@@ -12,16 +12,27 @@ namespace herdbench {
 /// agent a single integrator whose velocity is applied directly.
 struct ScenarioRobot {
   RobotModel model = RobotModel::kSingleIntegrator;
+  /// Whose conventions the emulation follows; the defaults below are
+  /// robotarium-matlab's (sim/scenario/robot_platform.h), and choosing a
+  /// platform sets every field it names before the file's own fields.
+  RobotPlatform platform = RobotPlatform::kRobotariumMatlab;
   /// unicycle: how a single-integrator velocity becomes (v, omega).
   SiToUnicycleMethod mapping = SiToUnicycleMethod::kProjection;
   double linear_gain = 1.0;            ///< projection: k_v
   double angular_limit = 3.14159265358979323846;  ///< projection: omega_lim
   double projection_distance = 0.05;              ///< near-identity: d (m)
   /// GRITSBot X (the Robotarium's robot).
-  double diameter = 0.11;         ///< m, also the "too close" distance
+  double diameter = 0.11;         ///< m
   double wheel_radius = 0.016;    ///< m
-  double axle_length = 0.105;     ///< m
+  double axle_length = 0.105;     ///< m (the wheel base)
   double max_wheel_speed = 12.5;  ///< rad/s
+  /// The "too close" check: two robots whose points collision_offset ahead
+  /// of their axle centres are at most collision_distance apart.
+  double collision_distance = 0.11;  ///< m
+  double collision_offset = 0.0;     ///< m
+  CheckCounting count_collisions = CheckCounting::kPerOccurrence;
+  /// The "outside the arena" check, counted per robot or per sample.
+  CheckCounting count_outside = CheckCounting::kPerOccurrence;
   /// Heading every robot has at its start pose (rad).
   double start_heading = 0.0;
   /// Initialisation: the robots start at seeded random poses in the arena and
@@ -54,8 +65,12 @@ struct ScenarioBarrier {
   double safety_radius = 0.14;        ///< D_s (m)
   double gain = 30.0;                 ///< gamma_b
   double projection_distance = 0.05;  ///< unicycle certificate: d (m)
-  /// Each nominal velocity is scaled to this norm before the QP (m/s).
+  /// The speed limit L the certificates keep (m/s), and how: the
+  /// single-integrator certificate (robotarium-matlab: none) and the
+  /// unicycle one (robotarium-matlab: scale) each.
   double magnitude_limit = 0.2;
+  BarrierSpeedLimit speed_limit = BarrierSpeedLimit::kNone;
+  BarrierSpeedLimit unicycle_speed_limit = BarrierSpeedLimit::kScale;
   /// The dense QP backend that solves the certificates (see `herdbench list`).
   std::string qp_solver = "active-set";
 

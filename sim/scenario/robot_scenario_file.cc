@@ -1,7 +1,5 @@
 // Reading the robot sections of a scenario (docs/scenarios.md, "robot",
 // "arena", "barrier", "reference.assignment").
-#include <herdbench/sim/scenario/robot_scenario_file.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,8 +10,10 @@
 #include <herdbench/control/target_assignment.h>
 #include <herdbench/control/unicycle_mapping.h>
 #include <herdbench/models/dimension.h>
-#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/robot_platform.h>
+#include <herdbench/sim/scenario/robot_scenario_file.h>
 #include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/sim/scenario/scenario_field.h>
 #include <herdbench/solvers/qp/dense_qp.h>
 
 namespace herdbench {
@@ -46,6 +46,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 const Names& RobotFields() {
   static const Names names = {"model",
+                              "platform",
+                              "collision_distance",
+                              "collision_offset",
+                              "count_collisions",
+                              "count_outside",
                               "mapping",
                               "linear_gain",
                               "angular_limit",
@@ -71,9 +76,9 @@ const Names& ArenaFields() {
 
 const Names& BarrierFields() {
   static const Names names = {
-      "enabled",  "certificate",         "safety_radius",
-      "gain",     "projection_distance", "magnitude_limit",
-      "qp_solver"};
+      "enabled",   "certificate",         "safety_radius",
+      "gain",      "projection_distance", "magnitude_limit",
+      "qp_solver", "speed_limit",         "unicycle_speed_limit"};
   return names;
 }
 
@@ -99,6 +104,15 @@ void ReadRobot(const Field& c, ScenarioRobot& r) {
   r.axle_length = Number(c, "axle_length", r.axle_length, 0.0, true);
   r.max_wheel_speed =
       Number(c, "max_wheel_speed", r.max_wheel_speed, 0.0, true);
+  r.collision_distance =
+      Number(c, "collision_distance", r.collision_distance, 0.0, true);
+  r.collision_offset =
+      Number(c, "collision_offset", r.collision_offset, 0.0, false);
+  r.count_collisions =
+      scenario_reading::OptionalChoice(c, "count_collisions", kCheckCountings,
+                                       ParseCheckCounting, r.count_collisions);
+  r.count_outside = scenario_reading::OptionalChoice(
+      c, "count_outside", kCheckCountings, ParseCheckCounting, r.count_outside);
   r.start_heading =
       Number(c, "start_heading", r.start_heading, -kPi, false, kPi);
   r.initialise = Flag(c, "initialise", r.initialise);
@@ -143,6 +157,18 @@ void ReadBarrier(const Field& c, ScenarioBarrier& b) {
       Number(c, "projection_distance", b.projection_distance, 0.0, true);
   b.magnitude_limit =
       Number(c, "magnitude_limit", b.magnitude_limit, 0.0, true);
+  b.speed_limit =
+      scenario_reading::OptionalChoice(c, "speed_limit", kBarrierSpeedLimits,
+                                       ParseBarrierSpeedLimit, b.speed_limit);
+  b.unicycle_speed_limit = scenario_reading::OptionalChoice(
+      c, "unicycle_speed_limit", kBarrierSpeedLimits, ParseBarrierSpeedLimit,
+      b.unicycle_speed_limit);
+  if (b.unicycle_speed_limit == BarrierSpeedLimit::kNone) {
+    c.At("unicycle_speed_limit")
+        .Fail(
+            "expected scale or octagon: the unicycle certificate always "
+            "limits the projected velocities, got none");
+  }
   const Field qp = c.At("qp_solver");
   if (qp.present()) b.qp_solver = qp.Choice(RegisteredQpSolverNames());
   const auto solver = MakeQpSolver(b.qp_solver);
@@ -214,7 +240,17 @@ const std::vector<std::string>& RobotSectionNames() {
 
 void ReadRobotSections(const YAML::Node& root, const std::string& source,
                        Scenario& s) {
-  ReadRobot(Field(root["robot"], "robot", source), s.robot);
+  // The platform first: its values are the defaults the fields override.
+  const Field robot(root["robot"], "robot", source);
+  if (robot.present() && !robot.empty_section()) {
+    robot.ExpectMap("a map with fields " + JoinNames(RobotFields()));
+    const Field platform = robot.At("platform");
+    if (platform.present()) {
+      ApplyRobotPlatform(platform.Choice(kRobotPlatforms, ParseRobotPlatform),
+                         s.robot, s.barrier);
+    }
+  }
+  ReadRobot(robot, s.robot);
   ReadArena(Field(root["arena"], "arena", source), s.arena);
   ReadBarrier(Field(root["barrier"], "barrier", source), s.barrier);
   if (s.barrier.enabled &&

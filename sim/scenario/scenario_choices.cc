@@ -1,6 +1,5 @@
-#include <herdbench/sim/scenario/scenario_choices.h>
-
 #include <herdbench/control/named_choice.h>
+#include <herdbench/sim/scenario/scenario_choices.h>
 
 namespace herdbench {
 
@@ -64,6 +63,50 @@ std::string_view ToString(BarrierCertificates certificates) {
 std::optional<BarrierCertificates> ParseBarrierCertificates(
     std::string_view name) {
   return ParseByName(kBarrierCertificates, name);
+}
+
+std::string_view ToString(RobotPlatform platform) {
+  switch (platform) {
+    case RobotPlatform::kRobotariumMatlab:
+      return "robotarium-matlab";
+    case RobotPlatform::kRobotariumPython:
+      return "robotarium-python";
+  }
+  return "unknown";
+}
+
+std::optional<RobotPlatform> ParseRobotPlatform(std::string_view name) {
+  return ParseByName(kRobotPlatforms, name);
+}
+
+std::string_view ToString(CheckCounting counting) {
+  switch (counting) {
+    case CheckCounting::kPerOccurrence:
+      return "per-occurrence";
+    case CheckCounting::kPerSample:
+      return "per-sample";
+  }
+  return "unknown";
+}
+
+std::optional<CheckCounting> ParseCheckCounting(std::string_view name) {
+  return ParseByName(kCheckCountings, name);
+}
+
+std::string_view ToString(BarrierSpeedLimit limit) {
+  switch (limit) {
+    case BarrierSpeedLimit::kNone:
+      return "none";
+    case BarrierSpeedLimit::kScale:
+      return "scale";
+    case BarrierSpeedLimit::kOctagon:
+      return "octagon";
+  }
+  return "unknown";
+}
+
+std::optional<BarrierSpeedLimit> ParseBarrierSpeedLimit(std::string_view name) {
+  return ParseByName(kBarrierSpeedLimits, name);
 }
 
 }  // namespace herdbench

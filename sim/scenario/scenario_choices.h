@@ -13,6 +13,8 @@
 #include <optional>
 #include <string_view>
 
+#include <herdbench/control/barrier_certificate.h>
+
 namespace herdbench {
 
 /// reference.type: which desired positions a scenario gives.
@@ -64,5 +66,38 @@ inline constexpr std::array<BarrierCertificates, 3> kBarrierCertificates = {
 std::string_view ToString(BarrierCertificates certificates);
 std::optional<BarrierCertificates> ParseBarrierCertificates(
     std::string_view name);
+
+/// robot.platform: which Robotarium simulator's conventions the emulation
+/// follows (sim/scenario/robot_platform.h).
+enum class RobotPlatform {
+  kRobotariumMatlab,  ///< the MATLAB simulator the authors' scripts ran on
+  kRobotariumPython,  ///< the Python simulator 2.x
+};
+inline constexpr std::array<RobotPlatform, 2> kRobotPlatforms = {
+    RobotPlatform::kRobotariumMatlab, RobotPlatform::kRobotariumPython};
+/// "robotarium-matlab" | "robotarium-python".
+std::string_view ToString(RobotPlatform platform);
+std::optional<RobotPlatform> ParseRobotPlatform(std::string_view name);
+
+/// robot.count_collisions, robot.count_outside: how a check failing in a
+/// sample is counted.
+enum class CheckCounting {
+  kPerOccurrence,  ///< once per pair (or robot) that fails it in the sample
+  kPerSample,      ///< once per sample in which some pair (or robot) fails it
+};
+inline constexpr std::array<CheckCounting, 2> kCheckCountings = {
+    CheckCounting::kPerOccurrence, CheckCounting::kPerSample};
+/// "per-occurrence" | "per-sample".
+std::string_view ToString(CheckCounting counting);
+std::optional<CheckCounting> ParseCheckCounting(std::string_view name);
+
+/// barrier.speed_limit, barrier.unicycle_speed_limit: how a certificate
+/// keeps each robot within magnitude_limit (control/barrier_certificate.h).
+inline constexpr std::array<BarrierSpeedLimit, 3> kBarrierSpeedLimits = {
+    BarrierSpeedLimit::kNone, BarrierSpeedLimit::kScale,
+    BarrierSpeedLimit::kOctagon};
+/// "none" | "scale" | "octagon".
+std::string_view ToString(BarrierSpeedLimit limit);
+std::optional<BarrierSpeedLimit> ParseBarrierSpeedLimit(std::string_view name);
 
 }  // namespace herdbench

@@ -3,6 +3,7 @@
 // gate), the JSON it writes (context and counters), and its own flags.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -170,6 +171,41 @@ TEST(SuiteBinary, JsonNamesCarryNoRunSettingsAndSkippedBenchmarksStandApart) {
   EXPECT_TRUE(Contains(read.Context("run_settings"),
                        "closed_loop: iterations:1/repeats:1 ("))
       << read.Context("run_settings");
+}
+
+// Google Benchmark's compare.py matches two runs by name: with the run
+// settings out of the names it matches every benchmark they share, even
+// when the runs had different settings, and sees no skipped benchmark.
+TEST(SuiteBinary, CompareScriptMatchesEveryBenchmarkAcrossSettings) {
+  const std::string script = "/usr/share/benchmark/compare.py";
+  if (!std::filesystem::exists(script)) {
+    GTEST_SKIP() << script << " missing (Debian's libbenchmark-tools)";
+  }
+  const std::string dir = testing::MakeTempDir("suite_compare");
+  const std::string filter =
+      "--benchmark_filter=^(jacobian/inverse/analytic|scaling/kinsol/"
+      "m:(5,n:5|5,n:10))/";
+  const CommandResult a = RunBench({"--quick", filter, "--min-time=0.01",
+                                    "--benchmark_out=" + dir + "/a.json"});
+  const CommandResult b =
+      RunBench({"--quick", filter, "--min-time=0.02", "--repetitions=2",
+                "--benchmark_out=" + dir + "/b.json"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const CommandResult cmp = testing::RunCommand(
+      "/usr/bin/python3",
+      {script, "--no-color", "benchmarks", dir + "/a.json", dir + "/b.json"});
+  ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
+  // One row per benchmark that ran in both (3 Jacobian sizes and one
+  // kinsol size; m:5,n:10 is skipped in both), plus the geometric mean.
+  for (const char* name :
+       {"jacobian/inverse/analytic/m:5,n:5 ",
+        "jacobian/inverse/analytic/m:10,n:10 ",
+        "jacobian/inverse/analytic/m:10,n:20 ", "scaling/kinsol/m:5,n:5 "}) {
+    EXPECT_TRUE(Contains(cmp.out, "\n" + std::string(name))) << name << cmp.out;
+  }
+  EXPECT_FALSE(Contains(cmp.out, "m:5,n:10")) << cmp.out;
+  EXPECT_FALSE(Contains(cmp.out, "min_time")) << cmp.out;
 }
 
 TEST(SuiteBinary, SolversFlagRestrictsTheBackends) {
