@@ -21,6 +21,7 @@ add_executable(herdbench
   cli_list.cc
   cli_report.cc
   cli_compare.cc
+  cli_history.cc
   cli_merge.cc
   cli_montecarlo.cc
   cli_scenario_flags.cc
@@ -32,6 +33,7 @@ add_executable(herdbench
   run_drawing.cc
 )
 target_link_libraries(herdbench PRIVATE herdbench_report herdbench_shard
+                      herdbench_history
                       herdbench_analysis herdbench_testset herdbench_sim
                       herdbench_listing herdbench_progress_line herdbench_process
                       CLI11::CLI11)

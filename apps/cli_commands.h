@@ -26,6 +26,7 @@ Command AddMonteCarloCommand(CLI::App& app);
 Command AddTestSetCommand(CLI::App& app);
 Command AddPlotCommand(CLI::App& app);
 Command AddAnimateCommand(CLI::App& app);
+Command AddHistoryCommand(CLI::App& app);
 
 /// What `herdbench --version` prints: version, commit, compiler and build
 /// type, then one line per registered backend with its library version.

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   auto testset = herdbench::cli::AddTestSetCommand(app);
   auto plot = herdbench::cli::AddPlotCommand(app);
   auto animate = herdbench::cli::AddAnimateCommand(app);
+  auto history = herdbench::cli::AddHistoryCommand(app);
   // CLI11 would report an unknown command as "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("testset")) return testset();
     if (app.got_subcommand("plot")) return plot();
     if (app.got_subcommand("animate")) return animate();
+    if (app.got_subcommand("history")) return history();
   } catch (const herdbench::ScenarioError& e) {
     PrintError("error", e.what());
     return 2;

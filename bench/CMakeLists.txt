@@ -62,6 +62,27 @@ add_library(herdbench_shard STATIC ${HERDBENCH_SHARD_SOURCES})
 target_link_libraries(herdbench_shard PUBLIC herdbench_analysis
                       PRIVATE herdbench_report nlohmann_json::nlohmann_json)
 
+# `herdbench history`: the results history as a static site. The page's own
+# files (history/site/) are embedded in the library when it is built.
+file(GLOB HERDBENCH_HISTORY_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/history/*.cc)
+file(GLOB HERDBENCH_HISTORY_SITE CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/history/site/*)
+set(_herdbench_site_assets ${CMAKE_CURRENT_BINARY_DIR}/history_site_assets.cc)
+string(REPLACE ";" "|" _herdbench_site_inputs "${HERDBENCH_HISTORY_SITE}")
+add_custom_command(
+  OUTPUT ${_herdbench_site_assets}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_herdbench_site_assets}
+          "-DINPUTS=${_herdbench_site_inputs}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/history/embed_site_assets.cmake
+  DEPENDS ${HERDBENCH_HISTORY_SITE}
+          ${CMAKE_CURRENT_SOURCE_DIR}/history/embed_site_assets.cmake
+  COMMENT "Embedding the history page's files" VERBATIM)
+add_library(herdbench_history STATIC ${HERDBENCH_HISTORY_SOURCES}
+            ${_herdbench_site_assets})
+target_link_libraries(herdbench_history PUBLIC herdbench_analysis herdbench_sim
+                      PRIVATE nlohmann_json::nlohmann_json)
+
 # ---- The suite: only with HERDBENCH_BUILD_BENCHMARKS ------------------------
 # Everything below needs Google Benchmark; a build with the option OFF never
 # looks for it.

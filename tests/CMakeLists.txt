@@ -123,6 +123,13 @@ if(TARGET herdbench_report_tests)
   # report_cli_test runs the real command.
   add_dependencies(herdbench_report_tests herdbench)
 endif()
+# `herdbench history`: the data of the history and the site's folder, on the
+# fixtures of tests/history/data/; the browser tests are below.
+herdbench_add_test_folder(history herdbench_history nlohmann_json::nlohmann_json)
+if(TARGET herdbench_history_tests)
+  # The command's tests run the real command.
+  add_dependencies(herdbench_history_tests herdbench)
+endif()
 herdbench_add_test_folder(shards herdbench_shard
                           $<TARGET_NAME_IF_EXISTS:herdbench_suite>)
 if(TARGET herdbench_shards_tests)
