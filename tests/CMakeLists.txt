@@ -130,6 +130,28 @@ if(TARGET herdbench_history_tests)
   # The command's tests run the real command.
   add_dependencies(herdbench_history_tests herdbench)
 endif()
+# The page itself, in headless Chromium (Debian's chromium, tools/setup.sh):
+# the site of the committed results loads without a console message and
+# shows every committed run; the second test shows that check failing on
+# pages with planted faults. Skipped (exit 77) where Chromium is missing.
+find_program(HERDBENCH_PAGE_PYTHON python3 HINTS /usr/bin)
+if(HERDBENCH_PAGE_PYTHON)
+  foreach(_check IN ITEMS in_chromium check_catches_planted_faults)
+    set(_plant "")
+    if(_check STREQUAL "check_catches_planted_faults")
+      set(_plant "--plant")
+    endif()
+    add_test(NAME history_page_${_check}
+             COMMAND ${HERDBENCH_PAGE_PYTHON}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/history/check_page.py
+                     --herdbench $<TARGET_FILE:herdbench>
+                     --results ${PROJECT_SOURCE_DIR}/results
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/history_page_${_check}
+                     ${_plant})
+    set_tests_properties(history_page_${_check} PROPERTIES
+                         SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS history)
+  endforeach()
+endif()
 herdbench_add_test_folder(shards herdbench_shard
                           $<TARGET_NAME_IF_EXISTS:herdbench_suite>)
 if(TARGET herdbench_shards_tests)

@@ -13,6 +13,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pytest
   clang libclang-rt-14-dev
   parallel slurm-wlm
+  libjs-chart.js chromium   # `herdbench history`: its chart, the browser its page is tested in
 )
 
 missing=()

@@ -54,6 +54,17 @@ const HistoryView = (() => {
     return node;
   }
 
+  /** A benchmark name as text nodes with a line-break opportunity after
+   * each '/', so a long name wraps between its parts. */
+  function breakable(name) {
+    const out = [];
+    name.split('/').forEach((part, i, parts) => {
+      out.push(part + (i + 1 < parts.length ? '/' : ''));
+      if (i + 1 < parts.length) out.push(document.createElement('wbr'));
+    });
+    return out;
+  }
+
   function clear(node) {
     while (node.firstChild) node.removeChild(node.firstChild);
     return node;
@@ -177,6 +188,6 @@ const HistoryView = (() => {
     });
   }
 
-  return {STEPS, step, el, clear, formatValue, shortDate, runLabel, marker,
-          legend, drawChart};
+  return {STEPS, step, el, breakable, clear, formatValue, shortDate,
+          runLabel, marker, legend, drawChart};
 })();

@@ -125,6 +125,10 @@
           el('td', {class: 'file', text: run.file})));
     });
     table.append(body);
+    // A long history starts folded, so the benchmarks are in view.
+    $('runs-section').open = machine().runs.length <= 8;
+    $('runs-section').querySelector('h2').textContent =
+        'Results files (' + machine().runs.length + ')';
   }
 
   // ---- The counter's table --------------------------------------------------
@@ -209,8 +213,9 @@
       const s = seriesOf(b, state.counter);
       const tr = el('tr', {class: b.name === state.benchmark ? 'picked' : ''},
           el('th', {class: 'name', scope: 'row'},
-             el('button', {type: 'button', class: 'link', text: b.name,
-                           onclick: () => pick(b.name)})),
+             el('button', {type: 'button', class: 'link',
+                           onclick: () => pick(b.name)},
+                ...V.breakable(b.name))),
           ...m.runs.map((run, i) => valueCell(b, s, i, counter.unit)));
       body.append(tr);
     }
@@ -256,6 +261,7 @@
       chart = null;
     }
     for (const [i, note] of Object.entries(b.notes || {})) {
+      if (s && (s.n || {})[i] === note) continue;  // listed above
       notes.append(el('li', {}, V.marker(b.steps[Number(i)], ''), ' ',
                       el('span', {class: 'commit',
                                   text: m.runs[Number(i)].commit}),
@@ -300,11 +306,13 @@
   }
 
   /** The benchmark shown first: the first one of the table with a
-   * regression, else the first one of the table. */
+   * regression to a value (not to an error), else the first one. */
   function defaultBenchmark(rows) {
-    const withRegression = rows.find((b) =>
-      seriesOf(b, state.counter).s.includes('R'));
-    return (withRegression || rows[0] || {name: ''}).name;
+    const regressed = rows.find((b) => {
+      const s = seriesOf(b, state.counter);
+      return s.s.split('').some((c, i) => c === 'R' && s.v[i] !== null);
+    });
+    return (regressed || rows[0] || {name: ''}).name;
   }
 
   function renderAll() {
