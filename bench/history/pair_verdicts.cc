@@ -180,8 +180,7 @@ PairVerdicts ComparePair(const results::BenchmarkResults& previous,
         step == Step::kUnchanged ? std::string() : RowNote(row);
     Merge(pair.rows[row.benchmark][row.metric], step, note);
     if (row.gate == compare::Gate::kErrored) {
-      Merge(pair.errored[row.benchmark], step,
-            step == Step::kUnchanged ? row.note : note);
+      Merge(pair.errored[row.benchmark], step, note);
     }
   }
   return pair;

@@ -93,10 +93,19 @@ const HistoryView = (() => {
     return precision4(v);
   }
 
-  /** "2026-12-22 11:26" of an ISO 8601 date as written. */
+  /** "2026-12-22 11:26" of an ISO 8601 date as written, with its zone
+   * when that is not UTC ("2026-12-22 13:26 +02:00"). */
   function shortDate(date) {
-    return date.length >= 16 ? date.slice(0, 10) + ' ' + date.slice(11, 16)
-                             : date;
+    if (date.length < 16) return date;
+    const zone = /([+-]\d\d:?\d\d|Z)$/.exec(date);
+    const utc = !zone || ['Z', '+00:00', '+0000', '-00:00'].includes(zone[1]);
+    return date.slice(0, 10) + ' ' + date.slice(11, 16) +
+        (utc ? '' : ' ' + zone[1]);
+  }
+
+  /** "1 regression", "2 regressions". */
+  function count(n, noun) {
+    return n + ' ' + noun + (n === 1 ? '' : 's');
   }
 
   /** The lines that label a results file: commit, date, kind. */
@@ -189,5 +198,5 @@ const HistoryView = (() => {
   }
 
   return {STEPS, step, el, breakable, clear, formatValue, shortDate,
-          runLabel, marker, legend, drawChart};
+          count, runLabel, marker, legend, drawChart};
 })();

@@ -51,7 +51,8 @@
   function writeHash() {
     const params = new URLSearchParams();
     params.set('m', machine().machine);
-    params.set('c', machine().counters[state.counter].name);
+    const counter = machine().counters[state.counter];
+    if (counter) params.set('c', counter.name);
     if (state.benchmark) params.set('b', state.benchmark);
     if (state.q) params.set('q', state.q);
     if (state.show !== 'all') params.set('show', state.show);
@@ -87,10 +88,11 @@
     if (!pair.comparable) {
       return 'not comparable: ' + pair.reasons.join('; ');
     }
-    let text = pair.regressions + ' regressions, ' + pair.improvements +
-        ' improvements, ' + pair.warnings + ' warnings; ' + pair.matched +
-        ' benchmarks in both, ' + pair.added + ' new, ' + pair.removed +
-        ' gone';
+    let text = V.count(pair.regressions, 'regression') + ', ' +
+        V.count(pair.improvements, 'improvement') + ', ' +
+        V.count(pair.warnings, 'warning') + '; ' +
+        V.count(pair.matched, 'benchmark') + ' in both, ' + pair.added +
+        ' new, ' + pair.removed + ' gone';
     if (pair.notes.length) text += '. ' + pair.notes.join('; ');
     return text;
   }
@@ -318,6 +320,10 @@
   function renderAll() {
     renderMachines();
     renderRuns();
+    const empty = machine().counters.length === 0;
+    $('matrix-section').hidden = empty;
+    $('detail-section').hidden = empty;
+    if (empty) return;  // every benchmark errored in every file: no values
     renderCounters();
     $('filter').value = state.q;
     $('show').value = state.show;
