@@ -61,9 +61,11 @@ fs::path CheckSiteFolder(const std::string& out) {
   const fs::file_status st = fs::symlink_status(target, ec);
   if (!fs::exists(st)) return target;
   if (!fs::is_directory(st)) {
-    throw OutputError(out +
-                      ": exists and is not a folder; expected a new folder, "
-                      "an empty one or an earlier history site");
+    throw OutputError(
+        out +
+        ": exists and is not a folder (a file, or a link, which is not "
+        "followed); expected a new folder, "
+        "an empty one or an earlier history site");
   }
   const bool empty = fs::is_empty(target, ec);
   if (!empty && !fs::exists(target / kSiteMarker, ec)) {

@@ -19,7 +19,8 @@ inline constexpr char kSiteMarker[] = ".herdbench-history";
 
 /// `out` as an absolute path without a trailing separator. Throws
 /// OutputError (sim/output/output_error.h) for an empty path, a path that
-/// is a file, or a folder that is neither empty nor a history site.
+/// is a file or a symbolic link (not followed), or a folder that is neither
+/// empty nor a history site.
 std::filesystem::path CheckSiteFolder(const std::string& out);
 
 /// A new, empty staging folder beside `target` (its parent is created if

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "bench/history/site_folder.h"
@@ -84,15 +84,18 @@ TEST_F(HistorySite, EveryFileThePageLoads) {
   EXPECT_EQ(summary.files, 5);
   EXPECT_EQ(fs::path(summary.index), Out("site") / "index.html");
   const std::string index = ReadFile(Out("site") / "index.html");
-  const std::regex reference("(?:src|href)=\"([^\"]+)\"");
   int references = 0;
-  for (auto it = std::sregex_iterator(index.begin(), index.end(), reference);
-       it != std::sregex_iterator(); ++it) {
-    const std::string file = (*it)[1].str();
-    EXPECT_EQ(file.find(':'), std::string::npos)
-        << "not a local file: " << file;
-    EXPECT_TRUE(fs::is_regular_file(Out("site") / file)) << file;
-    ++references;
+  for (const std::string attribute : {"src=\"", "href=\""}) {
+    for (std::size_t at = index.find(attribute); at != std::string::npos;
+         at = index.find(attribute, at + 1)) {
+      const std::size_t start = at + attribute.size();
+      const std::string file =
+          index.substr(start, index.find('"', start) - start);
+      EXPECT_EQ(file.find(':'), std::string::npos)
+          << "not a local file: " << file;
+      EXPECT_TRUE(fs::is_regular_file(Out("site") / file)) << file;
+      ++references;
+    }
   }
   EXPECT_EQ(references, 5);  // the style sheet and four scripts
   EXPECT_EQ(ReadFile(Out("site") / "chart.min.js"), ReadFile(chartjs_));
