@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <tuple>
 
+#include "bench/results/run_coverage.h"
+
 namespace herdbench::history {
 namespace {
 
@@ -128,13 +130,9 @@ HistoryRun DescribeRun(const results::BenchmarkResults& results,
   }
   const std::string merged = results.Context("merged_from_shards");
   if (!merged.empty()) run.kind += ", merged from " + merged + " shards";
-  for (const char* key : {"shard_filter", "filter"}) {
-    const std::string filter = results.Context(key);
-    if (!filter.empty()) {
-      run.kind += ", filtered: " + filter;
-      break;
-    }
-  }
+  std::string filter = results::RunFilter(results);
+  if (filter.empty()) filter = results.Context("shard_filter");
+  if (!filter.empty()) run.kind += ", filtered: " + filter;
   for (const char* key : kSetupKeys) {
     const auto it = results.context.find(key);
     if (it == results.context.end()) continue;

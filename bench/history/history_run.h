@@ -20,8 +20,9 @@ struct HistoryRun {
   long long date_utc_s = 0;
   /// "quick" or "full" (context "suite_mode"; "unknown mode" when absent),
   /// then ", shard K/N" (shard_index, shard_count), ", merged from N
-  /// shards" (merged_from_shards) and ", filtered: REGEX" (shard_filter or
-  /// filter, when not empty), in that order.
+  /// shards" (merged_from_shards) and ", filtered: REGEX" (the run's
+  /// --filter: results::RunFilter, else the shard's shard_filter; when not
+  /// empty), in that order.
   std::string kind;
   /// The suite settings of the context that decide what was measured, as
   /// "key value" pairs joined by ", " (absent keys left out).

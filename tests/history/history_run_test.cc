@@ -92,6 +92,17 @@ TEST(DescribeRun, KindsOfRuns) {
                   "f")
           .kind,
       "quick, shard 1/2, filtered: replay/");
+  EXPECT_EQ(
+      DescribeRun(WithContext(date + "\"suite_mode\": \"full\", "
+                                     "\"benchmark_filter\": \"^scaling/\""),
+                  "r")
+          .kind,
+      "full, filtered: ^scaling/");
+  EXPECT_EQ(DescribeRun(WithContext(date + "\"suite_mode\": \"full\", "
+                                           "\"benchmark_filter\": \"\""),
+                        "w")
+                .kind,
+            "full");
   EXPECT_EQ(DescribeRun(WithContext(date + "\"suite_mode\": \"full\", "
                                            "\"merged_from_shards\": \"4\""),
                         "m")
