@@ -11,6 +11,10 @@ nlohmann::ordered_json Checks(const RobotariumChecks& c) {
   return j;
 }
 
+nlohmann::ordered_json Optional(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
 }  // namespace
 
 void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
@@ -34,6 +38,9 @@ void AddRobotSummary(const Scenario& s, const RobotRunReport& r,
   init["reached"] = r.initialisation_reached;
   init["checks"] = Checks(r.initialisation_checks);
   j["initialisation"] = init;
+  j["initialisation_error_m"] = Optional(r.initialisation_error_m);
+  j["initialisation_heading_error_rad"] =
+      Optional(r.initialisation_heading_error_rad);
   j["assignment"] = std::string(ToString(s.reference.assignment));
   j["assigned"] = s.reference.assigned;
 }

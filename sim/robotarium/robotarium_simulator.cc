@@ -234,7 +234,17 @@ void Initialise(const Scenario& s, RobotPipeline& pipeline,
                 std::vector<UnicyclePose>& poses, RobotRunReport& report) {
   const std::vector<UnicyclePose> targets = poses;
   poses = DrawInitialPoses(static_cast<int>(targets.size()), s.arena, s.seed);
-  WaypointController waypoint(static_cast<int>(poses.size()));
+  // The Robotarium's waypoint thresholds (drive to within 0.02 m, turn to
+  // within 0.05 rad), tightened with tolerances below the default 0.05:
+  // the drive stops at 0.4 x and the turn at 1 x the tolerance.
+  WaypointControllerOptions thresholds;
+  thresholds.position_error =
+      std::min(thresholds.position_error, 0.6 * s.robot.position_tolerance);
+  thresholds.position_epsilon =
+      std::min(thresholds.position_epsilon, 0.2 * s.robot.position_tolerance);
+  thresholds.rotation_error =
+      std::min(thresholds.rotation_error, s.robot.heading_tolerance);
+  WaypointController waypoint(static_cast<int>(poses.size()), thresholds);
   const long max_steps = std::lround(s.robot.initialisation_timeout / s.T);
   long k = 0;
   auto reached = [&] {
@@ -257,6 +267,16 @@ void Initialise(const Scenario& s, RobotPipeline& pipeline,
   }
   report.initialisation_time_s = static_cast<double>(k) * s.T;
   report.initialisation_reached = reached();
+  double distance = 0.0, heading = 0.0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    distance = std::max(distance, std::hypot(poses[i].x - targets[i].x,
+                                             poses[i].y - targets[i].y));
+    heading = std::max(
+        heading,
+        std::abs(std::remainder(poses[i].theta - targets[i].theta, 2.0 * kPi)));
+  }
+  report.initialisation_error_m = distance;
+  report.initialisation_heading_error_rad = heading;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -38,6 +39,13 @@ struct RobotRunReport {
   double initialisation_time_s =
       0.0;  ///< simulated time to reach the start poses
   bool initialisation_reached = true;  ///< false: timed out
+  /// How far the initialisation left the robots from their start poses:
+  /// the largest distance (m) and the largest heading error (rad, wrapped)
+  /// over the robots; empty without an initialisation (the robots then
+  /// start exactly there). Tightened by robot.position_tolerance and
+  /// robot.heading_tolerance.
+  std::optional<double> initialisation_error_m;
+  std::optional<double> initialisation_heading_error_rad;
   /// Largest |wheel speed| applied (after saturation), rad/s; 0 for points.
   double max_applied_wheel_speed = 0.0;
   /// Smallest distance between two robots over the experiment's samples (m).

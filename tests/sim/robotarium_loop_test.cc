@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include <herdbench/sim/experiment/experiment.h>
-#include <herdbench/sim/robotarium/robotarium_simulator.h>
-#include <herdbench/sim/output/run_outputs.h>
-#include <herdbench/sim/scenario/scenario_file.h>
 #include "tests/support/test_paths.h"
+#include <herdbench/sim/experiment/experiment.h>
+#include <herdbench/sim/output/run_outputs.h>
+#include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 
 namespace herdbench {
 namespace {
@@ -132,9 +132,9 @@ TEST(RobotariumLoop, OutputsCarryHeadingsCommandsAndTheChecks) {
   std::getline(csv, header);
   std::getline(csv, row);
   for (std::string line; std::getline(csv, line);) last = line;
-  EXPECT_NE(
-      header.find(",status,root_jump,p1_th,p2_th,p3_th,h1_th,h2_th,h3_th,p1_v,p1_omega,"),
-      std::string::npos)
+  EXPECT_NE(header.find(",status,root_jump,p1_th,p2_th,p3_th,h1_th,h2_th,h3_th,"
+                        "p1_v,p1_omega,"),
+            std::string::npos)
       << header;
   EXPECT_NE(header.find(",h3_v,h3_omega"), std::string::npos);
   const auto columns = [](const std::string& line) {
@@ -187,6 +187,33 @@ TEST(RobotariumLoop, TheOldStopFieldPointsToTheNewOne) {
     EXPECT_NE(std::string(e.what()).find("stop_at_success"), std::string::npos)
         << e.what();
   }
+}
+
+// What the initialisation leaves at the start poses is reported, within the
+// tolerances it drives to (tighter tolerances leave less); without an
+// initialisation the robots start exactly there and nothing is reported.
+TEST(RobotariumLoop, TheInitialisationReportsWhatItLeft) {
+  const ExperimentResult loose =
+      RunExperiment(Load("fig5a", {{"duration", "1"}}));
+  ASSERT_TRUE(loose.robot.initialisation_reached);
+  ASSERT_TRUE(loose.robot.initialisation_error_m.has_value());
+  ASSERT_TRUE(loose.robot.initialisation_heading_error_rad.has_value());
+  EXPECT_GT(*loose.robot.initialisation_error_m, 0.0);
+  EXPECT_LE(*loose.robot.initialisation_error_m, 0.05);
+  EXPECT_LE(*loose.robot.initialisation_heading_error_rad, 0.05);
+  const ExperimentResult tight =
+      RunExperiment(Load("fig5a", {{"duration", "1"},
+                                   {"robot.position_tolerance", "0.005"},
+                                   {"robot.heading_tolerance", "0.01"}}));
+  ASSERT_TRUE(tight.robot.initialisation_reached);
+  EXPECT_LE(*tight.robot.initialisation_error_m, 0.005);
+  EXPECT_LE(*tight.robot.initialisation_heading_error_rad, 0.01);
+  EXPECT_LT(*tight.robot.initialisation_error_m,
+            *loose.robot.initialisation_error_m);
+  const ExperimentResult none = RunExperiment(
+      Load("fig5a", {{"duration", "1"}, {"robot.initialise", "false"}}));
+  EXPECT_FALSE(none.robot.initialisation_error_m.has_value());
+  EXPECT_FALSE(none.robot.initialisation_heading_error_rad.has_value());
 }
 
 TEST(RobotariumLoop, TheInitialisationIsReproducibleFromTheSeed) {
