@@ -39,6 +39,7 @@ add_library(herdbench_sim
   closed_loop/run_progress.cc
   closed_loop/trajectory.cc
   # The robot loop of the Robotarium emulation and its summary keys.
+  robotarium/robot_noise.cc
   robotarium/robot_summary.cc
   robotarium/robotarium_simulator.cc
   # A scenario turned into runnable parts, and one run of it.
@@ -78,4 +79,5 @@ herdbench_internal_headers(
   scenario/scenario_overrides.h scenario/robot_scenario_file.h
   montecarlo/monte_carlo_json.h montecarlo/worker_processes.h
   output/run_publish.h output/run_scene.h output/stale_temporaries.h
-  robotarium/robot_summary.h closed_loop/run_metric_values.h)
+  robotarium/robot_summary.h robotarium/robot_noise.h
+  closed_loop/run_metric_values.h)

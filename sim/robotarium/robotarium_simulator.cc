@@ -15,6 +15,7 @@
 #include <herdbench/models/gritsbot.h>
 #include <herdbench/models/saturation.h>
 #include <herdbench/sim/closed_loop/trajectory.h>
+#include <herdbench/sim/robotarium/robot_noise.h>
 #include <herdbench/sim/robotarium/robotarium_simulator.h>
 
 namespace herdbench {
@@ -136,15 +137,18 @@ class RobotPipeline {
   }
 
   /// Steps 4-5 of the pipeline for the stacked single-integrator velocities:
-  /// certificates, mapping, checks, saturation; moves `poses` one sample.
+  /// certificates and mapping computed from the measured poses `seen`,
+  /// checks on the true `poses`, saturation (and the wheel noise, when
+  /// `noise` is set); moves `poses` one sample. `seen` may be `poses`.
   /// Returns whether a certificate changed the command.
-  bool Step(std::vector<UnicyclePose>& poses, Eigen::VectorXd& velocity,
+  bool Step(const std::vector<UnicyclePose>& seen,
+            std::vector<UnicyclePose>& poses, Eigen::VectorXd& velocity,
             RobotariumChecks& checks, RobotRunReport& report,
-            Eigen::VectorXd* applied) {
+            Eigen::VectorXd* applied, RobotNoiseSource* noise) {
     bool changed = false;
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      positions_[kDim * i] = poses[i].x;
-      positions_[kDim * i + 1] = poses[i].y;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      positions_[kDim * i] = seen[i].x;
+      positions_[kDim * i + 1] = seen[i].y;
     }
     if (si_barrier_) {
       const BarrierOutcome out = si_barrier_->Apply(positions_, velocity);
@@ -159,32 +163,35 @@ class RobotPipeline {
       }
       return changed;
     }
-    for (std::size_t i = 0; i < poses.size(); ++i) {
+    for (std::size_t i = 0; i < seen.size(); ++i) {
       const Eigen::Vector2d xi(velocity[kDim * i], velocity[kDim * i + 1]);
       commands_[i] = mapping_ == SiToUnicycleMethod::kProjection
-                         ? ProjectionDynamics(xi, poses[i], projection_)
-                         : NearIdentityToUnicycle(xi, poses[i].theta,
+                         ? ProjectionDynamics(xi, seen[i], projection_)
+                         : NearIdentityToUnicycle(xi, seen[i].theta,
                                                   s_.robot.projection_distance);
     }
-    changed |= CertifyAndMove(poses, checks, report, applied);
+    changed |= CertifyAndMove(seen, poses, checks, report, applied, noise);
     return changed;
   }
 
-  /// The unicycle certificate, the wheel check, saturation and the step,
-  /// for the commands in commands() (used by the initialisation too).
-  bool CertifyAndMove(std::vector<UnicyclePose>& poses,
+  /// The unicycle certificate (on the measured poses `seen`), the wheel
+  /// check, saturation, the wheel noise (when `noise` is set) and the step
+  /// of the true `poses`, for the commands in commands() (used by the
+  /// initialisation too, with `seen` = `poses` and no noise).
+  bool CertifyAndMove(const std::vector<UnicyclePose>& seen,
+                      std::vector<UnicyclePose>& poses,
                       RobotariumChecks& checks, RobotRunReport& report,
-                      Eigen::VectorXd* applied) {
+                      Eigen::VectorXd* applied, RobotNoiseSource* noise) {
     bool changed = false;
     if (uni_barrier_) {
-      const BarrierOutcome out = uni_barrier_->Apply(poses, &commands_);
+      const BarrierOutcome out = uni_barrier_->Apply(seen, &commands_);
       changed = out.changed;
       if (out.status != QpStatus::kOptimal) ++report.barrier_failures;
     }
     if (CountWheelLimitExceeded(commands_, params_) > 0) ++checks.wheel_limit;
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      const UnicycleCommand command =
-          SaturateWheels(commands_[i], params_).command;
+      UnicycleCommand command = SaturateWheels(commands_[i], params_).command;
+      if (noise != nullptr) command = noise->Actuate(command, params_);
       const WheelSpeeds wheels = ToWheelSpeeds(command, params_);
       report.max_applied_wheel_speed =
           std::max({report.max_applied_wheel_speed, std::abs(wheels.left),
@@ -262,8 +269,8 @@ void Initialise(const Scenario& s, RobotPipeline& pipeline,
           waypoint.Command(static_cast<int>(i), poses[i], targets[i]);
     }
     pipeline.CountPoseChecks(poses, report.initialisation_checks);
-    pipeline.CertifyAndMove(poses, report.initialisation_checks, report,
-                            nullptr);
+    pipeline.CertifyAndMove(poses, poses, report.initialisation_checks, report,
+                            nullptr, nullptr);
   }
   report.initialisation_time_s = static_cast<double>(k) * s.T;
   report.initialisation_reached = reached();
@@ -338,6 +345,13 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
   applied.setZero();
   double min_distance = std::numeric_limits<double>::infinity();
   SampleRootTracking tracking(controller, s.v_max);
+  // With robot.noise the controller, the evaders' models, the clipping and
+  // the certificates see measured poses (x_seen, u_seen); the run's columns
+  // and checks are the true ones.
+  std::optional<RobotNoiseSource> noise;
+  if (s.robot.noise.any()) noise.emplace(s.robot.noise, s.seed);
+  std::vector<UnicyclePose> measured;
+  Eigen::VectorXd x_measured, u_measured;
   for (int k = 0;; ++k) {
     for (int a = 0; a < robots; ++a) {
       double* p = a < m ? x.data() + kDim * a : u.data() + kDim * (a - m);
@@ -345,6 +359,20 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       p[1] = poses[a].y;
       headings[a] = poses[a].theta;
     }
+    if (noise) {
+      noise->Measure(poses, &measured);
+      x_measured.resize(kDim * m);
+      u_measured.resize(kDim * n);
+      for (int a = 0; a < robots; ++a) {
+        double* p = a < m ? x_measured.data() + kDim * a
+                          : u_measured.data() + kDim * (a - m);
+        p[0] = measured[a].x;
+        p[1] = measured[a].y;
+      }
+    }
+    const std::vector<UnicyclePose>& seen = noise ? measured : poses;
+    const Eigen::VectorXd& x_seen = noise ? x_measured : x;
+    const Eigen::VectorXd& u_seen = noise ? u_measured : u;
     ClosedLoopSample sample;
     sample.k = k;
     sample.t = k * T;
@@ -365,19 +393,20 @@ ClosedLoopOutcome RunRobotLoop(Controller& controller, const Herd& plant,
       observer.OnSample(sample);
       break;
     }
-    const SolveReport solve = controller.Compute(x, u, sample.t, v);
-    plant.Velocities(x.data(), u.data(), n, f.data());
+    const SolveReport solve = controller.Compute(x_seen, u_seen, sample.t, v);
+    plant.Velocities(x_seen.data(), u_seen.data(), n, f.data());
     SaturateAgentVelocities(f.data(), m, s.v_max);
     velocity.head(kDim * m) = f;
     velocity.tail(kDim * n) = v;
     SaturateAgentVelocities(velocity.data() + kDim * m, n, s.v_max);
-    pipeline.ClipToArena(poses, velocity);
-    if (pipeline.Step(poses, velocity, report.checks, report, &applied)) {
+    pipeline.ClipToArena(seen, velocity);
+    if (pipeline.Step(seen, poses, velocity, report.checks, report, &applied,
+                      noise ? &*noise : nullptr)) {
       ++report.barrier_active_samples;
     }
     sample.report = &solve;
     sample.command = &v;
-    tracking.Observe(u, v, sample);
+    tracking.Observe(u_seen, v, sample);
     if (unicycle) sample.unicycle_command = &applied;
     observer.OnSample(sample);
     for (const UnicyclePose& pose : poses) {

@@ -7,6 +7,18 @@
 
 namespace herdbench {
 
+/// Sensing and actuation noise of the robot loop (section robot.noise),
+/// Gaussian with these standard deviations, drawn from the scenario's seed:
+/// on the poses every controller, certificate and mapping computes from
+/// (the measured poses), and on each applied wheel speed. The robots move
+/// by their true poses. All zero: no noise (the default).
+struct RobotNoise {
+  double position_sd = 0.0;  ///< m, each coordinate
+  double heading_sd = 0.0;   ///< rad
+  double wheel_sd = 0.0;     ///< rad/s, each wheel
+  bool any() const { return position_sd > 0 || heading_sd > 0 || wheel_sd > 0; }
+};
+
 /// The robots the agents are (scenario section `robot`, docs/scenarios.md).
 /// The default is the point-mass world of the paper's simulations: every
 /// agent a single integrator whose velocity is applied directly.
@@ -18,7 +30,7 @@ struct ScenarioRobot {
   RobotPlatform platform = RobotPlatform::kRobotariumMatlab;
   /// unicycle: how a single-integrator velocity becomes (v, omega).
   SiToUnicycleMethod mapping = SiToUnicycleMethod::kProjection;
-  double linear_gain = 1.0;            ///< projection: k_v
+  double linear_gain = 1.0;                       ///< projection: k_v
   double angular_limit = 3.14159265358979323846;  ///< projection: omega_lim
   double projection_distance = 0.05;              ///< near-identity: d (m)
   /// GRITSBot X (the Robotarium's robot).
@@ -33,6 +45,7 @@ struct ScenarioRobot {
   CheckCounting count_collisions = CheckCounting::kPerOccurrence;
   /// The "outside the arena" check, counted per robot or per sample.
   CheckCounting count_outside = CheckCounting::kPerOccurrence;
+  RobotNoise noise;
   /// Heading every robot has at its start pose (rad).
   double start_heading = 0.0;
   /// Initialisation: the robots start at seeded random poses in the arena and

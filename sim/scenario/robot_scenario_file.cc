@@ -51,6 +51,7 @@ const Names& RobotFields() {
                               "collision_offset",
                               "count_collisions",
                               "count_outside",
+                              "noise",
                               "mapping",
                               "linear_gain",
                               "angular_limit",
@@ -66,6 +67,18 @@ const Names& RobotFields() {
                               "initialisation_timeout",
                               "stop_when_herded"};  // moved; refused below
   return names;
+}
+
+const Names& NoiseFields() {
+  static const Names names = {"position_sd", "heading_sd", "wheel_sd"};
+  return names;
+}
+
+void ReadNoise(const Field& c, RobotNoise& n) {
+  if (!Open(c, NoiseFields())) return;
+  n.position_sd = Number(c, "position_sd", n.position_sd, 0.0, false, 1.0);
+  n.heading_sd = Number(c, "heading_sd", n.heading_sd, 0.0, false, kPi);
+  n.wheel_sd = Number(c, "wheel_sd", n.wheel_sd, 0.0, false, 100.0);
 }
 
 const Names& ArenaFields() {
@@ -113,6 +126,7 @@ void ReadRobot(const Field& c, ScenarioRobot& r) {
                                        ParseCheckCounting, r.count_collisions);
   r.count_outside = scenario_reading::OptionalChoice(
       c, "count_outside", kCheckCountings, ParseCheckCounting, r.count_outside);
+  ReadNoise(c.At("noise"), r.noise);
   r.start_heading =
       Number(c, "start_heading", r.start_heading, -kPi, false, kPi);
   r.initialise = Flag(c, "initialise", r.initialise);

@@ -1,6 +1,6 @@
-#include <herdbench/sim/scenario/scenario.h>
-
 #include <cmath>
+
+#include <herdbench/sim/scenario/scenario.h>
 
 namespace herdbench {
 

@@ -1,10 +1,9 @@
 // What one run of a scenario may cost (sim/scenario/scenario_cost.h).
-#include <herdbench/sim/scenario/scenario_cost.h>
-
 #include <cmath>
 
-#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenario_cost.h>
 #include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/sim/scenario/scenario_field.h>
 
 namespace herdbench::scenario_reading {
 namespace {

@@ -1,7 +1,6 @@
-#include <herdbench/sim/scenario/scenario_error.h>
-
 #include <utility>
 
+#include <herdbench/sim/scenario/scenario_error.h>
 #include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench {

@@ -1,7 +1,5 @@
-// The scenario cursor (sim/scenario/scenario_field.h): typed getters whose every
-// failure is a ScenarioError naming the file and the dotted field.
-#include <herdbench/sim/scenario/scenario_field.h>
-
+// The scenario cursor (sim/scenario/scenario_field.h): typed getters whose
+// every failure is a ScenarioError naming the file and the dotted field.
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -12,6 +10,7 @@
 #include <system_error>
 #include <utility>
 
+#include <herdbench/sim/scenario/scenario_field.h>
 #include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench::scenario_reading {

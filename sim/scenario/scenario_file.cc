@@ -1,9 +1,9 @@
-// Scenario files, the public API (sim/scenario/scenario_file.h): finding a file,
-// reading it, then YAML text -> one document (sim/scenario/yaml_document.h) ->
-// overrides (sim/scenario/scenario_overrides.h) -> validated Scenario
-// (sim/scenario/scenario_schema.h, through the cursor of sim/scenario/scenario_field.h).
-#include <herdbench/sim/scenario/scenario_file.h>
-
+// Scenario files, the public API (sim/scenario/scenario_file.h): finding a
+// file, reading it, then YAML text -> one document
+// (sim/scenario/yaml_document.h) -> overrides
+// (sim/scenario/scenario_overrides.h) -> validated Scenario
+// (sim/scenario/scenario_schema.h, through the cursor of
+// sim/scenario/scenario_field.h).
 #include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
@@ -15,10 +15,11 @@
 #include <utility>
 
 #include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenario_file.h>
 #include <herdbench/sim/scenario/scenario_overrides.h>
 #include <herdbench/sim/scenario/scenario_schema.h>
-#include <herdbench/sim/text/text_safety.h>
 #include <herdbench/sim/scenario/yaml_document.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench {
 namespace {

@@ -1,8 +1,6 @@
-// --set overrides (sim/scenario/scenario_overrides.h): parsed from "path=value",
-// written into the YAML tree before the schema reads it, and named in the
-// message of an error they caused.
-#include <herdbench/sim/scenario/scenario_overrides.h>
-
+// --set overrides (sim/scenario/scenario_overrides.h): parsed from
+// "path=value", written into the YAML tree before the schema reads it, and
+// named in the message of an error they caused.
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -10,8 +8,9 @@
 #include <system_error>
 
 #include <herdbench/sim/scenario/scenario_field.h>
-#include <herdbench/sim/text/text_safety.h>
+#include <herdbench/sim/scenario/scenario_overrides.h>
 #include <herdbench/sim/scenario/yaml_document.h>
+#include <herdbench/sim/text/text_safety.h>
 
 namespace herdbench {
 namespace {

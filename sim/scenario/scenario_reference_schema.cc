@@ -1,5 +1,6 @@
-// The `reference` section of the scenario schema (sim/scenario/scenario_schema.h):
-// static targets, sinusoid tracks or waypoints, one entry per evader.
+// The `reference` section of the scenario schema
+// (sim/scenario/scenario_schema.h): static targets, sinusoid tracks or
+// waypoints, one entry per evader.
 #include <cstddef>
 #include <string>
 #include <vector>

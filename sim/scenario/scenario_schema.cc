@@ -1,9 +1,7 @@
-// The scenario schema (sim/scenario/scenario_schema.h): one short Read* function per
-// section of the format (docs/scenarios.md), reading through the cursor of
-// sim/scenario/scenario_field.h, and the checks that span sections. Every closed set
-// of words becomes its enum here, once.
-#include <herdbench/sim/scenario/scenario_schema.h>
-
+// The scenario schema (sim/scenario/scenario_schema.h): one short Read*
+// function per section of the format (docs/scenarios.md), reading through the
+// cursor of sim/scenario/scenario_field.h, and the checks that span sections.
+// Every closed set of words becomes its enum here, once.
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -16,6 +14,7 @@
 #include <herdbench/sim/scenario/robot_scenario_file.h>
 #include <herdbench/sim/scenario/scenario_cost.h>
 #include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/scenario_schema.h>
 #include <herdbench/sim/scenario/scenarios_directory.h>
 #include <herdbench/solvers/solver_registry.h>
 
@@ -42,8 +41,8 @@ constexpr std::array<JacobianMethod, 3> kJacobianMethods = {
 
 const Names& TopLevelNames() {
   static const Names names = {
-      "name",           "description", "T",        "duration", "v_max",
-      "success_radius", "seed",        "defaults", "evaders",  "herders",
+      "name",           "description", "T",        "duration",       "v_max",
+      "success_radius", "seed",        "defaults", "evaders",        "herders",
       "reference",      "controller",  "solver",   "stop_at_success"};
   static const Names with_robots = [] {
     Names out = names;
@@ -71,11 +70,20 @@ const Names& EvaderNames() {
 }
 
 const Names& ControllerNames() {
-  static const Names names = {"design",  "K_f",        "K_h",
-                              "mu",      "integrator", "abs_tol",
-                              "rel_tol", "jacobian",   "predictor",
-                              "warm_start", "step_limit", "step_limit_factor",
-                              "penalty_weight", "multistart_starts",
+  static const Names names = {"design",
+                              "K_f",
+                              "K_h",
+                              "mu",
+                              "integrator",
+                              "abs_tol",
+                              "rel_tol",
+                              "jacobian",
+                              "predictor",
+                              "warm_start",
+                              "step_limit",
+                              "step_limit_factor",
+                              "penalty_weight",
+                              "multistart_starts",
                               "multistart_radius"};
   return names;
 }
@@ -256,10 +264,10 @@ void ReadController(const Field& top, ScenarioController& c) {
         "give controller.predictor only: warm_start is its older name");
   }
   if (warm_start.present()) {
-    c.predictor = OptionalChoice(section, "warm_start",
-                                 std::array<Predictor, 2>{Predictor::kHerders,
-                                                          Predictor::kPrevious},
-                                 ParsePredictor, c.predictor);
+    c.predictor = OptionalChoice(
+        section, "warm_start",
+        std::array<Predictor, 2>{Predictor::kHerders, Predictor::kPrevious},
+        ParsePredictor, c.predictor);
   }
   c.predictor = OptionalChoice(section, "predictor", kPredictors,
                                ParsePredictor, c.predictor);
@@ -267,8 +275,8 @@ void ReadController(const Field& top, ScenarioController& c) {
                                 ParseStepLimit, c.step_limit);
   c.step_limit_factor = OptionalNumber(section, "step_limit_factor",
                                        Bound::kPositive, c.step_limit_factor);
-  c.penalty_weight = OptionalNumber(section, "penalty_weight",
-                                    Bound::kPositive, c.penalty_weight);
+  c.penalty_weight = OptionalNumber(section, "penalty_weight", Bound::kPositive,
+                                    c.penalty_weight);
   const Field starts = section.At("multistart_starts");
   if (starts.present()) {
     c.multistart_starts = static_cast<int>(starts.WholeNumber(2, 4096));
@@ -341,8 +349,8 @@ void CheckSolverTakesStepLimit(const Field& top, const Scenario& s) {
         return;
       }
       field.Fail("reachable-box needs a solver that takes bounds; '" +
-                 s.solver.name + "' does not (solvers with bounds: " +
-                 capable() + ")");
+                 s.solver.name +
+                 "' does not (solvers with bounds: " + capable() + ")");
     case StepLimit::kPenalty: {
       const auto refusal = solver->CannotSolve({n, m + n});
       if (!refusal) return;

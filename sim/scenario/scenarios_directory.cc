@@ -1,6 +1,6 @@
-#include <herdbench/sim/scenario/scenarios_directory.h>
-
 #include <cstdlib>
+
+#include <herdbench/sim/scenario/scenarios_directory.h>
 
 #ifndef HERDBENCH_SCENARIOS_DIR
 #define HERDBENCH_SCENARIOS_DIR "scenarios"

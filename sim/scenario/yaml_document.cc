@@ -1,13 +1,12 @@
 // One bounded YAML document (sim/scenario/yaml_document.h).
-#include <herdbench/sim/scenario/yaml_document.h>
-
 #include <yaml-cpp/eventhandler.h>
 
 #include <sstream>
 #include <string>
 
-#include <herdbench/sim/scenario/scenario_field.h>
 #include <herdbench/sim/scenario/scenario_error.h>
+#include <herdbench/sim/scenario/scenario_field.h>
+#include <herdbench/sim/scenario/yaml_document.h>
 
 namespace herdbench::scenario_reading {
 namespace {
