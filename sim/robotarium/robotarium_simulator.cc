@@ -17,6 +17,7 @@
 #include <herdbench/sim/closed_loop/trajectory.h>
 #include <herdbench/sim/robotarium/robot_noise.h>
 #include <herdbench/sim/robotarium/robotarium_simulator.h>
+#include <herdbench/sim/scenario/robot_platform.h>
 
 namespace herdbench {
 namespace {
@@ -94,21 +95,12 @@ class RobotPipeline {
         arena_(Bounds(s.arena)) {
     const ScenarioBarrier& b = s.barrier;
     if (b.single_integrator()) {
-      SingleIntegratorBarrierOptions o;
-      o.safety_radius = b.safety_radius;
-      o.barrier_gain = b.gain;
-      o.magnitude_limit = b.magnitude_limit;
-      o.speed_limit = b.speed_limit;
-      si_barrier_.emplace(o, MakeQpSolverOrThrow(b.qp_solver));
+      si_barrier_.emplace(SingleIntegratorOptionsOf(b),
+                          MakeQpSolverOrThrow(b.qp_solver));
     }
     if (b.unicycle() && s.robot.unicycle()) {
-      UnicycleBarrierOptions o;
-      o.safety_radius = b.safety_radius;
-      o.barrier_gain = b.gain;
-      o.projection_distance = b.projection_distance;
-      o.magnitude_limit = b.magnitude_limit;
-      o.speed_limit = b.unicycle_speed_limit;
-      uni_barrier_.emplace(o, MakeQpSolverOrThrow(b.qp_solver));
+      uni_barrier_.emplace(UnicycleOptionsOf(b),
+                           MakeQpSolverOrThrow(b.qp_solver));
     }
     mapping_ = s.robot.mapping;
     projection_.linear_velocity_gain = s.robot.linear_gain;

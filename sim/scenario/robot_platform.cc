@@ -32,4 +32,24 @@ void ApplyRobotPlatform(RobotPlatform platform, ScenarioRobot& robot,
   }
 }
 
+SingleIntegratorBarrierOptions SingleIntegratorOptionsOf(
+    const ScenarioBarrier& b) {
+  SingleIntegratorBarrierOptions o;
+  o.safety_radius = b.safety_radius;
+  o.barrier_gain = b.gain;
+  o.magnitude_limit = b.magnitude_limit;
+  o.speed_limit = b.speed_limit;
+  return o;
+}
+
+UnicycleBarrierOptions UnicycleOptionsOf(const ScenarioBarrier& b) {
+  UnicycleBarrierOptions o;
+  o.safety_radius = b.safety_radius;
+  o.barrier_gain = b.gain;
+  o.projection_distance = b.projection_distance;
+  o.magnitude_limit = b.magnitude_limit;
+  o.speed_limit = b.unicycle_speed_limit;
+  return o;
+}
+
 }  // namespace herdbench

@@ -12,13 +12,20 @@
 // functions' defaults. Every field stays overridable: the file's own fields
 // and --set apply after the platform.
 
+#include <herdbench/control/barrier_certificate.h>
 #include <herdbench/sim/scenario/robot_scenario.h>
 
 namespace herdbench {
 
-/// Sets every field of the table above to `platform`'s value (and
+/// Sets every field a platform names to `platform`'s value (and
 /// robot.platform itself); other fields are left as they are.
 void ApplyRobotPlatform(RobotPlatform platform, ScenarioRobot& robot,
                         ScenarioBarrier& barrier);
+
+/// The certificates' options a barrier section gives (what the robot loop
+/// builds its certificates with).
+SingleIntegratorBarrierOptions SingleIntegratorOptionsOf(
+    const ScenarioBarrier& barrier);
+UnicycleBarrierOptions UnicycleOptionsOf(const ScenarioBarrier& barrier);
 
 }  // namespace herdbench
