@@ -48,6 +48,9 @@ import warnings
 import numpy as np
 
 sys.dont_write_bytecode = True
+# The QP set-up and the tight cvxopt solve of the older fixture script.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from make_barrier_fixture import pairwise_qp, solve_cvxopt  # noqa: E402
 
 BOX_X = 1.5
 BOX_Y = 0.9
@@ -122,40 +125,9 @@ def commands(rng, n):
                                      rng.uniform(-3.6, 3.6, n)]), 6)
 
 
-def solve_exact(v_hat, a, b):
-    """min ||v - v_hat||^2 s.t. a v <= b with cvxopt, None unless the KKT
-    conditions hold tightly."""
-    from cvxopt import matrix, solvers
-    n = v_hat.size
-    sol = solvers.qp(matrix(2.0 * np.eye(n)), matrix(-2.0 * v_hat), matrix(a), matrix(b))
-    x = np.array(sol['x']).reshape(-1)
-    z = np.array(sol['z']).reshape(-1)
-    stationarity = np.max(np.abs(2.0 * x - 2.0 * v_hat + a.T @ z))
-    violation = np.max(a @ x - b)
-    if sol['status'] != 'optimal' or stationarity > 1e-9 * (1 + np.max(np.abs(v_hat))) \
-            or violation > 1e-10:
-        return None
-    return x
-
-
-def pair_rows(points, distance, gain):
-    n = points.shape[0]
-    rows, rhs = [], []
-    for i in range(n - 1):
-        for j in range(i + 1, n):
-            e = points[i] - points[j]
-            h = float(e @ e) - distance ** 2
-            row = np.zeros(2 * n)
-            row[2 * i:2 * i + 2] = -2.0 * e
-            row[2 * j:2 * j + 2] = 2.0 * e
-            rows.append(row)
-            rhs.append(gain * h ** 3)
-    return np.array(rows), np.array(rhs)
-
-
 def matlab_si(pts, v):
-    a, b = pair_rows(pts, MATLAB_SAFETY, MATLAB_GAIN)
-    return solve_exact(v.reshape(-1), a, b)
+    a, b = pairwise_qp(pts, v.reshape(-1), MATLAB_SAFETY, MATLAB_GAIN)
+    return solve_cvxopt(v.reshape(-1), a, b)[0]
 
 
 def matlab_uni(pts, theta, cmd):
@@ -168,8 +140,8 @@ def matlab_uni(pts, theta, cmd):
         norm = np.linalg.norm(xi[i])
         if norm > LIMIT:
             xi[i] *= LIMIT / norm
-    a, b = pair_rows(proj, MATLAB_SAFETY + 2 * d, MATLAB_GAIN)
-    x = solve_exact(xi.reshape(-1), a, b)
+    a, b = pairwise_qp(proj, xi.reshape(-1), MATLAB_SAFETY + 2 * d, MATLAB_GAIN)
+    x = solve_cvxopt(xi.reshape(-1), a, b)[0]
     if x is None:
         return None
     out = np.zeros(2 * pts.shape[0])
