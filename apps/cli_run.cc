@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/cli_commands.h"
@@ -169,6 +170,9 @@ Command AddRunCommand(CLI::App& app) {
         args->filter.empty() ? registered
                              : bench::ListRegisteredBenchmarks(args->filter);
     int expected = static_cast<int>(to_run.size());
+    // Expected costs for the progress line's ETA: a shard has them from its
+    // plan; a whole or filtered run reads them from the cost file.
+    std::map<std::string, double> costs;
     if (sharded) {
       if (args->shard_plan > 0) spec = {1, args->shard_plan};
       bench::ShardSelection selection;
@@ -191,10 +195,22 @@ Command AddRunCommand(CLI::App& app) {
       filter = bench::ExactNameFilter(selection.member_names);
       to_run = selection.member_names;
       expected = static_cast<int>(to_run.size());
+      if (!selection.cost_source.empty()) {
+        for (int i : selection.plan.Members(spec.index)) {
+          costs[results::StripBenchmarkSuffixes(selection.names[i])] =
+              selection.costs[i];
+        }
+      }
       std::printf(
           "shard %d/%d: %d of %zu benchmarks, expected %.1f s\n", spec.index,
           spec.count, expected, selection.names.size(),
           selection.plan.load[static_cast<std::size_t>(spec.index - 1)]);
+    } else {
+      costs = ExpectedCosts(to_run,
+                            args->shard_costs.empty()
+                                ? bench::FindCostFile(machine_dir, args->quick)
+                                : args->shard_costs,
+                            config.replay_stride);
     }
     // Google Benchmark writes the results under a staging name, which
     // becomes the results file once the file is complete and reads back.
@@ -208,13 +224,7 @@ Command AddRunCommand(CLI::App& app) {
     for (std::string& f : flags) argv.push_back(f.data());
     int argc = static_cast<int>(argv.size());
     benchmark::Initialize(&argc, argv.data());
-    report::ProgressReporter progress(
-        expected, stdout,
-        ExpectedCosts(to_run,
-                      args->shard_costs.empty()
-                          ? bench::FindCostFile(machine_dir, args->quick)
-                          : args->shard_costs,
-                      config.replay_stride));
+    report::ProgressReporter progress(expected, stdout, std::move(costs));
     bench::SuiteJsonReporter json;
     const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&progress, &json);
     benchmark::Shutdown();
